@@ -1,0 +1,172 @@
+//! The machinery shared by every `NodeComponent` (Appearance, Material, geometry, …):
+//! a handle that is cheap to clone like a Java reference, capability bits, and the
+//! live/compiled state that makes those bits binding.
+
+use crate::error::{J3dError, Result};
+use parking_lot::{RwLock, RwLockReadGuard, RwLockWriteGuard};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::Arc;
+
+/// A node component's shared state: its data behind a lock plus its capability bits.
+pub(crate) struct ComponentCell<T> {
+    caps: AtomicU64,
+    live: AtomicBool,
+    compiled: AtomicBool,
+    class: &'static str,
+    data: RwLock<T>,
+}
+
+/// The handle every node component type wraps: `Arc<ComponentCell<T>>`.
+pub(crate) struct Component<T>(pub(crate) Arc<ComponentCell<T>>);
+
+impl<T> Clone for Component<T> {
+    fn clone(&self) -> Self {
+        Self(self.0.clone())
+    }
+}
+
+impl<T> Component<T> {
+    /// A new component of Java class `class` holding `data`, with the given default
+    /// capability bits (the READ bits Java 3D 1.4+ sets in every constructor).
+    pub(crate) fn new(class: &'static str, data: T, default_caps: u64) -> Self {
+        Self(Arc::new(ComponentCell {
+            caps: AtomicU64::new(default_caps),
+            live: AtomicBool::new(false),
+            compiled: AtomicBool::new(false),
+            class,
+            data: RwLock::new(data),
+        }))
+    }
+
+    /// Reads the data without any capability check (the renderer's access).
+    pub(crate) fn read(&self) -> RwLockReadGuard<'_, T> {
+        self.0.data.read()
+    }
+
+    /// Writes the data without a capability check (constructors and internal caches).
+    pub(crate) fn write_unchecked(&self) -> RwLockWriteGuard<'_, T> {
+        self.0.data.write()
+    }
+
+    /// Writes the data after checking capability `bit` when the component is live or
+    /// compiled; `method` names the Java method in the error message.
+    pub(crate) fn write_checked(&self, bit: u32, method: &str) -> Result<RwLockWriteGuard<'_, T>> {
+        self.check(bit, method)?;
+        Ok(self.0.data.write())
+    }
+
+    /// Reads the data after checking capability `bit` when the component is live or compiled.
+    pub(crate) fn read_checked(&self, bit: u32, method: &str) -> Result<RwLockReadGuard<'_, T>> {
+        self.check(bit, method)?;
+        Ok(self.0.data.read())
+    }
+
+    fn check(&self, bit: u32, method: &str) -> Result<()> {
+        if self.is_live_or_compiled() && !self.get_capability(bit) {
+            return Err(J3dError::CapabilityNotSet(format!(
+                "{}.{method}: capability bit {bit} is not set on this live or compiled object",
+                self.0.class
+            )));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn is_live_or_compiled(&self) -> bool {
+        self.0.live.load(Ordering::Relaxed) || self.0.compiled.load(Ordering::Relaxed)
+    }
+
+    pub(crate) fn is_live(&self) -> bool {
+        self.0.live.load(Ordering::Relaxed)
+    }
+
+    pub(crate) fn set_live(&self) {
+        self.0.live.store(true, Ordering::Relaxed);
+    }
+
+    pub(crate) fn set_compiled(&self) {
+        self.0.compiled.store(true, Ordering::Relaxed);
+    }
+
+    pub(crate) fn get_capability(&self, bit: u32) -> bool {
+        bit < 64 && self.0.caps.load(Ordering::Relaxed) & (1 << bit) != 0
+    }
+
+    pub(crate) fn set_capability(&self, bit: u32, on: bool) -> Result<()> {
+        if self.is_live_or_compiled() {
+            return Err(J3dError::RestrictedAccess(
+                "Cannot modify capability bits on a live or compiled object".into(),
+            ));
+        }
+        if bit >= 64 {
+            return Err(J3dError::IllegalArgument(format!("capability bit {bit} is not in 0..63")));
+        }
+        if on {
+            self.0.caps.fetch_or(1 << bit, Ordering::Relaxed);
+        } else {
+            self.0.caps.fetch_and(!(1 << bit), Ordering::Relaxed);
+        }
+        Ok(())
+    }
+
+    pub(crate) fn ptr_eq(&self, other: &Self) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+
+    pub(crate) fn id(&self) -> usize {
+        Arc::as_ptr(&self.0) as *const () as usize
+    }
+}
+
+/// Declares the public capability API (`set_capability`, `clear_capability`,
+/// `get_capability`, `is_live`) on a node component handle type.
+macro_rules! component_capabilities {
+    ($ty:ty) => {
+        impl $ty {
+            /// `setCapability(bit)`: fails with RestrictedAccess on a live or compiled object.
+            pub fn set_capability(&self, bit: u32) -> $crate::Result<()> {
+                self.0.set_capability(bit, true)
+            }
+            /// `clearCapability(bit)`: fails with RestrictedAccess on a live or compiled object.
+            pub fn clear_capability(&self, bit: u32) -> $crate::Result<()> {
+                self.0.set_capability(bit, false)
+            }
+            /// `getCapability(bit)`.
+            pub fn get_capability(&self, bit: u32) -> bool {
+                self.0.get_capability(bit)
+            }
+            /// `isLive()`: the component is used by a live node.
+            pub fn is_live(&self) -> bool {
+                self.0.is_live()
+            }
+            /// True when both handles refer to the same Java object.
+            pub fn ptr_eq(&self, other: &Self) -> bool {
+                self.0.ptr_eq(&other.0)
+            }
+            /// A number that identifies this object while it exists (its address).
+            pub fn object_id(&self) -> usize {
+                self.0.id()
+            }
+        }
+    };
+}
+pub(crate) use component_capabilities;
+
+/// The bits 0..=n that are READ capabilities, given as a list.
+pub(crate) const fn bits(list: &[u32]) -> u64 {
+    let mut m = 0u64;
+    let mut i = 0;
+    while i < list.len() {
+        m |= 1 << list[i];
+        i += 1;
+    }
+    m
+}
+
+/// Err(IllegalArgument) unless every component of the colour is finite.
+pub(crate) fn check_color(c: glam::Vec3, what: &str) -> Result<glam::Vec3> {
+    if c.is_finite() {
+        Ok(c)
+    } else {
+        Err(J3dError::IllegalArgument(format!("{what} must be finite, got {c:?}")))
+    }
+}

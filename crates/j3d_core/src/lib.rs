@@ -1,0 +1,49 @@
+//! # j3d_core: `javax.media.j3d` and `javax.vecmath` in Rust
+//!
+//! The scene graph of Java 3D with its node components, written so that a Java 3D program
+//! translates line for line:
+//!
+//! ```
+//! use j3d_core::*;
+//! # fn main() -> Result<()> {
+//! let mut t = Transform3D::new();
+//! t.rot_x(std::f64::consts::PI / 9.0);
+//! let tg = TransformGroup::with_transform(&t)?;
+//! let light = DirectionalLight::with_direction(Color3f::new(0.8, 0.8, 0.8), Vector3f::new(0.0, 4.0, -1.0))?;
+//! light.set_influencing_bounds(Bounds::from(BoundingSphere::max()))?;
+//! tg.add_child(&light)?;
+//! # Ok(()) }
+//! ```
+//!
+//! Java's exceptions are the variants of [`J3dError`]; Java's `null` is `None`.
+
+pub mod appearance;
+pub mod background;
+pub mod behavior;
+pub mod bounds;
+mod component;
+pub mod error;
+pub mod geometry;
+pub mod groups;
+pub mod lights;
+pub mod node;
+pub mod shape;
+pub mod transform3d;
+pub mod universe;
+pub mod vecmath;
+pub mod view;
+
+pub use appearance::*;
+pub use background::*;
+pub use behavior::*;
+pub use bounds::*;
+pub use error::{J3dError, Result};
+pub use geometry::*;
+pub use groups::*;
+pub use lights::*;
+pub use node::Node;
+pub use shape::*;
+pub use transform3d::Transform3D;
+pub use universe::*;
+pub use vecmath::*;
+pub use view::*;

@@ -1,0 +1,362 @@
+//! The node machinery of the scene graph: the shared [`Node`] handle, parents and children,
+//! capability bits, and the live and compiled states.
+//!
+//! A node is a cheap-to-clone handle to shared state, like a Java reference. It has at most
+//! one parent: adding a node that already has one is a `MultipleParent` error, and adding an
+//! ancestor below its own descendant is a `SceneGraphCycle` error. Once a branch graph is
+//! attached to a [`crate::Locale`] it is *live*: from then on every get and set checks its
+//! capability bit, and only BranchGroups may be added or removed, exactly as in Java 3D.
+
+use crate::appearance::Appearance;
+use crate::behavior::BehaviorData;
+use crate::bounds::Bounds;
+use crate::error::{J3dError, Result};
+use crate::geometry::{mark_geometry, GeometryArray};
+use crate::lights::LightData;
+use crate::transform3d::Transform3D;
+use crate::vecmath::Color3f;
+use parking_lot::RwLock;
+use std::any::Any;
+use std::sync::{Arc, Weak};
+
+/// Java 3D's `Node` capability bits and the Group bits every group shares.
+pub mod caps {
+    /// `Node.ALLOW_BOUNDS_READ`.
+    pub const ALLOW_BOUNDS_READ: u32 = 3;
+    /// `Node.ALLOW_BOUNDS_WRITE`.
+    pub const ALLOW_BOUNDS_WRITE: u32 = 4;
+    /// `Node.ALLOW_LOCAL_TO_VWORLD_READ`.
+    pub const ALLOW_LOCAL_TO_VWORLD_READ: u32 = 11;
+    /// `Group.ALLOW_CHILDREN_READ`.
+    pub const ALLOW_CHILDREN_READ: u32 = 12;
+    /// `Group.ALLOW_CHILDREN_WRITE`.
+    pub const ALLOW_CHILDREN_WRITE: u32 = 13;
+    /// `Group.ALLOW_CHILDREN_EXTEND`.
+    pub const ALLOW_CHILDREN_EXTEND: u32 = 14;
+    /// `BranchGroup.ALLOW_DETACH`.
+    pub const ALLOW_DETACH: u32 = 17;
+    /// `Node.ALLOW_PARENT_READ`.
+    pub const ALLOW_PARENT_READ: u32 = 46;
+}
+
+pub(crate) const NODE_READ_CAPS: u64 = (1 << 3) | (1 << 5) | (1 << 7) | (1 << 9) | (1 << 11) | (1 << 46) | (1 << 47);
+
+/// The role of a group node.
+#[derive(Clone, Debug)]
+pub(crate) enum GroupRole {
+    Plain,
+    Branch,
+    Transform(Transform3D),
+    Switch(i32),
+    Shared,
+}
+
+pub(crate) struct GroupData {
+    pub(crate) children: Vec<Node>,
+    pub(crate) role: GroupRole,
+}
+
+pub(crate) struct ShapeData {
+    pub(crate) geometries: Vec<GeometryArray>,
+    pub(crate) appearance: Option<Appearance>,
+}
+
+pub(crate) struct BackgroundData {
+    pub(crate) color: Color3f,
+    pub(crate) application_bounds: Option<Bounds>,
+    pub(crate) application_leaf: Option<Node>,
+}
+
+/// What a node is.
+pub(crate) enum NodeKind {
+    Group(GroupData),
+    Link(Option<Node>),
+    Shape(ShapeData),
+    Light(LightData),
+    Background(BackgroundData),
+    BoundingLeaf(Option<Bounds>),
+    Behavior(BehaviorData),
+    ViewPlatform,
+}
+
+pub(crate) struct NodeState {
+    pub(crate) parent: Option<Weak<NodeCell>>,
+    /// The id of the Locale this branch graph is attached to (0: none).
+    pub(crate) locale: usize,
+    pub(crate) caps: u64,
+    pub(crate) live: bool,
+    pub(crate) compiled: bool,
+    pub(crate) user_data: Option<Arc<dyn Any + Send + Sync>>,
+    pub(crate) name: Option<String>,
+    pub(crate) kind: NodeKind,
+}
+
+pub(crate) struct NodeCell {
+    pub(crate) class: &'static str,
+    pub(crate) state: RwLock<NodeState>,
+}
+
+/// Any scene-graph node (`javax.media.j3d.Node`): a shared handle.
+#[derive(Clone)]
+pub struct Node(pub(crate) Arc<NodeCell>);
+
+impl std::fmt::Debug for Node {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let s = self.0.state.read();
+        match &s.name {
+            Some(n) => write!(f, "[{n}] {}", self.0.class),
+            None => write!(f, "{}", self.0.class),
+        }
+    }
+}
+
+impl AsRef<Node> for Node {
+    fn as_ref(&self) -> &Node {
+        self
+    }
+}
+
+impl Node {
+    pub(crate) fn create(class: &'static str, kind: NodeKind, extra_caps: u64) -> Node {
+        Node(Arc::new(NodeCell {
+            class,
+            state: RwLock::new(NodeState {
+                parent: None,
+                locale: 0,
+                caps: NODE_READ_CAPS | extra_caps,
+                live: false,
+                compiled: false,
+                user_data: None,
+                name: None,
+                kind,
+            }),
+        }))
+    }
+
+    /// The Java class name of this node ("TransformGroup", "Shape3D", …).
+    pub fn class_name(&self) -> &'static str {
+        self.0.class
+    }
+
+    /// True when both handles refer to the same node.
+    pub fn ptr_eq(&self, other: &Node) -> bool {
+        Arc::ptr_eq(&self.0, &other.0)
+    }
+
+    /// A number that identifies this node while it exists.
+    pub fn object_id(&self) -> usize {
+        Arc::as_ptr(&self.0) as *const () as usize
+    }
+
+    /// `isLive()`.
+    pub fn is_live(&self) -> bool {
+        self.0.state.read().live
+    }
+
+    /// `isCompiled()`.
+    pub fn is_compiled(&self) -> bool {
+        self.0.state.read().compiled
+    }
+
+    /// `setCapability(bit)`: RestrictedAccess on a live or compiled node.
+    pub fn set_capability(&self, bit: u32) -> Result<()> {
+        self.change_capability(bit, true)
+    }
+
+    /// `clearCapability(bit)`: RestrictedAccess on a live or compiled node.
+    pub fn clear_capability(&self, bit: u32) -> Result<()> {
+        self.change_capability(bit, false)
+    }
+
+    fn change_capability(&self, bit: u32, on: bool) -> Result<()> {
+        let mut s = self.0.state.write();
+        if s.live || s.compiled {
+            return Err(J3dError::RestrictedAccess("Cannot modify capability bits on a live or compiled object".into()));
+        }
+        if bit >= 64 {
+            return Err(J3dError::IllegalArgument(format!("capability bit {bit} is not in 0..63")));
+        }
+        if on {
+            s.caps |= 1 << bit;
+        } else {
+            s.caps &= !(1 << bit);
+        }
+        Ok(())
+    }
+
+    /// `getCapability(bit)`.
+    pub fn get_capability(&self, bit: u32) -> bool {
+        bit < 64 && self.0.state.read().caps & (1 << bit) != 0
+    }
+
+    /// `setUserData(Object)`.
+    pub fn set_user_data<T: Any + Send + Sync>(&self, data: T) {
+        self.0.state.write().user_data = Some(Arc::new(data));
+    }
+
+    /// `getUserData()`, downcast to the type it was stored as.
+    pub fn get_user_data<T: Any + Send + Sync>(&self) -> Option<Arc<T>> {
+        let d = self.0.state.read().user_data.clone()?;
+        d.downcast::<T>().ok()
+    }
+
+    /// `setName(String)`.
+    pub fn set_name(&self, name: impl Into<String>) {
+        self.0.state.write().name = Some(name.into());
+    }
+
+    /// `getName()`.
+    pub fn get_name(&self) -> Option<String> {
+        self.0.state.read().name.clone()
+    }
+
+    /// `getParent()`: the parent node, if any (`None` also for a branch graph's root).
+    pub fn get_parent(&self) -> Option<Node> {
+        self.parent()
+    }
+
+    pub(crate) fn parent(&self) -> Option<Node> {
+        self.0.state.read().parent.as_ref().and_then(|w| w.upgrade()).map(Node)
+    }
+
+    /// Checks `bit` when the node is live or compiled (CapabilityNotSet otherwise).
+    pub(crate) fn check_cap(&self, bit: u32, method: &str) -> Result<()> {
+        let s = self.0.state.read();
+        check_cap_state(&s, self.0.class, bit, method)
+    }
+
+    /// `getLocalToVworld(Transform3D)`: the product of every TransformGroup above this node.
+    /// (For a node under a SharedGroup the path through its Link is not known; the shared
+    /// group's own frame is used.)
+    pub fn get_local_to_vworld(&self) -> Result<Transform3D> {
+        let mut m = Transform3D::new();
+        let mut cur = self.parent();
+        let mut guard = 0;
+        while let Some(n) = cur {
+            if let NodeKind::Group(GroupData { role: GroupRole::Transform(t), .. }) = &n.0.state.read().kind {
+                m = *t * m;
+            }
+            cur = n.parent();
+            guard += 1;
+            if guard > 100_000 {
+                return Err(J3dError::SceneGraphCycle("the parent chain does not end".into()));
+            }
+        }
+        Ok(m)
+    }
+
+    /// True when this node is `ancestor` or lies below it.
+    pub(crate) fn is_descendant_of(&self, ancestor: &Node) -> bool {
+        let mut cur = Some(self.clone());
+        while let Some(n) = cur {
+            if n.ptr_eq(ancestor) {
+                return true;
+            }
+            cur = n.parent();
+        }
+        false
+    }
+
+    pub(crate) fn is_branch_group(&self) -> bool {
+        matches!(&self.0.state.read().kind, NodeKind::Group(GroupData { role: GroupRole::Branch, .. }))
+    }
+
+    /// Marks this node and its whole subgraph (with the node components it uses) live or
+    /// not live.
+    pub(crate) fn set_live_recursive(&self, live: bool) {
+        let children: Vec<Node> = {
+            let mut s = self.0.state.write();
+            s.live = live;
+            match &s.kind {
+                NodeKind::Group(g) => g.children.clone(),
+                NodeKind::Link(Some(sg)) => vec![sg.clone()],
+                NodeKind::Shape(sh) => {
+                    if live {
+                        mark_shape_components(sh, true);
+                    }
+                    Vec::new()
+                }
+                _ => Vec::new(),
+            }
+        };
+        for c in children {
+            c.set_live_recursive(live);
+        }
+    }
+
+    /// Marks this node and its subgraph compiled.
+    pub(crate) fn set_compiled_recursive(&self) {
+        let children: Vec<Node> = {
+            let mut s = self.0.state.write();
+            s.compiled = true;
+            match &s.kind {
+                NodeKind::Group(g) => g.children.clone(),
+                NodeKind::Shape(sh) => {
+                    mark_shape_components(sh, false);
+                    Vec::new()
+                }
+                _ => Vec::new(),
+            }
+        };
+        for c in children {
+            c.set_compiled_recursive();
+        }
+    }
+
+    /// The children of a group (empty for a leaf), without a capability check.
+    pub fn children_unchecked(&self) -> Vec<Node> {
+        match &self.0.state.read().kind {
+            NodeKind::Group(g) => g.children.clone(),
+            _ => Vec::new(),
+        }
+    }
+}
+
+pub(crate) fn check_cap_state(s: &NodeState, class: &str, bit: u32, method: &str) -> Result<()> {
+    if (s.live || s.compiled) && s.caps & (1 << bit) == 0 {
+        return Err(J3dError::CapabilityNotSet(format!(
+            "{class}.{method}: capability bit {bit} is not set on this live or compiled node"
+        )));
+    }
+    Ok(())
+}
+
+fn mark_shape_components(sh: &ShapeData, live: bool) {
+    if let Some(a) = &sh.appearance {
+        a.mark(live);
+    }
+    for g in &sh.geometries {
+        mark_geometry(g, live);
+    }
+}
+
+/// Declares a typed node handle: a newtype over [`Node`] that derefs to it.
+macro_rules! node_handle {
+    ($(#[$m:meta])* $name:ident) => {
+        $(#[$m])*
+        #[derive(Clone, Debug)]
+        pub struct $name(pub(crate) $crate::node::Node);
+        impl std::ops::Deref for $name {
+            type Target = $crate::node::Node;
+            fn deref(&self) -> &$crate::node::Node {
+                &self.0
+            }
+        }
+        impl AsRef<$crate::node::Node> for $name {
+            fn as_ref(&self) -> &$crate::node::Node {
+                &self.0
+            }
+        }
+        impl From<$name> for $crate::node::Node {
+            fn from(h: $name) -> $crate::node::Node {
+                h.0
+            }
+        }
+        impl From<&$name> for $crate::node::Node {
+            fn from(h: &$name) -> $crate::node::Node {
+                h.0.clone()
+            }
+        }
+    };
+}
+pub(crate) use node_handle;

@@ -1,1 +1,184 @@
+//! # j3d_render: the CPU renderer of j3d
+//!
+//! It draws a live Java 3D scene graph the way Java 3D 1.5.2 on Mesa draws it (per-vertex
+//! lighting, Gouraud interpolation, Java 3D's rounding), and goes further on request
+//! (per-pixel Phong shading, the lecture's reflection-vector specular and attenuation clamp).
+//!
+//! One frame flows through these stages, each in its own module:
+//!
+//! 1. [`snapshot`]: behaviours run at the frame's time, then the graph becomes plain data;
+//! 2. [`vertex`]: eye-space positions, per-vertex [`lighting`], [`clip`]ping, culling;
+//! 3. binning: triangles sorted into 64×64 tiles ([`framebuffer`]);
+//! 4. [`raster`]: tiles drawn in parallel, one task per tile.
+//!
+//! ```no_run
+//! # fn scene() -> (j3d_core::Locale, j3d_core::View) { unimplemented!() }
+//! let (locale, view) = scene();
+//! let mut renderer = j3d_render::Renderer::default();
+//! let frame = renderer.render(&locale, &view, 400, 400, 0.0).unwrap();
+//! frame.image.save("out.png").unwrap();
+//! ```
 
+pub mod camera;
+pub mod clip;
+pub mod framebuffer;
+pub mod lighting;
+pub mod quantize;
+pub mod raster;
+pub mod screen_door;
+pub mod snapshot;
+pub mod vertex;
+
+use framebuffer::{Framebuffer, TILE, TILE_PIXELS};
+use image::RgbaImage;
+use j3d_core::{Locale, ShadeModel, View};
+use lighting::{LightingOptions, SpecularModel};
+use raster::{raster_tile, BinEntry, DrawState, RasterInput, TileTarget};
+use rayon::prelude::*;
+use snapshot::Snapshot;
+use vertex::{process_shape, ShapeBuffers};
+
+/// The largest canvas edge accepted.
+pub const MAX_CANVAS_EDGE: u32 = 16_384;
+/// The largest canvas area accepted (pixels).
+pub const MAX_CANVAS_PIXELS: u64 = 1 << 26;
+
+/// Why a frame could not be drawn.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RenderError {
+    /// The canvas size is zero or too large.
+    #[error("canvas size {0}x{1} is not allowed: each side must be 1..={MAX_CANVAS_EDGE} and the area at most {MAX_CANVAS_PIXELS} pixels")]
+    InvalidSize(u32, u32),
+}
+
+/// Renderer switches that go beyond Java 3D (all off by default, which is Java 3D's picture).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct RenderOptions {
+    /// Use this shade model for every lit shape instead of its ColoringAttributes'.
+    pub shade_override: Option<ShadeModel>,
+    /// Halfway-vector (Java 3D) or reflection-vector (lecture) specular.
+    pub specular: SpecularModel,
+    /// The lecture's attenuation clamp `min(1/(c1 + c2·d + c3·d²), 1)`.
+    pub clamp_attenuation: bool,
+}
+
+/// Counts from the last frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FrameStats {
+    /// Triangles submitted (before clipping and culling).
+    pub triangles_submitted: u64,
+    /// Triangles that reached the rasterizer.
+    pub triangles_drawn: u64,
+}
+
+/// A finished frame.
+pub struct Frame<'a> {
+    /// The picture.
+    pub image: &'a RgbaImage,
+    /// Problems found while taking the snapshot.
+    pub warnings: Vec<String>,
+    /// Counts.
+    pub stats: FrameStats,
+}
+
+/// The renderer. It keeps its buffers between frames, so drawing the same scene again
+/// allocates (almost) nothing.
+#[derive(Default)]
+pub struct Renderer {
+    /// The switches.
+    pub options: RenderOptions,
+    buffers: Vec<ShapeBuffers>,
+    states: Vec<DrawState>,
+    bins: Vec<Vec<BinEntry>>,
+    framebuffer: Framebuffer,
+    image: RgbaImage,
+}
+
+/// Checks a canvas size.
+pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
+    if width == 0 || height == 0 || width > MAX_CANVAS_EDGE || height > MAX_CANVAS_EDGE || width as u64 * height as u64 > MAX_CANVAS_PIXELS {
+        Err(RenderError::InvalidSize(width, height))
+    } else {
+        Ok(())
+    }
+}
+
+impl Renderer {
+    /// A renderer with the given switches.
+    pub fn new(options: RenderOptions) -> Self {
+        Renderer { options, ..Default::default() }
+    }
+
+    /// Draws `locale`'s live graphs through `view` on a `width × height` canvas at animation
+    /// time `time_ms` (milliseconds since the alphas started).
+    pub fn render(&mut self, locale: &Locale, view: &View, width: u32, height: u32, time_ms: f64) -> Result<Frame<'_>, RenderError> {
+        check_size(width, height)?;
+        let snap = Snapshot::take(locale, view, width, height, time_ms);
+        Ok(self.render_snapshot(&snap))
+    }
+
+    /// The lighting switches the options and the camera give.
+    pub fn lighting_options(&self, snap: &Snapshot) -> LightingOptions {
+        LightingOptions { specular: self.options.specular, clamp_attenuation: self.options.clamp_attenuation, local_viewer: snap.camera.local_viewer }
+    }
+
+    /// Draws a snapshot.
+    pub fn render_snapshot(&mut self, snap: &Snapshot) -> Frame<'_> {
+        let (width, height) = (snap.camera.width, snap.camera.height);
+        let lighting = self.lighting_options(snap);
+        let shade_override = self.options.shade_override;
+        if self.buffers.len() < snap.shapes.len() {
+            self.buffers.resize_with(snap.shapes.len(), ShapeBuffers::default);
+        }
+        let projection = snap.camera.projection;
+        self.buffers[..snap.shapes.len()].par_iter_mut().zip(snap.shapes.par_iter()).for_each(|(buf, shape)| {
+            process_shape(shape, &projection, width, height, &lighting, shade_override, buf);
+        });
+        self.states.clear();
+        self.states.extend(snap.shapes.iter().map(|s| DrawState::for_shape(s, shade_override)));
+
+        self.framebuffer.resize(width, height);
+        let fb = &mut self.framebuffer;
+        let (tiles_x, tiles_y) = (fb.tiles_x, fb.tiles_y);
+        self.bins.resize_with(fb.tile_count(), Vec::new);
+        for b in &mut self.bins {
+            b.clear();
+        }
+        let buffers = &self.buffers[..snap.shapes.len()];
+        let mut stats = FrameStats::default();
+        for (si, buf) in buffers.iter().enumerate() {
+            stats.triangles_submitted += snap.shapes[si].mesh.triangles.len() as u64;
+            stats.triangles_drawn += buf.tris.len() as u64;
+            for (ti, t) in buf.tris.iter().enumerate() {
+                let s = t.v.map(|i| buf.screen[i as usize]);
+                let (min_x, max_x) = (s[0].x.min(s[1].x).min(s[2].x), s[0].x.max(s[1].x).max(s[2].x));
+                let (min_y, max_y) = (s[0].y.min(s[1].y).min(s[2].y), s[0].y.max(s[1].y).max(s[2].y));
+                let tx0 = ((min_x - 0.5).floor().max(0.0) as usize / TILE).min(tiles_x);
+                let tx1 = (((max_x + 0.5).max(0.0) as usize) / TILE).min(tiles_x - 1);
+                let ty0 = ((min_y - 0.5).floor().max(0.0) as usize / TILE).min(tiles_y);
+                let ty1 = (((max_y + 0.5).max(0.0) as usize) / TILE).min(tiles_y - 1);
+                for ty in ty0..=ty1 {
+                    for tx in tx0..=tx1 {
+                        self.bins[ty * tiles_x + tx].push(BinEntry { shape: si as u32, tri: ti as u32 });
+                    }
+                }
+            }
+        }
+        let clear = quantize::pack_rgba(snap.clear_color.x, snap.clear_color.y, snap.clear_color.z, 1.0);
+        let input = RasterInput { shapes: &snap.shapes, buffers, states: &self.states, width, height, lighting };
+        let bins = &self.bins;
+        fb.color
+            .par_chunks_mut(TILE_PIXELS)
+            .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
+            .enumerate()
+            .for_each(|(t, (color, depth))| {
+                color.fill(clear);
+                depth.fill(1.0);
+                let mut tile = TileTarget { x0: ((t % tiles_x) * TILE) as u32, y0: ((t / tiles_x) * TILE) as u32, color, depth };
+                let mut max_depth = 1.0;
+                raster_tile(&input, &[&bins[t]], &mut tile, &mut max_depth);
+            });
+        fb.write_image(&mut self.image);
+        Frame { image: &self.image, warnings: snap.warnings.clone(), stats }
+    }
+}

@@ -1,1 +1,8 @@
+//! # j3d_utils: `com.sun.j3d.utils` in Rust
+//!
+//! * [`geometry`]: Box, Sphere, Cylinder, Cone, ColorCube, GeometryInfo and NormalGenerator,
+//!   tessellated exactly as Java 3D's utility classes do.
+//! * [`universe`]: SimpleUniverse, ViewingPlatform and Viewer.
 
+pub mod geometry;
+pub mod universe;

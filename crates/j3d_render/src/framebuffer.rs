@@ -1,0 +1,64 @@
+//! The framebuffer: RGBA8 colour and f32 depth, stored tile by tile so that every tile task
+//! owns a contiguous, cache-friendly block of memory.
+
+use image::RgbaImage;
+
+/// Tile edge in pixels.
+pub const TILE: usize = 64;
+/// Pixels per tile.
+pub const TILE_PIXELS: usize = TILE * TILE;
+
+/// Colour and depth of a whole canvas, tile-major.
+#[derive(Default)]
+pub struct Framebuffer {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Tiles per row.
+    pub tiles_x: usize,
+    /// Tile rows.
+    pub tiles_y: usize,
+    /// Colours, `TILE_PIXELS` per tile.
+    pub color: Vec<u32>,
+    /// Depths, `TILE_PIXELS` per tile.
+    pub depth: Vec<f32>,
+}
+
+impl Framebuffer {
+    /// Makes the buffer fit `width × height`, keeping its memory when the size is unchanged.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        self.width = width;
+        self.height = height;
+        self.tiles_x = (width as usize).div_ceil(TILE);
+        self.tiles_y = (height as usize).div_ceil(TILE);
+        let n = self.tiles_x * self.tiles_y * TILE_PIXELS;
+        self.color.resize(n, 0);
+        self.depth.resize(n, 1.0);
+    }
+
+    /// Number of tiles.
+    pub fn tile_count(&self) -> usize {
+        self.tiles_x * self.tiles_y
+    }
+
+    /// Copies the canvas into an image (row 0 at the top).
+    pub fn write_image(&self, img: &mut RgbaImage) {
+        if img.width() != self.width || img.height() != self.height {
+            *img = RgbaImage::new(self.width, self.height);
+        }
+        let w = self.width as usize;
+        let buf: &mut [u8] = img.as_mut();
+        for (row, out) in buf.chunks_exact_mut(w * 4).enumerate() {
+            let (ty, ry) = (row / TILE, row % TILE);
+            for tx in 0..self.tiles_x {
+                let x0 = tx * TILE;
+                let n = TILE.min(w - x0);
+                let src = &self.color[(ty * self.tiles_x + tx) * TILE_PIXELS + ry * TILE..][..n];
+                for (k, px) in src.iter().enumerate() {
+                    out[(x0 + k) * 4..(x0 + k) * 4 + 4].copy_from_slice(&px.to_le_bytes());
+                }
+            }
+        }
+    }
+}

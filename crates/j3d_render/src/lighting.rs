@@ -1,0 +1,223 @@
+//! The lighting equation of Java 3D (OpenGL 1.x fixed function), evaluated in eye coordinates:
+//!
+//! ```text
+//! I = Ke + Ka·min(1, ΣAmbient)
+//!       + Σ_i att_i · spot_i · Lc_i · ( Kd·max(n·l_i, 0) + [n·l_i > 0] · Ks·max(n·h_i, 0)^shininess )
+//! ```
+//!
+//! * `h_i = normalize(l_i + e)` is Blinn's halfway vector; `e = (0, 0, 1)` for the infinite
+//!   viewer Java 3D uses by default, or the unit vector to the eye with local eye lighting.
+//! * `att_i = 1/(kc + kl·d + kq·d²)` for point and spot lights (1 for directional lights).
+//! * `spot_i = max(−l_i·D, 0)^concentration` inside the cone, 0 outside.
+//!
+//! The lecture's variants are options: the reflection-vector specular `(r·v)^n` with
+//! `r = 2(n·l)n − l`, and the attenuation clamp `min(att, 1)`.
+//!
+//! The same function serves per-vertex lighting (Gouraud, flat), per-pixel lighting (Phong)
+//! and the term-by-term breakdown a pixel probe shows, so there is exactly one place where
+//! the equation lives.
+
+use glam::Vec3;
+
+/// Which specular model to use.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum SpecularModel {
+    /// Blinn's halfway vector: `(n·h)^n` (Java 3D and OpenGL).
+    #[default]
+    HalfVector,
+    /// Phong's reflection vector, as in the lecture: `(r·v)^n`, `r = 2(n·l)n − l`.
+    Reflection,
+}
+
+/// Switches of the lighting equation that Java 3D fixes and the lecture varies.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LightingOptions {
+    /// The specular model.
+    pub specular: SpecularModel,
+    /// Clamp the attenuation factor to at most 1 (the lecture's `min(1/(c1+c2·d+c3·d²), 1)`).
+    pub clamp_attenuation: bool,
+    /// Local viewer: `e` points from the surface to the eye instead of along +Z.
+    pub local_viewer: bool,
+}
+
+/// A light moved to eye coordinates, ready for the equation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EyeLight {
+    /// The light colour `Lc`.
+    pub color: Vec3,
+    /// What kind of light, with its eye-space geometry.
+    pub kind: EyeLightKind,
+}
+
+/// The eye-space geometry of a non-ambient light.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum EyeLightKind {
+    /// A directional light: the unit vector towards the light (−direction).
+    Directional {
+        /// Unit vector from the surface towards the light.
+        to_light: Vec3,
+    },
+    /// A point or spot light.
+    Positional {
+        /// Eye-space position.
+        position: Vec3,
+        /// (kc, kl, kq) with kl, kq already divided by the light's scale to the eye (so that
+        /// distances count in the light's own units, as Java 3D arranges).
+        attenuation: Vec3,
+        /// The spot cone, if any.
+        spot: Option<SpotCone>,
+    },
+}
+
+/// A spot light's cone in eye coordinates.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpotCone {
+    /// Unit axis of the cone.
+    pub direction: Vec3,
+    /// Cosine of the half-angle; a direction inside the cone has `−l·D ≥ cos_cutoff`.
+    pub cos_cutoff: f32,
+    /// The spot exponent (concentration).
+    pub exponent: f32,
+}
+
+/// The reflection coefficients of a surface point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceMaterial {
+    /// Ke.
+    pub emissive: Vec3,
+    /// Ka.
+    pub ambient: Vec3,
+    /// Kd.
+    pub diffuse: Vec3,
+    /// Ks.
+    pub specular: Vec3,
+    /// The shininess exponent.
+    pub shininess: f32,
+}
+
+/// One light's share of the colour at a point, for explaining a pixel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LightTerm {
+    /// Unit vector towards the light.
+    pub l: Vec3,
+    /// The vector the specular term uses: h (halfway) or r (reflection).
+    pub specular_vector: Vec3,
+    /// n·l before clamping.
+    pub n_dot_l: f32,
+    /// The attenuation factor (1 for directional lights).
+    pub attenuation: f32,
+    /// The spot factor (1 outside spot lights, 0 outside the cone).
+    pub spot: f32,
+    /// `att·spot·Lc·Kd·max(n·l, 0)`.
+    pub diffuse: Vec3,
+    /// `att·spot·Lc·Ks·(…)^n`, or zero when n·l ≤ 0.
+    pub specular: Vec3,
+}
+
+/// Evaluates the equation at eye-space point `p` with unit normal `n` (not clamped: the
+/// caller clamps to [0, 1] once, as OpenGL does). `each` sees every light's term; pass
+/// `|_, _| {}` when only the sum is wanted (it compiles away).
+#[inline]
+pub fn illuminate(
+    m: &SurfaceMaterial,
+    ambient_sum: Vec3,
+    lights: &[EyeLight],
+    n: Vec3,
+    p: Vec3,
+    opts: &LightingOptions,
+    mut each: impl FnMut(usize, &LightTerm),
+) -> Vec3 {
+    let mut c = m.emissive + m.ambient * ambient_sum.min(Vec3::ONE);
+    let e = if opts.local_viewer { (-p).normalize_or_zero() } else { Vec3::Z };
+    for (i, light) in lights.iter().enumerate() {
+        let (l, attenuation, spot) = match light.kind {
+            EyeLightKind::Directional { to_light } => (to_light, 1.0, 1.0),
+            EyeLightKind::Positional { position, attenuation: k, spot } => {
+                let to = position - p;
+                let d = to.length();
+                let l = if d > 0.0 { to / d } else { Vec3::ZERO };
+                let mut att = 1.0 / (k.x + k.y * d + k.z * d * d);
+                if !att.is_finite() {
+                    att = 0.0;
+                }
+                if opts.clamp_attenuation {
+                    att = att.min(1.0);
+                }
+                let spot = match spot {
+                    None => 1.0,
+                    Some(cone) => {
+                        let cos = (-l).dot(cone.direction);
+                        if cos >= cone.cos_cutoff { cos.max(0.0).powf(cone.exponent) } else { 0.0 }
+                    }
+                };
+                (l, att, spot)
+            }
+        };
+        let n_dot_l = n.dot(l);
+        let scale = attenuation * spot;
+        let mut term = LightTerm {
+            l,
+            specular_vector: Vec3::ZERO,
+            n_dot_l,
+            attenuation,
+            spot,
+            diffuse: Vec3::ZERO,
+            specular: Vec3::ZERO,
+        };
+        if n_dot_l > 0.0 && scale > 0.0 {
+            term.diffuse = light.color * m.diffuse * (n_dot_l * scale);
+            let (v, cos) = match opts.specular {
+                SpecularModel::HalfVector => {
+                    let h = (l + e).normalize_or_zero();
+                    (h, n.dot(h))
+                }
+                SpecularModel::Reflection => {
+                    let r = 2.0 * n_dot_l * n - l;
+                    (r, r.dot(e))
+                }
+            };
+            term.specular_vector = v;
+            term.specular = light.color * m.specular * (cos.max(0.0).powf(m.shininess) * scale);
+            c += term.diffuse + term.specular;
+        }
+        each(i, &term);
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn white_diffuse() -> SurfaceMaterial {
+        SurfaceMaterial { emissive: Vec3::ZERO, ambient: Vec3::ZERO, diffuse: Vec3::splat(0.8), specular: Vec3::ZERO, shininess: 1.0 }
+    }
+
+    #[test]
+    fn directional_diffuse_follows_lambert() {
+        let l = Vec3::ONE.normalize();
+        let lights = [EyeLight { color: Vec3::ONE, kind: EyeLightKind::Directional { to_light: l } }];
+        let c = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
+        assert!((c.x - 0.8 * 0.577_350_3).abs() < 1e-6);
+    }
+
+    #[test]
+    fn ambient_sum_is_clamped_before_ka() {
+        let m = SurfaceMaterial { ambient: Vec3::splat(0.5), ..white_diffuse() };
+        let c = illuminate(&m, Vec3::splat(3.0), &[], Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
+        assert_eq!(c, Vec3::splat(0.5));
+    }
+
+    #[test]
+    fn outside_the_cone_is_dark() {
+        let spot = SpotCone { direction: Vec3::new(0.0, 0.0, -1.0), cos_cutoff: (0.1f32).cos(), exponent: 0.0 };
+        let lights = [EyeLight {
+            color: Vec3::ONE,
+            kind: EyeLightKind::Positional { position: Vec3::new(0.0, 0.0, 1.0), attenuation: Vec3::X, spot: Some(spot) },
+        }];
+        let inside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
+        let outside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::new(0.5, 0.0, 0.0), &LightingOptions::default(), |_, _| {});
+        assert!((inside.x - 0.8).abs() < 1e-6);
+        assert_eq!(outside, Vec3::ZERO);
+    }
+}

@@ -1,0 +1,368 @@
+//! Tile rasterization: every tile of the canvas is drawn by one task, triangle after
+//! triangle in submission order, so a pixel never depends on the number of threads.
+//!
+//! * Coverage: vertices are snapped to 1/256 pixel and tested with exact integer edge
+//!   functions at pixel centres. The **top-left rule** decides pixels exactly on an edge, so
+//!   an edge shared by two triangles is drawn exactly once.
+//! * Each row's covered span is solved from the edge equations, so the inner loop over the
+//!   span has no coverage tests and the compiler can vectorise it.
+//! * Attributes are interpolated perspective-correctly: screen-space barycentrics λ are
+//!   weighted by 1/w (skipped when all three w are equal, where it changes nothing).
+//! * Depth test LESS_OR_EQUAL, then the colour: replaced, or blended in 8-bit fixed point as
+//!   Mesa llvmpipe does, optionally through Java 3D's screen-door stipple.
+//! * A tile skips a large triangle that lies behind everything the tile already holds.
+
+use crate::framebuffer::TILE;
+use crate::lighting::{illuminate, LightingOptions};
+use crate::quantize::{pack_rgba, unorm8};
+use crate::screen_door::keeps;
+use crate::snapshot::{vertex_material, ShapeSnapshot, Transparency};
+use crate::vertex::{ShapeBuffers, Tri};
+use glam::{Vec3, Vec4};
+use j3d_core::ShadeModel;
+
+/// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
+const SUBPIXEL: i64 = 256;
+
+/// A reference from a tile's bin to a triangle.
+#[derive(Clone, Copy, Debug)]
+pub struct BinEntry {
+    /// Index of the shape.
+    pub shape: u32,
+    /// Index of the triangle in that shape's buffers.
+    pub tri: u32,
+}
+
+/// How a shape's triangles are drawn, derived once per frame.
+#[derive(Clone, Copy, Debug)]
+pub struct DrawState {
+    /// Flat, Gouraud or Phong (lit shapes only are Phong).
+    pub shade: ShadeModel,
+    /// Blend into the frame instead of replacing.
+    pub blend: bool,
+    /// Screen-door level (16 = everything kept).
+    pub screen_door: u8,
+    /// Depth test on.
+    pub depth_test: bool,
+    /// Depth writes on.
+    pub depth_write: bool,
+}
+
+impl DrawState {
+    /// The state for `shape` with an optional override of the shade model for lit shapes.
+    pub fn for_shape(shape: &ShapeSnapshot, shade_override: Option<ShadeModel>) -> DrawState {
+        let a = &shape.appearance;
+        let shade = if a.lit { shade_override.unwrap_or(a.shade) } else { a.shade };
+        let shade = if shade == ShadeModel::Phong && !a.lit { ShadeModel::Gouraud } else { shade };
+        DrawState {
+            shade,
+            blend: a.transparency == Transparency::Blended,
+            screen_door: match a.transparency {
+                Transparency::ScreenDoor { level } => level,
+                _ => 16,
+            },
+            depth_test: a.depth_test,
+            depth_write: a.depth_write,
+        }
+    }
+}
+
+/// Everything a tile task reads.
+pub struct RasterInput<'a> {
+    /// The shapes of the frame.
+    pub shapes: &'a [ShapeSnapshot],
+    /// Their vertex-stage output.
+    pub buffers: &'a [ShapeBuffers],
+    /// Their draw states.
+    pub states: &'a [DrawState],
+    /// Canvas size.
+    pub width: u32,
+    /// Canvas size.
+    pub height: u32,
+    /// Lighting switches (per-pixel lighting uses them).
+    pub lighting: LightingOptions,
+}
+
+/// One tile's colour and depth (`TILE × TILE`, row-major) and where it sits.
+pub struct TileTarget<'a> {
+    /// Left pixel column.
+    pub x0: u32,
+    /// Top pixel row.
+    pub y0: u32,
+    /// Packed RGBA8 colours.
+    pub color: &'a mut [u32],
+    /// Window depths.
+    pub depth: &'a mut [f32],
+}
+
+#[inline]
+fn floor_div(a: i64, b: i64) -> i64 {
+    a.div_euclid(b)
+}
+
+/// One edge function `E(P) = A·Px + B·Py + C` (positive inside) in 1/256-pixel units.
+#[derive(Clone, Copy)]
+struct Edge {
+    a: i64,
+    b: i64,
+    c: i64,
+}
+
+impl Edge {
+    fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Edge {
+        let a = ya - yb;
+        let b = xb - xa;
+        // Top-left rule: a pixel centre on the edge belongs to the triangle only for a left
+        // edge (interior to the right, A > 0) or a top edge (horizontal, interior below).
+        let top_left = a > 0 || (a == 0 && b > 0);
+        let c = -b * ya - a * xa - if top_left { 0 } else { 1 };
+        Edge { a, b, c }
+    }
+
+    #[inline]
+    fn at(&self, px: i64, py: i64) -> i64 {
+        self.a * px + self.b * py + self.c
+    }
+}
+
+/// Pixel column range [lo, hi) on a row where `e_row + a·256·(x − x0) ≥ 0`.
+#[inline]
+fn edge_span(e: &Edge, e_row: i64, x0: i64, lo: &mut i64, hi: &mut i64) {
+    let step = e.a * SUBPIXEL;
+    if step > 0 {
+        // x − x0 ≥ ceil(−e_row / step)
+        let k = -floor_div(e_row, step);
+        *lo = (*lo).max(x0 + k);
+    } else if step < 0 {
+        // x − x0 ≤ floor(e_row / −step)
+        let k = floor_div(e_row, -step);
+        *hi = (*hi).min(x0 + k + 1);
+    } else if e_row < 0 {
+        *hi = *lo;
+    }
+}
+
+/// Rasterises every triangle of `bin` into `tile`.
+pub fn raster_tile(input: &RasterInput, bins: &[&[BinEntry]], tile: &mut TileTarget, tile_max_depth: &mut f32) {
+    for bin in bins {
+        for e in bin.iter() {
+            let shape = e.shape as usize;
+            let buf = &input.buffers[shape];
+            let tri = buf.tris[e.tri as usize];
+            draw_triangle(input, shape, buf, tri, tile, tile_max_depth);
+        }
+    }
+}
+
+struct Setup {
+    edges: [Edge; 3],
+    inv_area: f32,
+    x_lo: i64,
+    x_hi: i64,
+    y_lo: i64,
+    y_hi: i64,
+    z: [f32; 3],
+    inv_w: [f32; 3],
+    perspective: bool,
+}
+
+fn setup(buf: &ShapeBuffers, tri: &Tri, tile: &TileTarget, width: u32, height: u32) -> Option<Setup> {
+    let s = tri.v.map(|i| buf.screen[i as usize]);
+    let fx = s.map(|v| (v.x * SUBPIXEL as f32).round() as i64);
+    let fy = s.map(|v| (v.y * SUBPIXEL as f32).round() as i64);
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    if area <= 0 {
+        return None;
+    }
+    let edges = [Edge::new(fx[1], fy[1], fx[2], fy[2]), Edge::new(fx[2], fy[2], fx[0], fy[0]), Edge::new(fx[0], fy[0], fx[1], fy[1])];
+    // Pixels whose centre (x + ½) lies within the bounding box, limited to tile and canvas.
+    let min_x = fx.iter().min()?;
+    let max_x = fx.iter().max()?;
+    let min_y = fy.iter().min()?;
+    let max_y = fy.iter().max()?;
+    let half = SUBPIXEL / 2;
+    let tx1 = (tile.x0 as i64 + TILE as i64).min(width as i64);
+    let ty1 = (tile.y0 as i64 + TILE as i64).min(height as i64);
+    let x_lo = (floor_div(min_x - half + SUBPIXEL - 1, SUBPIXEL)).max(tile.x0 as i64);
+    let x_hi = (floor_div(max_x - half, SUBPIXEL) + 1).min(tx1);
+    let y_lo = (floor_div(min_y - half + SUBPIXEL - 1, SUBPIXEL)).max(tile.y0 as i64);
+    let y_hi = (floor_div(max_y - half, SUBPIXEL) + 1).min(ty1);
+    if x_lo >= x_hi || y_lo >= y_hi {
+        return None;
+    }
+    let inv_w = s.map(|v| v.inv_w);
+    Some(Setup {
+        edges,
+        inv_area: 1.0 / area as f32,
+        x_lo,
+        x_hi,
+        y_lo,
+        y_hi,
+        z: s.map(|v| v.z),
+        perspective: !(inv_w[0] == inv_w[1] && inv_w[1] == inv_w[2]),
+        inv_w,
+    })
+}
+
+/// What a fragment gets: its perspective-correct barycentric weights of vertices 1 and 2.
+trait Shader {
+    fn shade(&self, p1: f32, p2: f32) -> Vec4;
+}
+
+/// Interpolated (Gouraud) or constant (flat) colour.
+struct ColorShader {
+    c0: Vec4,
+    d1: Vec4,
+    d2: Vec4,
+}
+
+impl Shader for ColorShader {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        self.c0 + self.d1 * p1 + self.d2 * p2
+    }
+}
+
+/// Per-pixel lighting with the interpolated normal and eye position.
+struct PhongShader<'a> {
+    shape: &'a ShapeSnapshot,
+    v: [crate::vertex::Vertex; 3],
+    lighting: LightingOptions,
+}
+
+impl Shader for PhongShader<'_> {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        let p0 = 1.0 - p1 - p2;
+        let [a, b, c] = &self.v;
+        let n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
+        let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
+        let base = a.color * p0 + b.color * p1 + c.color * p2;
+        let app = &self.shape.appearance;
+        let m = vertex_material(app, app.vertex_colors.then_some(base));
+        let rgb = illuminate(&m, self.shape.ambient, &self.shape.lights, n, eye, &self.lighting, |_, _| {});
+        rgb.clamp(Vec3::ZERO, Vec3::ONE).extend(base.w)
+    }
+}
+
+fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, tile: &mut TileTarget, tile_max_depth: &mut f32) {
+    let Some(s) = setup(buf, &tri, tile, input.width, input.height) else { return };
+    let state = &input.states[shape];
+    // Hierarchical depth: a large triangle entirely behind the tile's farthest depth is skipped.
+    if state.depth_test && (s.x_hi - s.x_lo) * (s.y_hi - s.y_lo) >= 256 {
+        if tile_max_depth.is_nan() {
+            *tile_max_depth = tile.depth.iter().copied().fold(0.0f32, f32::max);
+        }
+        if s.z.iter().copied().fold(f32::INFINITY, f32::min) > *tile_max_depth {
+            return;
+        }
+    }
+    if state.depth_write {
+        // Writes may lower the farthest depth; recompute it the next time it is needed.
+        *tile_max_depth = f32::NAN;
+    }
+    let v = tri.v.map(|i| buf.verts[i as usize]);
+    match state.shade {
+        ShadeModel::Phong => {
+            let sh = PhongShader { shape: &input.shapes[shape], v, lighting: input.lighting };
+            dispatch(input, state, &s, &sh, tile);
+        }
+        ShadeModel::Flat => {
+            let c = buf.verts[tri.provoking as usize].color;
+            let sh = ColorShader { c0: c, d1: Vec4::ZERO, d2: Vec4::ZERO };
+            dispatch(input, state, &s, &sh, tile);
+        }
+        ShadeModel::Gouraud => {
+            let sh = ColorShader { c0: v[0].color, d1: v[1].color - v[0].color, d2: v[2].color - v[0].color };
+            dispatch(input, state, &s, &sh, tile);
+        }
+    }
+}
+
+fn dispatch<S: Shader>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) {
+    match (state.blend, s.perspective) {
+        (false, false) => spans::<S, false, false>(input, state, s, sh, tile),
+        (false, true) => spans::<S, false, true>(input, state, s, sh, tile),
+        (true, false) => spans::<S, true, false>(input, state, s, sh, tile),
+        (true, true) => spans::<S, true, true>(input, state, s, sh, tile),
+    }
+}
+
+/// `round(a·b/255)` on bytes, the fixed-point multiply of llvmpipe's blending.
+#[inline(always)]
+fn mul8(a: u32, b: u32) -> u32 {
+    (a * b + 127) / 255
+}
+
+/// `src·α + dst·(1 − α)` in 8-bit fixed point, per channel (alpha too).
+#[inline(always)]
+fn blend8(src: Vec4, dst: u32) -> u32 {
+    let a8 = unorm8(src.w) as u32;
+    let d = dst.to_le_bytes();
+    let s = [unorm8(src.x), unorm8(src.y), unorm8(src.z), a8 as u8];
+    let mut out = [0u8; 4];
+    for k in 0..4 {
+        out[k] = (mul8(s[k] as u32, a8) + mul8(d[k] as u32, 255 - a8)).min(255) as u8;
+    }
+    u32::from_le_bytes(out)
+}
+
+fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) {
+    let [e0, e1, e2] = s.edges;
+    let half = SUBPIXEL / 2;
+    let [z0, z1, z2] = s.z;
+    let (dz1, dz2) = (z1 - z0, z2 - z0);
+    let [w0, w1, w2] = s.inv_w;
+    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
+    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    for y in s.y_lo..s.y_hi {
+        let py = y * SUBPIXEL + half;
+        let px0 = s.x_lo * SUBPIXEL + half;
+        let r = [e0.at(px0, py), e1.at(px0, py), e2.at(px0, py)];
+        let (mut lo, mut hi) = (s.x_lo, s.x_hi);
+        edge_span(&e0, r[0], s.x_lo, &mut lo, &mut hi);
+        edge_span(&e1, r[1], s.x_lo, &mut lo, &mut hi);
+        edge_span(&e2, r[2], s.x_lo, &mut lo, &mut hi);
+        if lo >= hi {
+            continue;
+        }
+        // Barycentrics at the span start, then linear steps along the row.
+        let pxs = lo * SUBPIXEL + half;
+        let l1s = e1.at(pxs, py) as f32 * s.inv_area;
+        let l2s = e2.at(pxs, py) as f32 * s.inv_area;
+        let row = ((y - tile.y0 as i64) as usize) * TILE;
+        let base = row + (lo - tile.x0 as i64) as usize;
+        let len = (hi - lo) as usize;
+        let depth = &mut tile.depth[base..base + len];
+        let color = &mut tile.color[base..base + len];
+        let y_gl = input.height as i64 - 1 - y;
+        for k in 0..len {
+            let kf = k as f32;
+            let l1 = l1s + dl1 * kf;
+            let l2 = l2s + dl2 * kf;
+            let z = z0 + dz1 * l1 + dz2 * l2;
+            if state.depth_test && !(z <= depth[k]) {
+                continue;
+            }
+            if state.screen_door < 16 && !keeps(state.screen_door, lo + k as i64, y_gl) {
+                continue;
+            }
+            let (p1, p2) = if PERSP {
+                let l0 = 1.0 - l1 - l2;
+                let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
+                (l1 * w1 * q, l2 * w2 * q)
+            } else {
+                (l1, l2)
+            };
+            let c = sh.shade(p1, p2);
+            if BLEND {
+                color[k] = blend8(c, color[k]);
+            } else {
+                color[k] = pack_rgba(c.x, c.y, c.z, c.w);
+            }
+            if state.depth_write {
+                depth[k] = z;
+            }
+        }
+    }
+}

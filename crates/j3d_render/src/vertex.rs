@@ -1,0 +1,182 @@
+//! The vertex stage and primitive assembly: positions to clip space, per-vertex lighting
+//! (Gouraud and flat shading) or the attributes per-pixel lighting needs (Phong), then
+//! clipping, the perspective divide, the viewport transform and face culling.
+
+use crate::clip::{clip_triangle, outcode, ClipScratch};
+use crate::lighting::{illuminate, LightingOptions};
+use crate::snapshot::{vertex_material, Cull, ShapeSnapshot};
+use glam::{Mat4, Vec3, Vec4};
+use j3d_core::ShadeModel;
+
+/// A vertex after the vertex stage.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Vertex {
+    /// Clip-space position.
+    pub clip: Vec4,
+    /// Gouraud/flat: the lit colour (clamped). Phong: the base colour (vertex colour or white).
+    pub color: Vec4,
+    /// Eye-space normal (Phong only).
+    pub normal: Vec3,
+    /// Eye-space position (Phong only).
+    pub eye: Vec3,
+}
+
+impl Vertex {
+    /// Linear interpolation of every attribute (used by the clipper).
+    pub fn lerp(&self, other: &Vertex, t: f32) -> Vertex {
+        Vertex {
+            clip: self.clip.lerp(other.clip, t),
+            color: self.color.lerp(other.color, t),
+            normal: self.normal.lerp(other.normal, t),
+            eye: self.eye.lerp(other.eye, t),
+        }
+    }
+}
+
+/// A vertex in window coordinates: pixels with y down (row 0 at the top), depth in [0, 1].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ScreenVertex {
+    /// Column coordinate in pixels.
+    pub x: f32,
+    /// Row coordinate in pixels, from the top.
+    pub y: f32,
+    /// Window depth, 0 at the near plane, 1 at the far plane.
+    pub z: f32,
+    /// 1/w, for perspective-correct interpolation.
+    pub inv_w: f32,
+}
+
+/// A triangle ready for rasterization: three vertex indices (already wound so that the
+/// triangle has positive area on screen) and the vertex whose colour flat shading uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Tri {
+    /// Vertex indices into the shape's buffers.
+    pub v: [u32; 3],
+    /// The provoking vertex (the last vertex in OpenGL order).
+    pub provoking: u32,
+    /// True when the triangle faces away from the viewer (for two-sided lighting).
+    pub back_facing: bool,
+}
+
+/// The per-shape output of the vertex stage, kept between frames so their memory is reused.
+#[derive(Default)]
+pub struct ShapeBuffers {
+    /// Vertices (the mesh's, then the ones the clipper made).
+    pub verts: Vec<Vertex>,
+    /// The same vertices in window coordinates.
+    pub screen: Vec<ScreenVertex>,
+    /// Triangles that survived clipping and culling.
+    pub tris: Vec<Tri>,
+    clip: ClipScratch,
+}
+
+/// Runs the vertex stage for one shape into `out`.
+pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, height: u32, opts: &LightingOptions, shade_override: Option<ShadeModel>, out: &mut ShapeBuffers) {
+    out.verts.clear();
+    out.screen.clear();
+    out.tris.clear();
+    let app = &shape.appearance;
+    let mesh = &*shape.mesh;
+    if mesh.triangles.is_empty() || app.polygon_mode != j3d_core::PolygonAttributes::POLYGON_FILL {
+        return;
+    }
+    let shade = if app.lit { shade_override.unwrap_or(app.shade) } else { app.shade };
+    let clip_of = *projection * shape.model_view;
+    let lit = app.lit;
+    let per_pixel = lit && shade == ShadeModel::Phong;
+    out.verts.reserve(mesh.positions.len());
+    for (i, &p) in mesh.positions.iter().enumerate() {
+        let clip = clip_of * p.extend(1.0);
+        let vc = if app.vertex_colors { mesh.colors.get(i).copied() } else { None };
+        let mut v = Vertex { clip, ..Vertex::default() };
+        if lit {
+            let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+            let mut n = shape.normal_matrix * n;
+            if shape.renormalize {
+                n = n.normalize_or_zero();
+            }
+            let eye = shape.model_view.transform_point3(p);
+            let alpha = vc.map_or(1.0, |c| c.w) * app.alpha;
+            if per_pixel {
+                v.normal = n;
+                v.eye = eye;
+                v.color = vc.map_or(Vec4::ONE, |c| c.truncate().extend(alpha)).with_w(alpha);
+            } else {
+                let m = vertex_material(app, vc);
+                let c = illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {});
+                v.color = c.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha.clamp(0.0, 1.0));
+            }
+        } else {
+            let base = vc.map_or(app.unlit_color.extend(1.0), |c| c);
+            v.color = base.truncate().clamp(Vec3::ZERO, Vec3::ONE).extend((base.w * app.alpha).clamp(0.0, 1.0));
+        }
+        out.verts.push(v);
+    }
+    let (w, h) = (width as f32, height as f32);
+    let to_screen = |v: &Vertex| {
+        let inv_w = 1.0 / v.clip.w;
+        ScreenVertex {
+            x: (v.clip.x * inv_w + 1.0) * 0.5 * w,
+            y: (1.0 - v.clip.y * inv_w) * 0.5 * h,
+            z: (v.clip.z * inv_w + 1.0) * 0.5,
+            inv_w,
+        }
+    };
+    out.screen.extend(out.verts.iter().map(to_screen));
+    let ShapeBuffers { verts, screen, tris, clip } = out;
+    let n_mesh = verts.len();
+    for t in &mesh.triangles {
+        let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
+        if idx.iter().any(|&i| i >= n_mesh) {
+            continue;
+        }
+        let codes = idx.map(|i| outcode(verts[i].clip));
+        if codes[0] & codes[1] & codes[2] != 0 {
+            continue;
+        }
+        let provoking = t[2];
+        if codes[0] | codes[1] | codes[2] == 0 {
+            push_tri(tris, screen, [t[0], t[1], t[2]], provoking, app.cull);
+            continue;
+        }
+        // Clip against the planes the triangle crosses, then fan the polygon.
+        let poly = clip_triangle(clip, verts, idx, codes[0] | codes[1] | codes[2]);
+        let mut ids = [0u32; 16];
+        let count = poly.len().min(ids.len());
+        for (k, v) in poly.iter().take(count).enumerate() {
+            ids[k] = match v {
+                crate::clip::PolyVertex::Original(i) => *i as u32,
+                crate::clip::PolyVertex::New(v) => {
+                    verts.push(*v);
+                    screen.push(to_screen(v));
+                    (verts.len() - 1) as u32
+                }
+            };
+        }
+        for k in 1..count.saturating_sub(1) {
+            push_tri(tris, screen, [ids[0], ids[k], ids[k + 1]], provoking, app.cull);
+        }
+    }
+}
+
+/// Culls by the winding in window space (counter-clockwise in OpenGL's y-up window
+/// coordinates is the front) and stores the triangle wound for the rasterizer.
+fn push_tri(tris: &mut Vec<Tri>, screen: &[ScreenVertex], v: [u32; 3], provoking: u32, cull: Cull) {
+    let [a, b, c] = v.map(|i| screen[i as usize]);
+    // Signed area in y-down pixel coordinates: negative means counter-clockwise in GL.
+    let area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    if !area.is_finite() || area == 0.0 {
+        return;
+    }
+    let back_facing = area > 0.0;
+    let culled = match cull {
+        Cull::None => false,
+        Cull::Back => back_facing,
+        Cull::Front => !back_facing,
+    };
+    if culled {
+        return;
+    }
+    let v = if back_facing { v } else { [v[0], v[2], v[1]] };
+    tris.push(Tri { v, provoking, back_facing });
+}

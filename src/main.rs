@@ -1,1 +1,78 @@
-fn main() {}
+//! The `j3d` command: render lecture examples to PNG files, list them, and benchmark the
+//! renderer on the standard workloads.
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "j3d", version, about = "Java 3D for Rust: render the lecture examples, list them, benchmark the renderer")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render a lecture example to a PNG file.
+    Render {
+        /// The example's id (its Java class name in snake_case) or Java class name.
+        scene: String,
+        /// The output PNG file.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Canvas size WxH (Java 3D's horizontal field of view is kept for any aspect).
+        #[arg(long, default_value = "700x700", value_parser = parse_size)]
+        size: (u32, u32),
+        /// Animation time in milliseconds since the example's alphas started.
+        #[arg(long, default_value_t = 0.0)]
+        time: f64,
+    },
+    /// List the lecture examples.
+    List,
+    /// Benchmark a standard workload (see shared/perf/RESULTS.md); prints RESULT and FRAMES lines.
+    Bench(j3d::bench::BenchArgs),
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("size '{s}' is not WIDTHxHEIGHT"))?;
+    let w: u32 = w.trim().parse().map_err(|_| format!("width '{w}' is not a whole number"))?;
+    let h: u32 = h.trim().parse().map_err(|_| format!("height '{h}' is not a whole number"))?;
+    j3d::render::check_size(w, h).map_err(|e| e.to_string())?;
+    Ok((w, h))
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::List => {
+            for l in j3d::lectures::LECTURES {
+                println!("{:<26} {:<24} {}{}", l.id, l.java_name, l.title, if l.animated { " (animated)" } else { "" });
+            }
+            Ok(())
+        }
+        Command::Render { scene, output, size, time } => {
+            let lecture = j3d::lectures::find(&scene)
+                .ok_or_else(|| format!("no lecture example named '{scene}' (try `j3d list`)"))?;
+            if !time.is_finite() || time < 0.0 {
+                return Err(format!("--time {time} must be a non-negative number of milliseconds"));
+            }
+            let universe = (lecture.build)().map_err(|e| format!("building {}: {e}", lecture.java_name))?;
+            let mut renderer = j3d::render::Renderer::default();
+            let img = j3d::render_universe(&mut renderer, &universe, size.0, size.1, time).map_err(|e| e.to_string())?;
+            let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
+            rgb.save(&output).map_err(|e| format!("cannot write {}: {e}", output.display()))?;
+            Ok(())
+        }
+        Command::Bench(args) => j3d::bench::run(&args),
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("j3d: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

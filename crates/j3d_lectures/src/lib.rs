@@ -1,1 +1,68 @@
+//! # j3d_lectures: the lecture's Java 3D example programs, ported
+//!
+//! Every example of the illumination and shading course (Klawonn's programs, specified scene
+//! by scene in EXAMPLES-SPEC.md) as a function that builds its universe, with the Java 3D
+//! traps of the original kept (the lost `rotY`, the unclamped shininess 150, …). A lecture's
+//! id is its Java class name in snake_case.
 
+pub mod frame;
+pub mod lighting;
+pub mod shading;
+
+use j3d_core::Result;
+use j3d_utils::universe::SimpleUniverse;
+
+/// The course topic an example belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Topic {
+    /// Light sources and reflection.
+    Lighting,
+    /// Flat, Gouraud and Phong shading, tessellation.
+    Shading,
+    /// Scenes, views and projections.
+    Scene,
+    /// Alpha and interpolators.
+    Animation,
+    /// Geometry arrays and normals.
+    Geometry,
+}
+
+/// One ported example program.
+#[derive(Clone, Copy, Debug)]
+pub struct Lecture {
+    /// The id: the Java class name in snake_case (`lighting_example`).
+    pub id: &'static str,
+    /// The Java class name (`LightingExample`).
+    pub java_name: &'static str,
+    /// The window title of the original program.
+    pub title: &'static str,
+    /// Its topic.
+    pub topic: Topic,
+    /// Whether it animates (then the time matters).
+    pub animated: bool,
+    /// The original window size.
+    pub window: (u32, u32),
+    /// Builds the universe.
+    pub build: fn() -> Result<SimpleUniverse>,
+}
+
+macro_rules! lecture {
+    ($id:literal, $java:literal, $title:literal, $topic:ident, $anim:literal, $build:path) => {
+        Lecture { id: $id, java_name: $java, title: $title, topic: Topic::$topic, animated: $anim, window: (700, 700), build: $build }
+    };
+}
+
+/// Every ported example, in the order of the lecture.
+pub const LECTURES: &[Lecture] = &[
+    lecture!("lighting_example", "LightingExample", "Various illumination effects", Lighting, false, lighting::lighting_example),
+    lecture!("lighting_example2", "LightingExample2", "Unrealistic illumination effects", Lighting, true, lighting::lighting_example2),
+    lecture!("moving_light", "MovingLight", "A moving light source", Lighting, true, lighting::moving_light),
+    lecture!("moving_spot_light", "MovingSpotLight", "A moving light spotlight", Lighting, true, lighting::moving_spot_light),
+    lecture!("shading_example", "ShadingExample", "Sphere rendered with constant shading in different tesselations", Shading, false, shading::shading_example),
+    lecture!("tesselation_resolution", "TesselationResolution", "Sphere with different tesselations", Shading, false, shading::tesselation_resolution),
+];
+
+/// The example with this id (snake_case) or Java class name.
+pub fn find(name: &str) -> Option<&'static Lecture> {
+    LECTURES.iter().find(|l| l.id == name || l.java_name == name)
+}

@@ -69,6 +69,8 @@ pub struct FrameStats {
     pub triangles_submitted: u64,
     /// Triangles that reached the rasterizer.
     pub triangles_drawn: u64,
+    /// Fragments that passed the depth test.
+    pub fragments: u64,
 }
 
 /// A finished frame.
@@ -167,17 +169,19 @@ impl Renderer {
         let clear = quantize::pack_rgba(snap.clear_color.x, snap.clear_color.y, snap.clear_color.z, 1.0);
         let input = RasterInput { shapes: &snap.shapes, buffers, states: &self.states, width, height, lighting };
         let bins = &self.bins;
-        fb.color
+        stats.fragments = fb
+            .color
             .par_chunks_mut(TILE_PIXELS)
             .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
             .enumerate()
-            .for_each(|(t, (color, depth))| {
+            .map(|(t, (color, depth))| {
                 color.fill(clear);
                 depth.fill(1.0);
                 let mut tile = TileTarget { x0: ((t % tiles_x) * TILE) as u32, y0: ((t / tiles_x) * TILE) as u32, color, depth };
                 let mut max_depth = 1.0;
-                raster_tile(&input, &[&bins[t]], &mut tile, &mut max_depth);
-            });
+                raster_tile(&input, &[&bins[t]], &mut tile, &mut max_depth)
+            })
+            .sum();
         fb.write_image(&mut self.image);
         Frame { image: &self.image, warnings: snap.warnings.clone(), stats }
     }

@@ -142,16 +142,19 @@ fn edge_span(e: &Edge, e_row: i64, x0: i64, lo: &mut i64, hi: &mut i64) {
     }
 }
 
-/// Rasterises every triangle of `bin` into `tile`.
-pub fn raster_tile(input: &RasterInput, bins: &[&[BinEntry]], tile: &mut TileTarget, tile_max_depth: &mut f32) {
+/// Rasterises every triangle of `bins` into `tile`; returns the number of fragments that
+/// passed the depth test (what an OpenGL occlusion query counts).
+pub fn raster_tile(input: &RasterInput, bins: &[&[BinEntry]], tile: &mut TileTarget, tile_max_depth: &mut f32) -> u64 {
+    let mut fragments = 0;
     for bin in bins {
         for e in bin.iter() {
             let shape = e.shape as usize;
             let buf = &input.buffers[shape];
             let tri = buf.tris[e.tri as usize];
-            draw_triangle(input, shape, buf, tri, tile, tile_max_depth);
+            fragments += draw_triangle(input, shape, buf, tri, tile, tile_max_depth);
         }
     }
+    fragments
 }
 
 struct Setup {
@@ -245,8 +248,8 @@ impl Shader for PhongShader<'_> {
     }
 }
 
-fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, tile: &mut TileTarget, tile_max_depth: &mut f32) {
-    let Some(s) = setup(buf, &tri, tile, input.width, input.height) else { return };
+fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, tile: &mut TileTarget, tile_max_depth: &mut f32) -> u64 {
+    let Some(s) = setup(buf, &tri, tile, input.width, input.height) else { return 0 };
     let state = &input.states[shape];
     // Hierarchical depth: a large triangle entirely behind the tile's farthest depth is skipped.
     if state.depth_test && (s.x_hi - s.x_lo) * (s.y_hi - s.y_lo) >= 256 {
@@ -254,7 +257,7 @@ fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri
             *tile_max_depth = tile.depth.iter().copied().fold(0.0f32, f32::max);
         }
         if s.z.iter().copied().fold(f32::INFINITY, f32::min) > *tile_max_depth {
-            return;
+            return 0;
         }
     }
     if state.depth_write {
@@ -265,21 +268,21 @@ fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri
     match state.shade {
         ShadeModel::Phong => {
             let sh = PhongShader { shape: &input.shapes[shape], v, lighting: input.lighting };
-            dispatch(input, state, &s, &sh, tile);
+            dispatch(input, state, &s, &sh, tile)
         }
         ShadeModel::Flat => {
             let c = buf.verts[tri.provoking as usize].color;
             let sh = ColorShader { c0: c, d1: Vec4::ZERO, d2: Vec4::ZERO };
-            dispatch(input, state, &s, &sh, tile);
+            dispatch(input, state, &s, &sh, tile)
         }
         ShadeModel::Gouraud => {
             let sh = ColorShader { c0: v[0].color, d1: v[1].color - v[0].color, d2: v[2].color - v[0].color };
-            dispatch(input, state, &s, &sh, tile);
+            dispatch(input, state, &s, &sh, tile)
         }
     }
 }
 
-fn dispatch<S: Shader>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) {
+fn dispatch<S: Shader>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) -> u64 {
     match (state.blend, s.perspective) {
         (false, false) => spans::<S, false, false>(input, state, s, sh, tile),
         (false, true) => spans::<S, false, true>(input, state, s, sh, tile),
@@ -307,7 +310,8 @@ fn blend8(src: Vec4, dst: u32) -> u32 {
     u32::from_le_bytes(out)
 }
 
-fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) {
+fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) -> u64 {
+    let mut passed = 0u64;
     let [e0, e1, e2] = s.edges;
     let half = SUBPIXEL / 2;
     let [z0, z1, z2] = s.z;
@@ -347,6 +351,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, s
             if state.screen_door < 16 && !keeps(state.screen_door, lo + k as i64, y_gl) {
                 continue;
             }
+            passed += 1;
             let (p1, p2) = if PERSP {
                 let l0 = 1.0 - l1 - l2;
                 let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
@@ -365,4 +370,5 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, s
             }
         }
     }
+    passed
 }

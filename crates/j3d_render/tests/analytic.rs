@@ -1,0 +1,188 @@
+//! Pixels whose value follows from the lighting equation by hand.
+//!
+//! Each scene is one flat-shaded triangle whose provoking (last) vertex sits at the origin
+//! with normal +Z, so every pixel of the triangle carries exactly the colour lit at that
+//! vertex. The expected values are computed here from the formula of JAVA3D-REFERENCE.md
+//! §3.7 in double precision, independently of the renderer's code, then rounded the way
+//! OpenGL does (×255, ties to even).
+
+use j3d_core::*;
+use j3d_render::Renderer;
+use j3d_utils::universe::SimpleUniverse;
+
+const SIZE: u32 = 256;
+/// A pixel inside the triangle (−0.5,−0.5), (0.5,−0.5), (0,0): world (0.0, −0.41, 0).
+const PROBE: (u32, u32) = (128, 180);
+
+fn quantize(c: f64) -> u8 {
+    (c.clamp(0.0, 1.0) * 255.0).round_ties_even() as u8
+}
+
+fn expected(rgb: [f64; 3]) -> [u8; 3] {
+    rgb.map(quantize)
+}
+
+struct Scene {
+    universe: SimpleUniverse,
+    lights: BranchGroup,
+}
+
+fn scene(material: Material) -> Scene {
+    let universe = SimpleUniverse::new().unwrap();
+    universe.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    let tri = TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+    tri.set_coordinates(0, &[Point3f::new(-0.5, -0.5, 0.0), Point3f::new(0.5, -0.5, 0.0), Point3f::ZERO]).unwrap();
+    tri.set_normals(0, &[Vector3f::Z; 3]).unwrap();
+    let app = Appearance::new();
+    app.set_material(material).unwrap();
+    app.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, ColoringAttributes::SHADE_FLAT).unwrap()).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    Scene { universe, lights: BranchGroup::new() }
+}
+
+fn everywhere() -> Bounds {
+    BoundingSphere::new(Point3d::ZERO, 100.0).into()
+}
+
+fn probe(s: Scene) -> [u8; 3] {
+    s.universe.add_branch_graph(&s.lights).unwrap();
+    let mut r = Renderer::default();
+    let f = r.render(s.universe.get_locale(), s.universe.get_viewer().get_view(), SIZE, SIZE, 0.0).unwrap();
+    let p = f.image.get_pixel(PROBE.0, PROBE.1);
+    [p[0], p[1], p[2]]
+}
+
+fn material(a: [f32; 3], e: [f32; 3], d: [f32; 3], s: [f32; 3], shin: f32) -> Material {
+    Material::with_colors(a.into(), e.into(), d.into(), s.into(), shin).unwrap()
+}
+
+#[test]
+fn ambient_only() {
+    let s = scene(material([0.8, 0.2, 0.2], [0.0; 3], [0.0; 3], [0.0; 3], 1.0));
+    let a = AmbientLight::with_color(Color3f::splat(0.5)).unwrap();
+    a.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&a).unwrap();
+    // I = Ka·Ia = (0.4, 0.1, 0.1) → (102, 25.5, 25.5) → ties to even → (102, 26, 26).
+    assert_eq!(probe(s), [102, 26, 26]);
+}
+
+#[test]
+fn ambient_lights_sum_and_clamp_before_ka() {
+    let s = scene(material([0.5, 0.5, 0.5], [0.1, 0.0, 0.0], [0.0; 3], [0.0; 3], 1.0));
+    for _ in 0..3 {
+        let a = AmbientLight::with_color(Color3f::splat(0.6)).unwrap();
+        a.set_influencing_bounds(everywhere()).unwrap();
+        s.lights.add_child(&a).unwrap();
+    }
+    // Ke + Ka·min(1, 1.8) = (0.6, 0.5, 0.5).
+    assert_eq!(probe(s), expected([0.6, 0.5, 0.5]));
+}
+
+#[test]
+fn directional_diffuse_at_the_normal() {
+    let s = scene(material([0.0; 3], [0.0; 3], [0.8; 3], [0.0; 3], 1.0));
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    l.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&l).unwrap();
+    let ndotl = 1.0 / 3f64.sqrt();
+    assert_eq!(probe(s), expected([0.8 * ndotl; 3]));
+    assert_eq!(expected([0.8 * ndotl; 3]), [118, 118, 118]);
+}
+
+#[test]
+fn point_light_attenuation_and_specular() {
+    let s = scene(material([0.2; 3], [0.0; 3], [0.1, 0.1, 0.7], [0.5; 3], 64.0));
+    let a = AmbientLight::with_color(Color3f::splat(0.2)).unwrap();
+    a.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&a).unwrap();
+    let p = PointLight::with_position(Color3f::ONE, Point3f::new(1.0, 1.0, 1.5), Point3f::new(0.5, 0.5, 0.25)).unwrap();
+    p.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&p).unwrap();
+    // At the origin: d = |(1, 1, 1.5)|, l = (1, 1, 1.5)/d, h = normalize(l + (0, 0, 1)).
+    let d = (1.0f64 + 1.0 + 2.25).sqrt();
+    let att = 1.0 / (0.5 + 0.5 * d + 0.25 * d * d);
+    let l = [1.0 / d, 1.0 / d, 1.5 / d];
+    let h = [l[0], l[1], l[2] + 1.0];
+    let hl = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
+    let spec = 0.5 * (h[2] / hl).powf(64.0);
+    let rgb = [0.1, 0.1, 0.7].map(|kd| 0.04 + att * (kd * l[2] + spec));
+    assert_eq!(probe(s), expected(rgb));
+}
+
+fn spot_scene(light_at: Point3f) -> Scene {
+    let s = scene(material([0.0; 3], [0.0; 3], [1.0; 3], [0.0; 3], 1.0));
+    let spot = SpotLight::with_cone(Color3f::ONE, light_at, Point3f::new(1.0, 0.0, 0.0), Vector3f::new(0.0, 0.0, -1.0), 0.3, 2.0).unwrap();
+    spot.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&spot).unwrap();
+    s
+}
+
+#[test]
+fn spot_light_inside_the_cone() {
+    // The vertex is 0.2 off the axis of a spot 1.5 above: cos = 1.5/|(0.2, 0, 1.5)|,
+    // inside the 0.3 rad cone; spot = cos², diffuse n·l = cos as well.
+    let s = spot_scene(Point3f::new(0.2, 0.0, 1.5));
+    let cos = 1.5 / (0.04f64 + 2.25).sqrt();
+    assert!(cos > 0.3f64.cos());
+    assert_eq!(probe(s), expected([cos.powi(2) * cos; 3]));
+}
+
+#[test]
+fn spot_light_outside_the_cone_is_dark() {
+    // 0.6 off axis at height 1.5 is 0.38 rad off the axis: outside the 0.3 rad cone.
+    let s = spot_scene(Point3f::new(0.6, 0.0, 1.5));
+    assert_eq!(probe(s), [0, 0, 0]);
+}
+
+#[test]
+fn bounds_that_miss_the_shape_exclude_the_light() {
+    let s = scene(material([0.5; 3], [0.0; 3], [1.0; 3], [0.0; 3], 1.0));
+    let a = AmbientLight::with_color(Color3f::splat(0.4)).unwrap();
+    a.set_influencing_bounds(everywhere()).unwrap();
+    s.lights.add_child(&a).unwrap();
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
+    l.set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::new(5.0, 0.0, 0.0), 1.0))).unwrap();
+    s.lights.add_child(&l).unwrap();
+    // Only the ambient term: 0.5 · 0.4 = 0.2 → 51.
+    assert_eq!(probe(s), [51, 51, 51]);
+}
+
+#[test]
+fn a_light_without_bounds_lights_nothing() {
+    let s = scene(material([0.0; 3], [0.0; 3], [1.0; 3], [0.0; 3], 1.0));
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
+    s.lights.add_child(&l).unwrap();
+    assert_eq!(probe(s), [0, 0, 0]);
+}
+
+#[test]
+fn emissive_is_not_added_without_lighting() {
+    // No normals → lighting off → the ColoringAttributes colour (white), emissive ignored.
+    let universe = SimpleUniverse::new().unwrap();
+    universe.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    let tri = TriangleArray::new(3, GeometryArray::COORDINATES).unwrap();
+    tri.set_coordinates(0, &[Point3f::new(-0.5, -0.5, 0.0), Point3f::new(0.5, -0.5, 0.0), Point3f::ZERO]).unwrap();
+    let app = Appearance::new();
+    app.set_material(material([0.0; 3], [1.0, 0.0, 0.0], [0.0; 3], [0.0; 3], 1.0)).unwrap();
+    app.set_coloring_attributes(ColoringAttributes::with_color(Color3f::new(0.2, 0.4, 0.6), ColoringAttributes::SHADE_GOURAUD).unwrap()).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    assert_eq!(probe(Scene { universe, lights: BranchGroup::new() }), [51, 102, 153]);
+}
+
+#[test]
+fn background_colour_clears_with_ties_to_even() {
+    let universe = SimpleUniverse::new().unwrap();
+    let root = BranchGroup::new();
+    let bg = Background::with_color(Color3f::new(0.2, 0.3, 0.5)).unwrap();
+    bg.set_application_bounds(everywhere()).unwrap();
+    root.add_child(&bg).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r.render(universe.get_locale(), universe.get_viewer().get_view(), 8, 8, 0.0).unwrap();
+    let p = f.image.get_pixel(3, 3);
+    assert_eq!([p[0], p[1], p[2]], [51, 76, 128]);
+}

@@ -1,0 +1,363 @@
+//! `j3d bench`: the standard workloads of shared/perf/RESULTS.md (W1 lecture, W2 dense,
+//! W3 fill, W3r fill depth-rejected, W4 blend), built through the toolkit's own scene graph
+//! and drawn through the full pipeline (snapshot included) every frame. The output lines
+//! are the ones `shared/perf/run_all.sh` reads from glbench:
+//!
+//! ```text
+//! RESULT workload=W1 frames=N median_ms=.. min_ms=.. max_ms=.. tris=N frags=N width=W height=H
+//! FRAMES ms ms ...
+//! ```
+
+use clap::Args;
+use j3d_core::*;
+use j3d_render::Renderer;
+use j3d_utils::universe::SimpleUniverse;
+use std::f32::consts::{PI, TAU};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// The flags of glbench.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Workload: W1, W2, W3, W3r or W4.
+    #[arg(short = 'w', default_value = "W1")]
+    pub workload: String,
+    /// Most frames to time.
+    #[arg(short = 'n', default_value_t = 200)]
+    pub max_frames: usize,
+    /// Fewest frames to time.
+    #[arg(short = 'm', default_value_t = 5)]
+    pub min_frames: usize,
+    /// Time budget in seconds (stop after it once the minimum is reached).
+    #[arg(short = 't', default_value_t = 2.0)]
+    pub seconds: f64,
+    /// Untimed warm-up frames.
+    #[arg(short = 'u', default_value_t = 3)]
+    pub warmup: usize,
+    /// Write the last frame to this PNG.
+    #[arg(short = 'o')]
+    pub output: Option<PathBuf>,
+}
+
+/// A mesh of the workloads: indexed triangles with normals.
+struct Mesh {
+    positions: Vec<Point3f>,
+    normals: Vec<Vector3f>,
+    indices: Vec<i32>,
+}
+
+impl Mesh {
+    /// The UV sphere of RESULTS.md: (T+1)·(S+1) vertices, 2·S·(T−1) triangles.
+    fn uv_sphere(r: f32, slices: usize, stacks: usize) -> Mesh {
+        let mut m = Mesh { positions: Vec::new(), normals: Vec::new(), indices: Vec::new() };
+        for i in 0..=stacks {
+            let th = PI * i as f32 / stacks as f32;
+            for j in 0..=slices {
+                let ph = TAU * j as f32 / slices as f32;
+                let n = Vector3f::new(th.sin() * ph.sin(), th.cos(), th.sin() * ph.cos());
+                m.normals.push(n);
+                m.positions.push(n * r);
+            }
+        }
+        let id = |i: usize, j: usize| (i * (slices + 1) + j) as i32;
+        for i in 0..stacks {
+            for j in 0..slices {
+                let (a, b, c, d) = (id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1));
+                if i != stacks - 1 {
+                    m.indices.extend([a, b, c]);
+                }
+                if i != 0 {
+                    m.indices.extend([a, c, d]);
+                }
+            }
+        }
+        m
+    }
+
+    /// Six faces of four vertices each, flat normals, face order +x, −x, +y, −y, +z, −z.
+    fn cube(h: f32) -> Mesh {
+        let faces = [
+            (Vector3f::X, Vector3f::new(0.0, 0.0, -1.0), Vector3f::Y),
+            (Vector3f::NEG_X, Vector3f::Z, Vector3f::Y),
+            (Vector3f::Y, Vector3f::X, Vector3f::new(0.0, 0.0, -1.0)),
+            (Vector3f::NEG_Y, Vector3f::X, Vector3f::Z),
+            (Vector3f::Z, Vector3f::X, Vector3f::Y),
+            (Vector3f::NEG_Z, Vector3f::NEG_X, Vector3f::Y),
+        ];
+        let mut m = Mesh { positions: Vec::new(), normals: Vec::new(), indices: Vec::new() };
+        for (k, (n, u, w)) in faces.iter().enumerate() {
+            for (s, t) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
+                m.positions.push((*n + *u * s + *w * t) * h);
+                m.normals.push(*n);
+            }
+            let b = 4 * k as i32;
+            m.indices.extend([b, b + 1, b + 2, b, b + 2, b + 3]);
+        }
+        m
+    }
+
+    /// A quad in the z = 0 plane facing +z.
+    fn quad(qx: f32, qy: f32) -> Mesh {
+        Mesh {
+            positions: vec![Point3f::new(-qx, -qy, 0.0), Point3f::new(qx, -qy, 0.0), Point3f::new(qx, qy, 0.0), Point3f::new(-qx, qy, 0.0)],
+            normals: vec![Vector3f::Z; 4],
+            indices: vec![0, 1, 2, 0, 2, 3],
+        }
+    }
+
+    fn geometry(&self) -> Result<GeometryArray> {
+        let g = IndexedTriangleArray::new(
+            self.positions.len() as i32,
+            GeometryArray::COORDINATES | GeometryArray::NORMALS | GeometryArray::USE_COORD_INDEX_ONLY,
+            self.indices.len() as i32,
+        )?;
+        g.set_coordinates(0, &self.positions)?;
+        g.set_normals(0, &self.normals)?;
+        g.set_coordinate_indices(0, &self.indices)?;
+        Ok(g)
+    }
+}
+
+/// One object: mesh, material colour (ambient = diffuse), specular grey level, shininess,
+/// translation and rotations (degrees), alpha.
+struct Object {
+    geometry: GeometryArray,
+    color: Color3f,
+    specular: f32,
+    shininess: f32,
+    at: Vector3f,
+    rot_y: f32,
+    rot_x: f32,
+    alpha: f32,
+}
+
+struct Workload {
+    width: u32,
+    height: u32,
+    objects: Vec<Object>,
+    ambient: Color3f,
+    lights: Vec<Light>,
+}
+
+fn point(color: Color3f, at: Point3f, atten: Point3f) -> Result<Light> {
+    Ok(PointLight::with_position(color, at, atten)?.into())
+}
+
+fn directional(color: Color3f, dir: Vector3f) -> Result<Light> {
+    Ok(DirectionalLight::with_direction(color, dir)?.into())
+}
+
+fn workload(name: &str) -> std::result::Result<Workload, String> {
+    let e = |e: J3dError| e.to_string();
+    let obj = |g: &GeometryArray, color: Color3f, specular: f32, shininess: f32, at: Vector3f| Object {
+        geometry: g.clone(),
+        color,
+        specular,
+        shininess,
+        at,
+        rot_y: 0.0,
+        rot_x: 0.0,
+        alpha: 1.0,
+    };
+    Ok(match name {
+        "W1" => {
+            let s = Mesh::uv_sphere(0.28, 15, 16).geometry().map_err(e)?;
+            let b = Mesh::cube(0.25).geometry().map_err(e)?;
+            let centres = [(1.10, 0.00), (0.55, 0.52), (-0.55, 0.52), (-1.10, 0.00), (-0.55, -0.52), (0.55, -0.52)];
+            let colors = [(0.9, 0.2, 0.2), (0.9, 0.6, 0.1), (0.9, 0.9, 0.2), (0.2, 0.8, 0.3), (0.2, 0.7, 0.9), (0.3, 0.3, 0.9)];
+            let mut objects: Vec<Object> = centres
+                .iter()
+                .zip(colors)
+                .map(|(&(x, y), (r, g, bl))| obj(&s, Color3f::new(r, g, bl), 0.7, 40.0, Vector3f::new(x, y, 0.0)))
+                .collect();
+            let mut bx = obj(&b, Color3f::new(0.55, 0.55, 0.6), 0.3, 10.0, Vector3f::ZERO);
+            bx.rot_y = 35.0;
+            bx.rot_x = 25.0;
+            objects.push(bx);
+            let spot = SpotLight::with_cone(
+                Color3f::new(0.9, 0.9, 0.7),
+                Point3f::new(1.2, 1.2, 1.6),
+                Point3f::new(1.0, 0.0, 0.0),
+                Vector3f::new(-1.2, -1.2, -1.6),
+                20f32.to_radians(),
+                8.0,
+            )
+            .map_err(e)?;
+            Workload {
+                width: 1280,
+                height: 720,
+                objects,
+                ambient: Color3f::splat(0.2),
+                lights: vec![
+                    directional(Color3f::splat(0.7), Vector3f::new(-0.5, -0.5, -1.0)).map_err(e)?,
+                    point(Color3f::new(0.6, 0.5, 0.4), Point3f::new(-1.6, 1.0, 1.2), Point3f::new(1.0, 0.0, 0.2)).map_err(e)?,
+                    spot.into(),
+                ],
+            }
+        }
+        "W2" => {
+            let s = Mesh::uv_sphere(0.20, 125, 126).geometry().map_err(e)?;
+            let mut objects = Vec::new();
+            for row in 0..4 {
+                for col in 0..8 {
+                    let (c, r) = (col as f32, row as f32);
+                    let color = Color3f::new(0.3 + 0.09 * c, 0.3 + 0.18 * r, 0.85 - 0.07 * c);
+                    objects.push(obj(&s, color, 0.5, 30.0, Vector3f::new(-1.47 + 0.42 * c, 0.66 - 0.44 * r, 0.0)));
+                }
+            }
+            Workload {
+                width: 1280,
+                height: 720,
+                objects,
+                ambient: Color3f::splat(0.1),
+                lights: vec![
+                    directional(Color3f::splat(0.6), Vector3f::new(-0.3, -0.4, -1.0)).map_err(e)?,
+                    point(Color3f::new(0.8, 0.5, 0.3), Point3f::new(-1.2, 0.8, 1.0), Point3f::new(1.0, 0.0, 0.5)).map_err(e)?,
+                    point(Color3f::new(0.3, 0.5, 0.8), Point3f::new(1.2, -0.8, 1.0), Point3f::new(1.0, 0.0, 0.5)).map_err(e)?,
+                ],
+            }
+        }
+        "W3" | "W3r" => {
+            let q = Mesh::quad(5.0, 3.0).geometry().map_err(e)?;
+            let mut objects: Vec<Object> = (0..64)
+                .map(|k| {
+                    let h = TAU * k as f32 / 64.0;
+                    let color = Color3f::new(0.5 + 0.4 * h.cos(), 0.5 + 0.4 * (h - TAU / 3.0).cos(), 0.5 + 0.4 * (h + TAU / 3.0).cos());
+                    obj(&q, color, 0.0, 1.0, Vector3f::new(0.0, 0.0, -0.05 * k as f32))
+                })
+                .collect();
+            if name == "W3" {
+                objects.reverse();
+            }
+            Workload {
+                width: 1920,
+                height: 1080,
+                objects,
+                ambient: Color3f::splat(0.2),
+                lights: vec![
+                    directional(Color3f::splat(0.5), Vector3f::new(0.0, 0.0, -1.0)).map_err(e)?,
+                    point(Color3f::splat(0.5), Point3f::new(0.0, 0.0, 1.0), Point3f::new(1.0, 0.0, 0.0)).map_err(e)?,
+                ],
+            }
+        }
+        "W4" => {
+            let s = Mesh::uv_sphere(0.35, 32, 32).geometry().map_err(e)?;
+            let objects = (0..32)
+                .map(|i| {
+                    let fi = i as f32;
+                    let a = 2.399_963_2 * fi;
+                    let rho = ((fi + 0.5) / 32.0).sqrt();
+                    let f = (0.618_034 * fi).fract();
+                    let h = TAU * fi / 32.0;
+                    let color = Color3f::new(0.5 + 0.45 * h.cos(), 0.5 + 0.45 * (h - TAU / 3.0).cos(), 0.5 + 0.45 * (h + TAU / 3.0).cos());
+                    let mut o = obj(&s, color, 0.4, 24.0, Vector3f::new(1.3 * rho * a.cos(), 0.75 * rho * a.sin(), -0.6 + 1.2 * f));
+                    o.alpha = 0.5;
+                    o
+                })
+                .collect();
+            Workload {
+                width: 1280,
+                height: 720,
+                objects,
+                ambient: Color3f::splat(0.2),
+                lights: vec![directional(Color3f::splat(0.8), Vector3f::new(-0.4, -0.6, -1.0)).map_err(e)?],
+            }
+        }
+        other => return Err(format!("unknown workload '{other}' (W1, W2, W3, W3r or W4)")),
+    })
+}
+
+/// Builds the workload as a Java 3D universe: the camera of RESULTS.md (eye at z = 2.414,
+/// 45° vertical field of view, clip planes 0.1 and 10 in virtual units), one Shape3D per
+/// object under its TransformGroup, the lights with unbounded influence.
+fn universe(w: &Workload) -> Result<SimpleUniverse> {
+    let u = SimpleUniverse::new()?;
+    let view = u.get_viewer().get_view();
+    let aspect = w.width as f64 / w.height as f64;
+    view.set_field_of_view(2.0 * ((22.5f64).to_radians().tan() * aspect).atan())?;
+    view.set_front_clip_policy(View::VIRTUAL_EYE)?;
+    view.set_back_clip_policy(View::VIRTUAL_EYE)?;
+    view.set_front_clip_distance(0.1)?;
+    view.set_back_clip_distance(10.0)?;
+    view.set_transparency_sorting_policy(View::TRANSPARENCY_SORT_GEOMETRY)?;
+    u.get_viewing_platform().get_view_platform_transform().set_transform(&Transform3D::translation(glam::DVec3::new(0.0, 0.0, 2.414)))?;
+    let bounds = Bounds::from(BoundingSphere::max());
+    let root = BranchGroup::new();
+    let bg = Background::with_color(Color3f::new(0.10, 0.10, 0.20))?;
+    bg.set_application_bounds(bounds.clone())?;
+    root.add_child(&bg)?;
+    let amb = AmbientLight::with_color(w.ambient)?;
+    amb.set_influencing_bounds(bounds.clone())?;
+    root.add_child(&amb)?;
+    for l in &w.lights {
+        l.set_influencing_bounds(bounds.clone())?;
+        root.add_child(l)?;
+    }
+    for o in &w.objects {
+        let ap = Appearance::new();
+        ap.set_material(Material::with_colors(o.color, Color3f::ZERO, o.color, Color3f::splat(o.specular), o.shininess)?)?;
+        if o.alpha < 1.0 {
+            ap.set_transparency_attributes(TransparencyAttributes::with_mode(TransparencyAttributes::BLENDED, 1.0 - o.alpha)?)?;
+        }
+        let mut t = Transform3D::translation(o.at);
+        let mut ry = Transform3D::new();
+        ry.rot_y((o.rot_y as f64).to_radians());
+        let mut rx = Transform3D::new();
+        rx.rot_x((o.rot_x as f64).to_radians());
+        t.mul(&ry);
+        t.mul(&rx);
+        let tg = TransformGroup::with_transform(&t)?;
+        tg.add_child(&Shape3D::new(Some(o.geometry.clone()), Some(ap)))?;
+        root.add_child(&tg)?;
+    }
+    u.add_branch_graph(&root)?;
+    Ok(u)
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    let n = v.len();
+    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+}
+
+/// Runs the benchmark and prints its two lines.
+pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
+    let w = workload(&args.workload)?;
+    let u = universe(&w).map_err(|e| e.to_string())?;
+    let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
+    let mut r = Renderer::default();
+    let mut frame = |r: &mut Renderer| r.render(locale, view, w.width, w.height, 0.0).map(|f| f.stats).map_err(|e| e.to_string());
+    for _ in 0..args.warmup {
+        frame(&mut r)?;
+    }
+    let mut times = Vec::with_capacity(args.max_frames);
+    let start = Instant::now();
+    while times.len() < args.max_frames.max(1) {
+        let t0 = Instant::now();
+        frame(&mut r)?;
+        times.push(t0.elapsed().as_secs_f64() * 1e3);
+        if times.len() >= args.min_frames && start.elapsed().as_secs_f64() >= args.seconds {
+            break;
+        }
+    }
+    let stats = frame(&mut r)?;
+    if let Some(out) = &args.output {
+        let img = r.render(locale, view, w.width, w.height, 0.0).map_err(|e| e.to_string())?.image.clone();
+        image::DynamicImage::ImageRgba8(img).to_rgb8().save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+    }
+    let frames: Vec<String> = times.iter().map(|t| format!("{t:.4}")).collect();
+    let (min, max) = times.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
+    let med = median(&mut times.clone());
+    println!(
+        "RESULT workload={} frames={} median_ms={med:.4} min_ms={min:.4} max_ms={max:.4} tris={} frags={} width={} height={} threads={}",
+        args.workload,
+        times.len(),
+        stats.triangles_submitted,
+        stats.fragments,
+        w.width,
+        w.height,
+        rayon::current_num_threads()
+    );
+    println!("FRAMES {}", frames.join(" "));
+    Ok(())
+}

@@ -114,9 +114,34 @@ pub struct LightTerm {
     pub specular: Vec3,
 }
 
+/// The colour at a point in OpenGL's two parts. With `GL_SEPARATE_SPECULAR_COLOR`, which
+/// Java 3D switches on, the primary colour (emissive + ambient + diffuse) and the secondary
+/// colour (specular) are clamped and interpolated **separately** and added per fragment
+/// (after texturing), so a highlight on a saturated surface differs from clamping the sum
+/// at the vertices.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Illumination {
+    /// Emissive + ambient + diffuse terms.
+    pub primary: Vec3,
+    /// Specular terms.
+    pub specular: Vec3,
+}
+
+impl Illumination {
+    /// Both parts clamped to [0, 1], as OpenGL clamps vertex colours.
+    pub fn clamped(self) -> Illumination {
+        Illumination { primary: self.primary.clamp(Vec3::ZERO, Vec3::ONE), specular: self.specular.clamp(Vec3::ZERO, Vec3::ONE) }
+    }
+
+    /// The fragment colour: the clamped sum.
+    pub fn total(self) -> Vec3 {
+        (self.primary + self.specular).clamp(Vec3::ZERO, Vec3::ONE)
+    }
+}
+
 /// Evaluates the equation at eye-space point `p` with unit normal `n` (not clamped: the
-/// caller clamps to [0, 1] once, as OpenGL does). `each` sees every light's term; pass
-/// `|_, _| {}` when only the sum is wanted (it compiles away).
+/// caller clamps, as OpenGL does). `each` sees every light's term; pass `|_, _| {}` when
+/// only the sum is wanted (it compiles away).
 #[inline]
 pub fn illuminate(
     m: &SurfaceMaterial,
@@ -126,8 +151,8 @@ pub fn illuminate(
     p: Vec3,
     opts: &LightingOptions,
     mut each: impl FnMut(usize, &LightTerm),
-) -> Vec3 {
-    let mut c = m.emissive + m.ambient * ambient_sum.min(Vec3::ONE);
+) -> Illumination {
+    let mut c = Illumination { primary: m.emissive + m.ambient * ambient_sum.min(Vec3::ONE), specular: Vec3::ZERO };
     let e = if opts.local_viewer { (-p).normalize_or_zero() } else { Vec3::Z };
     for (i, light) in lights.iter().enumerate() {
         let (l, attenuation, spot) = match light.kind {
@@ -178,7 +203,8 @@ pub fn illuminate(
             };
             term.specular_vector = v;
             term.specular = light.color * m.specular * (cos.max(0.0).powf(m.shininess) * scale);
-            c += term.diffuse + term.specular;
+            c.primary += term.diffuse;
+            c.specular += term.specular;
         }
         each(i, &term);
     }
@@ -197,14 +223,14 @@ mod tests {
     fn directional_diffuse_follows_lambert() {
         let l = Vec3::ONE.normalize();
         let lights = [EyeLight { color: Vec3::ONE, kind: EyeLightKind::Directional { to_light: l } }];
-        let c = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
+        let c = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
         assert!((c.x - 0.8 * 0.577_350_3).abs() < 1e-6);
     }
 
     #[test]
     fn ambient_sum_is_clamped_before_ka() {
         let m = SurfaceMaterial { ambient: Vec3::splat(0.5), ..white_diffuse() };
-        let c = illuminate(&m, Vec3::splat(3.0), &[], Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
+        let c = illuminate(&m, Vec3::splat(3.0), &[], Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
         assert_eq!(c, Vec3::splat(0.5));
     }
 
@@ -215,8 +241,8 @@ mod tests {
             color: Vec3::ONE,
             kind: EyeLightKind::Positional { position: Vec3::new(0.0, 0.0, 1.0), attenuation: Vec3::X, spot: Some(spot) },
         }];
-        let inside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {});
-        let outside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::new(0.5, 0.0, 0.0), &LightingOptions::default(), |_, _| {});
+        let inside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
+        let outside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::new(0.5, 0.0, 0.0), &LightingOptions::default(), |_, _| {}).total();
         assert!((inside.x - 0.8).abs() < 1e-6);
         assert_eq!(outside, Vec3::ZERO);
     }

@@ -17,8 +17,8 @@ use crate::lighting::{illuminate, LightingOptions};
 use crate::quantize::{pack_rgba, unorm8};
 use crate::screen_door::keeps;
 use crate::snapshot::{vertex_material, ShapeSnapshot, Transparency};
-use crate::vertex::{ShapeBuffers, Tri};
-use glam::{Vec3, Vec4};
+use crate::vertex::{ShapeBuffers, Tri, Vertex};
+use glam::Vec4;
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
@@ -212,24 +212,35 @@ trait Shader {
     fn shade(&self, p1: f32, p2: f32) -> Vec4;
 }
 
-/// Interpolated (Gouraud) or constant (flat) colour.
+/// Interpolated (Gouraud) or constant (flat) colour: primary and specular colours are
+/// interpolated separately and added per fragment (OpenGL's separate specular colour).
 struct ColorShader {
     c0: Vec4,
     d1: Vec4,
     d2: Vec4,
+    s0: Vec4,
+    s1: Vec4,
+    s2: Vec4,
+}
+
+impl ColorShader {
+    fn new(a: &Vertex, b: &Vertex, c: &Vertex) -> ColorShader {
+        let s = |v: &Vertex| v.specular.extend(0.0);
+        ColorShader { c0: a.color, d1: b.color - a.color, d2: c.color - a.color, s0: s(a), s1: s(b) - s(a), s2: s(c) - s(a) }
+    }
 }
 
 impl Shader for ColorShader {
     #[inline(always)]
     fn shade(&self, p1: f32, p2: f32) -> Vec4 {
-        self.c0 + self.d1 * p1 + self.d2 * p2
+        (self.c0 + self.d1 * p1 + self.d2 * p2) + (self.s0 + self.s1 * p1 + self.s2 * p2)
     }
 }
 
 /// Per-pixel lighting with the interpolated normal and eye position.
 struct PhongShader<'a> {
     shape: &'a ShapeSnapshot,
-    v: [crate::vertex::Vertex; 3],
+    v: [Vertex; 3],
     lighting: LightingOptions,
 }
 
@@ -243,8 +254,8 @@ impl Shader for PhongShader<'_> {
         let base = a.color * p0 + b.color * p1 + c.color * p2;
         let app = &self.shape.appearance;
         let m = vertex_material(app, app.vertex_colors.then_some(base));
-        let rgb = illuminate(&m, self.shape.ambient, &self.shape.lights, n, eye, &self.lighting, |_, _| {});
-        rgb.clamp(Vec3::ZERO, Vec3::ONE).extend(base.w)
+        let c = illuminate(&m, self.shape.ambient, &self.shape.lights, n, eye, &self.lighting, |_, _| {});
+        c.total().extend(base.w)
     }
 }
 
@@ -271,14 +282,10 @@ fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri
             dispatch(input, state, &s, &sh, tile)
         }
         ShadeModel::Flat => {
-            let c = buf.verts[tri.provoking as usize].color;
-            let sh = ColorShader { c0: c, d1: Vec4::ZERO, d2: Vec4::ZERO };
-            dispatch(input, state, &s, &sh, tile)
+            let p = &buf.verts[tri.provoking as usize];
+            dispatch(input, state, &s, &ColorShader::new(p, p, p), tile)
         }
-        ShadeModel::Gouraud => {
-            let sh = ColorShader { c0: v[0].color, d1: v[1].color - v[0].color, d2: v[2].color - v[0].color };
-            dispatch(input, state, &s, &sh, tile)
-        }
+        ShadeModel::Gouraud => dispatch(input, state, &s, &ColorShader::new(&v[0], &v[1], &v[2]), tile),
     }
 }
 

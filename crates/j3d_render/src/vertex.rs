@@ -13,8 +13,11 @@ use j3d_core::ShadeModel;
 pub struct Vertex {
     /// Clip-space position.
     pub clip: Vec4,
-    /// Gouraud/flat: the lit colour (clamped). Phong: the base colour (vertex colour or white).
+    /// Gouraud/flat: the primary lit colour (clamped) and alpha. Phong: the base colour
+    /// (vertex colour or white).
     pub color: Vec4,
+    /// Gouraud/flat: the clamped specular colour, added per fragment (separate specular).
+    pub specular: Vec3,
     /// Eye-space normal (Phong only).
     pub normal: Vec3,
     /// Eye-space position (Phong only).
@@ -27,6 +30,7 @@ impl Vertex {
         Vertex {
             clip: self.clip.lerp(other.clip, t),
             color: self.color.lerp(other.color, t),
+            specular: self.specular.lerp(other.specular, t),
             normal: self.normal.lerp(other.normal, t),
             eye: self.eye.lerp(other.eye, t),
         }
@@ -103,8 +107,9 @@ pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, heigh
                 v.color = vc.map_or(Vec4::ONE, |c| c.truncate().extend(alpha)).with_w(alpha);
             } else {
                 let m = vertex_material(app, vc);
-                let c = illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {});
-                v.color = c.clamp(Vec3::ZERO, Vec3::ONE).extend(alpha.clamp(0.0, 1.0));
+                let c = illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {}).clamped();
+                v.color = c.primary.extend(alpha.clamp(0.0, 1.0));
+                v.specular = c.specular;
             }
         } else {
             let base = vc.map_or(app.unlit_color.extend(1.0), |c| c);

@@ -1,0 +1,183 @@
+//! Fidelity against real Java 3D 1.5.2: every reference scene this toolkit's features cover,
+//! rebuilt with the toolkit's API from the numbers in the oracle's JSON sidecars
+//! (shared/java3d-oracle/out/*.json, lectures/*.json) and compared with the Java 3D picture
+//! in tests/fixtures/java3d/. The bar: at most 0.2 % of the pixels may differ by more than
+//! two levels; the worst difference of every scene is printed (`cargo test -- --nocapture`).
+
+mod common;
+
+use common::*;
+use j3d::prelude::*;
+use std::f32::consts::PI;
+
+fn fixture(name: &str) -> image::RgbImage {
+    load(&root().join("tests/fixtures/java3d").join(format!("{name}.png")))
+}
+
+fn bounds100() -> Bounds {
+    BoundingSphere::new(Point3d::ZERO, 100.0).into()
+}
+
+fn material(a: [f32; 3], d: [f32; 3], s: [f32; 3], shininess: f32) -> Appearance {
+    let ap = Appearance::new();
+    ap.set_material(Material::with_colors(a.into(), Color3f::ZERO, d.into(), s.into(), shininess).unwrap()).unwrap();
+    ap
+}
+
+fn universe(root: &BranchGroup) -> SimpleUniverse {
+    let u = SimpleUniverse::new().unwrap();
+    u.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    u.add_branch_graph(root).unwrap();
+    u
+}
+
+fn ambient(c: f32) -> AmbientLight {
+    let a = AmbientLight::with_color(Color3f::splat(c)).unwrap();
+    a.set_influencing_bounds(bounds100()).unwrap();
+    a
+}
+
+fn check(name: &str, root: &BranchGroup) {
+    let ours = render(&universe(root), 256, 256, 0.0);
+    assert_matches_java3d(name, &ours, &fixture(name));
+}
+
+fn sphere(r: f32, ap: Appearance) -> Sphere {
+    Sphere::with_flags(r, Primitive::GENERATE_NORMALS, Some(ap)).unwrap()
+}
+
+fn point_light_scene(attenuation: Point3f) -> BranchGroup {
+    let root = BranchGroup::new();
+    root.add_child(&sphere(0.5, material([0.2; 3], [0.1, 0.1, 0.7], [1.0; 3], 64.0))).unwrap();
+    let p = PointLight::with_position(Color3f::ONE, Point3f::new(1.0, 1.0, 2.0), attenuation).unwrap();
+    p.set_influencing_bounds(bounds100()).unwrap();
+    root.add_child(&p).unwrap();
+    root.add_child(&ambient(0.2)).unwrap();
+    root
+}
+
+#[test]
+fn ambient_only() {
+    let root = BranchGroup::new();
+    root.add_child(&sphere(0.5, material([0.8, 0.2, 0.2], [0.0; 3], [0.0; 3], 1.0))).unwrap();
+    root.add_child(&ambient(0.5)).unwrap();
+    check("AmbientOnly", &root);
+}
+
+#[test]
+fn directional_diffuse() {
+    let root = BranchGroup::new();
+    root.add_child(&sphere(0.5, material([0.0; 3], [0.8; 3], [0.0; 3], 1.0))).unwrap();
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    l.set_influencing_bounds(bounds100()).unwrap();
+    root.add_child(&l).unwrap();
+    check("DirectionalDiffuse", &root);
+}
+
+#[test]
+fn point_specular() {
+    check("PointSpecular", &point_light_scene(Point3f::new(1.0, 0.0, 0.0)));
+}
+
+#[test]
+fn point_attenuation() {
+    check("PointAttenuation", &point_light_scene(Point3f::new(0.5, 0.5, 0.25)));
+}
+
+#[test]
+fn spot_light_scene() {
+    // A 64×64 grid of quads over [-1, 1]² at z = 0, each (x0,y0),(x1,y0),(x1,y1),(x0,y1).
+    let n = 64;
+    let quads = QuadArray::new(4 * n * n, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+    let at = |i: i32| -1.0 + 2.0 * i as f32 / n as f32;
+    let mut coords = Vec::new();
+    for j in 0..n {
+        for i in 0..n {
+            let (x0, x1, y0, y1) = (at(i), at(i + 1), at(j), at(j + 1));
+            coords.extend([Point3f::new(x0, y0, 0.0), Point3f::new(x1, y0, 0.0), Point3f::new(x1, y1, 0.0), Point3f::new(x0, y1, 0.0)]);
+        }
+    }
+    quads.set_coordinates(0, &coords).unwrap();
+    quads.set_normals(0, &vec![Vector3f::Z; coords.len()]).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(quads), Some(material([0.0; 3], [1.0; 3], [0.0; 3], 1.0)))).unwrap();
+    let spot = SpotLight::with_cone(Color3f::ONE, Point3f::new(0.0, 0.0, 1.5), Point3f::new(1.0, 0.0, 0.0), Vector3f::new(0.0, 0.0, -1.0), PI / 8.0, 20.0).unwrap();
+    spot.set_influencing_bounds(bounds100()).unwrap();
+    root.add_child(&spot).unwrap();
+    check("SpotLightScene", &root);
+}
+
+#[test]
+fn flat_vs_gouraud() {
+    let root = BranchGroup::new();
+    for (x, model) in [(-0.45, ColoringAttributes::SHADE_FLAT), (0.45, ColoringAttributes::SHADE_GOURAUD)] {
+        let ap = material([0.8; 3], [0.8; 3], [0.0; 3], 1.0);
+        ap.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, model).unwrap()).unwrap();
+        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(x, 0.0, 0.0))).unwrap();
+        tg.add_child(&Sphere::with_divisions(0.35, Primitive::GENERATE_NORMALS, 10, Some(ap)).unwrap()).unwrap();
+        root.add_child(&tg).unwrap();
+    }
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    l.set_influencing_bounds(bounds100()).unwrap();
+    root.add_child(&l).unwrap();
+    root.add_child(&ambient(0.15)).unwrap();
+    check("FlatVsGouraud", &root);
+}
+
+#[test]
+fn bounds_scoping() {
+    let root = BranchGroup::new();
+    for x in [-0.5, 0.5] {
+        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(x, 0.0, 0.0))).unwrap();
+        tg.add_child(&sphere(0.35, material([0.8; 3], [0.8; 3], [0.0; 3], 1.0))).unwrap();
+        root.add_child(&tg).unwrap();
+    }
+    let p = PointLight::with_position(Color3f::ONE, Point3f::new(0.0, 0.0, 2.0), Point3f::new(1.0, 0.0, 0.0)).unwrap();
+    p.set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::new(-0.5, 0.0, 0.0), 0.6))).unwrap();
+    root.add_child(&p).unwrap();
+    root.add_child(&ambient(0.2)).unwrap();
+    check("BoundsScoping", &root);
+}
+
+#[test]
+fn background_color() {
+    let root = BranchGroup::new();
+    let bg = Background::with_color(Color3f::new(0.2, 0.3, 0.5)).unwrap();
+    bg.set_application_bounds(bounds100()).unwrap();
+    root.add_child(&bg).unwrap();
+    let ap = Appearance::new();
+    ap.set_coloring_attributes(ColoringAttributes::with_color(Color3f::new(1.0, 0.85, 0.2), ColoringAttributes::SHADE_GOURAUD).unwrap()).unwrap();
+    root.add_child(&sphere(0.5, ap)).unwrap();
+    check("BackgroundColor", &root);
+}
+
+/// Every lecture reference of shared/java3d-oracle/out/lectures/ this issue covers, rendered
+/// through the lecture ports at the reference's size and time.
+#[test]
+fn lecture_references() {
+    let cases: &[(&str, &str, f64)] = &[
+        ("LightingExample", "lighting_example", 0.0),
+        ("LightingExample2_t0", "lighting_example2", 0.0),
+        ("LightingExample2_t1000", "lighting_example2", 1000.0),
+        ("MovingLight_t0", "moving_light", 0.0),
+        ("MovingLight_t1000", "moving_light", 1000.0),
+        ("MovingLight_t2000", "moving_light", 2000.0),
+        ("MovingLight_t3000", "moving_light", 3000.0),
+        ("MovingSpotLight_t0", "moving_spot_light", 0.0),
+        ("MovingSpotLight_t500", "moving_spot_light", 500.0),
+        ("MovingSpotLight_t1000", "moving_spot_light", 1000.0),
+        ("ShadingExample", "shading_example", 0.0),
+        ("TesselationResolution", "tesselation_resolution", 0.0),
+    ];
+    let mut failures = Vec::new();
+    for &(reference, id, t) in cases {
+        let lecture = j3d::lectures::find(id).unwrap_or_else(|| panic!("no lecture {id}"));
+        let u = (lecture.build)().unwrap();
+        let ours = render(&u, 400, 400, t);
+        let want = fixture(&format!("lectures/{reference}"));
+        if let Err(e) = std::panic::catch_unwind(|| assert_matches_java3d(reference, &ours, &want)) {
+            failures.push((reference, e));
+        }
+    }
+    assert!(failures.is_empty(), "lecture references that differ: {:?}", failures.iter().map(|f| f.0).collect::<Vec<_>>());
+}

@@ -49,7 +49,11 @@ struct Mesh {
 impl Mesh {
     /// The UV sphere of RESULTS.md: (T+1)·(S+1) vertices, 2·S·(T−1) triangles.
     fn uv_sphere(r: f32, slices: usize, stacks: usize) -> Mesh {
-        let mut m = Mesh { positions: Vec::new(), normals: Vec::new(), indices: Vec::new() };
+        let mut m = Mesh {
+            positions: Vec::new(),
+            normals: Vec::new(),
+            indices: Vec::new(),
+        };
         for i in 0..=stacks {
             let th = PI * i as f32 / stacks as f32;
             for j in 0..=slices {
@@ -84,7 +88,11 @@ impl Mesh {
             (Vector3f::Z, Vector3f::X, Vector3f::Y),
             (Vector3f::NEG_Z, Vector3f::NEG_X, Vector3f::Y),
         ];
-        let mut m = Mesh { positions: Vec::new(), normals: Vec::new(), indices: Vec::new() };
+        let mut m = Mesh {
+            positions: Vec::new(),
+            normals: Vec::new(),
+            indices: Vec::new(),
+        };
         for (k, (n, u, w)) in faces.iter().enumerate() {
             for (s, t) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
                 m.positions.push((*n + *u * s + *w * t) * h);
@@ -99,7 +107,12 @@ impl Mesh {
     /// A quad in the z = 0 plane facing +z.
     fn quad(qx: f32, qy: f32) -> Mesh {
         Mesh {
-            positions: vec![Point3f::new(-qx, -qy, 0.0), Point3f::new(qx, -qy, 0.0), Point3f::new(qx, qy, 0.0), Point3f::new(-qx, qy, 0.0)],
+            positions: vec![
+                Point3f::new(-qx, -qy, 0.0),
+                Point3f::new(qx, -qy, 0.0),
+                Point3f::new(qx, qy, 0.0),
+                Point3f::new(-qx, qy, 0.0),
+            ],
             normals: vec![Vector3f::Z; 4],
             indices: vec![0, 1, 2, 0, 2, 3],
         }
@@ -108,7 +121,9 @@ impl Mesh {
     fn geometry(&self) -> Result<GeometryArray> {
         let g = IndexedTriangleArray::new(
             self.positions.len() as i32,
-            GeometryArray::COORDINATES | GeometryArray::NORMALS | GeometryArray::USE_COORD_INDEX_ONLY,
+            GeometryArray::COORDINATES
+                | GeometryArray::NORMALS
+                | GeometryArray::USE_COORD_INDEX_ONLY,
             self.indices.len() as i32,
         )?;
         g.set_coordinates(0, &self.positions)?;
@@ -149,26 +164,49 @@ fn directional(color: Color3f, dir: Vector3f) -> Result<Light> {
 
 fn workload(name: &str) -> std::result::Result<Workload, String> {
     let e = |e: J3dError| e.to_string();
-    let obj = |g: &GeometryArray, color: Color3f, specular: f32, shininess: f32, at: Vector3f| Object {
-        geometry: g.clone(),
-        color,
-        specular,
-        shininess,
-        at,
-        rot_y: 0.0,
-        rot_x: 0.0,
-        alpha: 1.0,
-    };
+    let obj =
+        |g: &GeometryArray, color: Color3f, specular: f32, shininess: f32, at: Vector3f| Object {
+            geometry: g.clone(),
+            color,
+            specular,
+            shininess,
+            at,
+            rot_y: 0.0,
+            rot_x: 0.0,
+            alpha: 1.0,
+        };
     Ok(match name {
         "W1" => {
             let s = Mesh::uv_sphere(0.28, 15, 16).geometry().map_err(e)?;
             let b = Mesh::cube(0.25).geometry().map_err(e)?;
-            let centres = [(1.10, 0.00), (0.55, 0.52), (-0.55, 0.52), (-1.10, 0.00), (-0.55, -0.52), (0.55, -0.52)];
-            let colors = [(0.9, 0.2, 0.2), (0.9, 0.6, 0.1), (0.9, 0.9, 0.2), (0.2, 0.8, 0.3), (0.2, 0.7, 0.9), (0.3, 0.3, 0.9)];
+            let centres = [
+                (1.10, 0.00),
+                (0.55, 0.52),
+                (-0.55, 0.52),
+                (-1.10, 0.00),
+                (-0.55, -0.52),
+                (0.55, -0.52),
+            ];
+            let colors = [
+                (0.9, 0.2, 0.2),
+                (0.9, 0.6, 0.1),
+                (0.9, 0.9, 0.2),
+                (0.2, 0.8, 0.3),
+                (0.2, 0.7, 0.9),
+                (0.3, 0.3, 0.9),
+            ];
             let mut objects: Vec<Object> = centres
                 .iter()
                 .zip(colors)
-                .map(|(&(x, y), (r, g, bl))| obj(&s, Color3f::new(r, g, bl), 0.7, 40.0, Vector3f::new(x, y, 0.0)))
+                .map(|(&(x, y), (r, g, bl))| {
+                    obj(
+                        &s,
+                        Color3f::new(r, g, bl),
+                        0.7,
+                        40.0,
+                        Vector3f::new(x, y, 0.0),
+                    )
+                })
                 .collect();
             let mut bx = obj(&b, Color3f::new(0.55, 0.55, 0.6), 0.3, 10.0, Vector3f::ZERO);
             bx.rot_y = 35.0;
@@ -190,7 +228,12 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 ambient: Color3f::splat(0.2),
                 lights: vec![
                     directional(Color3f::splat(0.7), Vector3f::new(-0.5, -0.5, -1.0)).map_err(e)?,
-                    point(Color3f::new(0.6, 0.5, 0.4), Point3f::new(-1.6, 1.0, 1.2), Point3f::new(1.0, 0.0, 0.2)).map_err(e)?,
+                    point(
+                        Color3f::new(0.6, 0.5, 0.4),
+                        Point3f::new(-1.6, 1.0, 1.2),
+                        Point3f::new(1.0, 0.0, 0.2),
+                    )
+                    .map_err(e)?,
                     spot.into(),
                 ],
             }
@@ -202,7 +245,13 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 for col in 0..8 {
                     let (c, r) = (col as f32, row as f32);
                     let color = Color3f::new(0.3 + 0.09 * c, 0.3 + 0.18 * r, 0.85 - 0.07 * c);
-                    objects.push(obj(&s, color, 0.5, 30.0, Vector3f::new(-1.47 + 0.42 * c, 0.66 - 0.44 * r, 0.0)));
+                    objects.push(obj(
+                        &s,
+                        color,
+                        0.5,
+                        30.0,
+                        Vector3f::new(-1.47 + 0.42 * c, 0.66 - 0.44 * r, 0.0),
+                    ));
                 }
             }
             Workload {
@@ -212,8 +261,18 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 ambient: Color3f::splat(0.1),
                 lights: vec![
                     directional(Color3f::splat(0.6), Vector3f::new(-0.3, -0.4, -1.0)).map_err(e)?,
-                    point(Color3f::new(0.8, 0.5, 0.3), Point3f::new(-1.2, 0.8, 1.0), Point3f::new(1.0, 0.0, 0.5)).map_err(e)?,
-                    point(Color3f::new(0.3, 0.5, 0.8), Point3f::new(1.2, -0.8, 1.0), Point3f::new(1.0, 0.0, 0.5)).map_err(e)?,
+                    point(
+                        Color3f::new(0.8, 0.5, 0.3),
+                        Point3f::new(-1.2, 0.8, 1.0),
+                        Point3f::new(1.0, 0.0, 0.5),
+                    )
+                    .map_err(e)?,
+                    point(
+                        Color3f::new(0.3, 0.5, 0.8),
+                        Point3f::new(1.2, -0.8, 1.0),
+                        Point3f::new(1.0, 0.0, 0.5),
+                    )
+                    .map_err(e)?,
                 ],
             }
         }
@@ -222,8 +281,18 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
             let mut objects: Vec<Object> = (0..64)
                 .map(|k| {
                     let h = TAU * k as f32 / 64.0;
-                    let color = Color3f::new(0.5 + 0.4 * h.cos(), 0.5 + 0.4 * (h - TAU / 3.0).cos(), 0.5 + 0.4 * (h + TAU / 3.0).cos());
-                    obj(&q, color, 0.0, 1.0, Vector3f::new(0.0, 0.0, -0.05 * k as f32))
+                    let color = Color3f::new(
+                        0.5 + 0.4 * h.cos(),
+                        0.5 + 0.4 * (h - TAU / 3.0).cos(),
+                        0.5 + 0.4 * (h + TAU / 3.0).cos(),
+                    );
+                    obj(
+                        &q,
+                        color,
+                        0.0,
+                        1.0,
+                        Vector3f::new(0.0, 0.0, -0.05 * k as f32),
+                    )
                 })
                 .collect();
             if name == "W3" {
@@ -236,7 +305,12 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 ambient: Color3f::splat(0.2),
                 lights: vec![
                     directional(Color3f::splat(0.5), Vector3f::new(0.0, 0.0, -1.0)).map_err(e)?,
-                    point(Color3f::splat(0.5), Point3f::new(0.0, 0.0, 1.0), Point3f::new(1.0, 0.0, 0.0)).map_err(e)?,
+                    point(
+                        Color3f::splat(0.5),
+                        Point3f::new(0.0, 0.0, 1.0),
+                        Point3f::new(1.0, 0.0, 0.0),
+                    )
+                    .map_err(e)?,
                 ],
             }
         }
@@ -249,8 +323,18 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                     let rho = ((fi + 0.5) / 32.0).sqrt();
                     let f = (0.618_034 * fi).fract();
                     let h = TAU * fi / 32.0;
-                    let color = Color3f::new(0.5 + 0.45 * h.cos(), 0.5 + 0.45 * (h - TAU / 3.0).cos(), 0.5 + 0.45 * (h + TAU / 3.0).cos());
-                    let mut o = obj(&s, color, 0.4, 24.0, Vector3f::new(1.3 * rho * a.cos(), 0.75 * rho * a.sin(), -0.6 + 1.2 * f));
+                    let color = Color3f::new(
+                        0.5 + 0.45 * h.cos(),
+                        0.5 + 0.45 * (h - TAU / 3.0).cos(),
+                        0.5 + 0.45 * (h + TAU / 3.0).cos(),
+                    );
+                    let mut o = obj(
+                        &s,
+                        color,
+                        0.4,
+                        24.0,
+                        Vector3f::new(1.3 * rho * a.cos(), 0.75 * rho * a.sin(), -0.6 + 1.2 * f),
+                    );
                     o.alpha = 0.5;
                     o
                 })
@@ -260,10 +344,16 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 height: 720,
                 objects,
                 ambient: Color3f::splat(0.2),
-                lights: vec![directional(Color3f::splat(0.8), Vector3f::new(-0.4, -0.6, -1.0)).map_err(e)?],
+                lights: vec![
+                    directional(Color3f::splat(0.8), Vector3f::new(-0.4, -0.6, -1.0)).map_err(e)?,
+                ],
             }
         }
-        other => return Err(format!("unknown workload '{other}' (W1, W2, W3, W3r or W4)")),
+        other => {
+            return Err(format!(
+                "unknown workload '{other}' (W1, W2, W3, W3r or W4)"
+            ));
+        }
     })
 }
 
@@ -280,7 +370,9 @@ fn universe(w: &Workload) -> Result<SimpleUniverse> {
     view.set_front_clip_distance(0.1)?;
     view.set_back_clip_distance(10.0)?;
     view.set_transparency_sorting_policy(View::TRANSPARENCY_SORT_GEOMETRY)?;
-    u.get_viewing_platform().get_view_platform_transform().set_transform(&Transform3D::translation(glam::DVec3::new(0.0, 0.0, 2.414)))?;
+    u.get_viewing_platform()
+        .get_view_platform_transform()
+        .set_transform(&Transform3D::translation(glam::DVec3::new(0.0, 0.0, 2.414)))?;
     let bounds = Bounds::from(BoundingSphere::max());
     let root = BranchGroup::new();
     let bg = Background::with_color(Color3f::new(0.10, 0.10, 0.20))?;
@@ -295,9 +387,18 @@ fn universe(w: &Workload) -> Result<SimpleUniverse> {
     }
     for o in &w.objects {
         let ap = Appearance::new();
-        ap.set_material(Material::with_colors(o.color, Color3f::ZERO, o.color, Color3f::splat(o.specular), o.shininess)?)?;
+        ap.set_material(Material::with_colors(
+            o.color,
+            Color3f::ZERO,
+            o.color,
+            Color3f::splat(o.specular),
+            o.shininess,
+        )?)?;
         if o.alpha < 1.0 {
-            ap.set_transparency_attributes(TransparencyAttributes::with_mode(TransparencyAttributes::BLENDED, 1.0 - o.alpha)?)?;
+            ap.set_transparency_attributes(TransparencyAttributes::with_mode(
+                TransparencyAttributes::BLENDED,
+                1.0 - o.alpha,
+            )?)?;
         }
         let mut t = Transform3D::translation(o.at);
         let mut ry = Transform3D::new();
@@ -317,7 +418,11 @@ fn universe(w: &Workload) -> Result<SimpleUniverse> {
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     let n = v.len();
-    if n % 2 == 1 { v[n / 2] } else { 0.5 * (v[n / 2 - 1] + v[n / 2]) }
+    if n % 2 == 1 {
+        v[n / 2]
+    } else {
+        0.5 * (v[n / 2 - 1] + v[n / 2])
+    }
 }
 
 /// Runs the benchmark and prints its two lines.
@@ -326,7 +431,11 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     let u = universe(&w).map_err(|e| e.to_string())?;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
     let mut r = Renderer::default();
-    let mut frame = |r: &mut Renderer| r.render(locale, view, w.width, w.height, 0.0).map(|f| f.stats).map_err(|e| e.to_string());
+    let frame = |r: &mut Renderer| {
+        r.render(locale, view, w.width, w.height, 0.0)
+            .map(|f| f.stats)
+            .map_err(|e| e.to_string())
+    };
     for _ in 0..args.warmup {
         frame(&mut r)?;
     }
@@ -342,11 +451,20 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     }
     let stats = frame(&mut r)?;
     if let Some(out) = &args.output {
-        let img = r.render(locale, view, w.width, w.height, 0.0).map_err(|e| e.to_string())?.image.clone();
-        image::DynamicImage::ImageRgba8(img).to_rgb8().save(out).map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+        let img = r
+            .render(locale, view, w.width, w.height, 0.0)
+            .map_err(|e| e.to_string())?
+            .image
+            .clone();
+        image::DynamicImage::ImageRgba8(img)
+            .to_rgb8()
+            .save(out)
+            .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
     }
     let frames: Vec<String> = times.iter().map(|t| format!("{t:.4}")).collect();
-    let (min, max) = times.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
+    let (min, max) = times
+        .iter()
+        .fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
     let med = median(&mut times.clone());
     println!(
         "RESULT workload={} frames={} median_ms={med:.4} min_ms={min:.4} max_ms={max:.4} tris={} frags={} width={} height={} threads={}",

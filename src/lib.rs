@@ -33,6 +33,12 @@ pub fn render_universe(
     height: u32,
     time_ms: f64,
 ) -> Result<image::RgbaImage, j3d_render::RenderError> {
-    let frame = renderer.render(universe.get_locale(), universe.get_viewer().get_view(), width, height, time_ms)?;
+    let frame = renderer.render(
+        universe.get_locale(),
+        universe.get_viewer().get_view(),
+        width,
+        height,
+        time_ms,
+    )?;
     Ok(frame.image.clone())
 }

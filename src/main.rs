@@ -6,7 +6,11 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "j3d", version, about = "Java 3D for Rust: render the lecture examples, list them, benchmark the renderer")]
+#[command(
+    name = "j3d",
+    version,
+    about = "Java 3D for Rust: render the lecture examples, list them, benchmark the renderer"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -35,9 +39,17 @@ enum Command {
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
-    let (w, h) = s.split_once(['x', 'X']).ok_or_else(|| format!("size '{s}' is not WIDTHxHEIGHT"))?;
-    let w: u32 = w.trim().parse().map_err(|_| format!("width '{w}' is not a whole number"))?;
-    let h: u32 = h.trim().parse().map_err(|_| format!("height '{h}' is not a whole number"))?;
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("size '{s}' is not WIDTHxHEIGHT"))?;
+    let w: u32 = w
+        .trim()
+        .parse()
+        .map_err(|_| format!("width '{w}' is not a whole number"))?;
+    let h: u32 = h
+        .trim()
+        .parse()
+        .map_err(|_| format!("height '{h}' is not a whole number"))?;
     j3d::render::check_size(w, h).map_err(|e| e.to_string())?;
     Ok((w, h))
 }
@@ -46,21 +58,37 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::List => {
             for l in j3d::lectures::LECTURES {
-                println!("{:<26} {:<24} {}{}", l.id, l.java_name, l.title, if l.animated { " (animated)" } else { "" });
+                println!(
+                    "{:<26} {:<24} {}{}",
+                    l.id,
+                    l.java_name,
+                    l.title,
+                    if l.animated { " (animated)" } else { "" }
+                );
             }
             Ok(())
         }
-        Command::Render { scene, output, size, time } => {
+        Command::Render {
+            scene,
+            output,
+            size,
+            time,
+        } => {
             let lecture = j3d::lectures::find(&scene)
                 .ok_or_else(|| format!("no lecture example named '{scene}' (try `j3d list`)"))?;
             if !time.is_finite() || time < 0.0 {
-                return Err(format!("--time {time} must be a non-negative number of milliseconds"));
+                return Err(format!(
+                    "--time {time} must be a non-negative number of milliseconds"
+                ));
             }
-            let universe = (lecture.build)().map_err(|e| format!("building {}: {e}", lecture.java_name))?;
+            let universe =
+                (lecture.build)().map_err(|e| format!("building {}: {e}", lecture.java_name))?;
             let mut renderer = j3d::render::Renderer::default();
-            let img = j3d::render_universe(&mut renderer, &universe, size.0, size.1, time).map_err(|e| e.to_string())?;
+            let img = j3d::render_universe(&mut renderer, &universe, size.0, size.1, time)
+                .map_err(|e| e.to_string())?;
             let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
-            rgb.save(&output).map_err(|e| format!("cannot write {}: {e}", output.display()))?;
+            rgb.save(&output)
+                .map_err(|e| format!("cannot write {}: {e}", output.display()))?;
             Ok(())
         }
         Command::Bench(args) => j3d::bench::run(&args),

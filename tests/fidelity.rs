@@ -11,7 +11,11 @@ use j3d::prelude::*;
 use std::f32::consts::PI;
 
 fn fixture(name: &str) -> image::RgbImage {
-    load(&root().join("tests/fixtures/java3d").join(format!("{name}.png")))
+    load(
+        &root()
+            .join("tests/fixtures/java3d")
+            .join(format!("{name}.png")),
+    )
 }
 
 fn bounds100() -> Bounds {
@@ -20,13 +24,18 @@ fn bounds100() -> Bounds {
 
 fn material(a: [f32; 3], d: [f32; 3], s: [f32; 3], shininess: f32) -> Appearance {
     let ap = Appearance::new();
-    ap.set_material(Material::with_colors(a.into(), Color3f::ZERO, d.into(), s.into(), shininess).unwrap()).unwrap();
+    ap.set_material(
+        Material::with_colors(a.into(), Color3f::ZERO, d.into(), s.into(), shininess).unwrap(),
+    )
+    .unwrap();
     ap
 }
 
 fn universe(root: &BranchGroup) -> SimpleUniverse {
     let u = SimpleUniverse::new().unwrap();
-    u.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    u.get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
     u.add_branch_graph(root).unwrap();
     u
 }
@@ -48,8 +57,13 @@ fn sphere(r: f32, ap: Appearance) -> Sphere {
 
 fn point_light_scene(attenuation: Point3f) -> BranchGroup {
     let root = BranchGroup::new();
-    root.add_child(&sphere(0.5, material([0.2; 3], [0.1, 0.1, 0.7], [1.0; 3], 64.0))).unwrap();
-    let p = PointLight::with_position(Color3f::ONE, Point3f::new(1.0, 1.0, 2.0), attenuation).unwrap();
+    root.add_child(&sphere(
+        0.5,
+        material([0.2; 3], [0.1, 0.1, 0.7], [1.0; 3], 64.0),
+    ))
+    .unwrap();
+    let p =
+        PointLight::with_position(Color3f::ONE, Point3f::new(1.0, 1.0, 2.0), attenuation).unwrap();
     p.set_influencing_bounds(bounds100()).unwrap();
     root.add_child(&p).unwrap();
     root.add_child(&ambient(0.2)).unwrap();
@@ -59,7 +73,11 @@ fn point_light_scene(attenuation: Point3f) -> BranchGroup {
 #[test]
 fn ambient_only() {
     let root = BranchGroup::new();
-    root.add_child(&sphere(0.5, material([0.8, 0.2, 0.2], [0.0; 3], [0.0; 3], 1.0))).unwrap();
+    root.add_child(&sphere(
+        0.5,
+        material([0.8, 0.2, 0.2], [0.0; 3], [0.0; 3], 1.0),
+    ))
+    .unwrap();
     root.add_child(&ambient(0.5)).unwrap();
     check("AmbientOnly", &root);
 }
@@ -67,8 +85,10 @@ fn ambient_only() {
 #[test]
 fn directional_diffuse() {
     let root = BranchGroup::new();
-    root.add_child(&sphere(0.5, material([0.0; 3], [0.8; 3], [0.0; 3], 1.0))).unwrap();
-    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    root.add_child(&sphere(0.5, material([0.0; 3], [0.8; 3], [0.0; 3], 1.0)))
+        .unwrap();
+    let l =
+        DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
     l.set_influencing_bounds(bounds100()).unwrap();
     root.add_child(&l).unwrap();
     check("DirectionalDiffuse", &root);
@@ -76,32 +96,61 @@ fn directional_diffuse() {
 
 #[test]
 fn point_specular() {
-    check("PointSpecular", &point_light_scene(Point3f::new(1.0, 0.0, 0.0)));
+    check(
+        "PointSpecular",
+        &point_light_scene(Point3f::new(1.0, 0.0, 0.0)),
+    );
 }
 
 #[test]
 fn point_attenuation() {
-    check("PointAttenuation", &point_light_scene(Point3f::new(0.5, 0.5, 0.25)));
+    check(
+        "PointAttenuation",
+        &point_light_scene(Point3f::new(0.5, 0.5, 0.25)),
+    );
 }
 
 #[test]
 fn spot_light_scene() {
     // A 64×64 grid of quads over [-1, 1]² at z = 0, each (x0,y0),(x1,y0),(x1,y1),(x0,y1).
     let n = 64;
-    let quads = QuadArray::new(4 * n * n, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+    let quads = QuadArray::new(
+        4 * n * n,
+        GeometryArray::COORDINATES | GeometryArray::NORMALS,
+    )
+    .unwrap();
     let at = |i: i32| -1.0 + 2.0 * i as f32 / n as f32;
     let mut coords = Vec::new();
     for j in 0..n {
         for i in 0..n {
             let (x0, x1, y0, y1) = (at(i), at(i + 1), at(j), at(j + 1));
-            coords.extend([Point3f::new(x0, y0, 0.0), Point3f::new(x1, y0, 0.0), Point3f::new(x1, y1, 0.0), Point3f::new(x0, y1, 0.0)]);
+            coords.extend([
+                Point3f::new(x0, y0, 0.0),
+                Point3f::new(x1, y0, 0.0),
+                Point3f::new(x1, y1, 0.0),
+                Point3f::new(x0, y1, 0.0),
+            ]);
         }
     }
     quads.set_coordinates(0, &coords).unwrap();
-    quads.set_normals(0, &vec![Vector3f::Z; coords.len()]).unwrap();
+    quads
+        .set_normals(0, &vec![Vector3f::Z; coords.len()])
+        .unwrap();
     let root = BranchGroup::new();
-    root.add_child(&Shape3D::new(Some(quads), Some(material([0.0; 3], [1.0; 3], [0.0; 3], 1.0)))).unwrap();
-    let spot = SpotLight::with_cone(Color3f::ONE, Point3f::new(0.0, 0.0, 1.5), Point3f::new(1.0, 0.0, 0.0), Vector3f::new(0.0, 0.0, -1.0), PI / 8.0, 20.0).unwrap();
+    root.add_child(&Shape3D::new(
+        Some(quads),
+        Some(material([0.0; 3], [1.0; 3], [0.0; 3], 1.0)),
+    ))
+    .unwrap();
+    let spot = SpotLight::with_cone(
+        Color3f::ONE,
+        Point3f::new(0.0, 0.0, 1.5),
+        Point3f::new(1.0, 0.0, 0.0),
+        Vector3f::new(0.0, 0.0, -1.0),
+        PI / 8.0,
+        20.0,
+    )
+    .unwrap();
     spot.set_influencing_bounds(bounds100()).unwrap();
     root.add_child(&spot).unwrap();
     check("SpotLightScene", &root);
@@ -110,14 +159,25 @@ fn spot_light_scene() {
 #[test]
 fn flat_vs_gouraud() {
     let root = BranchGroup::new();
-    for (x, model) in [(-0.45, ColoringAttributes::SHADE_FLAT), (0.45, ColoringAttributes::SHADE_GOURAUD)] {
+    for (x, model) in [
+        (-0.45, ColoringAttributes::SHADE_FLAT),
+        (0.45, ColoringAttributes::SHADE_GOURAUD),
+    ] {
         let ap = material([0.8; 3], [0.8; 3], [0.0; 3], 1.0);
-        ap.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, model).unwrap()).unwrap();
-        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(x, 0.0, 0.0))).unwrap();
-        tg.add_child(&Sphere::with_divisions(0.35, Primitive::GENERATE_NORMALS, 10, Some(ap)).unwrap()).unwrap();
+        ap.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, model).unwrap())
+            .unwrap();
+        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(
+            x, 0.0, 0.0,
+        )))
+        .unwrap();
+        tg.add_child(
+            &Sphere::with_divisions(0.35, Primitive::GENERATE_NORMALS, 10, Some(ap)).unwrap(),
+        )
+        .unwrap();
         root.add_child(&tg).unwrap();
     }
-    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    let l =
+        DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
     l.set_influencing_bounds(bounds100()).unwrap();
     root.add_child(&l).unwrap();
     root.add_child(&ambient(0.15)).unwrap();
@@ -128,12 +188,25 @@ fn flat_vs_gouraud() {
 fn bounds_scoping() {
     let root = BranchGroup::new();
     for x in [-0.5, 0.5] {
-        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(x, 0.0, 0.0))).unwrap();
-        tg.add_child(&sphere(0.35, material([0.8; 3], [0.8; 3], [0.0; 3], 1.0))).unwrap();
+        let tg = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(
+            x, 0.0, 0.0,
+        )))
+        .unwrap();
+        tg.add_child(&sphere(0.35, material([0.8; 3], [0.8; 3], [0.0; 3], 1.0)))
+            .unwrap();
         root.add_child(&tg).unwrap();
     }
-    let p = PointLight::with_position(Color3f::ONE, Point3f::new(0.0, 0.0, 2.0), Point3f::new(1.0, 0.0, 0.0)).unwrap();
-    p.set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::new(-0.5, 0.0, 0.0), 0.6))).unwrap();
+    let p = PointLight::with_position(
+        Color3f::ONE,
+        Point3f::new(0.0, 0.0, 2.0),
+        Point3f::new(1.0, 0.0, 0.0),
+    )
+    .unwrap();
+    p.set_influencing_bounds(Bounds::from(BoundingSphere::new(
+        Point3d::new(-0.5, 0.0, 0.0),
+        0.6,
+    )))
+    .unwrap();
     root.add_child(&p).unwrap();
     root.add_child(&ambient(0.2)).unwrap();
     check("BoundsScoping", &root);
@@ -146,7 +219,14 @@ fn background_color() {
     bg.set_application_bounds(bounds100()).unwrap();
     root.add_child(&bg).unwrap();
     let ap = Appearance::new();
-    ap.set_coloring_attributes(ColoringAttributes::with_color(Color3f::new(1.0, 0.85, 0.2), ColoringAttributes::SHADE_GOURAUD).unwrap()).unwrap();
+    ap.set_coloring_attributes(
+        ColoringAttributes::with_color(
+            Color3f::new(1.0, 0.85, 0.2),
+            ColoringAttributes::SHADE_GOURAUD,
+        )
+        .unwrap(),
+    )
+    .unwrap();
     root.add_child(&sphere(0.5, ap)).unwrap();
     check("BackgroundColor", &root);
 }
@@ -175,9 +255,14 @@ fn lecture_references() {
         let u = (lecture.build)().unwrap();
         let ours = render(&u, 400, 400, t);
         let want = fixture(&format!("lectures/{reference}"));
-        if let Err(e) = std::panic::catch_unwind(|| assert_matches_java3d(reference, &ours, &want)) {
+        if let Err(e) = std::panic::catch_unwind(|| assert_matches_java3d(reference, &ours, &want))
+        {
             failures.push((reference, e));
         }
     }
-    assert!(failures.is_empty(), "lecture references that differ: {:?}", failures.iter().map(|f| f.0).collect::<Vec<_>>());
+    assert!(
+        failures.is_empty(),
+        "lecture references that differ: {:?}",
+        failures.iter().map(|f| f.0).collect::<Vec<_>>()
+    );
 }

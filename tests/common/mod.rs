@@ -20,7 +20,9 @@ pub fn render(u: &SimpleUniverse, w: u32, h: u32, time_ms: f64) -> RgbImage {
 
 /// Loads a PNG as RGB.
 pub fn load(path: &Path) -> RgbImage {
-    image::open(path).unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display())).to_rgb8()
+    image::open(path)
+        .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()))
+        .to_rgb8()
 }
 
 /// How two pictures differ.
@@ -41,7 +43,13 @@ pub struct Diff {
 /// Compares two pictures of the same size.
 pub fn diff(a: &RgbImage, b: &RgbImage) -> Diff {
     assert_eq!(a.dimensions(), b.dimensions(), "image sizes differ");
-    let mut d = Diff { max: 0, over1: 0, over2: 0, pixels: (a.width() * a.height()) as usize, worst_at: (0, 0) };
+    let mut d = Diff {
+        max: 0,
+        over1: 0,
+        over2: 0,
+        pixels: (a.width() * a.height()) as usize,
+        worst_at: (0, 0),
+    };
     for (x, y, p) in a.enumerate_pixels() {
         let q = b.get_pixel(x, y);
         let m = (0..3).map(|k| p[k].abs_diff(q[k])).max().unwrap_or(0);

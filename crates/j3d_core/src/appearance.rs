@@ -5,7 +5,7 @@
 //! changes, as in Java. Getters and setters check the capability bits once the component is
 //! live or compiled. `values()` returns a plain copy of the fields for the renderer.
 
-use crate::component::{bits, check_color, component_capabilities, Component};
+use crate::component::{Component, bits, check_color, component_capabilities};
 use crate::error::{J3dError, Result};
 use crate::vecmath::Color3f;
 
@@ -74,7 +74,11 @@ impl Material {
     pub const AMBIENT_AND_DIFFUSE: i32 = 4;
 
     fn wrap(v: MaterialValues) -> Self {
-        Self(Component::new("Material", v, bits(&[Self::ALLOW_COMPONENT_READ])))
+        Self(Component::new(
+            "Material",
+            v,
+            bits(&[Self::ALLOW_COMPONENT_READ]),
+        ))
     }
 
     /// `new Material()`: ambient 0.2, emissive 0, diffuse 1, specular 1, shininess 64.
@@ -93,7 +97,9 @@ impl Material {
         shininess: f32,
     ) -> Result<Self> {
         if !shininess.is_finite() {
-            return Err(J3dError::IllegalArgument(format!("shininess must be finite, got {shininess}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "shininess must be finite, got {shininess}"
+            )));
         }
         Ok(Self::wrap(MaterialValues {
             ambient: check_color(ambient, "ambient colour")?,
@@ -118,52 +124,70 @@ impl Material {
     /// `setAmbientColor(Color3f)`.
     pub fn set_ambient_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "ambient colour")?;
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setAmbientColor")?.ambient = c;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setAmbientColor")?
+            .ambient = c;
         Ok(())
     }
 
     /// `setEmissiveColor(Color3f)`.
     pub fn set_emissive_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "emissive colour")?;
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setEmissiveColor")?.emissive = c;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setEmissiveColor")?
+            .emissive = c;
         Ok(())
     }
 
     /// `setDiffuseColor(Color3f)`.
     pub fn set_diffuse_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "diffuse colour")?;
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setDiffuseColor")?.diffuse = c;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setDiffuseColor")?
+            .diffuse = c;
         Ok(())
     }
 
     /// `setSpecularColor(Color3f)`.
     pub fn set_specular_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "specular colour")?;
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setSpecularColor")?.specular = c;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setSpecularColor")?
+            .specular = c;
         Ok(())
     }
 
     /// `setShininess(float)`: clamped to [1, 128] as Java 3D does; NaN is rejected.
     pub fn set_shininess(&self, s: f32) -> Result<()> {
         if s.is_nan() {
-            return Err(J3dError::IllegalArgument("shininess must not be NaN".into()));
+            return Err(J3dError::IllegalArgument(
+                "shininess must not be NaN".into(),
+            ));
         }
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setShininess")?.shininess = s.clamp(1.0, 128.0);
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setShininess")?
+            .shininess = s.clamp(1.0, 128.0);
         Ok(())
     }
 
     /// `setLightingEnable(boolean)`.
     pub fn set_lighting_enable(&self, on: bool) -> Result<()> {
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setLightingEnable")?.lighting_enable = on;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setLightingEnable")?
+            .lighting_enable = on;
         Ok(())
     }
 
     /// `setColorTarget(int)`: one of AMBIENT, EMISSIVE, DIFFUSE, SPECULAR, AMBIENT_AND_DIFFUSE.
     pub fn set_color_target(&self, target: i32) -> Result<()> {
         if !(0..=4).contains(&target) {
-            return Err(J3dError::IllegalArgument(format!("Material colorTarget {target} is not in 0..4")));
+            return Err(J3dError::IllegalArgument(format!(
+                "Material colorTarget {target} is not in 0..4"
+            )));
         }
-        self.0.write_checked(Self::ALLOW_COMPONENT_WRITE, "setColorTarget")?.color_target = target;
+        self.0
+            .write_checked(Self::ALLOW_COMPONENT_WRITE, "setColorTarget")?
+            .color_target = target;
         Ok(())
     }
 }
@@ -237,7 +261,10 @@ impl ColoringAttributes {
 
     /// `new ColoringAttributes()`: white, SHADE_GOURAUD.
     pub fn new() -> Self {
-        Self::wrap(ColoringValues { color: Color3f::ONE, shade_model: Self::SHADE_GOURAUD })
+        Self::wrap(ColoringValues {
+            color: Color3f::ONE,
+            shade_model: Self::SHADE_GOURAUD,
+        })
     }
 
     fn wrap(v: ColoringValues) -> Self {
@@ -273,19 +300,26 @@ impl ColoringAttributes {
     /// `setShadeModel(int)`.
     pub fn set_shade_model(&self, m: i32) -> Result<()> {
         let m = Self::check_model(m)?;
-        self.0.write_checked(Self::ALLOW_SHADE_MODEL_WRITE, "setShadeModel")?.shade_model = m;
+        self.0
+            .write_checked(Self::ALLOW_SHADE_MODEL_WRITE, "setShadeModel")?
+            .shade_model = m;
         Ok(())
     }
 
     /// `getShadeModel()`.
     pub fn get_shade_model(&self) -> Result<i32> {
-        Ok(self.0.read_checked(Self::ALLOW_SHADE_MODEL_READ, "getShadeModel")?.shade_model)
+        Ok(self
+            .0
+            .read_checked(Self::ALLOW_SHADE_MODEL_READ, "getShadeModel")?
+            .shade_model)
     }
 
     /// `setColor(Color3f)`.
     pub fn set_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "ColoringAttributes colour")?;
-        self.0.write_checked(Self::ALLOW_COLOR_WRITE, "setColor")?.color = c;
+        self.0
+            .write_checked(Self::ALLOW_COLOR_WRITE, "setColor")?
+            .color = c;
         Ok(())
     }
 }
@@ -364,10 +398,14 @@ impl PolygonAttributes {
 
     fn check(mode: i32, cull: i32) -> Result<()> {
         if !(0..=2).contains(&mode) {
-            return Err(J3dError::IllegalArgument(format!("polygon mode {mode} is not POINT, LINE or FILL")));
+            return Err(J3dError::IllegalArgument(format!(
+                "polygon mode {mode} is not POINT, LINE or FILL"
+            )));
         }
         if !(0..=2).contains(&cull) {
-            return Err(J3dError::IllegalArgument(format!("cull face {cull} is not CULL_NONE, CULL_BACK or CULL_FRONT")));
+            return Err(J3dError::IllegalArgument(format!(
+                "cull face {cull} is not CULL_NONE, CULL_BACK or CULL_FRONT"
+            )));
         }
         Ok(())
     }
@@ -375,11 +413,21 @@ impl PolygonAttributes {
     /// `new PolygonAttributes(int polygonMode, int cullFace, float polygonOffset)`.
     pub fn with_modes(polygon_mode: i32, cull_face: i32, polygon_offset: f32) -> Result<Self> {
         Self::check(polygon_mode, cull_face)?;
-        Ok(Self::wrap(PolygonValues { polygon_mode, cull_face, polygon_offset, ..Default::default() }))
+        Ok(Self::wrap(PolygonValues {
+            polygon_mode,
+            cull_face,
+            polygon_offset,
+            ..Default::default()
+        }))
     }
 
     /// `new PolygonAttributes(polygonMode, cullFace, polygonOffset, backFaceNormalFlip)`.
-    pub fn with_normal_flip(polygon_mode: i32, cull_face: i32, polygon_offset: f32, flip: bool) -> Result<Self> {
+    pub fn with_normal_flip(
+        polygon_mode: i32,
+        cull_face: i32,
+        polygon_offset: f32,
+        flip: bool,
+    ) -> Result<Self> {
         Self::check(polygon_mode, cull_face)?;
         Ok(Self::wrap(PolygonValues {
             polygon_mode,
@@ -398,20 +446,26 @@ impl PolygonAttributes {
     /// `setPolygonMode(int)`.
     pub fn set_polygon_mode(&self, mode: i32) -> Result<()> {
         Self::check(mode, Self::CULL_NONE)?;
-        self.0.write_checked(Self::ALLOW_MODE_WRITE, "setPolygonMode")?.polygon_mode = mode;
+        self.0
+            .write_checked(Self::ALLOW_MODE_WRITE, "setPolygonMode")?
+            .polygon_mode = mode;
         Ok(())
     }
 
     /// `setCullFace(int)`.
     pub fn set_cull_face(&self, cull: i32) -> Result<()> {
         Self::check(Self::POLYGON_FILL, cull)?;
-        self.0.write_checked(Self::ALLOW_CULL_FACE_WRITE, "setCullFace")?.cull_face = cull;
+        self.0
+            .write_checked(Self::ALLOW_CULL_FACE_WRITE, "setCullFace")?
+            .cull_face = cull;
         Ok(())
     }
 
     /// `setBackFaceNormalFlip(boolean)`.
     pub fn set_back_face_normal_flip(&self, flip: bool) -> Result<()> {
-        self.0.write_checked(7, "setBackFaceNormalFlip")?.back_face_normal_flip = flip;
+        self.0
+            .write_checked(7, "setBackFaceNormalFlip")?
+            .back_face_normal_flip = flip;
         Ok(())
     }
 }
@@ -434,7 +488,12 @@ pub struct RenderingValues {
 
 impl Default for RenderingValues {
     fn default() -> Self {
-        Self { depth_buffer_enable: true, depth_buffer_write_enable: true, ignore_vertex_colors: false, visible: true }
+        Self {
+            depth_buffer_enable: true,
+            depth_buffer_write_enable: true,
+            ignore_vertex_colors: false,
+            visible: true,
+        }
     }
 }
 
@@ -465,7 +524,11 @@ impl RenderingAttributes {
 
     /// `new RenderingAttributes()`: depth test and writes on, vertex colours used.
     pub fn new() -> Self {
-        Self(Component::new("RenderingAttributes", RenderingValues::default(), bits(&[8, 10, 12])))
+        Self(Component::new(
+            "RenderingAttributes",
+            RenderingValues::default(),
+            bits(&[8, 10, 12]),
+        ))
     }
 
     /// A copy of the fields, without a capability check.
@@ -475,25 +538,36 @@ impl RenderingAttributes {
 
     /// `setIgnoreVertexColors(boolean)`.
     pub fn set_ignore_vertex_colors(&self, on: bool) -> Result<()> {
-        self.0.write_checked(Self::ALLOW_IGNORE_VERTEX_COLORS_WRITE, "setIgnoreVertexColors")?.ignore_vertex_colors = on;
+        self.0
+            .write_checked(
+                Self::ALLOW_IGNORE_VERTEX_COLORS_WRITE,
+                "setIgnoreVertexColors",
+            )?
+            .ignore_vertex_colors = on;
         Ok(())
     }
 
     /// `setVisible(boolean)`.
     pub fn set_visible(&self, on: bool) -> Result<()> {
-        self.0.write_checked(Self::ALLOW_VISIBLE_WRITE, "setVisible")?.visible = on;
+        self.0
+            .write_checked(Self::ALLOW_VISIBLE_WRITE, "setVisible")?
+            .visible = on;
         Ok(())
     }
 
     /// `setDepthBufferEnable(boolean)`.
     pub fn set_depth_buffer_enable(&self, on: bool) -> Result<()> {
-        self.0.write_checked(Self::ALLOW_DEPTH_ENABLE_WRITE, "setDepthBufferEnable")?.depth_buffer_enable = on;
+        self.0
+            .write_checked(Self::ALLOW_DEPTH_ENABLE_WRITE, "setDepthBufferEnable")?
+            .depth_buffer_enable = on;
         Ok(())
     }
 
     /// `setDepthBufferWriteEnable(boolean)`.
     pub fn set_depth_buffer_write_enable(&self, on: bool) -> Result<()> {
-        self.0.write_checked(Self::ALLOW_DEPTH_ENABLE_WRITE, "setDepthBufferWriteEnable")?.depth_buffer_write_enable = on;
+        self.0
+            .write_checked(Self::ALLOW_DEPTH_ENABLE_WRITE, "setDepthBufferWriteEnable")?
+            .depth_buffer_write_enable = on;
         Ok(())
     }
 }
@@ -568,16 +642,24 @@ impl TransparencyAttributes {
     }
 
     fn wrap(v: TransparencyValues) -> Self {
-        Self(Component::new("TransparencyAttributes", v, bits(&[0, 2, 4])))
+        Self(Component::new(
+            "TransparencyAttributes",
+            v,
+            bits(&[0, 2, 4]),
+        ))
     }
 
     /// `new TransparencyAttributes(int tMode, float tVal)`.
     pub fn with_mode(mode: i32, transparency: f32) -> Result<Self> {
         if !(0..=4).contains(&mode) {
-            return Err(J3dError::IllegalArgument(format!("transparency mode {mode} is not in 0..4")));
+            return Err(J3dError::IllegalArgument(format!(
+                "transparency mode {mode} is not in 0..4"
+            )));
         }
         if !transparency.is_finite() {
-            return Err(J3dError::IllegalArgument(format!("transparency must be finite, got {transparency}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "transparency must be finite, got {transparency}"
+            )));
         }
         let t = Self::new();
         {
@@ -596,18 +678,26 @@ impl TransparencyAttributes {
     /// `setTransparency(float)` (not clamped, as in Java 3D; NaN is rejected).
     pub fn set_transparency(&self, t: f32) -> Result<()> {
         if !t.is_finite() {
-            return Err(J3dError::IllegalArgument(format!("transparency must be finite, got {t}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "transparency must be finite, got {t}"
+            )));
         }
-        self.0.write_checked(Self::ALLOW_VALUE_WRITE, "setTransparency")?.transparency = t;
+        self.0
+            .write_checked(Self::ALLOW_VALUE_WRITE, "setTransparency")?
+            .transparency = t;
         Ok(())
     }
 
     /// `setTransparencyMode(int)`.
     pub fn set_transparency_mode(&self, mode: i32) -> Result<()> {
         if !(0..=4).contains(&mode) {
-            return Err(J3dError::IllegalArgument(format!("transparency mode {mode} is not in 0..4")));
+            return Err(J3dError::IllegalArgument(format!(
+                "transparency mode {mode} is not in 0..4"
+            )));
         }
-        self.0.write_checked(Self::ALLOW_MODE_WRITE, "setTransparencyMode")?.mode = mode;
+        self.0
+            .write_checked(Self::ALLOW_MODE_WRITE, "setTransparencyMode")?
+            .mode = mode;
         Ok(())
     }
 }
@@ -685,7 +775,11 @@ impl Appearance {
 
     /// `new Appearance()`: every component null.
     pub fn new() -> Self {
-        Self(Component::new("Appearance", AppearanceValues::default(), bits(&[0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20])))
+        Self(Component::new(
+            "Appearance",
+            AppearanceValues::default(),
+            bits(&[0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20]),
+        ))
     }
 
     /// The components, without a capability check (for renderers).
@@ -693,7 +787,16 @@ impl Appearance {
         self.0.read().clone()
     }
 
-    appearance_slot!(set_material, get_material, material, Material, 0, 1, "setMaterial", "getMaterial");
+    appearance_slot!(
+        set_material,
+        get_material,
+        material,
+        Material,
+        0,
+        1,
+        "setMaterial",
+        "getMaterial"
+    );
     appearance_slot!(
         set_coloring_attributes,
         get_coloring_attributes,
@@ -740,15 +843,29 @@ impl Appearance {
     pub(crate) fn mark(&self, live: bool) {
         macro_rules! mark {
             ($c:expr) => {
-                if live { $c.set_live() } else { $c.set_compiled() }
+                if live {
+                    $c.set_live()
+                } else {
+                    $c.set_compiled()
+                }
             };
         }
         mark!(self.0);
         let v = self.0.read();
-        if let Some(c) = &v.material { mark!(c.0) }
-        if let Some(c) = &v.coloring_attributes { mark!(c.0) }
-        if let Some(c) = &v.polygon_attributes { mark!(c.0) }
-        if let Some(c) = &v.rendering_attributes { mark!(c.0) }
-        if let Some(c) = &v.transparency_attributes { mark!(c.0) }
+        if let Some(c) = &v.material {
+            mark!(c.0)
+        }
+        if let Some(c) = &v.coloring_attributes {
+            mark!(c.0)
+        }
+        if let Some(c) = &v.polygon_attributes {
+            mark!(c.0)
+        }
+        if let Some(c) = &v.rendering_attributes {
+            mark!(c.0)
+        }
+        if let Some(c) = &v.transparency_attributes {
+            mark!(c.0)
+        }
     }
 }

@@ -4,7 +4,7 @@
 use crate::bounds::Bounds;
 use crate::component::check_color;
 use crate::error::Result;
-use crate::node::{check_cap_state, node_handle, BackgroundData, Node, NodeKind};
+use crate::node::{BackgroundData, Node, NodeKind, check_cap_state, node_handle};
 use crate::vecmath::Color3f;
 
 node_handle!(
@@ -41,7 +41,11 @@ impl Background {
     pub fn new() -> Self {
         Background(Node::create(
             "Background",
-            NodeKind::Background(BackgroundData { color: Color3f::ZERO, application_bounds: None, application_leaf: None }),
+            NodeKind::Background(BackgroundData {
+                color: Color3f::ZERO,
+                application_bounds: None,
+                application_leaf: None,
+            }),
             (1 << 12) | (1 << 14) | (1 << 16) | (1 << 18) | (1 << 20),
         ))
     }
@@ -71,13 +75,21 @@ impl Background {
     /// `setApplicationBounds(Bounds)`.
     pub fn set_application_bounds(&self, bounds: impl Into<Option<Bounds>>) -> Result<()> {
         let bounds = bounds.into();
-        self.update(Self::ALLOW_APPLICATION_BOUNDS_WRITE, "setApplicationBounds", |b| b.application_bounds = bounds)
+        self.update(
+            Self::ALLOW_APPLICATION_BOUNDS_WRITE,
+            "setApplicationBounds",
+            |b| b.application_bounds = bounds,
+        )
     }
 
     /// `setApplicationBoundingLeaf(BoundingLeaf)`.
     pub fn set_application_bounding_leaf(&self, leaf: Option<&BoundingLeaf>) -> Result<()> {
         let leaf = leaf.map(|l| l.0.clone());
-        self.update(Self::ALLOW_APPLICATION_BOUNDS_WRITE, "setApplicationBoundingLeaf", |b| b.application_leaf = leaf)
+        self.update(
+            Self::ALLOW_APPLICATION_BOUNDS_WRITE,
+            "setApplicationBoundingLeaf",
+            |b| b.application_leaf = leaf,
+        )
     }
 
     /// The fields, without a capability check (for renderers).
@@ -102,7 +114,11 @@ node_handle!(
 impl BoundingLeaf {
     /// `new BoundingLeaf(Bounds region)`.
     pub fn new(region: impl Into<Option<Bounds>>) -> Self {
-        BoundingLeaf(Node::create("BoundingLeaf", NodeKind::BoundingLeaf(region.into()), 1 << 12))
+        BoundingLeaf(Node::create(
+            "BoundingLeaf",
+            NodeKind::BoundingLeaf(region.into()),
+            1 << 12,
+        ))
     }
 
     /// `setRegion(Bounds)`.

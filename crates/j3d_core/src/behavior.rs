@@ -6,7 +6,7 @@
 
 use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
-use crate::component::{component_capabilities, Component};
+use crate::component::{Component, component_capabilities};
 use crate::error::{J3dError, Result};
 use crate::groups::TransformGroup;
 use crate::node::{Node, NodeKind};
@@ -82,7 +82,18 @@ impl Alpha {
 
     /// `new Alpha(int loopCount, long increasingAlphaDuration)`.
     pub fn with_loop(loop_count: i32, increasing_duration: i64) -> Result<Self> {
-        Self::with_phases(loop_count, Self::INCREASING_ENABLE, 0, 0, increasing_duration, 0, 0, 0, 0, 0)
+        Self::with_phases(
+            loop_count,
+            Self::INCREASING_ENABLE,
+            0,
+            0,
+            increasing_duration,
+            0,
+            0,
+            0,
+            0,
+            0,
+        )
     }
 
     /// The ten-argument constructor:
@@ -103,19 +114,36 @@ impl Alpha {
         at_zero_duration: i64,
     ) -> Result<Self> {
         if !(1..=3).contains(&mode) {
-            return Err(J3dError::IllegalArgument(format!("Alpha mode {mode} must be INCREASING_ENABLE, DECREASING_ENABLE or both")));
+            return Err(J3dError::IllegalArgument(format!(
+                "Alpha mode {mode} must be INCREASING_ENABLE, DECREASING_ENABLE or both"
+            )));
         }
         if loop_count < -1 {
-            return Err(J3dError::IllegalArgument(format!("Alpha loopCount {loop_count} must be -1 or more")));
+            return Err(J3dError::IllegalArgument(format!(
+                "Alpha loopCount {loop_count} must be -1 or more"
+            )));
         }
-        let durations = [trigger_time, phase_delay, increasing_duration, increasing_ramp, at_one_duration, decreasing_duration, decreasing_ramp, at_zero_duration];
+        let durations = [
+            trigger_time,
+            phase_delay,
+            increasing_duration,
+            increasing_ramp,
+            at_one_duration,
+            decreasing_duration,
+            decreasing_ramp,
+            at_zero_duration,
+        ];
         if durations.iter().any(|&d| d < 0) {
-            return Err(J3dError::IllegalArgument(format!("Alpha durations must not be negative: {durations:?}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "Alpha durations must not be negative: {durations:?}"
+            )));
         }
         if mode & Self::INCREASING_ENABLE != 0 && increasing_duration + at_one_duration == 0
             || mode & Self::DECREASING_ENABLE != 0 && decreasing_duration + at_zero_duration == 0
         {
-            return Err(J3dError::IllegalArgument("Alpha: an enabled phase has zero length".into()));
+            return Err(J3dError::IllegalArgument(
+                "Alpha: an enabled phase has zero length".into(),
+            ));
         }
         Ok(Alpha(Component::new(
             "Alpha",
@@ -155,7 +183,9 @@ impl Alpha {
     /// `resume(long time)`: continues, moving the start time by the length of the pause.
     pub fn resume(&self, time: i64) -> Result<()> {
         if time <= 0 {
-            return Err(J3dError::IllegalArgument("Alpha.resume: time must be positive".into()));
+            return Err(J3dError::IllegalArgument(
+                "Alpha.resume: time must be positive".into(),
+            ));
         }
         let mut v = self.0.write_unchecked();
         if let Some(p) = v.pause_time.take() {
@@ -201,7 +231,11 @@ impl Alpha {
     fn evaluate(v: &AlphaValues, t: f64) -> f64 {
         let s = |ms: i64| ms as f64 * 0.001;
         let t0 = s(v.trigger_time + v.phase_delay);
-        let (inc, one, dec) = (s(v.increasing_duration), s(v.at_one_duration), s(v.decreasing_duration));
+        let (inc, one, dec) = (
+            s(v.increasing_duration),
+            s(v.at_one_duration),
+            s(v.decreasing_duration),
+        );
         let ri = s(v.increasing_ramp).min(inc / 2.0);
         let rd = s(v.decreasing_ramp).min(dec / 2.0);
         let period = Self::period(v) * 0.001;
@@ -228,7 +262,11 @@ impl Alpha {
                     return 0.0;
                 }
                 let dt = (t - t0).rem_euclid(period);
-                if dt >= dec { 0.0 } else { 1.0 - ramp(dt, dec, rd) }
+                if dt >= dec {
+                    0.0
+                } else {
+                    1.0 - ramp(dt, dec, rd)
+                }
             }
             _ => {
                 if t <= t0 || (finite && t >= stop) {
@@ -369,7 +407,12 @@ impl AsRef<Node> for Behavior {
 }
 
 impl Behavior {
-    fn create(class: &'static str, alpha: &Alpha, target: &TransformGroup, kind: InterpolatorKind) -> Behavior {
+    fn create(
+        class: &'static str,
+        alpha: &Alpha,
+        target: &TransformGroup,
+        kind: InterpolatorKind,
+    ) -> Behavior {
         Behavior(Node::create(
             class,
             NodeKind::Behavior(BehaviorData {
@@ -441,13 +484,24 @@ impl Behavior {
     pub fn compute_transform(&self, alpha: f32) -> Transform3D {
         let lerp = |a: f32, b: f32| ((1.0 - alpha) * a + alpha * b) as f64;
         let (axis, x) = match self.interpolator() {
-            InterpolatorKind::Rotation { axis, min_angle, max_angle } => {
+            InterpolatorKind::Rotation {
+                axis,
+                min_angle,
+                max_angle,
+            } => {
                 let mut r = Transform3D::new();
                 r.rot_y(lerp(min_angle, max_angle));
                 (axis, r)
             }
-            InterpolatorKind::Position { axis, start, end } => (axis, Transform3D::translation(DVec3::new(lerp(start, end), 0.0, 0.0))),
-            InterpolatorKind::Scale { axis, min_scale, max_scale } => {
+            InterpolatorKind::Position { axis, start, end } => (
+                axis,
+                Transform3D::translation(DVec3::new(lerp(start, end), 0.0, 0.0)),
+            ),
+            InterpolatorKind::Scale {
+                axis,
+                min_scale,
+                max_scale,
+            } => {
                 let mut s = Transform3D::new();
                 s.set_uniform_scale_only(lerp(min_scale, max_scale));
                 (axis, s)
@@ -458,7 +512,8 @@ impl Behavior {
     }
 
     fn scheduling_region(&self) -> Option<Bounds> {
-        let (bounds, leaf) = self.with(|d| (d.scheduling_bounds.clone(), d.scheduling_leaf.clone()));
+        let (bounds, leaf) =
+            self.with(|d| (d.scheduling_bounds.clone(), d.scheduling_leaf.clone()));
         if let Some(leaf) = leaf {
             return leaf.vworld_region();
         }
@@ -494,16 +549,32 @@ interpolator_handle!(
 impl RotationInterpolator {
     /// `new RotationInterpolator(Alpha, TransformGroup)`: about Y, 0 to 2π.
     pub fn new(alpha: &Alpha, target: &TransformGroup) -> Self {
-        Self::with_axis(alpha, target, &Transform3D::new(), 0.0, std::f32::consts::TAU)
+        Self::with_axis(
+            alpha,
+            target,
+            &Transform3D::new(),
+            0.0,
+            std::f32::consts::TAU,
+        )
     }
 
     /// `new RotationInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumAngle, float maximumAngle)`.
-    pub fn with_axis(alpha: &Alpha, target: &TransformGroup, axis: &Transform3D, min_angle: f32, max_angle: f32) -> Self {
+    pub fn with_axis(
+        alpha: &Alpha,
+        target: &TransformGroup,
+        axis: &Transform3D,
+        min_angle: f32,
+        max_angle: f32,
+    ) -> Self {
         RotationInterpolator(Behavior::create(
             "RotationInterpolator",
             alpha,
             target,
-            InterpolatorKind::Rotation { axis: *axis, min_angle, max_angle },
+            InterpolatorKind::Rotation {
+                axis: *axis,
+                min_angle,
+                max_angle,
+            },
         ))
     }
 }
@@ -520,8 +591,23 @@ impl PositionInterpolator {
     }
 
     /// `new PositionInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float startPosition, float endPosition)`.
-    pub fn with_axis(alpha: &Alpha, target: &TransformGroup, axis: &Transform3D, start: f32, end: f32) -> Self {
-        PositionInterpolator(Behavior::create("PositionInterpolator", alpha, target, InterpolatorKind::Position { axis: *axis, start, end }))
+    pub fn with_axis(
+        alpha: &Alpha,
+        target: &TransformGroup,
+        axis: &Transform3D,
+        start: f32,
+        end: f32,
+    ) -> Self {
+        PositionInterpolator(Behavior::create(
+            "PositionInterpolator",
+            alpha,
+            target,
+            InterpolatorKind::Position {
+                axis: *axis,
+                start,
+                end,
+            },
+        ))
     }
 }
 
@@ -537,8 +623,23 @@ impl ScaleInterpolator {
     }
 
     /// `new ScaleInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumScale, float maximumScale)`.
-    pub fn with_axis(alpha: &Alpha, target: &TransformGroup, axis: &Transform3D, min_scale: f32, max_scale: f32) -> Self {
-        ScaleInterpolator(Behavior::create("ScaleInterpolator", alpha, target, InterpolatorKind::Scale { axis: *axis, min_scale, max_scale }))
+    pub fn with_axis(
+        alpha: &Alpha,
+        target: &TransformGroup,
+        axis: &Transform3D,
+        min_scale: f32,
+        max_scale: f32,
+    ) -> Self {
+        ScaleInterpolator(Behavior::create(
+            "ScaleInterpolator",
+            alpha,
+            target,
+            InterpolatorKind::Scale {
+                axis: *axis,
+                min_scale,
+                max_scale,
+            },
+        ))
     }
 }
 
@@ -556,11 +657,18 @@ pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J
     // (target id, change time, order, behaviour)
     let mut winners: Vec<(usize, f64, usize, Behavior)> = Vec::new();
     for (order, b) in found.into_iter().enumerate() {
-        if !b.get_enable() || !b.scheduling_region().is_some_and(|r| r.intersect(activation)) {
+        if !b.get_enable()
+            || !b
+                .scheduling_region()
+                .is_some_and(|r| r.intersect(activation))
+        {
             continue;
         }
         let target = b.get_target().object_id();
-        let changed = b.get_alpha().last_change_time(t_ms).unwrap_or(f64::NEG_INFINITY);
+        let changed = b
+            .get_alpha()
+            .last_change_time(t_ms)
+            .unwrap_or(f64::NEG_INFINITY);
         match winners.iter_mut().find(|w| w.0 == target) {
             Some(w) if changed >= w.1 => *w = (target, changed, order, b),
             Some(_) => {}

@@ -40,7 +40,7 @@ impl BoundingSphere {
 
     /// True when the sphere contains no point.
     pub fn is_empty(&self) -> bool {
-        !(self.radius >= 0.0) || !self.center.is_finite()
+        self.radius.is_nan() || self.radius < 0.0 || !self.center.is_finite()
     }
 }
 
@@ -68,12 +68,17 @@ impl BoundingBox {
 
     /// An empty box (lower = +∞, upper = −∞), the neutral element of [`BoundingBox::combine_point`].
     pub fn empty() -> Self {
-        Self::new(Point3d::splat(f64::INFINITY), Point3d::splat(f64::NEG_INFINITY))
+        Self::new(
+            Point3d::splat(f64::INFINITY),
+            Point3d::splat(f64::NEG_INFINITY),
+        )
     }
 
     /// True when the box contains no point.
     pub fn is_empty(&self) -> bool {
-        !(self.lower.x <= self.upper.x && self.lower.y <= self.upper.y && self.lower.z <= self.upper.z)
+        !(self.lower.x <= self.upper.x
+            && self.lower.y <= self.upper.y
+            && self.lower.z <= self.upper.z)
     }
 
     /// Grows the box to contain `p`.
@@ -145,7 +150,7 @@ impl BoundingPolytope {
         let mut out = Vec::with_capacity(planes.len());
         for p in planes {
             let len = p.truncate().length();
-            if !(len > 0.0) || !p.is_finite() {
+            if !p.is_finite() || len <= 0.0 {
                 return Err(crate::J3dError::IllegalArgument(format!(
                     "BoundingPolytope plane {p:?} has no finite non-zero normal"
                 )));
@@ -212,7 +217,10 @@ impl Bounds {
                 }
                 let c = t.transform_point(s.center);
                 let r = s.radius * t.get_scale();
-                Bounds::Sphere(BoundingSphere::new(c, if r.is_nan() { f64::INFINITY } else { r }))
+                Bounds::Sphere(BoundingSphere::new(
+                    c,
+                    if r.is_nan() { f64::INFINITY } else { r },
+                ))
             }
             Bounds::Box(b) => {
                 if b.is_empty() {
@@ -289,11 +297,17 @@ impl Bounds {
                 if s.is_empty() {
                     BoundingBox::empty()
                 } else {
-                    BoundingBox::new(s.center - DVec3::splat(s.radius), s.center + DVec3::splat(s.radius))
+                    BoundingBox::new(
+                        s.center - DVec3::splat(s.radius),
+                        s.center + DVec3::splat(s.radius),
+                    )
                 }
             }
             Bounds::Box(b) => *b,
-            Bounds::Polytope(_) => BoundingBox::new(Point3d::splat(f64::NEG_INFINITY), Point3d::splat(f64::INFINITY)),
+            Bounds::Polytope(_) => BoundingBox::new(
+                Point3d::splat(f64::NEG_INFINITY),
+                Point3d::splat(f64::INFINITY),
+            ),
         }
     }
 }

@@ -4,8 +4,8 @@
 
 use crate::error::{J3dError, Result};
 use parking_lot::{RwLock, RwLockReadGuard, RwLockWriteGuard};
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// A node component's shared state: its data behind a lock plus its capability bits.
 pub(crate) struct ComponentCell<T> {
@@ -98,7 +98,9 @@ impl<T> Component<T> {
             ));
         }
         if bit >= 64 {
-            return Err(J3dError::IllegalArgument(format!("capability bit {bit} is not in 0..63")));
+            return Err(J3dError::IllegalArgument(format!(
+                "capability bit {bit} is not in 0..63"
+            )));
         }
         if on {
             self.0.caps.fetch_or(1 << bit, Ordering::Relaxed);
@@ -167,6 +169,8 @@ pub(crate) fn check_color(c: glam::Vec3, what: &str) -> Result<glam::Vec3> {
     if c.is_finite() {
         Ok(c)
     } else {
-        Err(J3dError::IllegalArgument(format!("{what} must be finite, got {c:?}")))
+        Err(J3dError::IllegalArgument(format!(
+            "{what} must be finite, got {c:?}"
+        )))
     }
 }

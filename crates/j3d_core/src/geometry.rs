@@ -10,7 +10,7 @@
 //! * quads: split as Mesa llvmpipe splits them, (v0, v1, v3) and (v1, v2, v3).
 
 use crate::bounds::BoundingBox;
-use crate::component::{bits, component_capabilities, Component};
+use crate::component::{Component, bits, component_capabilities};
 use crate::error::{J3dError, Result};
 use crate::vecmath::{Color3f, Color4f, Point3f, TexCoord2f, Vector3f};
 use std::sync::Arc;
@@ -149,17 +149,23 @@ fn strip_counts(vertex_count: usize, counts: &[i32], min: i32, class: &str) -> R
     let mut out = Vec::with_capacity(counts.len());
     for &c in counts {
         if c < min {
-            return illegal(format!("{class}: a strip needs at least {min} vertices, got {c}"));
+            return illegal(format!(
+                "{class}: a strip needs at least {min} vertices, got {c}"
+            ));
         }
         sum += c as usize;
         out.push(c as usize);
     }
     if sum > vertex_count {
-        return illegal(format!("{class}: strip counts add up to {sum}, more than the {vertex_count} vertices"));
+        return illegal(format!(
+            "{class}: strip counts add up to {sum}, more than the {vertex_count} vertices"
+        ));
     }
     Ok(out)
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl PointArray {
     /// `new PointArray(vertexCount, vertexFormat)`: at least 1 vertex.
     pub fn new(vertex_count: i32, format: i32) -> Result<GeometryArray> {
@@ -170,16 +176,22 @@ impl PointArray {
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl LineArray {
     /// `new LineArray(vertexCount, vertexFormat)`: at least 2 and even.
     pub fn new(vertex_count: i32, format: i32) -> Result<GeometryArray> {
         if vertex_count < 2 || vertex_count % 2 != 0 {
-            return illegal(format!("LineArray: vertexCount {vertex_count} must be at least 2 and even"));
+            return illegal(format!(
+                "LineArray: vertexCount {vertex_count} must be at least 2 and even"
+            ));
         }
         GeometryArray::create(GeometryKind::Lines, vertex_count as usize, format)
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl LineStripArray {
     /// `new LineStripArray(vertexCount, vertexFormat, stripVertexCounts)`.
     pub fn new(vertex_count: i32, format: i32, strips: &[i32]) -> Result<GeometryArray> {
@@ -191,37 +203,55 @@ impl LineStripArray {
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl TriangleArray {
     /// `new TriangleArray(vertexCount, vertexFormat)`: at least 3 and a multiple of 3.
     pub fn new(vertex_count: i32, format: i32) -> Result<GeometryArray> {
         if vertex_count < 3 || vertex_count % 3 != 0 {
-            return illegal(format!("TriangleArray: vertexCount {vertex_count} must be at least 3 and a multiple of 3"));
+            return illegal(format!(
+                "TriangleArray: vertexCount {vertex_count} must be at least 3 and a multiple of 3"
+            ));
         }
         GeometryArray::create(GeometryKind::Triangles, vertex_count as usize, format)
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl QuadArray {
     /// `new QuadArray(vertexCount, vertexFormat)`: at least 4 and a multiple of 4.
     pub fn new(vertex_count: i32, format: i32) -> Result<GeometryArray> {
         if vertex_count < 4 || vertex_count % 4 != 0 {
-            return illegal(format!("QuadArray: vertexCount {vertex_count} must be at least 4 and a multiple of 4"));
+            return illegal(format!(
+                "QuadArray: vertexCount {vertex_count} must be at least 4 and a multiple of 4"
+            ));
         }
         GeometryArray::create(GeometryKind::Quads, vertex_count as usize, format)
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl TriangleStripArray {
     /// `new TriangleStripArray(vertexCount, vertexFormat, stripVertexCounts)`.
     pub fn new(vertex_count: i32, format: i32, strips: &[i32]) -> Result<GeometryArray> {
         if vertex_count < 3 {
-            return illegal(format!("TriangleStripArray: vertexCount {vertex_count} < 3"));
+            return illegal(format!(
+                "TriangleStripArray: vertexCount {vertex_count} < 3"
+            ));
         }
         let s = strip_counts(vertex_count as usize, strips, 3, "TriangleStripArray")?;
-        GeometryArray::create(GeometryKind::TriangleStrips(s), vertex_count as usize, format)
+        GeometryArray::create(
+            GeometryKind::TriangleStrips(s),
+            vertex_count as usize,
+            format,
+        )
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl TriangleFanArray {
     /// `new TriangleFanArray(vertexCount, vertexFormat, stripVertexCounts)`.
     pub fn new(vertex_count: i32, format: i32, strips: &[i32]) -> Result<GeometryArray> {
@@ -233,13 +263,22 @@ impl TriangleFanArray {
     }
 }
 
-fn indexed(kind: GeometryKind, vertex_count: i32, format: i32, index_count: i32, class: &str, rule: (i32, i32)) -> Result<GeometryArray> {
+fn indexed(
+    kind: GeometryKind,
+    vertex_count: i32,
+    format: i32,
+    index_count: i32,
+    class: &str,
+    rule: (i32, i32),
+) -> Result<GeometryArray> {
     if vertex_count < 1 {
         return illegal(format!("{class}: vertexCount {vertex_count} < 1"));
     }
     let (min, multiple) = rule;
     if index_count < min || index_count % multiple != 0 {
-        return illegal(format!("{class}: indexCount {index_count} must be at least {min} and a multiple of {multiple}"));
+        return illegal(format!(
+            "{class}: indexCount {index_count} must be at least {min} and a multiple of {multiple}"
+        ));
     }
     let g = GeometryArray::create(kind, vertex_count as usize, format)?;
     {
@@ -253,35 +292,78 @@ fn indexed(kind: GeometryKind, vertex_count: i32, format: i32, index_count: i32,
     Ok(g)
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl IndexedTriangleArray {
     /// `new IndexedTriangleArray(vertexCount, vertexFormat, indexCount)`.
     pub fn new(vertex_count: i32, format: i32, index_count: i32) -> Result<GeometryArray> {
-        indexed(GeometryKind::IndexedTriangles, vertex_count, format, index_count, "IndexedTriangleArray", (3, 3))
+        indexed(
+            GeometryKind::IndexedTriangles,
+            vertex_count,
+            format,
+            index_count,
+            "IndexedTriangleArray",
+            (3, 3),
+        )
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl IndexedQuadArray {
     /// `new IndexedQuadArray(vertexCount, vertexFormat, indexCount)`.
     pub fn new(vertex_count: i32, format: i32, index_count: i32) -> Result<GeometryArray> {
-        indexed(GeometryKind::IndexedQuads, vertex_count, format, index_count, "IndexedQuadArray", (4, 4))
+        indexed(
+            GeometryKind::IndexedQuads,
+            vertex_count,
+            format,
+            index_count,
+            "IndexedQuadArray",
+            (4, 4),
+        )
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl IndexedLineArray {
     /// `new IndexedLineArray(vertexCount, vertexFormat, indexCount)`.
     pub fn new(vertex_count: i32, format: i32, index_count: i32) -> Result<GeometryArray> {
-        indexed(GeometryKind::IndexedLines, vertex_count, format, index_count, "IndexedLineArray", (2, 2))
+        indexed(
+            GeometryKind::IndexedLines,
+            vertex_count,
+            format,
+            index_count,
+            "IndexedLineArray",
+            (2, 2),
+        )
     }
 }
 
+// Each Java subclass is one GeometryArray handle here, so its constructor returns that.
+#[allow(clippy::new_ret_no_self)]
 impl IndexedTriangleStripArray {
     /// `new IndexedTriangleStripArray(vertexCount, vertexFormat, indexCount, stripIndexCounts)`.
-    pub fn new(vertex_count: i32, format: i32, index_count: i32, strips: &[i32]) -> Result<GeometryArray> {
+    pub fn new(
+        vertex_count: i32,
+        format: i32,
+        index_count: i32,
+        strips: &[i32],
+    ) -> Result<GeometryArray> {
         if index_count < 3 {
-            return illegal(format!("IndexedTriangleStripArray: indexCount {index_count} < 3"));
+            return illegal(format!(
+                "IndexedTriangleStripArray: indexCount {index_count} < 3"
+            ));
         }
         let s = strip_counts(index_count as usize, strips, 3, "IndexedTriangleStripArray")?;
-        indexed(GeometryKind::IndexedTriangleStrips(s), vertex_count, format, index_count, "IndexedTriangleStripArray", (3, 1))
+        indexed(
+            GeometryKind::IndexedTriangleStrips(s),
+            vertex_count,
+            format,
+            index_count,
+            "IndexedTriangleStripArray",
+            (3, 1),
+        )
     }
 }
 
@@ -316,9 +398,15 @@ impl GeometryArray {
             return illegal("GeometryArray: the vertex format must include COORDINATES".into());
         }
         if vertex_count > 1 << 28 {
-            return illegal(format!("GeometryArray: vertexCount {vertex_count} is too large"));
+            return illegal(format!(
+                "GeometryArray: vertexCount {vertex_count} is too large"
+            ));
         }
-        let mut d = GeometryData { format, coords: vec![Point3f::ZERO; vertex_count], ..Default::default() };
+        let mut d = GeometryData {
+            format,
+            coords: vec![Point3f::ZERO; vertex_count],
+            ..Default::default()
+        };
         if format & Self::NORMALS != 0 {
             d.normals = vec![Vector3f::ZERO; vertex_count];
         }
@@ -329,7 +417,11 @@ impl GeometryArray {
             d.texcoords = vec![TexCoord2f::ZERO; vertex_count];
         }
         d.kind = Some(kind);
-        Ok(Self(Component::new("GeometryArray", d, bits(&[0, 2, 4, 6, 8, 9, 11, 13, 15, 17, 18]))))
+        Ok(Self(Component::new(
+            "GeometryArray",
+            d,
+            bits(&[0, 2, 4, 6, 8, 9, 11, 13, 15, 17, 18]),
+        )))
     }
 
     /// `getVertexCount()`.
@@ -344,7 +436,11 @@ impl GeometryArray {
 
     /// The primitive kind (which Java class this is).
     pub fn kind(&self) -> GeometryKind {
-        self.0.read().kind.clone().unwrap_or(GeometryKind::Triangles)
+        self.0
+            .read()
+            .kind
+            .clone()
+            .unwrap_or(GeometryKind::Triangles)
     }
 
     fn set_range<T: Copy>(
@@ -362,7 +458,9 @@ impl GeometryArray {
         let mut d = self.0.write_checked(bit, method)?;
         let dst = field(&mut d);
         if dst.is_empty() {
-            return illegal(format!("GeometryArray.{method}: the vertex format does not include this attribute"));
+            return illegal(format!(
+                "GeometryArray.{method}: the vertex format does not include this attribute"
+            ));
         }
         let end = start.checked_add(values.len()).filter(|&e| e <= dst.len());
         let Some(end) = end else {
@@ -379,7 +477,14 @@ impl GeometryArray {
 
     /// `setCoordinates(int index, Point3f[] coordinates)`.
     pub fn set_coordinates(&self, start: usize, coords: &[Point3f]) -> Result<()> {
-        self.set_range(Self::ALLOW_COORDINATE_WRITE, "setCoordinates", start, coords, |p| p.is_finite(), |d| &mut d.coords)
+        self.set_range(
+            Self::ALLOW_COORDINATE_WRITE,
+            "setCoordinates",
+            start,
+            coords,
+            |p| p.is_finite(),
+            |d| &mut d.coords,
+        )
     }
 
     /// `setCoordinate(int index, Point3f coordinate)`.
@@ -389,7 +494,14 @@ impl GeometryArray {
 
     /// `setNormals(int index, Vector3f[] normals)`.
     pub fn set_normals(&self, start: usize, normals: &[Vector3f]) -> Result<()> {
-        self.set_range(Self::ALLOW_NORMAL_WRITE, "setNormals", start, normals, |n| n.is_finite(), |d| &mut d.normals)
+        self.set_range(
+            Self::ALLOW_NORMAL_WRITE,
+            "setNormals",
+            start,
+            normals,
+            |n| n.is_finite(),
+            |d| &mut d.normals,
+        )
     }
 
     /// `setNormal(int index, Vector3f normal)`.
@@ -405,31 +517,64 @@ impl GeometryArray {
 
     /// `setColors(int index, Color4f[] colors)`.
     pub fn set_colors(&self, start: usize, colors: &[Color4f]) -> Result<()> {
-        self.set_range(Self::ALLOW_COLOR_WRITE, "setColors", start, colors, |c| c.is_finite(), |d| &mut d.colors)
+        self.set_range(
+            Self::ALLOW_COLOR_WRITE,
+            "setColors",
+            start,
+            colors,
+            |c| c.is_finite(),
+            |d| &mut d.colors,
+        )
     }
 
     /// `setTextureCoordinates(int texCoordSet, int index, TexCoord2f[] texCoords)` for set 0.
     pub fn set_texture_coordinates(&self, start: usize, tc: &[TexCoord2f]) -> Result<()> {
-        self.set_range(Self::ALLOW_TEXCOORD_WRITE, "setTextureCoordinates", start, tc, |t| t.is_finite(), |d| &mut d.texcoords)
+        self.set_range(
+            Self::ALLOW_TEXCOORD_WRITE,
+            "setTextureCoordinates",
+            start,
+            tc,
+            |t| t.is_finite(),
+            |d| &mut d.texcoords,
+        )
     }
 
-    fn set_indices(&self, method: &str, start: usize, indices: &[i32], field: impl Fn(&mut GeometryData) -> &mut Vec<u32>) -> Result<()> {
+    fn set_indices(
+        &self,
+        method: &str,
+        start: usize,
+        indices: &[i32],
+        field: impl Fn(&mut GeometryData) -> &mut Vec<u32>,
+    ) -> Result<()> {
         let vc = self.vertex_count();
         if let Some(bad) = indices.iter().find(|&&i| i < 0 || i as usize >= vc) {
-            return Err(J3dError::IndexOutOfBounds(format!("GeometryArray.{method}: index {bad} is outside 0..{vc}")));
+            return Err(J3dError::IndexOutOfBounds(format!(
+                "GeometryArray.{method}: index {bad} is outside 0..{vc}"
+            )));
         }
         let u: Vec<u32> = indices.iter().map(|&i| i as u32).collect();
-        self.set_range(Self::ALLOW_COORDINATE_INDEX_WRITE, method, start, &u, |_| true, field)
+        self.set_range(
+            Self::ALLOW_COORDINATE_INDEX_WRITE,
+            method,
+            start,
+            &u,
+            |_| true,
+            field,
+        )
     }
 
     /// `setCoordinateIndices(int index, int[] coordinateIndices)` (indexed arrays).
     pub fn set_coordinate_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setCoordinateIndices", start, indices, |d| &mut d.coord_indices)
+        self.set_indices("setCoordinateIndices", start, indices, |d| {
+            &mut d.coord_indices
+        })
     }
 
     /// `setNormalIndices(int index, int[] normalIndices)` (indexed arrays).
     pub fn set_normal_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setNormalIndices", start, indices, |d| &mut d.normal_indices)
+        self.set_indices("setNormalIndices", start, indices, |d| {
+            &mut d.normal_indices
+        })
     }
 
     /// `setColorIndices(int index, int[] colorIndices)` (indexed arrays).
@@ -439,7 +584,9 @@ impl GeometryArray {
 
     /// `setTextureCoordinateIndices(0, int index, int[] indices)` (indexed arrays).
     pub fn set_texture_coordinate_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setTextureCoordinateIndices", start, indices, |d| &mut d.texcoord_indices)
+        self.set_indices("setTextureCoordinateIndices", start, indices, |d| {
+            &mut d.texcoord_indices
+        })
     }
 
     /// The local bounding box of the coordinates.
@@ -522,7 +669,9 @@ fn build_mesh(d: &GeometryData) -> TriangleMesh {
         let coord_only = d.format & GeometryArray::USE_COORD_INDEX_ONLY != 0;
         let same = |other: &Vec<u32>| coord_only || other.is_empty() || *other == d.coord_indices;
         let shared = same(&d.normal_indices) || d.normals.is_empty();
-        let shared = shared && (d.colors.is_empty() || same(&d.color_indices)) && (d.texcoords.is_empty() || same(&d.texcoord_indices));
+        let shared = shared
+            && (d.colors.is_empty() || same(&d.color_indices))
+            && (d.texcoords.is_empty() || same(&d.texcoord_indices));
         let vertex_of: Vec<u32> = if shared {
             m.positions = d.coords.clone();
             m.normals = d.normals.clone();
@@ -554,7 +703,10 @@ fn build_mesh(d: &GeometryData) -> TriangleMesh {
             }
             GeometryKind::IndexedQuads => {
                 for q in 0..n / 4 {
-                    push_quad(&mut m.triangles, [v(4 * q), v(4 * q + 1), v(4 * q + 2), v(4 * q + 3)]);
+                    push_quad(
+                        &mut m.triangles,
+                        [v(4 * q), v(4 * q + 1), v(4 * q + 2), v(4 * q + 3)],
+                    );
                 }
             }
             GeometryKind::IndexedTriangleStrips(strips) => {
@@ -602,7 +754,10 @@ fn build_mesh(d: &GeometryData) -> TriangleMesh {
         }
         GeometryKind::Quads => {
             for q in 0..n / 4 {
-                push_quad(&mut m.triangles, [id(4 * q), id(4 * q + 1), id(4 * q + 2), id(4 * q + 3)]);
+                push_quad(
+                    &mut m.triangles,
+                    [id(4 * q), id(4 * q + 1), id(4 * q + 2), id(4 * q + 3)],
+                );
             }
         }
         GeometryKind::TriangleStrips(strips) => {

@@ -4,7 +4,7 @@
 //! so `tg.add_child(&shape)?` reads as it does in Java.
 
 use crate::error::{J3dError, Result};
-use crate::node::{caps, check_cap_state, node_handle, GroupData, GroupRole, Node, NodeKind};
+use crate::node::{GroupData, GroupRole, Node, NodeKind, caps, check_cap_state, node_handle};
 use crate::transform3d::Transform3D;
 use std::sync::Arc;
 
@@ -55,7 +55,10 @@ pub trait GroupNode: AsRef<Node> {
         let n = self.as_ref();
         n.check_cap(caps::ALLOW_CHILDREN_READ, "getChild")?;
         group_data(n, |g| g.children.get(index).cloned()).ok_or_else(|| {
-            J3dError::IndexOutOfBounds(format!("getChild({index}) on a group with {} children", n.children_unchecked().len()))
+            J3dError::IndexOutOfBounds(format!(
+                "getChild({index}) on a group with {} children",
+                n.children_unchecked().len()
+            ))
         })
     }
 
@@ -70,7 +73,9 @@ pub trait GroupNode: AsRef<Node> {
     fn index_of_child(&self, child: &impl AsRef<Node>) -> Result<Option<usize>> {
         let n = self.as_ref();
         n.check_cap(caps::ALLOW_CHILDREN_READ, "indexOfChild")?;
-        Ok(group_data(n, |g| g.children.iter().position(|c| c.ptr_eq(child.as_ref()))))
+        Ok(group_data(n, |g| {
+            g.children.iter().position(|c| c.ptr_eq(child.as_ref()))
+        }))
     }
 
     /// `getAllChildren()`.
@@ -85,16 +90,24 @@ fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &st
     {
         let c = child.0.state.read();
         if c.parent.is_some() || c.locale != 0 {
-            return Err(J3dError::MultipleParent(format!("{method}: child {child:?} already has a parent")));
+            return Err(J3dError::MultipleParent(format!(
+                "{method}: child {child:?} already has a parent"
+            )));
         }
-        if let NodeKind::Group(GroupData { role: GroupRole::Shared, .. }) = c.kind {
+        if let NodeKind::Group(GroupData {
+            role: GroupRole::Shared,
+            ..
+        }) = c.kind
+        {
             return Err(J3dError::IllegalArgument(format!(
                 "{method}: a SharedGroup cannot be a child; reach it through a Link"
             )));
         }
     }
     if group.is_descendant_of(child) {
-        return Err(J3dError::SceneGraphCycle(format!("{method}: {child:?} is the group itself or one of its ancestors")));
+        return Err(J3dError::SceneGraphCycle(format!(
+            "{method}: {child:?} is the group itself or one of its ancestors"
+        )));
     }
     let child_is_bg = child.is_branch_group();
     let live = {
@@ -108,10 +121,15 @@ fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &st
             check_cap_state(&g, group.0.class, caps::ALLOW_CHILDREN_EXTEND, method)?;
         }
         let live = g.live;
-        let NodeKind::Group(data) = &mut g.kind else { unreachable!("a group handle always holds a group") };
+        let NodeKind::Group(data) = &mut g.kind else {
+            unreachable!("a group handle always holds a group")
+        };
         let at = index.unwrap_or(data.children.len());
         if at > data.children.len() {
-            return Err(J3dError::IndexOutOfBounds(format!("{method}: index {at} > {} children", data.children.len())));
+            return Err(J3dError::IndexOutOfBounds(format!(
+                "{method}: index {at} > {} children",
+                data.children.len()
+            )));
         }
         data.children.insert(at, child.clone());
         live
@@ -130,13 +148,21 @@ fn remove_child_at(group: &Node, index: usize) -> Result<()> {
         if live {
             check_cap_state(&g, group.0.class, caps::ALLOW_CHILDREN_WRITE, "removeChild")?;
         }
-        let NodeKind::Group(data) = &mut g.kind else { unreachable!("a group handle always holds a group") };
+        let NodeKind::Group(data) = &mut g.kind else {
+            unreachable!("a group handle always holds a group")
+        };
         let Some(child) = data.children.get(index).cloned() else {
-            return Err(J3dError::IndexOutOfBounds(format!("removeChild({index}) on a group with {} children", data.children.len())));
+            return Err(J3dError::IndexOutOfBounds(format!(
+                "removeChild({index}) on a group with {} children",
+                data.children.len()
+            )));
         };
         if live {
             if !child.is_branch_group() {
-                return Err(J3dError::RestrictedAccess("removeChild: only a BranchGroup may be removed from a live or compiled group".into()));
+                return Err(J3dError::RestrictedAccess(
+                    "removeChild: only a BranchGroup may be removed from a live or compiled group"
+                        .into(),
+                ));
             }
             child.check_cap(caps::ALLOW_DETACH, "removeChild")?;
         }
@@ -163,13 +189,27 @@ impl Default for Group {
 impl Group {
     /// `new Group()`.
     pub fn new() -> Self {
-        Group(Node::create("Group", NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Plain }), GROUP_READ_CAPS))
+        Group(Node::create(
+            "Group",
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Plain,
+            }),
+            GROUP_READ_CAPS,
+        ))
     }
 
     /// A group node of another Java class name (used for utility classes that are Groups,
     /// such as `com.sun.j3d.utils.geometry.Primitive`).
     pub fn with_class_name(class: &'static str) -> Self {
-        Group(Node::create(class, NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Plain }), GROUP_READ_CAPS))
+        Group(Node::create(
+            class,
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Plain,
+            }),
+            GROUP_READ_CAPS,
+        ))
     }
 }
 
@@ -197,14 +237,23 @@ impl BranchGroup {
 
     /// `new BranchGroup()`.
     pub fn new() -> Self {
-        BranchGroup(Node::create("BranchGroup", NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Branch }), GROUP_READ_CAPS))
+        BranchGroup(Node::create(
+            "BranchGroup",
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Branch,
+            }),
+            GROUP_READ_CAPS,
+        ))
     }
 
     /// `compile()`: freezes the capability bits of the subgraph. RestrictedAccess if live;
     /// a second call does nothing.
     pub fn compile(&self) -> Result<()> {
         if self.is_live() {
-            return Err(J3dError::RestrictedAccess("Cannot compile a live BranchGroup".into()));
+            return Err(J3dError::RestrictedAccess(
+                "Cannot compile a live BranchGroup".into(),
+            ));
         }
         self.0.set_compiled_recursive();
         Ok(())
@@ -225,7 +274,9 @@ impl BranchGroup {
             return Ok(());
         }
         if let Some(parent) = self.0.parent() {
-            let idx = group_data(&parent, |g| g.children.iter().position(|c| c.ptr_eq(&self.0)));
+            let idx = group_data(&parent, |g| {
+                g.children.iter().position(|c| c.ptr_eq(&self.0))
+            });
             if let Some(i) = idx {
                 if parent.is_live() {
                     parent.check_cap(caps::ALLOW_CHILDREN_WRITE, "detach")?;
@@ -269,7 +320,10 @@ impl TransformGroup {
     fn from_transform_unchecked(t: Transform3D) -> Self {
         TransformGroup(Node::create(
             "TransformGroup",
-            NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Transform(t) }),
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Transform(t),
+            }),
             GROUP_READ_CAPS | (1 << Self::ALLOW_TRANSFORM_READ),
         ))
     }
@@ -284,8 +338,17 @@ impl TransformGroup {
     pub fn set_transform(&self, t: &Transform3D) -> Result<()> {
         t.validate_for_transform_group()?;
         let mut s = self.0.0.state.write();
-        check_cap_state(&s, "TransformGroup", Self::ALLOW_TRANSFORM_WRITE, "setTransform")?;
-        if let NodeKind::Group(GroupData { role: GroupRole::Transform(m), .. }) = &mut s.kind {
+        check_cap_state(
+            &s,
+            "TransformGroup",
+            Self::ALLOW_TRANSFORM_WRITE,
+            "setTransform",
+        )?;
+        if let NodeKind::Group(GroupData {
+            role: GroupRole::Transform(m),
+            ..
+        }) = &mut s.kind
+        {
             *m = *t;
         }
         Ok(())
@@ -293,14 +356,18 @@ impl TransformGroup {
 
     /// `getTransform(Transform3D t)`: a copy of the transform.
     pub fn get_transform(&self) -> Result<Transform3D> {
-        self.0.check_cap(Self::ALLOW_TRANSFORM_READ, "getTransform")?;
+        self.0
+            .check_cap(Self::ALLOW_TRANSFORM_READ, "getTransform")?;
         Ok(self.transform_unchecked())
     }
 
     /// The transform without a capability check (for renderers).
     pub fn transform_unchecked(&self) -> Transform3D {
         match &self.0.0.state.read().kind {
-            NodeKind::Group(GroupData { role: GroupRole::Transform(t), .. }) => *t,
+            NodeKind::Group(GroupData {
+                role: GroupRole::Transform(t),
+                ..
+            }) => *t,
             _ => Transform3D::new(),
         }
     }
@@ -337,7 +404,10 @@ impl Switch {
     pub fn with_which_child(which: i32) -> Self {
         Switch(Node::create(
             "Switch",
-            NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Switch(which) }),
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Switch(which),
+            }),
             GROUP_READ_CAPS | (1 << Self::ALLOW_SWITCH_READ),
         ))
     }
@@ -345,11 +415,17 @@ impl Switch {
     /// `setWhichChild(int)`: an index, CHILD_NONE or CHILD_ALL.
     pub fn set_which_child(&self, which: i32) -> Result<()> {
         if which < Self::CHILD_ALL {
-            return Err(J3dError::IllegalArgument(format!("Switch.setWhichChild({which}): not an index, CHILD_NONE or CHILD_ALL")));
+            return Err(J3dError::IllegalArgument(format!(
+                "Switch.setWhichChild({which}): not an index, CHILD_NONE or CHILD_ALL"
+            )));
         }
         let mut s = self.0.0.state.write();
         check_cap_state(&s, "Switch", Self::ALLOW_SWITCH_WRITE, "setWhichChild")?;
-        if let NodeKind::Group(GroupData { role: GroupRole::Switch(w), .. }) = &mut s.kind {
+        if let NodeKind::Group(GroupData {
+            role: GroupRole::Switch(w),
+            ..
+        }) = &mut s.kind
+        {
             *w = which;
         }
         Ok(())
@@ -358,7 +434,10 @@ impl Switch {
     /// `getWhichChild()`.
     pub fn get_which_child(&self) -> i32 {
         match &self.0.0.state.read().kind {
-            NodeKind::Group(GroupData { role: GroupRole::Switch(w), .. }) => *w,
+            NodeKind::Group(GroupData {
+                role: GroupRole::Switch(w),
+                ..
+            }) => *w,
             _ => Self::CHILD_NONE,
         }
     }
@@ -379,7 +458,14 @@ impl Default for SharedGroup {
 impl SharedGroup {
     /// `new SharedGroup()`.
     pub fn new() -> Self {
-        SharedGroup(Node::create("SharedGroup", NodeKind::Group(GroupData { children: Vec::new(), role: GroupRole::Shared }), GROUP_READ_CAPS))
+        SharedGroup(Node::create(
+            "SharedGroup",
+            NodeKind::Group(GroupData {
+                children: Vec::new(),
+                role: GroupRole::Shared,
+            }),
+            GROUP_READ_CAPS,
+        ))
     }
 
     /// `compile()`.
@@ -398,7 +484,11 @@ impl Link {
     /// `new Link(SharedGroup)`. SceneGraphCycle if the shared group is an ancestor of the
     /// place where the link is later added (checked when drawing).
     pub fn new(shared: &SharedGroup) -> Self {
-        Link(Node::create("Link", NodeKind::Link(Some(shared.0.clone())), 0))
+        Link(Node::create(
+            "Link",
+            NodeKind::Link(Some(shared.0.clone())),
+            0,
+        ))
     }
 
     /// `getSharedGroup()`.

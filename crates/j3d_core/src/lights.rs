@@ -9,7 +9,7 @@ use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
 use crate::component::check_color;
 use crate::error::{J3dError, Result};
-use crate::node::{check_cap_state, Node, NodeKind};
+use crate::node::{Node, NodeKind, check_cap_state};
 use crate::vecmath::{Color3f, Point3f, Vector3f};
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -86,7 +86,9 @@ fn check_finite3(v: Vector3f, what: &str) -> Result<Vector3f> {
     if v.is_finite() {
         Ok(v)
     } else {
-        Err(J3dError::IllegalArgument(format!("{what} must be finite, got {v:?}")))
+        Err(J3dError::IllegalArgument(format!(
+            "{what} must be finite, got {v:?}"
+        )))
     }
 }
 
@@ -119,9 +121,22 @@ impl Light {
     /// `ALLOW_SCOPE_WRITE`.
     pub const ALLOW_SCOPE_WRITE: u32 = 29;
 
-    pub(crate) fn create(class: &'static str, on: bool, color: Color3f, kind: LightKind) -> Result<Light> {
+    pub(crate) fn create(
+        class: &'static str,
+        on: bool,
+        color: Color3f,
+        kind: LightKind,
+    ) -> Result<Light> {
         let color = check_color(color, "light colour")?;
-        let read = (1 << 12) | (1 << 14) | (1 << 16) | (1 << 18) | (1 << 20) | (1 << 23) | (1 << 25) | (1 << 27) | (1 << 28);
+        let read = (1 << 12)
+            | (1 << 14)
+            | (1 << 16)
+            | (1 << 18)
+            | (1 << 20)
+            | (1 << 23)
+            | (1 << 25)
+            | (1 << 27)
+            | (1 << 28);
         Ok(Light(Node::create(
             class,
             NodeKind::Light(LightData {
@@ -146,7 +161,12 @@ impl Light {
         }
     }
 
-    pub(crate) fn update(&self, bit: u32, method: &str, f: impl FnOnce(&mut LightValues) -> Result<()>) -> Result<()> {
+    pub(crate) fn update(
+        &self,
+        bit: u32,
+        method: &str,
+        f: impl FnOnce(&mut LightValues) -> Result<()>,
+    ) -> Result<()> {
         let mut s = self.0.0.state.write();
         check_cap_state(&s, self.0.0.class, bit, method)?;
         match &mut s.kind {
@@ -188,25 +208,34 @@ impl Light {
     /// light reaches. `None` reaches nothing.
     pub fn set_influencing_bounds(&self, b: impl Into<Option<Bounds>>) -> Result<()> {
         let b = b.into();
-        self.update(Self::ALLOW_INFLUENCING_BOUNDS_WRITE, "setInfluencingBounds", |v| {
-            v.influencing_bounds = b;
-            Ok(())
-        })
+        self.update(
+            Self::ALLOW_INFLUENCING_BOUNDS_WRITE,
+            "setInfluencingBounds",
+            |v| {
+                v.influencing_bounds = b;
+                Ok(())
+            },
+        )
     }
 
     /// `getInfluencingBounds()`.
     pub fn get_influencing_bounds(&self) -> Result<Option<Bounds>> {
-        self.0.check_cap(Self::ALLOW_INFLUENCING_BOUNDS_READ, "getInfluencingBounds")?;
+        self.0
+            .check_cap(Self::ALLOW_INFLUENCING_BOUNDS_READ, "getInfluencingBounds")?;
         Ok(self.values().influencing_bounds)
     }
 
     /// `setInfluencingBoundingLeaf(BoundingLeaf)`: overrides the bounds while set.
     pub fn set_influencing_bounding_leaf(&self, leaf: Option<&BoundingLeaf>) -> Result<()> {
         let leaf = leaf.cloned();
-        self.update(Self::ALLOW_INFLUENCING_BOUNDS_WRITE, "setInfluencingBoundingLeaf", |v| {
-            v.influencing_bounding_leaf = leaf;
-            Ok(())
-        })
+        self.update(
+            Self::ALLOW_INFLUENCING_BOUNDS_WRITE,
+            "setInfluencingBoundingLeaf",
+            |v| {
+                v.influencing_bounding_leaf = leaf;
+                Ok(())
+            },
+        )
     }
 
     /// `addScope(Group)`: limits the light to shapes under the scoped groups.
@@ -236,7 +265,6 @@ impl Light {
         self.values().kind
     }
 }
-
 
 macro_rules! light_handle {
     ($(#[$m:meta])* $name:ident) => {
@@ -281,7 +309,12 @@ impl AmbientLight {
 
     /// `new AmbientLight(boolean lightOn, Color3f)`.
     pub fn with_state(on: bool, color: Color3f) -> Result<Self> {
-        Ok(AmbientLight(Light::create("AmbientLight", on, color, LightKind::Ambient)?))
+        Ok(AmbientLight(Light::create(
+            "AmbientLight",
+            on,
+            color,
+            LightKind::Ambient,
+        )?))
     }
 }
 
@@ -314,7 +347,12 @@ impl DirectionalLight {
     /// `new DirectionalLight(boolean lightOn, Color3f color, Vector3f direction)`.
     pub fn with_state(on: bool, color: Color3f, direction: Vector3f) -> Result<Self> {
         let direction = check_finite3(direction, "light direction")?;
-        Ok(DirectionalLight(Light::create("DirectionalLight", on, color, LightKind::Directional { direction })?))
+        Ok(DirectionalLight(Light::create(
+            "DirectionalLight",
+            on,
+            color,
+            LightKind::Directional { direction },
+        )?))
     }
 
     /// `setDirection(Vector3f)`.
@@ -343,7 +381,9 @@ light_handle!(
 fn check_attenuation(a: Point3f) -> Result<Point3f> {
     let a = check_finite3(a, "attenuation")?;
     if a.min_element() < 0.0 {
-        return Err(J3dError::IllegalArgument(format!("attenuation coefficients must not be negative, got {a:?}")));
+        return Err(J3dError::IllegalArgument(format!(
+            "attenuation coefficients must not be negative, got {a:?}"
+        )));
     }
     Ok(a)
 }
@@ -356,21 +396,32 @@ impl PointLight {
 
     /// `new PointLight()`: white, at the origin, attenuation (1, 0, 0).
     pub fn new() -> Self {
-        Self::with_position(Color3f::ONE, Point3f::ZERO, Point3f::new(1.0, 0.0, 0.0)).expect("valid defaults")
+        Self::with_position(Color3f::ONE, Point3f::ZERO, Point3f::new(1.0, 0.0, 0.0))
+            .expect("valid defaults")
     }
 
     /// `new PointLight(Color3f color, Point3f position, Point3f attenuation)`.
     pub fn with_position(color: Color3f, position: Point3f, attenuation: Point3f) -> Result<Self> {
         let position = check_finite3(position, "light position")?;
         let attenuation = check_attenuation(attenuation)?;
-        Ok(PointLight(Light::create("PointLight", true, color, LightKind::Point { position, attenuation })?))
+        Ok(PointLight(Light::create(
+            "PointLight",
+            true,
+            color,
+            LightKind::Point {
+                position,
+                attenuation,
+            },
+        )?))
     }
 
     /// `setPosition(Point3f)`.
     pub fn set_position(&self, p: Point3f) -> Result<()> {
         let p = check_finite3(p, "light position")?;
         self.update(Self::ALLOW_POSITION_WRITE, "setPosition", |v| {
-            if let LightKind::Point { position, .. } | LightKind::Spot { position, .. } = &mut v.kind {
+            if let LightKind::Point { position, .. } | LightKind::Spot { position, .. } =
+                &mut v.kind
+            {
                 *position = p;
             }
             Ok(())
@@ -381,7 +432,9 @@ impl PointLight {
     pub fn set_attenuation(&self, a: Point3f) -> Result<()> {
         let a = check_attenuation(a)?;
         self.update(Self::ALLOW_ATTENUATION_WRITE, "setAttenuation", |v| {
-            if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } = &mut v.kind {
+            if let LightKind::Point { attenuation, .. } | LightKind::Spot { attenuation, .. } =
+                &mut v.kind
+            {
                 *attenuation = a;
             }
             Ok(())
@@ -412,8 +465,15 @@ impl SpotLight {
 
     /// `new SpotLight()`: white, at the origin, pointing along −Z, spread π, concentration 0.
     pub fn new() -> Self {
-        Self::with_cone(Color3f::ONE, Point3f::ZERO, Point3f::new(1.0, 0.0, 0.0), Vector3f::new(0.0, 0.0, -1.0), PI, 0.0)
-            .expect("valid defaults")
+        Self::with_cone(
+            Color3f::ONE,
+            Point3f::ZERO,
+            Point3f::new(1.0, 0.0, 0.0),
+            Vector3f::new(0.0, 0.0, -1.0),
+            PI,
+            0.0,
+        )
+        .expect("valid defaults")
     }
 
     /// `new SpotLight(color, position, attenuation, direction, spreadAngle, concentration)`.
@@ -453,7 +513,9 @@ impl SpotLight {
     /// `setSpreadAngle(float)`, clamped as in the constructor.
     pub fn set_spread_angle(&self, a: f32) -> Result<()> {
         if !a.is_finite() {
-            return Err(J3dError::IllegalArgument(format!("spread angle must be finite, got {a}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "spread angle must be finite, got {a}"
+            )));
         }
         self.update(Self::ALLOW_SPREAD_ANGLE_WRITE, "setSpreadAngle", |v| {
             if let LightKind::Spot { spread_angle, .. } = &mut v.kind {
@@ -466,7 +528,9 @@ impl SpotLight {
     /// `setConcentration(float)`, clamped to [0, 128].
     pub fn set_concentration(&self, c: f32) -> Result<()> {
         if !c.is_finite() {
-            return Err(J3dError::IllegalArgument(format!("concentration must be finite, got {c}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "concentration must be finite, got {c}"
+            )));
         }
         self.update(Self::ALLOW_CONCENTRATION_WRITE, "setConcentration", |v| {
             if let LightKind::Spot { concentration, .. } = &mut v.kind {

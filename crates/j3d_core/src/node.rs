@@ -11,7 +11,7 @@ use crate::appearance::Appearance;
 use crate::behavior::BehaviorData;
 use crate::bounds::Bounds;
 use crate::error::{J3dError, Result};
-use crate::geometry::{mark_geometry, GeometryArray};
+use crate::geometry::{GeometryArray, mark_geometry};
 use crate::lights::LightData;
 use crate::transform3d::Transform3D;
 use crate::vecmath::Color3f;
@@ -39,7 +39,8 @@ pub mod caps {
     pub const ALLOW_PARENT_READ: u32 = 46;
 }
 
-pub(crate) const NODE_READ_CAPS: u64 = (1 << 3) | (1 << 5) | (1 << 7) | (1 << 9) | (1 << 11) | (1 << 46) | (1 << 47);
+pub(crate) const NODE_READ_CAPS: u64 =
+    (1 << 3) | (1 << 5) | (1 << 7) | (1 << 9) | (1 << 11) | (1 << 46) | (1 << 47);
 
 /// The role of a group node.
 #[derive(Clone, Debug)]
@@ -171,10 +172,14 @@ impl Node {
     fn change_capability(&self, bit: u32, on: bool) -> Result<()> {
         let mut s = self.0.state.write();
         if s.live || s.compiled {
-            return Err(J3dError::RestrictedAccess("Cannot modify capability bits on a live or compiled object".into()));
+            return Err(J3dError::RestrictedAccess(
+                "Cannot modify capability bits on a live or compiled object".into(),
+            ));
         }
         if bit >= 64 {
-            return Err(J3dError::IllegalArgument(format!("capability bit {bit} is not in 0..63")));
+            return Err(J3dError::IllegalArgument(format!(
+                "capability bit {bit} is not in 0..63"
+            )));
         }
         if on {
             s.caps |= 1 << bit;
@@ -216,7 +221,13 @@ impl Node {
     }
 
     pub(crate) fn parent(&self) -> Option<Node> {
-        self.0.state.read().parent.as_ref().and_then(|w| w.upgrade()).map(Node)
+        self.0
+            .state
+            .read()
+            .parent
+            .as_ref()
+            .and_then(|w| w.upgrade())
+            .map(Node)
     }
 
     /// Checks `bit` when the node is live or compiled (CapabilityNotSet otherwise).
@@ -233,13 +244,19 @@ impl Node {
         let mut cur = self.parent();
         let mut guard = 0;
         while let Some(n) = cur {
-            if let NodeKind::Group(GroupData { role: GroupRole::Transform(t), .. }) = &n.0.state.read().kind {
+            if let NodeKind::Group(GroupData {
+                role: GroupRole::Transform(t),
+                ..
+            }) = &n.0.state.read().kind
+            {
                 m = *t * m;
             }
             cur = n.parent();
             guard += 1;
             if guard > 100_000 {
-                return Err(J3dError::SceneGraphCycle("the parent chain does not end".into()));
+                return Err(J3dError::SceneGraphCycle(
+                    "the parent chain does not end".into(),
+                ));
             }
         }
         Ok(m)
@@ -258,7 +275,13 @@ impl Node {
     }
 
     pub(crate) fn is_branch_group(&self) -> bool {
-        matches!(&self.0.state.read().kind, NodeKind::Group(GroupData { role: GroupRole::Branch, .. }))
+        matches!(
+            &self.0.state.read().kind,
+            NodeKind::Group(GroupData {
+                role: GroupRole::Branch,
+                ..
+            })
+        )
     }
 
     /// Marks this node and its whole subgraph (with the node components it uses) live or

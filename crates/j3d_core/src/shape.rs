@@ -4,7 +4,7 @@ use crate::appearance::Appearance;
 use crate::bounds::BoundingBox;
 use crate::error::Result;
 use crate::geometry::GeometryArray;
-use crate::node::{check_cap_state, node_handle, Node, NodeKind, ShapeData};
+use crate::node::{Node, NodeKind, ShapeData, check_cap_state, node_handle};
 
 node_handle!(
     /// `javax.media.j3d.Shape3D`.
@@ -31,7 +31,10 @@ impl Shape3D {
     pub fn new(geometry: Option<GeometryArray>, appearance: Option<Appearance>) -> Self {
         Shape3D(Node::create(
             "Shape3D",
-            NodeKind::Shape(ShapeData { geometries: geometry.into_iter().collect(), appearance }),
+            NodeKind::Shape(ShapeData {
+                geometries: geometry.into_iter().collect(),
+                appearance,
+            }),
             (1 << 12) | (1 << 14) | (1 << 16) | (1 << 18),
         ))
     }
@@ -68,12 +71,15 @@ impl Shape3D {
 
     /// `setAppearance(Appearance)`.
     pub fn set_appearance(&self, app: Option<Appearance>) -> Result<()> {
-        self.update(Self::ALLOW_APPEARANCE_WRITE, "setAppearance", |s| s.appearance = app)
+        self.update(Self::ALLOW_APPEARANCE_WRITE, "setAppearance", |s| {
+            s.appearance = app
+        })
     }
 
     /// `getAppearance()`.
     pub fn get_appearance(&self) -> Result<Option<Appearance>> {
-        self.0.check_cap(Self::ALLOW_APPEARANCE_READ, "getAppearance")?;
+        self.0
+            .check_cap(Self::ALLOW_APPEARANCE_READ, "getAppearance")?;
         Ok(self.appearance_unchecked())
     }
 
@@ -84,12 +90,16 @@ impl Shape3D {
 
     /// `setGeometry(Geometry)`: replaces the geometry list by this one geometry.
     pub fn set_geometry(&self, g: Option<GeometryArray>) -> Result<()> {
-        self.update(Self::ALLOW_GEOMETRY_WRITE, "setGeometry", |s| s.geometries = g.into_iter().collect())
+        self.update(Self::ALLOW_GEOMETRY_WRITE, "setGeometry", |s| {
+            s.geometries = g.into_iter().collect()
+        })
     }
 
     /// `addGeometry(Geometry)`.
     pub fn add_geometry(&self, g: GeometryArray) -> Result<()> {
-        self.update(Self::ALLOW_GEOMETRY_WRITE, "addGeometry", |s| s.geometries.push(g))
+        self.update(Self::ALLOW_GEOMETRY_WRITE, "addGeometry", |s| {
+            s.geometries.push(g)
+        })
     }
 
     /// `getGeometry()`: the first geometry.

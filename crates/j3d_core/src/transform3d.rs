@@ -166,7 +166,8 @@ impl Transform3D {
 
     /// `setEuler(Vector3d)`: the whole matrix becomes `Rz(z)·Ry(y)·Rx(x)`.
     pub fn set_euler(&mut self, e: DVec3) {
-        self.m = DMat4::from_rotation_z(e.z) * DMat4::from_rotation_y(e.y) * DMat4::from_rotation_x(e.x);
+        self.m =
+            DMat4::from_rotation_z(e.z) * DMat4::from_rotation_y(e.y) * DMat4::from_rotation_x(e.x);
     }
 
     /// `mul(t1)`: `this = this · t1` (t1 acts on points first).
@@ -201,7 +202,9 @@ impl Transform3D {
                 "Transform3D has determinant {det} and cannot be inverted"
             )));
         }
-        Ok(Self { m: self.m.inverse() })
+        Ok(Self {
+            m: self.m.inverse(),
+        })
     }
 
     /// `lookAt(eye, center, up)`: a **view** matrix (world to eye). Invert it before putting

@@ -4,8 +4,8 @@ use crate::error::{J3dError, Result};
 use crate::groups::BranchGroup;
 use crate::node::Node;
 use parking_lot::RwLock;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 static NEXT_LOCALE_ID: AtomicUsize = AtomicUsize::new(1);
 
@@ -37,7 +37,10 @@ pub struct Locale {
 impl Locale {
     /// `new Locale(VirtualUniverse)`.
     pub fn new(universe: &VirtualUniverse) -> Self {
-        let l = Locale { id: NEXT_LOCALE_ID.fetch_add(1, Ordering::Relaxed), branches: Arc::default() };
+        let l = Locale {
+            id: NEXT_LOCALE_ID.fetch_add(1, Ordering::Relaxed),
+            branches: Arc::default(),
+        };
         universe.locales.write().push(l.clone());
         l
     }
@@ -47,7 +50,9 @@ impl Locale {
         {
             let mut s = bg.0.0.state.write();
             if s.parent.is_some() || s.locale != 0 || s.live {
-                return Err(J3dError::MultipleParent("addBranchGraph: the BranchGroup already has a parent or is live".into()));
+                return Err(J3dError::MultipleParent(
+                    "addBranchGraph: the BranchGroup already has a parent or is live".into(),
+                ));
             }
             s.locale = self.id;
         }
@@ -59,7 +64,9 @@ impl Locale {
     /// `removeBranchGraph(BranchGroup)`: needs ALLOW_DETACH (checked even when not live).
     pub fn remove_branch_graph(&self, bg: &BranchGroup) -> Result<()> {
         if !bg.get_capability(BranchGroup::ALLOW_DETACH) {
-            return Err(J3dError::CapabilityNotSet("Locale.removeBranchGraph: the BranchGroup lacks ALLOW_DETACH".into()));
+            return Err(J3dError::CapabilityNotSet(
+                "Locale.removeBranchGraph: the BranchGroup lacks ALLOW_DETACH".into(),
+            ));
         }
         bg.detach()
     }
@@ -78,6 +85,9 @@ impl Locale {
 
     /// The root nodes of the live graphs, for renderers and schedulers.
     pub fn roots(&self) -> Vec<Node> {
-        self.get_all_branch_graphs().into_iter().map(|b| b.0).collect()
+        self.get_all_branch_graphs()
+            .into_iter()
+            .map(|b| b.0)
+            .collect()
     }
 }

@@ -7,7 +7,7 @@
 //! that puts the near plane 0.692 and the far plane 69.2 units from the eye.
 
 use crate::error::{J3dError, Result};
-use crate::node::{node_handle, Node, NodeKind};
+use crate::node::{Node, NodeKind, node_handle};
 use parking_lot::RwLock;
 use std::sync::Arc;
 
@@ -24,7 +24,11 @@ pub struct Screen3D {
 
 impl Default for Screen3D {
     fn default() -> Self {
-        Self { width_px: 1024, height_px: 768, dpi: 90.0 }
+        Self {
+            width_px: 1024,
+            height_px: 768,
+            dpi: 90.0,
+        }
     }
 }
 
@@ -131,7 +135,9 @@ impl View {
     /// `setProjectionPolicy(int)`.
     pub fn set_projection_policy(&self, p: i32) -> Result<()> {
         if p != Self::PARALLEL_PROJECTION && p != Self::PERSPECTIVE_PROJECTION {
-            return Err(J3dError::IllegalArgument(format!("projection policy {p} is neither PARALLEL_PROJECTION nor PERSPECTIVE_PROJECTION")));
+            return Err(J3dError::IllegalArgument(format!(
+                "projection policy {p} is neither PARALLEL_PROJECTION nor PERSPECTIVE_PROJECTION"
+            )));
         }
         self.set(|v| v.projection_policy = p);
         Ok(())
@@ -140,7 +146,9 @@ impl View {
     /// `setFieldOfView(double)`: the horizontal field of view, in (0, π).
     pub fn set_field_of_view(&self, fov: f64) -> Result<()> {
         if !(fov > 0.0 && fov < std::f64::consts::PI) {
-            return Err(J3dError::IllegalArgument(format!("field of view {fov} is not in (0, π)")));
+            return Err(J3dError::IllegalArgument(format!(
+                "field of view {fov} is not in (0, π)"
+            )));
         }
         self.set(|v| v.field_of_view = fov);
         Ok(())
@@ -149,7 +157,9 @@ impl View {
     /// `setFrontClipDistance(double)`: must be positive and finite.
     pub fn set_front_clip_distance(&self, d: f64) -> Result<()> {
         if !(d > 0.0 && d.is_finite()) {
-            return Err(J3dError::IllegalArgument(format!("front clip distance {d} must be positive")));
+            return Err(J3dError::IllegalArgument(format!(
+                "front clip distance {d} must be positive"
+            )));
         }
         self.set(|v| v.front_clip_distance = d);
         Ok(())
@@ -158,7 +168,9 @@ impl View {
     /// `setBackClipDistance(double)`: must be positive and finite.
     pub fn set_back_clip_distance(&self, d: f64) -> Result<()> {
         if !(d > 0.0 && d.is_finite()) {
-            return Err(J3dError::IllegalArgument(format!("back clip distance {d} must be positive")));
+            return Err(J3dError::IllegalArgument(format!(
+                "back clip distance {d} must be positive"
+            )));
         }
         self.set(|v| v.back_clip_distance = d);
         Ok(())
@@ -182,7 +194,9 @@ impl View {
         if p == Self::PHYSICAL_EYE || p == Self::VIRTUAL_EYE {
             Ok(())
         } else {
-            Err(J3dError::IllegalArgument(format!("clip policy {p}: only PHYSICAL_EYE and VIRTUAL_EYE are supported")))
+            Err(J3dError::IllegalArgument(format!(
+                "clip policy {p}: only PHYSICAL_EYE and VIRTUAL_EYE are supported"
+            )))
         }
     }
 
@@ -194,7 +208,9 @@ impl View {
     /// `setTransparencySortingPolicy(int)`.
     pub fn set_transparency_sorting_policy(&self, p: i32) -> Result<()> {
         if p != Self::TRANSPARENCY_SORT_NONE && p != Self::TRANSPARENCY_SORT_GEOMETRY {
-            return Err(J3dError::IllegalArgument(format!("transparency sorting policy {p} is not NONE or GEOMETRY")));
+            return Err(J3dError::IllegalArgument(format!(
+                "transparency sorting policy {p} is not NONE or GEOMETRY"
+            )));
         }
         self.set(|v| v.transparency_sorting_policy = p);
         Ok(())
@@ -208,7 +224,9 @@ impl View {
     /// The screen used for PHYSICAL_EYE clip distances (default: 1024 × 768 pixels at 90 dpi).
     pub fn set_screen(&self, screen: Screen3D) -> Result<()> {
         if screen.width_px == 0 || !(screen.dpi > 0.0 && screen.dpi.is_finite()) {
-            return Err(J3dError::IllegalArgument(format!("screen {screen:?} needs a positive width and dpi")));
+            return Err(J3dError::IllegalArgument(format!(
+                "screen {screen:?} needs a positive width and dpi"
+            )));
         }
         self.set(|v| v.screen = screen);
         Ok(())
@@ -229,14 +247,22 @@ impl View {
     pub fn frustum(&self, width: u32, height: u32, vp_scale: f64) -> Frustum {
         let v = self.values();
         let to_vworld = |d: f64, policy: i32| {
-            let d = if policy == Self::PHYSICAL_EYE { d * 2.0 / v.screen.physical_width() } else { d };
+            let d = if policy == Self::PHYSICAL_EYE {
+                d * 2.0 / v.screen.physical_width()
+            } else {
+                d
+            };
             d * vp_scale
         };
         let aspect = height.max(1) as f64 / width.max(1) as f64;
         let parallel = v.projection_policy == Self::PARALLEL_PROJECTION;
         // The parallel view volume spans the perspective view's extent at the image plate
         // (x in [-1, 1] for the nominal viewing transform): Java 3D's RELATIVE_TO_FIELD_OF_VIEW.
-        let half_width = if parallel { vp_scale } else { (v.field_of_view / 2.0).tan() };
+        let half_width = if parallel {
+            vp_scale
+        } else {
+            (v.field_of_view / 2.0).tan()
+        };
         Frustum {
             parallel,
             half_width,

@@ -48,21 +48,73 @@ pub struct Lecture {
 
 macro_rules! lecture {
     ($id:literal, $java:literal, $title:literal, $topic:ident, $anim:literal, $build:path) => {
-        Lecture { id: $id, java_name: $java, title: $title, topic: Topic::$topic, animated: $anim, window: (700, 700), build: $build }
+        Lecture {
+            id: $id,
+            java_name: $java,
+            title: $title,
+            topic: Topic::$topic,
+            animated: $anim,
+            window: (700, 700),
+            build: $build,
+        }
     };
 }
 
 /// Every ported example, in the order of the lecture.
 pub const LECTURES: &[Lecture] = &[
-    lecture!("lighting_example", "LightingExample", "Various illumination effects", Lighting, false, lighting::lighting_example),
-    lecture!("lighting_example2", "LightingExample2", "Unrealistic illumination effects", Lighting, true, lighting::lighting_example2),
-    lecture!("moving_light", "MovingLight", "A moving light source", Lighting, true, lighting::moving_light),
-    lecture!("moving_spot_light", "MovingSpotLight", "A moving light spotlight", Lighting, true, lighting::moving_spot_light),
-    lecture!("shading_example", "ShadingExample", "Sphere rendered with constant shading in different tesselations", Shading, false, shading::shading_example),
-    lecture!("tesselation_resolution", "TesselationResolution", "Sphere with different tesselations", Shading, false, shading::tesselation_resolution),
+    lecture!(
+        "lighting_example",
+        "LightingExample",
+        "Various illumination effects",
+        Lighting,
+        false,
+        lighting::lighting_example
+    ),
+    lecture!(
+        "lighting_example2",
+        "LightingExample2",
+        "Unrealistic illumination effects",
+        Lighting,
+        true,
+        lighting::lighting_example2
+    ),
+    lecture!(
+        "moving_light",
+        "MovingLight",
+        "A moving light source",
+        Lighting,
+        true,
+        lighting::moving_light
+    ),
+    lecture!(
+        "moving_spot_light",
+        "MovingSpotLight",
+        "A moving light spotlight",
+        Lighting,
+        true,
+        lighting::moving_spot_light
+    ),
+    lecture!(
+        "shading_example",
+        "ShadingExample",
+        "Sphere rendered with constant shading in different tesselations",
+        Shading,
+        false,
+        shading::shading_example
+    ),
+    lecture!(
+        "tesselation_resolution",
+        "TesselationResolution",
+        "Sphere with different tesselations",
+        Shading,
+        false,
+        shading::tesselation_resolution
+    ),
 ];
 
 /// The example with this id (snake_case) or Java class name.
 pub fn find(name: &str) -> Option<&'static Lecture> {
-    LECTURES.iter().find(|l| l.id == name || l.java_name == name)
+    LECTURES
+        .iter()
+        .find(|l| l.id == name || l.java_name == name)
 }

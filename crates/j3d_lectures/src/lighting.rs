@@ -27,12 +27,34 @@ fn lighting_scene(box_app: Appearance, sphere_app: Appearance) -> Result<BranchG
 /// highlights, one each from a directional, a point and a spot light.
 pub fn lighting_example() -> Result<SimpleUniverse> {
     let scene = lighting_scene(
-        app(c(0.8, 0.0, 0.0), BLACK, c(0.8, 0.0, 0.0), c(1.0, 0.0, 0.0), 10.0)?,
-        app(c(0.2, 0.2, 0.0), BLACK, c(0.4, 0.4, 0.0), c(0.8, 0.8, 0.0), 120.0)?,
+        app(
+            c(0.8, 0.0, 0.0),
+            BLACK,
+            c(0.8, 0.0, 0.0),
+            c(1.0, 0.0, 0.0),
+            10.0,
+        )?,
+        app(
+            c(0.2, 0.2, 0.0),
+            BLACK,
+            c(0.4, 0.4, 0.0),
+            c(0.8, 0.8, 0.0),
+            120.0,
+        )?,
     )?;
     let bg_light = BranchGroup::new();
-    bg_light.add_child(&directional(c(0.8, 0.8, 0.8), 0.0, 4.0, -1.0, bounds_max())?)?;
-    let pl = PointLight::with_position(c(0.3, 0.3, 0.3), Point3f::new(1.0, 1.0, 1.0), Point3f::new(0.2, 0.01, 0.01))?;
+    bg_light.add_child(&directional(
+        c(0.8, 0.8, 0.8),
+        0.0,
+        4.0,
+        -1.0,
+        bounds_max(),
+    )?)?;
+    let pl = PointLight::with_position(
+        c(0.3, 0.3, 0.3),
+        Point3f::new(1.0, 1.0, 1.0),
+        Point3f::new(0.2, 0.01, 0.01),
+    )?;
     pl.set_influencing_bounds(bounds_max())?;
     bg_light.add_child(&pl)?;
     let sl = SpotLight::with_cone(
@@ -57,7 +79,13 @@ fn rotating_light_rig() -> Result<BranchGroup> {
     tfm_light.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)?;
     tfm_light.add_child(&directional(WHITE, 0.0, 0.0, -1.0, bounds_max())?)?;
     let alpha = Alpha::with_loop(-1, 4000)?;
-    let rot = RotationInterpolator::with_axis(&alpha, &tfm_light, &Transform3D::new(), 0.0, (PI * 2.0) as f32);
+    let rot = RotationInterpolator::with_axis(
+        &alpha,
+        &tfm_light,
+        &Transform3D::new(),
+        0.0,
+        (PI * 2.0) as f32,
+    );
     rot.set_scheduling_bounds(bounds_max())?;
     tfm_light.add_child(&rot)?;
     bg_light.add_child(&tfm_light)?;
@@ -68,15 +96,33 @@ fn rotating_light_rig() -> Result<BranchGroup> {
 /// §3.2 "Unrealistic illumination effects": materials whose four colours all differ.
 pub fn lighting_example2() -> Result<SimpleUniverse> {
     let scene = lighting_scene(
-        app(c(1.0, 0.0, 0.0), BLACK, c(0.0, 1.0, 0.0), c(0.0, 0.0, 1.0), 10.0)?,
-        app(c(1.0, 0.0, 0.0), c(0.3, 0.0, 0.0), c(0.0, 1.0, 0.0), c(0.0, 0.0, 1.0), 20.0)?,
+        app(
+            c(1.0, 0.0, 0.0),
+            BLACK,
+            c(0.0, 1.0, 0.0),
+            c(0.0, 0.0, 1.0),
+            10.0,
+        )?,
+        app(
+            c(1.0, 0.0, 0.0),
+            c(0.3, 0.0, 0.0),
+            c(0.0, 1.0, 0.0),
+            c(0.0, 0.0, 1.0),
+            20.0,
+        )?,
     )?;
     standard_universe(&scene, &rotating_light_rig()?)
 }
 
 /// The scene of MovingLight and MovingSpotLight: a cyan sphere and cube.
 fn moving_light_scene() -> Result<BranchGroup> {
-    let shaded = app(c(0.0, 0.4, 0.4), BLACK, c(0.0, 0.7, 0.7), c(0.0, 0.5, 0.5), 20.0)?;
+    let shaded = app(
+        c(0.0, 0.4, 0.4),
+        BLACK,
+        c(0.0, 0.7, 0.7),
+        c(0.0, 0.5, 0.5),
+        20.0,
+    )?;
     let r = 0.3f32;
     let box_hl = 0.7f32 * r;
     let shift = 3.0f32 * r;
@@ -113,7 +159,13 @@ pub fn moving_spot_light() -> Result<SimpleUniverse> {
     sl.set_influencing_bounds(bounds_max())?;
     tfm_light.add_child(&sl)?;
     let alpha = Alpha::with_loop(-1, 4000)?;
-    let rot = RotationInterpolator::with_axis(&alpha, &tfm_light, &Transform3D::new(), 0.0, (PI * 2.0) as f32);
+    let rot = RotationInterpolator::with_axis(
+        &alpha,
+        &tfm_light,
+        &Transform3D::new(),
+        0.0,
+        (PI * 2.0) as f32,
+    );
     rot.set_scheduling_bounds(bounds_max())?;
     tfm_light.add_child(&rot)?;
     bg_light.add_child(&tfm_light)?;

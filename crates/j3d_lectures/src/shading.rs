@@ -7,7 +7,13 @@ use j3d_utils::geometry::{Primitive, Sphere};
 use j3d_utils::universe::SimpleUniverse;
 
 fn spheres(flat: bool) -> Result<SimpleUniverse> {
-    let ap = app(c(0.2, 0.2, 0.2), BLACK, c(0.6, 0.6, 0.6), c(0.5, 0.5, 0.5), 20.0)?;
+    let ap = app(
+        c(0.2, 0.2, 0.2),
+        BLACK,
+        c(0.6, 0.6, 0.6),
+        c(0.5, 0.5, 0.5),
+        20.0,
+    )?;
     if flat {
         let ca = ColoringAttributes::new();
         ca.set_shade_model(ColoringAttributes::SHADE_FLAT)?;
@@ -21,7 +27,10 @@ fn spheres(flat: bool) -> Result<SimpleUniverse> {
         // 4 + i³ divisions: 4, 5, 12, 31, 68, which Java 3D rounds up to 4, 8, 12, 32, 68.
         let div = 4 + i * i * i;
         let s = Sphere::with_divisions(r, Primitive::GENERATE_NORMALS, div, Some(ap.clone()))?;
-        the_scene.add_child(&tg(&translation(-0.95 + r + shift * i as f32, 0.0, 0.0), &[&s])?)?;
+        the_scene.add_child(&tg(
+            &translation(-0.95 + r + shift * i as f32, 0.0, 0.0),
+            &[&s],
+        )?)?;
     }
     the_scene.add_child(&background(WHITE, bounds(1000.0))?)?;
     let bg_light = BranchGroup::new();

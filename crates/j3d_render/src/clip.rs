@@ -19,8 +19,10 @@ const RIGHT: u8 = 8;
 const BOTTOM: u8 = 16;
 const TOP: u8 = 32;
 
-/// The planes a clip-space position lies outside of, one bit each.
+/// The planes a clip-space position lies outside of, one bit each. The tests are written
+/// as "not inside" so that a NaN coordinate counts as outside every plane.
 #[inline]
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
 pub fn outcode(c: Vec4) -> u8 {
     let g = GUARD_BAND * c.w;
     let mut code = 0;
@@ -76,7 +78,12 @@ pub struct ClipScratch {
 
 /// Clips triangle `idx` against every plane in `planes`; returns the polygon (possibly empty)
 /// in the same winding.
-pub fn clip_triangle<'a>(s: &'a mut ClipScratch, verts: &[Vertex], idx: [usize; 3], planes: u8) -> &'a [PolyVertex] {
+pub fn clip_triangle<'a>(
+    s: &'a mut ClipScratch,
+    verts: &[Vertex],
+    idx: [usize; 3],
+    planes: u8,
+) -> &'a [PolyVertex] {
     let get = |p: &PolyVertex| match p {
         PolyVertex::Original(i) => verts[*i],
         PolyVertex::New(v) => *v,

@@ -33,10 +33,10 @@ use framebuffer::{Framebuffer, TILE, TILE_PIXELS};
 use image::RgbaImage;
 use j3d_core::{Locale, ShadeModel, View};
 use lighting::{LightingOptions, SpecularModel};
-use raster::{raster_tile, BinEntry, DrawState, RasterInput, TileTarget};
+use raster::{BinEntry, DrawState, RasterInput, TileTarget, raster_tile};
 use rayon::prelude::*;
 use snapshot::Snapshot;
-use vertex::{process_shape, ShapeBuffers};
+use vertex::{ShapeBuffers, process_shape};
 
 /// The largest canvas edge accepted.
 pub const MAX_CANVAS_EDGE: u32 = 16_384;
@@ -47,7 +47,9 @@ pub const MAX_CANVAS_PIXELS: u64 = 1 << 26;
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum RenderError {
     /// The canvas size is zero or too large.
-    #[error("canvas size {0}x{1} is not allowed: each side must be 1..={MAX_CANVAS_EDGE} and the area at most {MAX_CANVAS_PIXELS} pixels")]
+    #[error(
+        "canvas size {0}x{1} is not allowed: each side must be 1..={MAX_CANVAS_EDGE} and the area at most {MAX_CANVAS_PIXELS} pixels"
+    )]
     InvalidSize(u32, u32),
 }
 
@@ -98,7 +100,12 @@ pub struct Renderer {
 
 /// Checks a canvas size.
 pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
-    if width == 0 || height == 0 || width > MAX_CANVAS_EDGE || height > MAX_CANVAS_EDGE || width as u64 * height as u64 > MAX_CANVAS_PIXELS {
+    if width == 0
+        || height == 0
+        || width > MAX_CANVAS_EDGE
+        || height > MAX_CANVAS_EDGE
+        || width as u64 * height as u64 > MAX_CANVAS_PIXELS
+    {
         Err(RenderError::InvalidSize(width, height))
     } else {
         Ok(())
@@ -108,12 +115,22 @@ pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
 impl Renderer {
     /// A renderer with the given switches.
     pub fn new(options: RenderOptions) -> Self {
-        Renderer { options, ..Default::default() }
+        Renderer {
+            options,
+            ..Default::default()
+        }
     }
 
     /// Draws `locale`'s live graphs through `view` on a `width × height` canvas at animation
     /// time `time_ms` (milliseconds since the alphas started).
-    pub fn render(&mut self, locale: &Locale, view: &View, width: u32, height: u32, time_ms: f64) -> Result<Frame<'_>, RenderError> {
+    pub fn render(
+        &mut self,
+        locale: &Locale,
+        view: &View,
+        width: u32,
+        height: u32,
+        time_ms: f64,
+    ) -> Result<Frame<'_>, RenderError> {
         check_size(width, height)?;
         let snap = Snapshot::take(locale, view, width, height, time_ms);
         Ok(self.render_snapshot(&snap))
@@ -121,7 +138,11 @@ impl Renderer {
 
     /// The lighting switches the options and the camera give.
     pub fn lighting_options(&self, snap: &Snapshot) -> LightingOptions {
-        LightingOptions { specular: self.options.specular, clamp_attenuation: self.options.clamp_attenuation, local_viewer: snap.camera.local_viewer }
+        LightingOptions {
+            specular: self.options.specular,
+            clamp_attenuation: self.options.clamp_attenuation,
+            local_viewer: snap.camera.local_viewer,
+        }
     }
 
     /// Draws a snapshot.
@@ -130,14 +151,30 @@ impl Renderer {
         let lighting = self.lighting_options(snap);
         let shade_override = self.options.shade_override;
         if self.buffers.len() < snap.shapes.len() {
-            self.buffers.resize_with(snap.shapes.len(), ShapeBuffers::default);
+            self.buffers
+                .resize_with(snap.shapes.len(), ShapeBuffers::default);
         }
         let projection = snap.camera.projection;
-        self.buffers[..snap.shapes.len()].par_iter_mut().zip(snap.shapes.par_iter()).for_each(|(buf, shape)| {
-            process_shape(shape, &projection, width, height, &lighting, shade_override, buf);
-        });
+        self.buffers[..snap.shapes.len()]
+            .par_iter_mut()
+            .zip(snap.shapes.par_iter())
+            .for_each(|(buf, shape)| {
+                process_shape(
+                    shape,
+                    &projection,
+                    width,
+                    height,
+                    &lighting,
+                    shade_override,
+                    buf,
+                );
+            });
         self.states.clear();
-        self.states.extend(snap.shapes.iter().map(|s| DrawState::for_shape(s, shade_override)));
+        self.states.extend(
+            snap.shapes
+                .iter()
+                .map(|s| DrawState::for_shape(s, shade_override)),
+        );
 
         self.framebuffer.resize(width, height);
         let fb = &mut self.framebuffer;
@@ -153,21 +190,42 @@ impl Renderer {
             stats.triangles_drawn += buf.tris.len() as u64;
             for (ti, t) in buf.tris.iter().enumerate() {
                 let s = t.v.map(|i| buf.screen[i as usize]);
-                let (min_x, max_x) = (s[0].x.min(s[1].x).min(s[2].x), s[0].x.max(s[1].x).max(s[2].x));
-                let (min_y, max_y) = (s[0].y.min(s[1].y).min(s[2].y), s[0].y.max(s[1].y).max(s[2].y));
+                let (min_x, max_x) = (
+                    s[0].x.min(s[1].x).min(s[2].x),
+                    s[0].x.max(s[1].x).max(s[2].x),
+                );
+                let (min_y, max_y) = (
+                    s[0].y.min(s[1].y).min(s[2].y),
+                    s[0].y.max(s[1].y).max(s[2].y),
+                );
                 let tx0 = ((min_x - 0.5).floor().max(0.0) as usize / TILE).min(tiles_x);
                 let tx1 = (((max_x + 0.5).max(0.0) as usize) / TILE).min(tiles_x - 1);
                 let ty0 = ((min_y - 0.5).floor().max(0.0) as usize / TILE).min(tiles_y);
                 let ty1 = (((max_y + 0.5).max(0.0) as usize) / TILE).min(tiles_y - 1);
                 for ty in ty0..=ty1 {
                     for tx in tx0..=tx1 {
-                        self.bins[ty * tiles_x + tx].push(BinEntry { shape: si as u32, tri: ti as u32 });
+                        self.bins[ty * tiles_x + tx].push(BinEntry {
+                            shape: si as u32,
+                            tri: ti as u32,
+                        });
                     }
                 }
             }
         }
-        let clear = quantize::pack_rgba(snap.clear_color.x, snap.clear_color.y, snap.clear_color.z, 1.0);
-        let input = RasterInput { shapes: &snap.shapes, buffers, states: &self.states, width, height, lighting };
+        let clear = quantize::pack_rgba(
+            snap.clear_color.x,
+            snap.clear_color.y,
+            snap.clear_color.z,
+            1.0,
+        );
+        let input = RasterInput {
+            shapes: &snap.shapes,
+            buffers,
+            states: &self.states,
+            width,
+            height,
+            lighting,
+        };
         let bins = &self.bins;
         stats.fragments = fb
             .color
@@ -177,12 +235,21 @@ impl Renderer {
             .map(|(t, (color, depth))| {
                 color.fill(clear);
                 depth.fill(1.0);
-                let mut tile = TileTarget { x0: ((t % tiles_x) * TILE) as u32, y0: ((t / tiles_x) * TILE) as u32, color, depth };
+                let mut tile = TileTarget {
+                    x0: ((t % tiles_x) * TILE) as u32,
+                    y0: ((t / tiles_x) * TILE) as u32,
+                    color,
+                    depth,
+                };
                 let mut max_depth = 1.0;
                 raster_tile(&input, &[&bins[t]], &mut tile, &mut max_depth)
             })
             .sum();
         fb.write_image(&mut self.image);
-        Frame { image: &self.image, warnings: snap.warnings.clone(), stats }
+        Frame {
+            image: &self.image,
+            warnings: snap.warnings.clone(),
+            stats,
+        }
     }
 }

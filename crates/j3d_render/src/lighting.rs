@@ -130,7 +130,10 @@ pub struct Illumination {
 impl Illumination {
     /// Both parts clamped to [0, 1], as OpenGL clamps vertex colours.
     pub fn clamped(self) -> Illumination {
-        Illumination { primary: self.primary.clamp(Vec3::ZERO, Vec3::ONE), specular: self.specular.clamp(Vec3::ZERO, Vec3::ONE) }
+        Illumination {
+            primary: self.primary.clamp(Vec3::ZERO, Vec3::ONE),
+            specular: self.specular.clamp(Vec3::ZERO, Vec3::ONE),
+        }
     }
 
     /// The fragment colour: the clamped sum.
@@ -152,12 +155,23 @@ pub fn illuminate(
     opts: &LightingOptions,
     mut each: impl FnMut(usize, &LightTerm),
 ) -> Illumination {
-    let mut c = Illumination { primary: m.emissive + m.ambient * ambient_sum.min(Vec3::ONE), specular: Vec3::ZERO };
-    let e = if opts.local_viewer { (-p).normalize_or_zero() } else { Vec3::Z };
+    let mut c = Illumination {
+        primary: m.emissive + m.ambient * ambient_sum.min(Vec3::ONE),
+        specular: Vec3::ZERO,
+    };
+    let e = if opts.local_viewer {
+        (-p).normalize_or_zero()
+    } else {
+        Vec3::Z
+    };
     for (i, light) in lights.iter().enumerate() {
         let (l, attenuation, spot) = match light.kind {
             EyeLightKind::Directional { to_light } => (to_light, 1.0, 1.0),
-            EyeLightKind::Positional { position, attenuation: k, spot } => {
+            EyeLightKind::Positional {
+                position,
+                attenuation: k,
+                spot,
+            } => {
                 let to = position - p;
                 let d = to.length();
                 let l = if d > 0.0 { to / d } else { Vec3::ZERO };
@@ -172,7 +186,11 @@ pub fn illuminate(
                     None => 1.0,
                     Some(cone) => {
                         let cos = (-l).dot(cone.direction);
-                        if cos >= cone.cos_cutoff { cos.max(0.0).powf(cone.exponent) } else { 0.0 }
+                        if cos >= cone.cos_cutoff {
+                            cos.max(0.0).powf(cone.exponent)
+                        } else {
+                            0.0
+                        }
                     }
                 };
                 (l, att, spot)
@@ -216,33 +234,89 @@ mod tests {
     use super::*;
 
     fn white_diffuse() -> SurfaceMaterial {
-        SurfaceMaterial { emissive: Vec3::ZERO, ambient: Vec3::ZERO, diffuse: Vec3::splat(0.8), specular: Vec3::ZERO, shininess: 1.0 }
+        SurfaceMaterial {
+            emissive: Vec3::ZERO,
+            ambient: Vec3::ZERO,
+            diffuse: Vec3::splat(0.8),
+            specular: Vec3::ZERO,
+            shininess: 1.0,
+        }
     }
 
     #[test]
     fn directional_diffuse_follows_lambert() {
         let l = Vec3::ONE.normalize();
-        let lights = [EyeLight { color: Vec3::ONE, kind: EyeLightKind::Directional { to_light: l } }];
-        let c = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
+        let lights = [EyeLight {
+            color: Vec3::ONE,
+            kind: EyeLightKind::Directional { to_light: l },
+        }];
+        let c = illuminate(
+            &white_diffuse(),
+            Vec3::ZERO,
+            &lights,
+            Vec3::Z,
+            Vec3::ZERO,
+            &LightingOptions::default(),
+            |_, _| {},
+        )
+        .total();
         assert!((c.x - 0.8 * 0.577_350_3).abs() < 1e-6);
     }
 
     #[test]
     fn ambient_sum_is_clamped_before_ka() {
-        let m = SurfaceMaterial { ambient: Vec3::splat(0.5), ..white_diffuse() };
-        let c = illuminate(&m, Vec3::splat(3.0), &[], Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
+        let m = SurfaceMaterial {
+            ambient: Vec3::splat(0.5),
+            ..white_diffuse()
+        };
+        let c = illuminate(
+            &m,
+            Vec3::splat(3.0),
+            &[],
+            Vec3::Z,
+            Vec3::ZERO,
+            &LightingOptions::default(),
+            |_, _| {},
+        )
+        .total();
         assert_eq!(c, Vec3::splat(0.5));
     }
 
     #[test]
     fn outside_the_cone_is_dark() {
-        let spot = SpotCone { direction: Vec3::new(0.0, 0.0, -1.0), cos_cutoff: (0.1f32).cos(), exponent: 0.0 };
+        let spot = SpotCone {
+            direction: Vec3::new(0.0, 0.0, -1.0),
+            cos_cutoff: (0.1f32).cos(),
+            exponent: 0.0,
+        };
         let lights = [EyeLight {
             color: Vec3::ONE,
-            kind: EyeLightKind::Positional { position: Vec3::new(0.0, 0.0, 1.0), attenuation: Vec3::X, spot: Some(spot) },
+            kind: EyeLightKind::Positional {
+                position: Vec3::new(0.0, 0.0, 1.0),
+                attenuation: Vec3::X,
+                spot: Some(spot),
+            },
         }];
-        let inside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::ZERO, &LightingOptions::default(), |_, _| {}).total();
-        let outside = illuminate(&white_diffuse(), Vec3::ZERO, &lights, Vec3::Z, Vec3::new(0.5, 0.0, 0.0), &LightingOptions::default(), |_, _| {}).total();
+        let inside = illuminate(
+            &white_diffuse(),
+            Vec3::ZERO,
+            &lights,
+            Vec3::Z,
+            Vec3::ZERO,
+            &LightingOptions::default(),
+            |_, _| {},
+        )
+        .total();
+        let outside = illuminate(
+            &white_diffuse(),
+            Vec3::ZERO,
+            &lights,
+            Vec3::Z,
+            Vec3::new(0.5, 0.0, 0.0),
+            &LightingOptions::default(),
+            |_, _| {},
+        )
+        .total();
         assert!((inside.x - 0.8).abs() < 1e-6);
         assert_eq!(outside, Vec3::ZERO);
     }

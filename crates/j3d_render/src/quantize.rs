@@ -12,6 +12,7 @@ const ROUND_MAGIC: f32 = 12_582_912.0;
 #[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
     // max/min (not clamp) so that NaN becomes 0 instead of staying NaN.
+    #[allow(clippy::manual_clamp)]
     let v = (c * 255.0).max(0.0).min(255.0);
     // After the addition the integer sits in the low mantissa bits.
     ((v + ROUND_MAGIC).to_bits() & 0xFF) as u8

@@ -13,10 +13,10 @@
 //! * A tile skips a large triangle that lies behind everything the tile already holds.
 
 use crate::framebuffer::TILE;
-use crate::lighting::{illuminate, LightingOptions};
+use crate::lighting::{LightingOptions, illuminate};
 use crate::quantize::{pack_rgba, unorm8};
 use crate::screen_door::keeps;
-use crate::snapshot::{vertex_material, ShapeSnapshot, Transparency};
+use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
 use j3d_core::ShadeModel;
@@ -52,8 +52,16 @@ impl DrawState {
     /// The state for `shape` with an optional override of the shade model for lit shapes.
     pub fn for_shape(shape: &ShapeSnapshot, shade_override: Option<ShadeModel>) -> DrawState {
         let a = &shape.appearance;
-        let shade = if a.lit { shade_override.unwrap_or(a.shade) } else { a.shade };
-        let shade = if shade == ShadeModel::Phong && !a.lit { ShadeModel::Gouraud } else { shade };
+        let shade = if a.lit {
+            shade_override.unwrap_or(a.shade)
+        } else {
+            a.shade
+        };
+        let shade = if shade == ShadeModel::Phong && !a.lit {
+            ShadeModel::Gouraud
+        } else {
+            shade
+        };
         DrawState {
             shade,
             blend: a.transparency == Transparency::Blended,
@@ -144,7 +152,12 @@ fn edge_span(e: &Edge, e_row: i64, x0: i64, lo: &mut i64, hi: &mut i64) {
 
 /// Rasterises every triangle of `bins` into `tile`; returns the number of fragments that
 /// passed the depth test (what an OpenGL occlusion query counts).
-pub fn raster_tile(input: &RasterInput, bins: &[&[BinEntry]], tile: &mut TileTarget, tile_max_depth: &mut f32) -> u64 {
+pub fn raster_tile(
+    input: &RasterInput,
+    bins: &[&[BinEntry]],
+    tile: &mut TileTarget,
+    tile_max_depth: &mut f32,
+) -> u64 {
     let mut fragments = 0;
     for bin in bins {
         for e in bin.iter() {
@@ -169,7 +182,13 @@ struct Setup {
     perspective: bool,
 }
 
-fn setup(buf: &ShapeBuffers, tri: &Tri, tile: &TileTarget, width: u32, height: u32) -> Option<Setup> {
+fn setup(
+    buf: &ShapeBuffers,
+    tri: &Tri,
+    tile: &TileTarget,
+    width: u32,
+    height: u32,
+) -> Option<Setup> {
     let s = tri.v.map(|i| buf.screen[i as usize]);
     let fx = s.map(|v| (v.x * SUBPIXEL as f32).round() as i64);
     let fy = s.map(|v| (v.y * SUBPIXEL as f32).round() as i64);
@@ -177,7 +196,11 @@ fn setup(buf: &ShapeBuffers, tri: &Tri, tile: &TileTarget, width: u32, height: u
     if area <= 0 {
         return None;
     }
-    let edges = [Edge::new(fx[1], fy[1], fx[2], fy[2]), Edge::new(fx[2], fy[2], fx[0], fy[0]), Edge::new(fx[0], fy[0], fx[1], fy[1])];
+    let edges = [
+        Edge::new(fx[1], fy[1], fx[2], fy[2]),
+        Edge::new(fx[2], fy[2], fx[0], fy[0]),
+        Edge::new(fx[0], fy[0], fx[1], fy[1]),
+    ];
     // Pixels whose centre (x + ½) lies within the bounding box, limited to tile and canvas.
     let min_x = fx.iter().min()?;
     let max_x = fx.iter().max()?;
@@ -226,7 +249,14 @@ struct ColorShader {
 impl ColorShader {
     fn new(a: &Vertex, b: &Vertex, c: &Vertex) -> ColorShader {
         let s = |v: &Vertex| v.specular.extend(0.0);
-        ColorShader { c0: a.color, d1: b.color - a.color, d2: c.color - a.color, s0: s(a), s1: s(b) - s(a), s2: s(c) - s(a) }
+        ColorShader {
+            c0: a.color,
+            d1: b.color - a.color,
+            d2: c.color - a.color,
+            s0: s(a),
+            s1: s(b) - s(a),
+            s2: s(c) - s(a),
+        }
     }
 }
 
@@ -254,13 +284,30 @@ impl Shader for PhongShader<'_> {
         let base = a.color * p0 + b.color * p1 + c.color * p2;
         let app = &self.shape.appearance;
         let m = vertex_material(app, app.vertex_colors.then_some(base));
-        let c = illuminate(&m, self.shape.ambient, &self.shape.lights, n, eye, &self.lighting, |_, _| {});
+        let c = illuminate(
+            &m,
+            self.shape.ambient,
+            &self.shape.lights,
+            n,
+            eye,
+            &self.lighting,
+            |_, _| {},
+        );
         c.total().extend(base.w)
     }
 }
 
-fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, tile: &mut TileTarget, tile_max_depth: &mut f32) -> u64 {
-    let Some(s) = setup(buf, &tri, tile, input.width, input.height) else { return 0 };
+fn draw_triangle(
+    input: &RasterInput,
+    shape: usize,
+    buf: &ShapeBuffers,
+    tri: Tri,
+    tile: &mut TileTarget,
+    tile_max_depth: &mut f32,
+) -> u64 {
+    let Some(s) = setup(buf, &tri, tile, input.width, input.height) else {
+        return 0;
+    };
     let state = &input.states[shape];
     // Hierarchical depth: a large triangle entirely behind the tile's farthest depth is skipped.
     if state.depth_test && (s.x_hi - s.x_lo) * (s.y_hi - s.y_lo) >= 256 {
@@ -278,18 +325,34 @@ fn draw_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri
     let v = tri.v.map(|i| buf.verts[i as usize]);
     match state.shade {
         ShadeModel::Phong => {
-            let sh = PhongShader { shape: &input.shapes[shape], v, lighting: input.lighting };
+            let sh = PhongShader {
+                shape: &input.shapes[shape],
+                v,
+                lighting: input.lighting,
+            };
             dispatch(input, state, &s, &sh, tile)
         }
         ShadeModel::Flat => {
             let p = &buf.verts[tri.provoking as usize];
             dispatch(input, state, &s, &ColorShader::new(p, p, p), tile)
         }
-        ShadeModel::Gouraud => dispatch(input, state, &s, &ColorShader::new(&v[0], &v[1], &v[2]), tile),
+        ShadeModel::Gouraud => dispatch(
+            input,
+            state,
+            &s,
+            &ColorShader::new(&v[0], &v[1], &v[2]),
+            tile,
+        ),
     }
 }
 
-fn dispatch<S: Shader>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) -> u64 {
+fn dispatch<S: Shader>(
+    input: &RasterInput,
+    state: &DrawState,
+    s: &Setup,
+    sh: &S,
+    tile: &mut TileTarget,
+) -> u64 {
     match (state.blend, s.perspective) {
         (false, false) => spans::<S, false, false>(input, state, s, sh, tile),
         (false, true) => spans::<S, false, true>(input, state, s, sh, tile),
@@ -317,7 +380,13 @@ fn blend8(src: Vec4, dst: u32) -> u32 {
     u32::from_le_bytes(out)
 }
 
-fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, state: &DrawState, s: &Setup, sh: &S, tile: &mut TileTarget) -> u64 {
+fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
+    input: &RasterInput,
+    state: &DrawState,
+    s: &Setup,
+    sh: &S,
+    tile: &mut TileTarget,
+) -> u64 {
     let mut passed = 0u64;
     let [e0, e1, e2] = s.edges;
     let half = SUBPIXEL / 2;
@@ -352,7 +421,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(input: &RasterInput, s
             let l1 = l1s + dl1 * kf;
             let l2 = l2s + dl2 * kf;
             let z = z0 + dz1 * l1 + dz2 * l2;
-            if state.depth_test && !(z <= depth[k]) {
+            if state.depth_test && z > depth[k] {
                 continue;
             }
             if state.screen_door < 16 && !keeps(state.screen_door, lo + k as i64, y_gl) {

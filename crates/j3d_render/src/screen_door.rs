@@ -41,14 +41,20 @@ mod tests {
     #[test]
     fn pattern_k_keeps_k_of_16() {
         for k in 0..=16u8 {
-            let n = (0..4).flat_map(|y| (0..4).map(move |x| (x, y))).filter(|&(x, y)| keeps(k, x, y)).count();
+            let n = (0..4)
+                .flat_map(|y| (0..4).map(move |x| (x, y)))
+                .filter(|&(x, y)| keeps(k, x, y))
+                .count();
             assert_eq!(n, k as usize, "pattern {k}");
         }
     }
 
     #[test]
     fn level_3_is_the_measured_transparency_example_cell() {
-        let kept: Vec<(i64, i64)> = (0..4).flat_map(|y| (0..4).map(move |x| (x, y))).filter(|&(x, y)| keeps(3, x, y)).collect();
+        let kept: Vec<(i64, i64)> = (0..4)
+            .flat_map(|y| (0..4).map(move |x| (x, y)))
+            .filter(|&(x, y)| keeps(3, x, y))
+            .collect();
         assert_eq!(kept, vec![(0, 1), (2, 1), (0, 3)]);
     }
 

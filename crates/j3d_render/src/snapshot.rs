@@ -6,11 +6,12 @@
 use crate::camera::Camera;
 use crate::lighting::{EyeLight, EyeLightKind, SpotCone, SurfaceMaterial};
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
-use j3d_core::{
-    Appearance, BoundingBox, BoundingSphere, Bounds, Locale, Material, Node, NodeRef, PolygonAttributes, Shape3D, ShadeModel,
-    Transform3D, TransparencyAttributes, TriangleMesh, View, ViewPlatform,
-};
 use j3d_core::lights::{LightKind, LightValues};
+use j3d_core::{
+    Appearance, BoundingBox, BoundingSphere, Bounds, Locale, Material, Node, NodeRef,
+    PolygonAttributes, ShadeModel, Shape3D, Transform3D, TransparencyAttributes, TriangleMesh,
+    View, ViewPlatform,
+};
 use std::f32::consts::PI;
 use std::sync::Arc;
 
@@ -141,7 +142,10 @@ const MAX_DEPTH: usize = 4096;
 
 fn walk(node: &Node, m: &Transform3D, ancestors: &mut Vec<usize>, out: &mut Collected) {
     if ancestors.len() > MAX_DEPTH {
-        out.warnings.push("scene graph deeper than 4096 levels (a cycle through a Link?): the rest is not drawn".into());
+        out.warnings.push(
+            "scene graph deeper than 4096 levels (a cycle through a Link?): the rest is not drawn"
+                .into(),
+        );
         return;
     }
     ancestors.push(node.object_id());
@@ -174,14 +178,22 @@ fn walk(node: &Node, m: &Transform3D, ancestors: &mut Vec<usize>, out: &mut Coll
                 }
             }
         }
-        NodeRef::Shape3D(s) => out.shapes.push(ShapeVisit { node: s, local_to_vworld: *m, ancestors: ancestors.clone() }),
+        NodeRef::Shape3D(s) => out.shapes.push(ShapeVisit {
+            node: s,
+            local_to_vworld: *m,
+            ancestors: ancestors.clone(),
+        }),
         NodeRef::Light(l) => {
             let values = l.values();
             let region = match &values.influencing_bounding_leaf {
                 Some(leaf) => leaf.vworld_region(),
                 None => values.influencing_bounds.as_ref().map(|b| b.transform(m)),
             };
-            out.lights.push(LightSnapshot { values, local_to_vworld: *m, vworld_region: region });
+            out.lights.push(LightSnapshot {
+                values,
+                local_to_vworld: *m,
+                vworld_region: region,
+            });
         }
         NodeRef::Background(b) => out.backgrounds.push((b, *m)),
         NodeRef::BoundingLeaf(_) | NodeRef::Behavior(_) | NodeRef::ViewPlatform(_) => {}
@@ -199,7 +211,11 @@ pub fn view_platform_transform(view: &View) -> Transform3D {
 /// The view platform's activation sphere in virtual-world coordinates.
 pub fn activation_sphere(view: &View) -> Bounds {
     let vp = view_platform_transform(view);
-    Bounds::from(BoundingSphere::new(j3d_core::Point3d::ZERO, ViewPlatform::ACTIVATION_RADIUS)).transform(&vp)
+    Bounds::from(BoundingSphere::new(
+        j3d_core::Point3d::ZERO,
+        ViewPlatform::ACTIVATION_RADIUS,
+    ))
+    .transform(&vp)
 }
 
 impl Snapshot {
@@ -208,8 +224,10 @@ impl Snapshot {
     pub fn take(locale: &Locale, view: &View, width: u32, height: u32, time_ms: f64) -> Snapshot {
         let roots = locale.roots();
         let activation = activation_sphere(view);
-        let mut warnings: Vec<String> =
-            j3d_core::update_behaviors(&roots, time_ms, &activation).into_iter().map(|e| e.to_string()).collect();
+        let mut warnings: Vec<String> = j3d_core::update_behaviors(&roots, time_ms, &activation)
+            .into_iter()
+            .map(|e| e.to_string())
+            .collect();
 
         let mut c = Collected::default();
         for r in &roots {
@@ -225,7 +243,13 @@ impl Snapshot {
         let mut blended = Vec::new();
         for s in &c.shapes {
             for mesh in s.node.geometries_unchecked().iter().map(|g| g.to_mesh()) {
-                let snap = shape_snapshot(s, mesh, &c.lights, &camera, view_values.depth_buffer_freeze_transparent);
+                let snap = shape_snapshot(
+                    s,
+                    mesh,
+                    &c.lights,
+                    &camera,
+                    view_values.depth_buffer_freeze_transparent,
+                );
                 if snap.appearance.transparency == Transparency::Blended {
                     blended.push(snap);
                 } else {
@@ -240,7 +264,13 @@ impl Snapshot {
             blended.sort_by(|a, b| dist(b).total_cmp(&dist(a)));
         }
         opaque.append(&mut blended);
-        Snapshot { camera, clear_color, shapes: opaque, lights: c.lights, warnings }
+        Snapshot {
+            camera,
+            clear_color,
+            shapes: opaque,
+            lights: c.lights,
+            warnings,
+        }
     }
 }
 
@@ -277,15 +307,30 @@ pub fn gl_shininess(s: f32) -> f32 {
     if (0.0..=128.0).contains(&s) { s } else { 0.0 }
 }
 
-fn resolve_appearance(app: Option<&Appearance>, mesh: &TriangleMesh, freeze_transparent: bool) -> ResolvedAppearance {
+fn resolve_appearance(
+    app: Option<&Appearance>,
+    mesh: &TriangleMesh,
+    freeze_transparent: bool,
+) -> ResolvedAppearance {
     let v = app.map(|a| a.values()).unwrap_or_default();
     let mat = v.material.as_ref().map(Material::values);
     let lit = mat.is_some_and(|m| m.lighting_enable) && !mesh.normals.is_empty();
     let m = mat.unwrap_or_default();
     let coloring = v.coloring_attributes.as_ref().map(|c| c.values());
-    let polygon = v.polygon_attributes.as_ref().map(|p| p.values()).unwrap_or_default();
-    let rendering = v.rendering_attributes.as_ref().map(|r| r.values()).unwrap_or_default();
-    let transp = v.transparency_attributes.as_ref().map(TransparencyAttributes::values);
+    let polygon = v
+        .polygon_attributes
+        .as_ref()
+        .map(|p| p.values())
+        .unwrap_or_default();
+    let rendering = v
+        .rendering_attributes
+        .as_ref()
+        .map(|r| r.values())
+        .unwrap_or_default();
+    let transp = v
+        .transparency_attributes
+        .as_ref()
+        .map(TransparencyAttributes::values);
     let (transparency, alpha) = match transp {
         None => (Transparency::Opaque, 1.0),
         Some(t) if t.mode == TransparencyAttributes::NONE => (Transparency::Opaque, 1.0),
@@ -293,7 +338,10 @@ fn resolve_appearance(app: Option<&Appearance>, mesh: &TriangleMesh, freeze_tran
             let level = ((1.0 - t.transparency) * 16.0).clamp(0.0, 16.0) as u8;
             (Transparency::ScreenDoor { level }, 1.0)
         }
-        Some(t) => (Transparency::Blended, (1.0 - t.transparency).clamp(0.0, 1.0)),
+        Some(t) => (
+            Transparency::Blended,
+            (1.0 - t.transparency).clamp(0.0, 1.0),
+        ),
     };
     let cull = match polygon.cull_face {
         PolygonAttributes::CULL_NONE => Cull::None,
@@ -318,12 +366,19 @@ fn resolve_appearance(app: Option<&Appearance>, mesh: &TriangleMesh, freeze_tran
         two_sided: polygon.back_face_normal_flip && cull != Cull::Back,
         transparency,
         depth_test: rendering.depth_buffer_enable,
-        depth_write: rendering.depth_buffer_write_enable && !(transparency == Transparency::Blended && freeze_transparent),
+        depth_write: rendering.depth_buffer_write_enable
+            && !(transparency == Transparency::Blended && freeze_transparent),
         polygon_mode: polygon.polygon_mode,
     }
 }
 
-fn shape_snapshot(s: &ShapeVisit, mesh: Arc<TriangleMesh>, lights: &[LightSnapshot], cam: &Camera, freeze: bool) -> ShapeSnapshot {
+fn shape_snapshot(
+    s: &ShapeVisit,
+    mesh: Arc<TriangleMesh>,
+    lights: &[LightSnapshot],
+    cam: &Camera,
+    freeze: bool,
+) -> ShapeSnapshot {
     let appearance = resolve_appearance(s.node.appearance_unchecked().as_ref(), &mesh, freeze);
     let l2w = s.local_to_vworld;
     let vworld_bounds = match Bounds::from(mesh.bounds()).transform(&l2w) {
@@ -347,8 +402,13 @@ fn shape_snapshot(s: &ShapeVisit, mesh: Arc<TriangleMesh>, lights: &[LightSnapsh
         for (i, l) in lights.iter().enumerate() {
             let v = &l.values;
             let reaches = v.enable
-                && l.vworld_region.as_ref().is_some_and(|r| r.intersect(&shape_box))
-                && (v.scopes.is_empty() || v.scopes.iter().any(|g| s.ancestors.contains(&g.object_id())));
+                && l.vworld_region
+                    .as_ref()
+                    .is_some_and(|r| r.intersect(&shape_box))
+                && (v.scopes.is_empty()
+                    || v.scopes
+                        .iter()
+                        .any(|g| s.ancestors.contains(&g.object_id())));
             if !reaches {
                 continue;
             }
@@ -380,21 +440,48 @@ fn shape_snapshot(s: &ShapeVisit, mesh: Arc<TriangleMesh>, lights: &[LightSnapsh
 pub fn eye_light(l: &LightSnapshot, cam: &Camera) -> Option<EyeLight> {
     let to_eye = cam.view.matrix() * l.local_to_vworld.matrix();
     let point = |p: Vec3| to_eye.transform_point3(p.as_dvec3()).as_vec3();
-    let dir = |d: Vec3| to_eye.transform_vector3(d.as_dvec3()).as_vec3().normalize_or_zero();
+    let dir = |d: Vec3| {
+        to_eye
+            .transform_vector3(d.as_dvec3())
+            .as_vec3()
+            .normalize_or_zero()
+    };
     // Distances count in the light's own units: kl and kq are divided by its scale to the eye.
     let s = Transform3D::from_matrix(to_eye).get_scale() as f32;
     let atten = |a: Vec3| Vec3::new(a.x, a.y / s, a.z / (s * s));
     let kind = match l.values.kind {
         LightKind::Ambient => return None,
-        LightKind::Directional { direction } => EyeLightKind::Directional { to_light: -dir(direction) },
-        LightKind::Point { position, attenuation } => EyeLightKind::Positional { position: point(position), attenuation: atten(attenuation), spot: None },
-        LightKind::Spot { position, attenuation, direction, spread_angle, concentration } => EyeLightKind::Positional {
+        LightKind::Directional { direction } => EyeLightKind::Directional {
+            to_light: -dir(direction),
+        },
+        LightKind::Point {
+            position,
+            attenuation,
+        } => EyeLightKind::Positional {
             position: point(position),
             attenuation: atten(attenuation),
-            spot: (spread_angle < PI).then(|| SpotCone { direction: dir(direction), cos_cutoff: spread_angle.cos(), exponent: concentration }),
+            spot: None,
+        },
+        LightKind::Spot {
+            position,
+            attenuation,
+            direction,
+            spread_angle,
+            concentration,
+        } => EyeLightKind::Positional {
+            position: point(position),
+            attenuation: atten(attenuation),
+            spot: (spread_angle < PI).then(|| SpotCone {
+                direction: dir(direction),
+                cos_cutoff: spread_angle.cos(),
+                exponent: concentration,
+            }),
         },
     };
-    Some(EyeLight { color: l.values.color, kind })
+    Some(EyeLight {
+        color: l.values.color,
+        kind,
+    })
 }
 
 /// The colour a lit vertex starts from: the material, with the per-vertex colour in place of

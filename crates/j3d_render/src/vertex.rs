@@ -2,9 +2,9 @@
 //! (Gouraud and flat shading) or the attributes per-pixel lighting needs (Phong), then
 //! clipping, the perspective divide, the viewport transform and face culling.
 
-use crate::clip::{clip_triangle, outcode, ClipScratch};
-use crate::lighting::{illuminate, LightingOptions};
-use crate::snapshot::{vertex_material, Cull, ShapeSnapshot};
+use crate::clip::{ClipScratch, clip_triangle, outcode};
+use crate::lighting::{LightingOptions, illuminate};
+use crate::snapshot::{Cull, ShapeSnapshot, vertex_material};
 use glam::{Mat4, Vec3, Vec4};
 use j3d_core::ShadeModel;
 
@@ -75,7 +75,15 @@ pub struct ShapeBuffers {
 }
 
 /// Runs the vertex stage for one shape into `out`.
-pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, height: u32, opts: &LightingOptions, shade_override: Option<ShadeModel>, out: &mut ShapeBuffers) {
+pub fn process_shape(
+    shape: &ShapeSnapshot,
+    projection: &Mat4,
+    width: u32,
+    height: u32,
+    opts: &LightingOptions,
+    shade_override: Option<ShadeModel>,
+    out: &mut ShapeBuffers,
+) {
     out.verts.clear();
     out.screen.clear();
     out.tris.clear();
@@ -84,15 +92,26 @@ pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, heigh
     if mesh.triangles.is_empty() || app.polygon_mode != j3d_core::PolygonAttributes::POLYGON_FILL {
         return;
     }
-    let shade = if app.lit { shade_override.unwrap_or(app.shade) } else { app.shade };
+    let shade = if app.lit {
+        shade_override.unwrap_or(app.shade)
+    } else {
+        app.shade
+    };
     let clip_of = *projection * shape.model_view;
     let lit = app.lit;
     let per_pixel = lit && shade == ShadeModel::Phong;
     out.verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
         let clip = clip_of * p.extend(1.0);
-        let vc = if app.vertex_colors { mesh.colors.get(i).copied() } else { None };
-        let mut v = Vertex { clip, ..Vertex::default() };
+        let vc = if app.vertex_colors {
+            mesh.colors.get(i).copied()
+        } else {
+            None
+        };
+        let mut v = Vertex {
+            clip,
+            ..Vertex::default()
+        };
         if lit {
             let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
             let mut n = shape.normal_matrix * n;
@@ -104,16 +123,22 @@ pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, heigh
             if per_pixel {
                 v.normal = n;
                 v.eye = eye;
-                v.color = vc.map_or(Vec4::ONE, |c| c.truncate().extend(alpha)).with_w(alpha);
+                v.color = vc
+                    .map_or(Vec4::ONE, |c| c.truncate().extend(alpha))
+                    .with_w(alpha);
             } else {
                 let m = vertex_material(app, vc);
-                let c = illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {}).clamped();
+                let c =
+                    illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {}).clamped();
                 v.color = c.primary.extend(alpha.clamp(0.0, 1.0));
                 v.specular = c.specular;
             }
         } else {
             let base = vc.map_or(app.unlit_color.extend(1.0), |c| c);
-            v.color = base.truncate().clamp(Vec3::ZERO, Vec3::ONE).extend((base.w * app.alpha).clamp(0.0, 1.0));
+            v.color = base
+                .truncate()
+                .clamp(Vec3::ZERO, Vec3::ONE)
+                .extend((base.w * app.alpha).clamp(0.0, 1.0));
         }
         out.verts.push(v);
     }
@@ -128,7 +153,12 @@ pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, heigh
         }
     };
     out.screen.extend(out.verts.iter().map(to_screen));
-    let ShapeBuffers { verts, screen, tris, clip } = out;
+    let ShapeBuffers {
+        verts,
+        screen,
+        tris,
+        clip,
+    } = out;
     let n_mesh = verts.len();
     for t in &mesh.triangles {
         let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
@@ -159,7 +189,13 @@ pub fn process_shape(shape: &ShapeSnapshot, projection: &Mat4, width: u32, heigh
             };
         }
         for k in 1..count.saturating_sub(1) {
-            push_tri(tris, screen, [ids[0], ids[k], ids[k + 1]], provoking, app.cull);
+            push_tri(
+                tris,
+                screen,
+                [ids[0], ids[k], ids[k + 1]],
+                provoking,
+                app.cull,
+            );
         }
     }
 }
@@ -183,5 +219,9 @@ fn push_tri(tris: &mut Vec<Tri>, screen: &[ScreenVertex], v: [u32; 3], provoking
         return;
     }
     let v = if back_facing { v } else { [v[0], v[2], v[1]] };
-    tris.push(Tri { v, provoking, back_facing });
+    tris.push(Tri {
+        v,
+        provoking,
+        back_facing,
+    });
 }

@@ -29,17 +29,34 @@ struct Scene {
 
 fn scene(material: Material) -> Scene {
     let universe = SimpleUniverse::new().unwrap();
-    universe.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
     let tri = TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
-    tri.set_coordinates(0, &[Point3f::new(-0.5, -0.5, 0.0), Point3f::new(0.5, -0.5, 0.0), Point3f::ZERO]).unwrap();
+    tri.set_coordinates(
+        0,
+        &[
+            Point3f::new(-0.5, -0.5, 0.0),
+            Point3f::new(0.5, -0.5, 0.0),
+            Point3f::ZERO,
+        ],
+    )
+    .unwrap();
     tri.set_normals(0, &[Vector3f::Z; 3]).unwrap();
     let app = Appearance::new();
     app.set_material(material).unwrap();
-    app.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, ColoringAttributes::SHADE_FLAT).unwrap()).unwrap();
+    app.set_coloring_attributes(
+        ColoringAttributes::with_color(Color3f::ONE, ColoringAttributes::SHADE_FLAT).unwrap(),
+    )
+    .unwrap();
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
     universe.add_branch_graph(&root).unwrap();
-    Scene { universe, lights: BranchGroup::new() }
+    Scene {
+        universe,
+        lights: BranchGroup::new(),
+    }
 }
 
 fn everywhere() -> Bounds {
@@ -49,7 +66,15 @@ fn everywhere() -> Bounds {
 fn probe(s: Scene) -> [u8; 3] {
     s.universe.add_branch_graph(&s.lights).unwrap();
     let mut r = Renderer::default();
-    let f = r.render(s.universe.get_locale(), s.universe.get_viewer().get_view(), SIZE, SIZE, 0.0).unwrap();
+    let f = r
+        .render(
+            s.universe.get_locale(),
+            s.universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
     let p = f.image.get_pixel(PROBE.0, PROBE.1);
     [p[0], p[1], p[2]]
 }
@@ -70,7 +95,13 @@ fn ambient_only() {
 
 #[test]
 fn ambient_lights_sum_and_clamp_before_ka() {
-    let s = scene(material([0.5, 0.5, 0.5], [0.1, 0.0, 0.0], [0.0; 3], [0.0; 3], 1.0));
+    let s = scene(material(
+        [0.5, 0.5, 0.5],
+        [0.1, 0.0, 0.0],
+        [0.0; 3],
+        [0.0; 3],
+        1.0,
+    ));
     for _ in 0..3 {
         let a = AmbientLight::with_color(Color3f::splat(0.6)).unwrap();
         a.set_influencing_bounds(everywhere()).unwrap();
@@ -83,7 +114,8 @@ fn ambient_lights_sum_and_clamp_before_ka() {
 #[test]
 fn directional_diffuse_at_the_normal() {
     let s = scene(material([0.0; 3], [0.0; 3], [0.8; 3], [0.0; 3], 1.0));
-    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
+    let l =
+        DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(-1.0, -1.0, -1.0)).unwrap();
     l.set_influencing_bounds(everywhere()).unwrap();
     s.lights.add_child(&l).unwrap();
     let ndotl = 1.0 / 3f64.sqrt();
@@ -93,11 +125,22 @@ fn directional_diffuse_at_the_normal() {
 
 #[test]
 fn point_light_attenuation_and_specular() {
-    let s = scene(material([0.2; 3], [0.0; 3], [0.1, 0.1, 0.7], [0.5; 3], 64.0));
+    let s = scene(material(
+        [0.2; 3],
+        [0.0; 3],
+        [0.1, 0.1, 0.7],
+        [0.5; 3],
+        64.0,
+    ));
     let a = AmbientLight::with_color(Color3f::splat(0.2)).unwrap();
     a.set_influencing_bounds(everywhere()).unwrap();
     s.lights.add_child(&a).unwrap();
-    let p = PointLight::with_position(Color3f::ONE, Point3f::new(1.0, 1.0, 1.5), Point3f::new(0.5, 0.5, 0.25)).unwrap();
+    let p = PointLight::with_position(
+        Color3f::ONE,
+        Point3f::new(1.0, 1.0, 1.5),
+        Point3f::new(0.5, 0.5, 0.25),
+    )
+    .unwrap();
     p.set_influencing_bounds(everywhere()).unwrap();
     s.lights.add_child(&p).unwrap();
     // At the origin: d = |(1, 1, 1.5)|, l = (1, 1, 1.5)/d, h = normalize(l + (0, 0, 1)).
@@ -113,7 +156,15 @@ fn point_light_attenuation_and_specular() {
 
 fn spot_scene(light_at: Point3f) -> Scene {
     let s = scene(material([0.0; 3], [0.0; 3], [1.0; 3], [0.0; 3], 1.0));
-    let spot = SpotLight::with_cone(Color3f::ONE, light_at, Point3f::new(1.0, 0.0, 0.0), Vector3f::new(0.0, 0.0, -1.0), 0.3, 2.0).unwrap();
+    let spot = SpotLight::with_cone(
+        Color3f::ONE,
+        light_at,
+        Point3f::new(1.0, 0.0, 0.0),
+        Vector3f::new(0.0, 0.0, -1.0),
+        0.3,
+        2.0,
+    )
+    .unwrap();
     spot.set_influencing_bounds(everywhere()).unwrap();
     s.lights.add_child(&spot).unwrap();
     s
@@ -143,7 +194,11 @@ fn bounds_that_miss_the_shape_exclude_the_light() {
     a.set_influencing_bounds(everywhere()).unwrap();
     s.lights.add_child(&a).unwrap();
     let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
-    l.set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::new(5.0, 0.0, 0.0), 1.0))).unwrap();
+    l.set_influencing_bounds(Bounds::from(BoundingSphere::new(
+        Point3d::new(5.0, 0.0, 0.0),
+        1.0,
+    )))
+    .unwrap();
     s.lights.add_child(&l).unwrap();
     // Only the ambient term: 0.5 · 0.4 = 0.2 → 51.
     assert_eq!(probe(s), [51, 51, 51]);
@@ -161,16 +216,41 @@ fn a_light_without_bounds_lights_nothing() {
 fn emissive_is_not_added_without_lighting() {
     // No normals → lighting off → the ColoringAttributes colour (white), emissive ignored.
     let universe = SimpleUniverse::new().unwrap();
-    universe.get_viewing_platform().set_nominal_viewing_transform().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
     let tri = TriangleArray::new(3, GeometryArray::COORDINATES).unwrap();
-    tri.set_coordinates(0, &[Point3f::new(-0.5, -0.5, 0.0), Point3f::new(0.5, -0.5, 0.0), Point3f::ZERO]).unwrap();
+    tri.set_coordinates(
+        0,
+        &[
+            Point3f::new(-0.5, -0.5, 0.0),
+            Point3f::new(0.5, -0.5, 0.0),
+            Point3f::ZERO,
+        ],
+    )
+    .unwrap();
     let app = Appearance::new();
-    app.set_material(material([0.0; 3], [1.0, 0.0, 0.0], [0.0; 3], [0.0; 3], 1.0)).unwrap();
-    app.set_coloring_attributes(ColoringAttributes::with_color(Color3f::new(0.2, 0.4, 0.6), ColoringAttributes::SHADE_GOURAUD).unwrap()).unwrap();
+    app.set_material(material([0.0; 3], [1.0, 0.0, 0.0], [0.0; 3], [0.0; 3], 1.0))
+        .unwrap();
+    app.set_coloring_attributes(
+        ColoringAttributes::with_color(
+            Color3f::new(0.2, 0.4, 0.6),
+            ColoringAttributes::SHADE_GOURAUD,
+        )
+        .unwrap(),
+    )
+    .unwrap();
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
     universe.add_branch_graph(&root).unwrap();
-    assert_eq!(probe(Scene { universe, lights: BranchGroup::new() }), [51, 102, 153]);
+    assert_eq!(
+        probe(Scene {
+            universe,
+            lights: BranchGroup::new()
+        }),
+        [51, 102, 153]
+    );
 }
 
 #[test]
@@ -182,7 +262,15 @@ fn background_colour_clears_with_ties_to_even() {
     root.add_child(&bg).unwrap();
     universe.add_branch_graph(&root).unwrap();
     let mut r = Renderer::default();
-    let f = r.render(universe.get_locale(), universe.get_viewer().get_view(), 8, 8, 0.0).unwrap();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            8,
+            8,
+            0.0,
+        )
+        .unwrap();
     let p = f.image.get_pixel(3, 3);
     assert_eq!([p[0], p[1], p[2]], [51, 76, 128]);
 }

@@ -6,10 +6,11 @@
 //! `get_viewing_platform().set_nominal_viewing_transform()` to step back to
 //! z = 1/tan(fov/2) = 2.414, from where x ∈ [−1, 1] at z = 0 spans the canvas width.
 
-use j3d_core::{
-    BranchGroup, GroupNode, Locale, Result, Transform3D, TransformGroup, View, ViewPlatform, VirtualUniverse,
-};
 use glam::DVec3;
+use j3d_core::{
+    BranchGroup, GroupNode, Locale, Result, Transform3D, TransformGroup, View, ViewPlatform,
+    VirtualUniverse,
+};
 
 /// `com.sun.j3d.utils.universe.Viewer`: owns the View.
 #[derive(Clone, Debug)]
@@ -36,7 +37,11 @@ pub struct ViewingPlatform {
 impl ViewingPlatform {
     fn new(view: &View) -> Result<Self> {
         let branch = BranchGroup::new();
-        for bit in [BranchGroup::ALLOW_DETACH, BranchGroup::ALLOW_CHILDREN_WRITE, BranchGroup::ALLOW_CHILDREN_EXTEND] {
+        for bit in [
+            BranchGroup::ALLOW_DETACH,
+            BranchGroup::ALLOW_CHILDREN_WRITE,
+            BranchGroup::ALLOW_CHILDREN_EXTEND,
+        ] {
             branch.set_capability(bit)?;
         }
         let transform = TransformGroup::new();
@@ -45,7 +50,12 @@ impl ViewingPlatform {
         transform.add_child(&platform)?;
         branch.add_child(&transform)?;
         view.attach_view_platform(&platform);
-        Ok(Self { branch, transform, platform, view: view.clone() })
+        Ok(Self {
+            branch,
+            transform,
+            platform,
+            view: view.clone(),
+        })
     }
 
     /// `setNominalViewingTransform()`: the viewer steps back along +Z to 1/tan(fov/2), so
@@ -91,7 +101,12 @@ impl SimpleUniverse {
         let view = View::new();
         let viewing_platform = ViewingPlatform::new(&view)?;
         locale.add_branch_graph(&viewing_platform.branch)?;
-        Ok(Self { universe, locale, viewing_platform, viewer: Viewer { view } })
+        Ok(Self {
+            universe,
+            locale,
+            viewing_platform,
+            viewer: Viewer { view },
+        })
     }
 
     /// `addBranchGraph(BranchGroup)`: makes the graph live.

@@ -2,7 +2,9 @@
 //! texture coordinates, appearances, capabilities and bad input.
 
 use glam::{Vec2, Vec3};
-use j3d_core::{Appearance, GeometryArray, GroupNode, J3dError, Material, Result, Shape3D, TransformGroup};
+use j3d_core::{
+    Appearance, GeometryArray, GroupNode, J3dError, Material, Result, Shape3D, TransformGroup,
+};
 use j3d_utils::geometry::{Box as J3dBox, BoxShape, ColorCube, Cone, Cylinder, Primitive, Sphere};
 use proptest::prelude::*;
 use std::f32::consts::PI;
@@ -17,7 +19,10 @@ fn parts(p: &Primitive) -> Vec<Shape3D> {
 }
 
 fn geometries(p: &Primitive) -> Vec<GeometryArray> {
-    parts(p).iter().flat_map(Shape3D::geometries_unchecked).collect()
+    parts(p)
+        .iter()
+        .flat_map(Shape3D::geometries_unchecked)
+        .collect()
 }
 
 /// For every non-degenerate triangle in GL order, the sign of the dot product between its
@@ -52,13 +57,22 @@ fn front_faces_follow_the_normals_outward_and_inward() -> Result<()> {
     for flags in [N, N | IN] {
         for div in [4, 10, 16, 31] {
             let s = Sphere::with_divisions(0.7, flags, div, None)?;
-            assert!(all_positive(&winding_signs(s.primitive())), "sphere {div} flags {flags}");
+            assert!(
+                all_positive(&winding_signs(s.primitive())),
+                "sphere {div} flags {flags}"
+            );
         }
         for (xd, yd) in [(15, 1), (7, 3), (3, 1)] {
             let c = Cylinder::with_divisions(0.3, 1.2, flags, xd, yd, None)?;
-            assert!(all_positive(&winding_signs(c.primitive())), "cylinder {xd}x{yd} flags {flags}");
+            assert!(
+                all_positive(&winding_signs(c.primitive())),
+                "cylinder {xd}x{yd} flags {flags}"
+            );
             let k = Cone::with_divisions(0.3, 1.2, flags, xd, yd, None)?;
-            assert!(all_positive(&winding_signs(k.primitive())), "cone {xd}x{yd} flags {flags}");
+            assert!(
+                all_positive(&winding_signs(k.primitive())),
+                "cone {xd}x{yd} flags {flags}"
+            );
         }
     }
     // Box is the exception: Java 3D flips only its normals for INWARD, not the winding.
@@ -78,18 +92,27 @@ fn inward_normals_point_to_the_axis() -> Result<()> {
         }
     }
     let c = Cylinder::with_flags(1.0, 2.0, N | IN, None)?;
-    let body = c.get_shape(Cylinder::BODY).map(|s| s.geometries_unchecked()[0].raw());
+    let body = c
+        .get_shape(Cylinder::BODY)
+        .map(|s| s.geometries_unchecked()[0].raw());
     let Some(body) = body else { panic!("no body") };
     for (p, n) in body.coords.iter().zip(&body.normals) {
-        assert!((*n + Vec3::new(p.x, 0.0, p.z)).length() < 1e-6, "cylinder normal {n} at {p}");
+        assert!(
+            (*n + Vec3::new(p.x, 0.0, p.z)).length() < 1e-6,
+            "cylinder normal {n} at {p}"
+        );
     }
-    let top = c.get_shape(Cylinder::TOP).map(|s| s.geometries_unchecked()[0].raw());
+    let top = c
+        .get_shape(Cylinder::TOP)
+        .map(|s| s.geometries_unchecked()[0].raw());
     assert!(top.is_some_and(|t| t.normals.iter().all(|&n| n == Vec3::NEG_Y)));
     Ok(())
 }
 
 fn raw_of(p: &Primitive, part: usize, geometry: usize) -> j3d_core::RawGeometry {
-    let Some(shape) = p.get_shape(part) else { panic!("no part {part}") };
+    let Some(shape) = p.get_shape(part) else {
+        panic!("no part {part}")
+    };
     shape.geometries_unchecked()[geometry].raw()
 }
 
@@ -113,18 +136,43 @@ fn sphere_texture_coordinates() -> Result<()> {
         }
     }
     // Front point (0,0,r): s = 0.5, t = 0.5.
-    let front = raw.coords.iter().position(|p| (*p - Vec3::new(0.0, 0.0, r)).length() < 1e-5);
-    let Some(front) = front else { panic!("no vertex at the front") };
+    let front = raw
+        .coords
+        .iter()
+        .position(|p| (*p - Vec3::new(0.0, 0.0, r)).length() < 1e-5);
+    let Some(front) = front else {
+        panic!("no vertex at the front")
+    };
     assert!(close(raw.texcoords[front].x, 0.5) && close(raw.texcoords[front].y, 0.5));
     // Y_UP flips t exactly; INWARD uses t = θ/π.
-    let up = raw_of(Sphere::with_divisions(r, N | TEX | Y_UP, 12, None)?.primitive(), 0, 0);
-    assert!(raw.texcoords.iter().zip(&up.texcoords).all(|(a, b)| b.x == a.x && b.y == 1.0 - a.y));
-    let inward = raw_of(Sphere::with_divisions(r, N | TEX | IN, 12, None)?.primitive(), 0, 0);
+    let up = raw_of(
+        Sphere::with_divisions(r, N | TEX | Y_UP, 12, None)?.primitive(),
+        0,
+        0,
+    );
+    assert!(
+        raw.texcoords
+            .iter()
+            .zip(&up.texcoords)
+            .all(|(a, b)| b.x == a.x && b.y == 1.0 - a.y)
+    );
+    let inward = raw_of(
+        Sphere::with_divisions(r, N | TEX | IN, 12, None)?.primitive(),
+        0,
+        0,
+    );
     for (p, t) in inward.coords.iter().zip(&inward.texcoords) {
-        assert!(close(t.y, (p.y / r).clamp(-1.0, 1.0).acos() / PI), "inward t at {p}: {t}");
+        assert!(
+            close(t.y, (p.y / r).clamp(-1.0, 1.0).acos() / PI),
+            "inward t at {p}: {t}"
+        );
     }
     // Without the flag there are none.
-    assert!(raw_of(Sphere::new()?.primitive(), 0, 0).texcoords.is_empty());
+    assert!(
+        raw_of(Sphere::new()?.primitive(), 0, 0)
+            .texcoords
+            .is_empty()
+    );
     Ok(())
 }
 
@@ -155,12 +203,20 @@ fn cylinder_texture_coordinates() -> Result<()> {
         let disk = raw_of(c.primitive(), part, 0);
         assert_eq!(disk.texcoords[0], Vec2::splat(0.5));
         for (p, t) in disk.coords.iter().zip(&disk.texcoords) {
-            assert!(close(t.x, 0.5 + p.x / (2.0 * r)) && close(t.y, 0.5 + sign * p.z / (2.0 * r)), "cap {part} at {p}: {t}");
+            assert!(
+                close(t.x, 0.5 + p.x / (2.0 * r)) && close(t.y, 0.5 + sign * p.z / (2.0 * r)),
+                "cap {part} at {p}: {t}"
+            );
         }
     }
     let up = Cylinder::with_divisions(r, h, N | TEX | Y_UP, 12, 2, None)?;
     let up_body = raw_of(up.primitive(), Cylinder::BODY, 0);
-    assert!(body.texcoords.iter().zip(&up_body.texcoords).all(|(a, b)| close(b.x, a.x) && close(b.y, 1.0 - a.y)));
+    assert!(
+        body.texcoords
+            .iter()
+            .zip(&up_body.texcoords)
+            .all(|(a, b)| close(b.x, a.x) && close(b.y, 1.0 - a.y))
+    );
     Ok(())
 }
 
@@ -172,12 +228,23 @@ fn cone_texture_coordinates() -> Result<()> {
     assert_eq!(fan.coords[0], Vec3::new(0.0, 1.0, 0.0));
     assert_eq!(fan.texcoords[0], Vec2::new(0.5, 1.0));
     assert!(fan.texcoords[1..].iter().all(|t| close(t.y, 0.75)));
-    assert!(fan.coords[1..].iter().zip(&fan.texcoords[1..]).all(|(p, t)| same_s(t.x, *p)));
+    assert!(
+        fan.coords[1..]
+            .iter()
+            .zip(&fan.texcoords[1..])
+            .all(|(p, t)| same_s(t.x, *p))
+    );
     let strip = raw_of(c.primitive(), Cone::BODY, 1);
     for (p, t) in strip.coords.iter().zip(&strip.texcoords) {
-        assert!(same_s(t.x, *p) && close(t.y, (p.y + 1.0) / 2.0), "body at {p}: {t}");
+        assert!(
+            same_s(t.x, *p) && close(t.y, (p.y + 1.0) / 2.0),
+            "body at {p}: {t}"
+        );
         // The side is a straight cone: the radius shrinks linearly to the apex.
-        assert!(close(p.x.hypot(p.z), r * (1.0 - p.y) / 2.0), "radius at {p}");
+        assert!(
+            close(p.x.hypot(p.z), r * (1.0 - p.y) / 2.0),
+            "radius at {p}"
+        );
     }
     let cap = raw_of(c.primitive(), Cone::CAP, 0);
     assert!(cap.normals.iter().all(|&n| n == Vec3::NEG_Y));
@@ -193,9 +260,18 @@ fn box_texture_coordinates_cover_each_face() -> Result<()> {
         let raw = raw_of(b.primitive(), face, 0);
         let mut seen: Vec<[f32; 2]> = raw.texcoords.iter().map(|t| t.to_array()).collect();
         seen.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
-        assert_eq!(seen, vec![[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]], "face {face}");
+        assert_eq!(
+            seen,
+            vec![[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]],
+            "face {face}"
+        );
         let flipped = raw_of(up.primitive(), face, 0);
-        assert!(raw.texcoords.iter().zip(&flipped.texcoords).all(|(a, b)| b.x == a.x && b.y == 1.0 - a.y));
+        assert!(
+            raw.texcoords
+                .iter()
+                .zip(&flipped.texcoords)
+                .all(|(a, b)| b.x == a.x && b.y == 1.0 - a.y)
+        );
     }
     // FRONT: s rises with +x, t with +y.
     let front = raw_of(b.primitive(), J3dBox::FRONT, 0);
@@ -209,9 +285,14 @@ fn box_texture_coordinates_cover_each_face() -> Result<()> {
 fn default_appearance_and_part_access() -> Result<()> {
     let c = Cylinder::new()?;
     let app = c.get_appearance_part(Cylinder::TOP)?;
-    let Some(m) = app.as_ref().and_then(|a| a.values().material) else { panic!("no default material") };
+    let Some(m) = app.as_ref().and_then(|a| a.values().material) else {
+        panic!("no default material")
+    };
     let v = m.values();
-    assert_eq!((v.ambient, v.emissive, v.diffuse, v.specular), (Vec3::splat(0.1), Vec3::ZERO, Vec3::splat(0.6), Vec3::ONE));
+    assert_eq!(
+        (v.ambient, v.emissive, v.diffuse, v.specular),
+        (Vec3::splat(0.1), Vec3::ZERO, Vec3::splat(0.6), Vec3::ONE)
+    );
     assert_eq!(v.shininess, 100.0);
     assert!(v.lighting_enable);
     // All parts share one appearance object.
@@ -223,14 +304,27 @@ fn default_appearance_and_part_access() -> Result<()> {
     let red = Appearance::new();
     red.set_material(Material::new())?;
     c.set_appearance_part(Cylinder::BOTTOM, &red)?;
-    assert!(c.get_appearance_part(Cylinder::BOTTOM)?.is_some_and(|a| a.ptr_eq(&red)));
-    assert!(matches!(c.set_appearance_part(3, &red), Err(J3dError::IllegalArgument(_))));
+    assert!(
+        c.get_appearance_part(Cylinder::BOTTOM)?
+            .is_some_and(|a| a.ptr_eq(&red))
+    );
+    assert!(matches!(
+        c.set_appearance_part(3, &red),
+        Err(J3dError::IllegalArgument(_))
+    ));
     c.set_appearance(&red)?;
-    assert!((0..3).all(|p| c.get_appearance_part(p).is_ok_and(|a| a.is_some_and(|a| a.ptr_eq(&red)))));
+    assert!((0..3).all(|p| {
+        c.get_appearance_part(p)
+            .is_ok_and(|a| a.is_some_and(|a| a.ptr_eq(&red)))
+    }));
 
     let given = Appearance::new();
     let s = Sphere::with_appearance(1.0, Some(given.clone()))?;
-    assert!(s.primitive().get_appearance()?.is_some_and(|a| a.ptr_eq(&given)));
+    assert!(
+        s.primitive()
+            .get_appearance()?
+            .is_some_and(|a| a.ptr_eq(&given))
+    );
     Ok(())
 }
 
@@ -246,25 +340,48 @@ fn primitives_are_groups_in_the_scene_graph() -> Result<()> {
     tg.add_child(&c)?;
     tg.add_child(&cube)?;
     assert_eq!(tg.num_children()?, 4);
-    let names: Vec<&str> = tg.get_all_children()?.iter().map(|n| n.class_name()).collect();
+    let names: Vec<&str> = tg
+        .get_all_children()?
+        .iter()
+        .map(|n| n.class_name())
+        .collect();
     assert_eq!(names, ["Sphere", "Box", "Cone", "Shape3D"]);
     assert_eq!(b.num_children()?, 6);
-    assert_eq!(s.get_parent().map(|p| p.class_name()), Some("TransformGroup"));
+    assert_eq!(
+        s.get_parent().map(|p| p.class_name()),
+        Some("TransformGroup")
+    );
     Ok(())
 }
 
 #[test]
 fn flags_set_capabilities() -> Result<()> {
     let plain = Sphere::new()?;
-    let modify = Sphere::with_flags(1.0, N | Primitive::ENABLE_APPEARANCE_MODIFY | Primitive::ENABLE_GEOMETRY_PICKING, None)?;
-    let (Some(p), Some(m)) = (plain.get_shape(0), modify.get_shape(0)) else { panic!("no body") };
+    let modify = Sphere::with_flags(
+        1.0,
+        N | Primitive::ENABLE_APPEARANCE_MODIFY | Primitive::ENABLE_GEOMETRY_PICKING,
+        None,
+    )?;
+    let (Some(p), Some(m)) = (plain.get_shape(0), modify.get_shape(0)) else {
+        panic!("no body")
+    };
     assert!(!p.get_capability(Shape3D::ALLOW_APPEARANCE_WRITE));
-    assert!(m.get_capability(Shape3D::ALLOW_APPEARANCE_WRITE) && m.get_capability(Shape3D::ALLOW_APPEARANCE_READ));
+    assert!(
+        m.get_capability(Shape3D::ALLOW_APPEARANCE_WRITE)
+            && m.get_capability(Shape3D::ALLOW_APPEARANCE_READ)
+    );
     assert!(m.get_capability(Shape3D::ALLOW_GEOMETRY_READ));
-    assert_eq!(modify.get_primitive_flags(), N | Primitive::ENABLE_APPEARANCE_MODIFY | Primitive::ENABLE_GEOMETRY_PICKING);
+    assert_eq!(
+        modify.get_primitive_flags(),
+        N | Primitive::ENABLE_APPEARANCE_MODIFY | Primitive::ENABLE_GEOMETRY_PICKING
+    );
     // Without GENERATE_NORMALS the geometry has coordinates only.
     let bare = Cone::with_flags(1.0, 1.0, 0, None)?;
-    assert!(geometries(bare.primitive()).iter().all(|g| g.vertex_format() == GeometryArray::COORDINATES));
+    assert!(
+        geometries(bare.primitive())
+            .iter()
+            .all(|g| g.vertex_format() == GeometryArray::COORDINATES)
+    );
     Ok(())
 }
 
@@ -273,8 +390,16 @@ fn counts_match_the_java_formulas() -> Result<()> {
     for (div, n) in [(4, 4u64), (5, 8), (12, 12), (31, 32), (68, 68)] {
         let s = Sphere::with_divisions(0.15, N, div, None)?;
         let nstep = n / 4;
-        assert_eq!(s.get_num_vertices() as u64, 8 * nstep * (nstep + 2), "divisions {div}");
-        assert_eq!(s.get_num_triangles() as u64, 8 * nstep * nstep, "divisions {div}");
+        assert_eq!(
+            s.get_num_vertices() as u64,
+            8 * nstep * (nstep + 2),
+            "divisions {div}"
+        );
+        assert_eq!(
+            s.get_num_triangles() as u64,
+            8 * nstep * nstep,
+            "divisions {div}"
+        );
         assert_eq!(s.get_divisions(), div);
     }
     let c = Cone::with_divisions(1.0, 1.0, N, 6, 3, None)?;
@@ -286,9 +411,15 @@ fn counts_match_the_java_formulas() -> Result<()> {
 #[test]
 fn huge_resolutions_are_refused() {
     let refused = |r: Result<()>| matches!(r, Err(J3dError::IllegalArgument(_)));
-    assert!(refused(Sphere::with_divisions(1.0, N, 1 << 20, None).map(drop)));
-    assert!(refused(Cylinder::with_divisions(1.0, 1.0, N, 1 << 30, 1 << 30, None).map(drop)));
-    assert!(refused(Cone::with_divisions(1.0, 1.0, N, i32::MAX, 2, None).map(drop)));
+    assert!(refused(
+        Sphere::with_divisions(1.0, N, 1 << 20, None).map(drop)
+    ));
+    assert!(refused(
+        Cylinder::with_divisions(1.0, 1.0, N, 1 << 30, 1 << 30, None).map(drop)
+    ));
+    assert!(refused(
+        Cone::with_divisions(1.0, 1.0, N, i32::MAX, 2, None).map(drop)
+    ));
     assert!(refused(ColorCube::with_scale(-1.0).map(drop)));
 }
 

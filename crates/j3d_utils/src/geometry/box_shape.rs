@@ -72,8 +72,14 @@ const FACE_TEXCOORDS: [[f64; 2]; 24] = [
 ];
 
 /// The outward normal of each face.
-const FACE_NORMALS: [[f64; 3]; 6] =
-    [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0]];
+const FACE_NORMALS: [[f64; 3]; 6] = [
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, -1.0],
+    [1.0, 0.0, 0.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, -1.0, 0.0],
+];
 
 /// An axis-aligned box centred at the origin (Java 3D's `Box`).
 ///
@@ -112,17 +118,32 @@ impl Box {
     }
 
     /// `new Box(float xdim, float ydim, float zdim, Appearance ap)`: normals only.
-    pub fn with_size(xdim: f32, ydim: f32, zdim: f32, appearance: Option<Appearance>) -> Result<Self> {
+    pub fn with_size(
+        xdim: f32,
+        ydim: f32,
+        zdim: f32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
         Self::with_flags(xdim, ydim, zdim, Primitive::GENERATE_NORMALS, appearance)
     }
 
     /// `new Box(float xdim, float ydim, float zdim, int primflags, Appearance ap)`.
     /// IllegalArgument for a negative or non-finite half-extent.
-    pub fn with_flags(xdim: f32, ydim: f32, zdim: f32, flags: i32, appearance: Option<Appearance>) -> Result<Self> {
+    pub fn with_flags(
+        xdim: f32,
+        ydim: f32,
+        zdim: f32,
+        flags: i32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
         for (what, v) in [("xdim", xdim), ("ydim", ydim), ("zdim", zdim)] {
             check_size("Box", what, v)?;
         }
-        let sign = if flags & Primitive::GENERATE_NORMALS_INWARD != 0 { -1.0 } else { 1.0 };
+        let sign = if flags & Primitive::GENERATE_NORMALS_INWARD != 0 {
+            -1.0
+        } else {
+            1.0
+        };
         let y_up = flags & Primitive::GENERATE_TEXTURE_COORDS_Y_UP != 0;
         let scale = DVec3::new(f64::from(xdim), f64::from(ydim), f64::from(zdim));
         let mut parts = Vec::with_capacity(6);
@@ -133,13 +154,20 @@ impl Box {
             for corner in [0, 1, 3, 2] {
                 let k = face * 4 + corner;
                 let [s, t] = FACE_TEXCOORDS[k];
-                gb.vertex(DVec3::from_array(FACE_CORNERS[k].map(f64::from)) * scale, normal, DVec2::new(s, tex_t(t, y_up)));
+                gb.vertex(
+                    DVec3::from_array(FACE_CORNERS[k].map(f64::from)) * scale,
+                    normal,
+                    DVec2::new(s, tex_t(t, y_up)),
+                );
             }
             gb.end();
             parts.push(vec![gb.into_geometry(flags)?]);
         }
         let primitive = Primitive::assemble("Box", flags, parts, appearance)?;
-        Ok(Self { primitive, dims: [xdim, ydim, zdim] })
+        Ok(Self {
+            primitive,
+            dims: [xdim, ydim, zdim],
+        })
     }
 
     /// `getXdimension()`: the half-extent along X.
@@ -170,7 +198,9 @@ mod tests {
         assert_eq!(b.num_children()?, 6);
         assert_eq!((b.get_num_vertices(), b.get_num_triangles()), (24, 12));
         for (face, n) in FACE_NORMALS.iter().enumerate() {
-            let Some(shape) = b.get_shape(face) else { panic!("face {face} missing") };
+            let Some(shape) = b.get_shape(face) else {
+                panic!("face {face} missing")
+            };
             let raw = shape.geometries_unchecked()[0].raw();
             assert_eq!(raw.coords.len(), 4);
             let n = Vec3::from_array(n.map(|c| c as f32));
@@ -183,12 +213,35 @@ mod tests {
 
     #[test]
     fn inward_normals_and_bad_sizes() -> Result<()> {
-        let b = Box::with_flags(0.5, 1.0, 2.0, Primitive::GENERATE_NORMALS | Primitive::GENERATE_NORMALS_INWARD, None)?;
-        let Some(top) = b.get_shape(Box::TOP) else { panic!("no top") };
-        assert!(top.geometries_unchecked()[0].raw().normals.iter().all(|&n| n == Vec3::NEG_Y));
-        assert_eq!((b.get_xdimension(), b.get_ydimension(), b.get_zdimension()), (0.5, 1.0, 2.0));
-        assert!(matches!(Box::with_size(-1.0, 1.0, 1.0, None), Err(J3dError::IllegalArgument(_))));
-        assert!(matches!(Box::with_size(1.0, f32::NAN, 1.0, None), Err(J3dError::IllegalArgument(_))));
+        let b = Box::with_flags(
+            0.5,
+            1.0,
+            2.0,
+            Primitive::GENERATE_NORMALS | Primitive::GENERATE_NORMALS_INWARD,
+            None,
+        )?;
+        let Some(top) = b.get_shape(Box::TOP) else {
+            panic!("no top")
+        };
+        assert!(
+            top.geometries_unchecked()[0]
+                .raw()
+                .normals
+                .iter()
+                .all(|&n| n == Vec3::NEG_Y)
+        );
+        assert_eq!(
+            (b.get_xdimension(), b.get_ydimension(), b.get_zdimension()),
+            (0.5, 1.0, 2.0)
+        );
+        assert!(matches!(
+            Box::with_size(-1.0, 1.0, 1.0, None),
+            Err(J3dError::IllegalArgument(_))
+        ));
+        assert!(matches!(
+            Box::with_size(1.0, f32::NAN, 1.0, None),
+            Err(J3dError::IllegalArgument(_))
+        ));
         Ok(())
     }
 }

@@ -1,7 +1,7 @@
 //! `com.sun.j3d.utils.geometry.ColorCube`.
 
 use super::box_shape::FACE_CORNERS;
-use j3d_core::{Color3f, J3dError, Node, Point3f, QuadArray, Result, Shape3D, GeometryArray};
+use j3d_core::{Color3f, GeometryArray, J3dError, Node, Point3f, QuadArray, Result, Shape3D};
 
 /// The colour of each face, in Box's face order.
 const FACE_COLORS: [Color3f; 6] = [
@@ -36,15 +36,23 @@ impl ColorCube {
     /// precision, as Java does). IllegalArgument for a negative or non-finite scale.
     pub fn with_scale(scale: f64) -> Result<Self> {
         if !(scale.is_finite() && scale >= 0.0) {
-            return Err(J3dError::IllegalArgument(format!("ColorCube: the scale must be finite and not negative, got {scale}")));
+            return Err(J3dError::IllegalArgument(format!(
+                "ColorCube: the scale must be finite and not negative, got {scale}"
+            )));
         }
         let s = scale as f32;
-        let coords: Vec<Point3f> = FACE_CORNERS.iter().map(|c| Point3f::from_array(*c) * s).collect();
+        let coords: Vec<Point3f> = FACE_CORNERS
+            .iter()
+            .map(|c| Point3f::from_array(*c) * s)
+            .collect();
         let colors: Vec<Color3f> = FACE_COLORS.iter().flat_map(|&c| [c; 4]).collect();
         let cube = QuadArray::new(24, GeometryArray::COORDINATES | GeometryArray::COLOR_3)?;
         cube.set_coordinates(0, &coords)?;
         cube.set_colors3(0, &colors)?;
-        Ok(Self { shape: Shape3D::with_geometry(cube), scale })
+        Ok(Self {
+            shape: Shape3D::with_geometry(cube),
+            scale,
+        })
     }
 
     /// `getScale()`.
@@ -85,8 +93,13 @@ mod tests {
     #[test]
     fn layout_and_colours() -> Result<()> {
         let cube = ColorCube::with_scale(0.5)?;
-        let Some(g) = cube.get_geometry()? else { panic!("no geometry") };
-        assert_eq!(g.vertex_format(), GeometryArray::COORDINATES | GeometryArray::COLOR_3);
+        let Some(g) = cube.get_geometry()? else {
+            panic!("no geometry")
+        };
+        assert_eq!(
+            g.vertex_format(),
+            GeometryArray::COORDINATES | GeometryArray::COLOR_3
+        );
         let raw = g.raw();
         assert_eq!(raw.kind, GeometryKind::Quads);
         assert!(raw.normals.is_empty());
@@ -94,8 +107,16 @@ mod tests {
         assert_eq!(raw.colors[4], glam::Vec4::new(0.0, 1.0, 0.0, 1.0));
         assert!(cube.appearance_unchecked().is_none());
         assert_eq!(cube.get_scale(), 0.5);
-        assert!(matches!(ColorCube::with_scale(f64::NAN), Err(J3dError::IllegalArgument(_))));
-        assert_eq!(ColorCube::new()?.get_shape().geometries_unchecked()[0].raw().coords[23], Point3f::new(1.0, -1.0, 1.0));
+        assert!(matches!(
+            ColorCube::with_scale(f64::NAN),
+            Err(J3dError::IllegalArgument(_))
+        ));
+        assert_eq!(
+            ColorCube::new()?.get_shape().geometries_unchecked()[0]
+                .raw()
+                .coords[23],
+            Point3f::new(1.0, -1.0, 1.0)
+        );
         Ok(())
     }
 }

@@ -48,13 +48,29 @@ impl Cone {
     }
 
     /// `new Cone(float radius, float height, Appearance ap)`.
-    pub fn with_appearance(radius: f32, height: f32, appearance: Option<Appearance>) -> Result<Self> {
+    pub fn with_appearance(
+        radius: f32,
+        height: f32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
         Self::with_flags(radius, height, Primitive::GENERATE_NORMALS, appearance)
     }
 
     /// `new Cone(float radius, float height, int primflags, Appearance ap)`.
-    pub fn with_flags(radius: f32, height: f32, flags: i32, appearance: Option<Appearance>) -> Result<Self> {
-        Self::with_divisions(radius, height, flags, Self::DEFAULT_XDIVISIONS, Self::DEFAULT_YDIVISIONS, appearance)
+    pub fn with_flags(
+        radius: f32,
+        height: f32,
+        flags: i32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
+        Self::with_divisions(
+            radius,
+            height,
+            flags,
+            Self::DEFAULT_XDIVISIONS,
+            Self::DEFAULT_YDIVISIONS,
+            appearance,
+        )
     }
 
     /// `new Cone(float radius, float height, int primflags, int xdivision, int ydivision,
@@ -74,7 +90,13 @@ impl Cone {
         let step_h = f64::from(height / ydivisions as f32);
         let tip_r = f64::from(radius / ydivisions as f32);
         let ring_y = half - step_h;
-        let mut body = vec![cone_top(style, ring_y, tip_r, step_h, 1.0 - 1.0 / f64::from(ydivisions))?];
+        let mut body = vec![cone_top(
+            style,
+            ring_y,
+            tip_r,
+            step_h,
+            1.0 - 1.0 / f64::from(ydivisions),
+        )?];
         if ydivisions > 1 {
             let (bottom, bottom_r) = (-half, f64::from(radius));
             body.push(band(
@@ -92,7 +114,13 @@ impl Cone {
         }
         let cap = disk(style, f64::from(radius), -half, !style.outside)?;
         let primitive = Primitive::assemble("Cone", flags, vec![body, vec![cap]], appearance)?;
-        Ok(Self { primitive, radius, height, xdivisions, ydivisions })
+        Ok(Self {
+            primitive,
+            radius,
+            height,
+            xdivisions,
+            ydivisions,
+        })
     }
 
     /// `getRadius()`.
@@ -124,7 +152,9 @@ mod tests {
     #[test]
     fn default_layout() -> Result<()> {
         let c = Cone::new()?;
-        let Some(body) = c.get_shape(Cone::BODY) else { panic!("no body") };
+        let Some(body) = c.get_shape(Cone::BODY) else {
+            panic!("no body")
+        };
         assert_eq!(body.geometries_unchecked().len(), 1);
         let raw = body.geometries_unchecked()[0].raw();
         assert_eq!(raw.kind, GeometryKind::TriangleFans(vec![17]));
@@ -137,8 +167,17 @@ mod tests {
 
     #[test]
     fn more_rows_add_a_strip_to_the_body() -> Result<()> {
-        let c = Cone::with_divisions(1.0, 2.0, Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS, 8, 3, None)?;
-        let Some(body) = c.get_shape(Cone::BODY) else { panic!("no body") };
+        let c = Cone::with_divisions(
+            1.0,
+            2.0,
+            Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
+            8,
+            3,
+            None,
+        )?;
+        let Some(body) = c.get_shape(Cone::BODY) else {
+            panic!("no body")
+        };
         let geoms = body.geometries_unchecked();
         assert_eq!(geoms.len(), 2);
         let strip = geoms[1].raw();
@@ -154,8 +193,17 @@ mod tests {
 
     #[test]
     fn bad_parameters() {
-        assert!(matches!(Cone::with_size(f32::NAN, 1.0), Err(J3dError::IllegalArgument(_))));
-        assert!(matches!(Cone::with_size(1.0, -2.0), Err(J3dError::IllegalArgument(_))));
-        assert!(matches!(Cone::with_divisions(1.0, 1.0, 0, 15, 0, None), Err(J3dError::IllegalArgument(_))));
+        assert!(matches!(
+            Cone::with_size(f32::NAN, 1.0),
+            Err(J3dError::IllegalArgument(_))
+        ));
+        assert!(matches!(
+            Cone::with_size(1.0, -2.0),
+            Err(J3dError::IllegalArgument(_))
+        ));
+        assert!(matches!(
+            Cone::with_divisions(1.0, 1.0, 0, 15, 0, None),
+            Err(J3dError::IllegalArgument(_))
+        ));
     }
 }

@@ -46,13 +46,29 @@ impl Cylinder {
     }
 
     /// `new Cylinder(float radius, float height, Appearance ap)`.
-    pub fn with_appearance(radius: f32, height: f32, appearance: Option<Appearance>) -> Result<Self> {
+    pub fn with_appearance(
+        radius: f32,
+        height: f32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
         Self::with_flags(radius, height, Primitive::GENERATE_NORMALS, appearance)
     }
 
     /// `new Cylinder(float radius, float height, int primflags, Appearance ap)`.
-    pub fn with_flags(radius: f32, height: f32, flags: i32, appearance: Option<Appearance>) -> Result<Self> {
-        Self::with_divisions(radius, height, flags, Self::DEFAULT_XDIVISIONS, Self::DEFAULT_YDIVISIONS, appearance)
+    pub fn with_flags(
+        radius: f32,
+        height: f32,
+        flags: i32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
+        Self::with_divisions(
+            radius,
+            height,
+            flags,
+            Self::DEFAULT_XDIVISIONS,
+            Self::DEFAULT_YDIVISIONS,
+            appearance,
+        )
     }
 
     /// `new Cylinder(float radius, float height, int primflags, int xdivision, int ydivision,
@@ -82,8 +98,19 @@ impl Cylinder {
         )?;
         let top = disk(style, r, half, style.outside)?;
         let bottom = disk(style, r, -half, !style.outside)?;
-        let primitive = Primitive::assemble("Cylinder", flags, vec![vec![body], vec![top], vec![bottom]], appearance)?;
-        Ok(Self { primitive, radius, height, xdivisions, ydivisions })
+        let primitive = Primitive::assemble(
+            "Cylinder",
+            flags,
+            vec![vec![body], vec![top], vec![bottom]],
+            appearance,
+        )?;
+        Ok(Self {
+            primitive,
+            radius,
+            height,
+            xdivisions,
+            ydivisions,
+        })
     }
 
     /// `getRadius()`.
@@ -115,35 +142,67 @@ mod tests {
     #[test]
     fn default_layout() -> Result<()> {
         let c = Cylinder::new()?;
-        let kinds: Vec<GeometryKind> =
-            (0..3).filter_map(|p| c.get_shape(p)).map(|s| s.geometries_unchecked()[0].kind()).collect();
+        let kinds: Vec<GeometryKind> = (0..3)
+            .filter_map(|p| c.get_shape(p))
+            .map(|s| s.geometries_unchecked()[0].kind())
+            .collect();
         assert_eq!(
             kinds,
-            vec![GeometryKind::TriangleStrips(vec![32]), GeometryKind::TriangleFans(vec![17]), GeometryKind::TriangleFans(vec![17])]
+            vec![
+                GeometryKind::TriangleStrips(vec![32]),
+                GeometryKind::TriangleFans(vec![17]),
+                GeometryKind::TriangleFans(vec![17])
+            ]
         );
         assert_eq!((c.get_num_vertices(), c.get_num_triangles()), (66, 60));
-        assert_eq!((c.get_xdivisions(), c.get_ydivisions(), c.get_radius(), c.get_height()), (15, 1, 1.0, 2.0));
+        assert_eq!(
+            (
+                c.get_xdivisions(),
+                c.get_ydivisions(),
+                c.get_radius(),
+                c.get_height()
+            ),
+            (15, 1, 1.0, 2.0)
+        );
         Ok(())
     }
 
     #[test]
     fn several_rows_make_one_strip() -> Result<()> {
         let c = Cylinder::with_divisions(1.0, 2.0, Primitive::GENERATE_NORMALS, 4, 3, None)?;
-        let Some(body) = c.get_shape(Cylinder::BODY) else { panic!("no body") };
-        assert_eq!(body.geometries_unchecked()[0].kind(), GeometryKind::TriangleStrips(vec![30]));
+        let Some(body) = c.get_shape(Cylinder::BODY) else {
+            panic!("no body")
+        };
+        assert_eq!(
+            body.geometries_unchecked()[0].kind(),
+            GeometryKind::TriangleStrips(vec![30])
+        );
         Ok(())
     }
 
     #[test]
     fn bad_parameters() {
-        assert!(matches!(Cylinder::with_size(-1.0, 1.0), Err(J3dError::IllegalArgument(_))));
-        assert!(matches!(Cylinder::with_size(1.0, f32::INFINITY), Err(J3dError::IllegalArgument(_))));
+        assert!(matches!(
+            Cylinder::with_size(-1.0, 1.0),
+            Err(J3dError::IllegalArgument(_))
+        ));
+        assert!(matches!(
+            Cylinder::with_size(1.0, f32::INFINITY),
+            Err(J3dError::IllegalArgument(_))
+        ));
         assert!(matches!(
             Cylinder::with_divisions(1.0, 1.0, Primitive::GENERATE_NORMALS, 0, 1, None),
             Err(J3dError::IllegalArgument(_))
         ));
         assert!(matches!(
-            Cylinder::with_divisions(1.0, 1.0, Primitive::GENERATE_NORMALS, i32::MAX, i32::MAX, None),
+            Cylinder::with_divisions(
+                1.0,
+                1.0,
+                Primitive::GENERATE_NORMALS,
+                i32::MAX,
+                i32::MAX,
+                None
+            ),
             Err(J3dError::IllegalArgument(_))
         ));
     }

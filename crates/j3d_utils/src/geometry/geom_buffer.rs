@@ -91,7 +91,11 @@ impl GeomBuffer {
 
     /// Appends a copy of the already stored vertex `index` (its float values, unchanged).
     pub(crate) fn repeat_vertex(&mut self, index: usize) {
-        let (p, n, t) = (self.coords[index], self.normals[index], self.texcoords[index]);
+        let (p, n, t) = (
+            self.coords[index],
+            self.normals[index],
+            self.texcoords[index],
+        );
         self.coords.push(p);
         self.normals.push(n);
         self.texcoords.push(t);
@@ -109,10 +113,16 @@ impl GeomBuffer {
     /// TEXTURE_COORDINATE_2 as the primitive flags ask.
     pub(crate) fn into_geometry(self, flags: i32) -> Result<BuiltGeometry> {
         let to_i32 = |n: usize| {
-            i32::try_from(n).map_err(|_| J3dError::IllegalArgument(format!("GeomBuffer: {n} vertices do not fit an int")))
+            i32::try_from(n).map_err(|_| {
+                J3dError::IllegalArgument(format!("GeomBuffer: {n} vertices do not fit an int"))
+            })
         };
         let total = self.coords.len();
-        let counts = self.counts.iter().map(|&c| to_i32(c)).collect::<Result<Vec<i32>>>()?;
+        let counts = self
+            .counts
+            .iter()
+            .map(|&c| to_i32(c))
+            .collect::<Result<Vec<i32>>>()?;
         let mut format = GeometryArray::COORDINATES;
         if flags & Primitive::GENERATE_NORMALS != 0 {
             format |= GeometryArray::NORMALS;
@@ -132,7 +142,11 @@ impl GeomBuffer {
             geometry.set_texture_coordinates(0, &self.texcoords)?;
         }
         let triangles = total.saturating_sub(2 * self.counts.len());
-        Ok(BuiltGeometry { geometry, vertices: total, triangles })
+        Ok(BuiltGeometry {
+            geometry,
+            vertices: total,
+            triangles,
+        })
     }
 }
 
@@ -176,13 +190,19 @@ mod tests {
         gb.end();
         let built = gb.into_geometry(Primitive::GENERATE_NORMALS)?;
         assert_eq!((built.vertices, built.triangles), (4, 2));
-        assert_eq!(built.geometry.vertex_format(), GeometryArray::COORDINATES | GeometryArray::NORMALS);
+        assert_eq!(
+            built.geometry.vertex_format(),
+            GeometryArray::COORDINATES | GeometryArray::NORMALS
+        );
         Ok(())
     }
 
     #[test]
     fn budget_rejects_huge_requests() {
         assert!(check_vertex_budget("X", MAX_VERTICES).is_ok());
-        assert!(matches!(check_vertex_budget("X", MAX_VERTICES + 1), Err(J3dError::IllegalArgument(_))));
+        assert!(matches!(
+            check_vertex_budget("X", MAX_VERTICES + 1),
+            Err(J3dError::IllegalArgument(_))
+        ));
     }
 }

@@ -9,8 +9,9 @@
 
 use glam::{Vec2, Vec3, Vec4};
 use j3d_core::{
-    Color3f, Color4f, GeometryArray, IndexedQuadArray, IndexedTriangleArray, IndexedTriangleStripArray, J3dError,
-    Point3f, QuadArray, Result, TexCoord2f, TriangleArray, TriangleFanArray, TriangleStripArray, Vector3f,
+    Color3f, Color4f, GeometryArray, IndexedQuadArray, IndexedTriangleArray,
+    IndexedTriangleStripArray, J3dError, Point3f, QuadArray, Result, TexCoord2f, TriangleArray,
+    TriangleFanArray, TriangleStripArray, Vector3f,
 };
 use std::collections::HashMap;
 use std::hash::Hash;
@@ -69,7 +70,9 @@ impl<T: Copy> Channel<T> {
 
     /// Drops the entries no index refers to, keeping the order of the rest.
     fn compact(&mut self) {
-        let (Some(data), Some(indices)) = (&self.data, &mut self.indices) else { return };
+        let (Some(data), Some(indices)) = (&self.data, &mut self.indices) else {
+            return;
+        };
         let mut new_index = vec![usize::MAX; data.len()];
         for &i in indices.iter() {
             new_index[i] = 0;
@@ -93,7 +96,12 @@ impl<T: Copy + MergeKey> Channel<T> {
     fn indexify(&mut self) {
         let Some(data) = &self.data else { return };
         let mut first: HashMap<T::Key, usize> = HashMap::with_capacity(data.len());
-        self.indices = Some(data.iter().enumerate().map(|(i, v)| *first.entry(v.key()).or_insert(i)).collect());
+        self.indices = Some(
+            data.iter()
+                .enumerate()
+                .map(|(i, v)| *first.entry(v.key()).or_insert(i))
+                .collect(),
+        );
     }
 }
 
@@ -133,24 +141,36 @@ fn illegal<T>(msg: String) -> Result<T> {
 fn to_usize_list(what: &str, values: &[i32]) -> Result<Vec<usize>> {
     values
         .iter()
-        .map(|&v| usize::try_from(v).map_err(|_| J3dError::IllegalArgument(format!("GeometryInfo: negative {what} {v}"))))
+        .map(|&v| {
+            usize::try_from(v).map_err(|_| {
+                J3dError::IllegalArgument(format!("GeometryInfo: negative {what} {v}"))
+            })
+        })
         .collect()
 }
 
 fn to_i32_list(values: &[usize]) -> Result<Vec<i32>> {
     values
         .iter()
-        .map(|&v| i32::try_from(v).map_err(|_| J3dError::IllegalArgument(format!("GeometryInfo: {v} does not fit an int"))))
+        .map(|&v| {
+            i32::try_from(v).map_err(|_| {
+                J3dError::IllegalArgument(format!("GeometryInfo: {v} does not fit an int"))
+            })
+        })
         .collect()
 }
 
 fn to_i32(v: usize) -> Result<i32> {
-    i32::try_from(v).map_err(|_| J3dError::IllegalArgument(format!("GeometryInfo: {v} does not fit an int")))
+    i32::try_from(v)
+        .map_err(|_| J3dError::IllegalArgument(format!("GeometryInfo: {v} does not fit an int")))
 }
 
 /// Quads (0,1,2,3) → triangles (0,1,2), (0,2,3).
 fn expand_quads(indices: &[usize]) -> Vec<usize> {
-    indices.chunks_exact(4).flat_map(|q| [q[0], q[1], q[2], q[0], q[2], q[3]]).collect()
+    indices
+        .chunks_exact(4)
+        .flat_map(|q| [q[0], q[1], q[2], q[0], q[2], q[3]])
+        .collect()
 }
 
 /// Fans → triangles (first, i+1, i+2). Also the triangulation of polygon contours.
@@ -325,7 +345,12 @@ impl GeometryInfo {
 
     /// Applies `f` to every index list that is set.
     pub(super) fn map_index_lists(&mut self, f: impl Fn(&[usize]) -> Vec<usize>) {
-        let lists = [&mut self.coords.indices, &mut self.colors.indices, &mut self.normals.indices, &mut self.texcoords.indices];
+        let lists = [
+            &mut self.coords.indices,
+            &mut self.colors.indices,
+            &mut self.normals.indices,
+            &mut self.texcoords.indices,
+        ];
         for l in lists.into_iter().flatten() {
             *l = f(l);
         }
@@ -334,10 +359,26 @@ impl GeometryInfo {
     /// The lengths of the data lists and index lists, channel by channel, with a name.
     fn channels(&self) -> [ChannelInfo<'_>; 4] {
         [
-            ("coordinates", self.coords.data_len(), self.coords.indices.as_deref()),
-            ("colors", self.colors.data_len(), self.colors.indices.as_deref()),
-            ("normals", self.normals.data_len(), self.normals.indices.as_deref()),
-            ("texture coordinates", self.texcoords.data_len(), self.texcoords.indices.as_deref()),
+            (
+                "coordinates",
+                self.coords.data_len(),
+                self.coords.indices.as_deref(),
+            ),
+            (
+                "colors",
+                self.colors.data_len(),
+                self.colors.indices.as_deref(),
+            ),
+            (
+                "normals",
+                self.normals.data_len(),
+                self.normals.indices.as_deref(),
+            ),
+            (
+                "texture coordinates",
+                self.texcoords.data_len(),
+                self.texcoords.indices.as_deref(),
+            ),
         ]
     }
 
@@ -351,49 +392,79 @@ impl GeometryInfo {
         let indexed = self.coords.indices.is_some();
         for (name, data, indices) in channels {
             match (data, indices) {
-                (None, Some(_)) => return illegal(format!("GeometryInfo: {name} indices without {name}")),
+                (None, Some(_)) => {
+                    return illegal(format!("GeometryInfo: {name} indices without {name}"));
+                }
                 (Some(_), None) if channels.iter().any(|c| c.2.is_some()) => {
-                    return illegal(format!("GeometryInfo: {name} need indices like the other lists"));
+                    return illegal(format!(
+                        "GeometryInfo: {name} need indices like the other lists"
+                    ));
                 }
                 (Some(n), Some(ind)) => {
                     if !indexed {
-                        return illegal("GeometryInfo: index lists but no coordinate indices".into());
+                        return illegal(
+                            "GeometryInfo: index lists but no coordinate indices".into(),
+                        );
                     }
                     if let Some(bad) = ind.iter().find(|&&i| i >= n) {
-                        return Err(J3dError::IndexOutOfBounds(format!("GeometryInfo: {name} index {bad} >= {n}")));
+                        return Err(J3dError::IndexOutOfBounds(format!(
+                            "GeometryInfo: {name} index {bad} >= {n}"
+                        )));
                     }
                 }
                 (Some(n), None) if n != coord_len => {
-                    return illegal(format!("GeometryInfo: {n} {name} for {coord_len} coordinates"));
+                    return illegal(format!(
+                        "GeometryInfo: {n} {name} for {coord_len} coordinates"
+                    ));
                 }
                 _ => {}
             }
         }
         let count = match &self.coords.indices {
             Some(ci) => {
-                if channels.iter().any(|c| c.2.is_some_and(|l| l.len() != ci.len())) {
+                if channels
+                    .iter()
+                    .any(|c| c.2.is_some_and(|l| l.len() != ci.len()))
+                {
                     return illegal("GeometryInfo: the index lists differ in length".into());
                 }
                 ci.len()
             }
             None => coord_len,
         };
-        let stripped = matches!(self.primitive, Self::TRIANGLE_STRIP_ARRAY | Self::TRIANGLE_FAN_ARRAY | Self::POLYGON_ARRAY);
+        let stripped = matches!(
+            self.primitive,
+            Self::TRIANGLE_STRIP_ARRAY | Self::TRIANGLE_FAN_ARRAY | Self::POLYGON_ARRAY
+        );
         match (&self.strip_counts, stripped) {
-            (None, true) => return illegal("GeometryInfo: strips, fans and polygons need strip counts".into()),
-            (Some(_), false) => return illegal("GeometryInfo: strip counts given for triangles or quads".into()),
+            (None, true) => {
+                return illegal("GeometryInfo: strips, fans and polygons need strip counts".into());
+            }
+            (Some(_), false) => {
+                return illegal("GeometryInfo: strip counts given for triangles or quads".into());
+            }
             (Some(sc), true) => {
                 if sc.iter().sum::<usize>() != count {
-                    return illegal(format!("GeometryInfo: the strip counts do not add up to {count}"));
+                    return illegal(format!(
+                        "GeometryInfo: the strip counts do not add up to {count}"
+                    ));
                 }
                 if self.primitive != Self::POLYGON_ARRAY && sc.iter().any(|&c| c < 3) {
-                    return illegal("GeometryInfo: a strip or fan needs at least 3 vertices".into());
+                    return illegal(
+                        "GeometryInfo: a strip or fan needs at least 3 vertices".into(),
+                    );
                 }
             }
             (None, false) => {
-                let per = if self.primitive == Self::QUAD_ARRAY { 4 } else { 3 };
+                let per = if self.primitive == Self::QUAD_ARRAY {
+                    4
+                } else {
+                    3
+                };
                 if count % per != 0 {
-                    return illegal(format!("GeometryInfo: {count} vertices is not a multiple of {per}"));
+                    return illegal(format!(
+                        "GeometryInfo: {count} vertices is not a multiple of {per}"
+                    ));
                 }
             }
         }
@@ -456,7 +527,9 @@ impl GeometryInfo {
         let counts = self.strip_counts.take().unwrap_or_default();
         match self.primitive {
             Self::QUAD_ARRAY => self.map_index_lists(expand_quads),
-            Self::TRIANGLE_FAN_ARRAY | Self::POLYGON_ARRAY => self.map_index_lists(|l| expand_fans(&counts, l)),
+            Self::TRIANGLE_FAN_ARRAY | Self::POLYGON_ARRAY => {
+                self.map_index_lists(|l| expand_fans(&counts, l))
+            }
             Self::TRIANGLE_STRIP_ARRAY => self.map_index_lists(|l| expand_strips(&counts, l)),
             _ => {}
         }
@@ -470,7 +543,9 @@ impl GeometryInfo {
         if self.primitive == Self::POLYGON_ARRAY {
             return self.convert_to_indexed_triangles();
         }
-        let Some(old) = self.old.take() else { return Ok(()) };
+        let Some(old) = self.old.take() else {
+            return Ok(());
+        };
         self.convert_to_indexed_triangles()?;
         super::normal_generator::convert_back(self, &old)
     }
@@ -478,7 +553,11 @@ impl GeometryInfo {
     fn vertex_format(&self) -> i32 {
         let mut format = GeometryArray::COORDINATES;
         if self.colors.data.is_some() {
-            format |= if self.colors_have_alpha { GeometryArray::COLOR_4 } else { GeometryArray::COLOR_3 };
+            format |= if self.colors_have_alpha {
+                GeometryArray::COLOR_4
+            } else {
+                GeometryArray::COLOR_3
+            };
         }
         if self.normals.data.is_some() {
             format |= GeometryArray::NORMALS;
@@ -536,7 +615,12 @@ impl GeometryInfo {
             self.convert_to_indexed_triangles()?;
         }
         let format = self.vertex_format();
-        let vertex_count = self.channels().iter().filter_map(|c| c.1).max().unwrap_or(0);
+        let vertex_count = self
+            .channels()
+            .iter()
+            .filter_map(|c| c.1)
+            .max()
+            .unwrap_or(0);
         let vertex_count = to_i32(vertex_count)?;
         let index_count = to_i32(self.coords.indices.as_ref().map_or(0, Vec::len))?;
         let g = match self.primitive {

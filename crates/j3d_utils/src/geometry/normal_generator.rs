@@ -43,7 +43,9 @@ impl NormalGenerator {
 
     /// `new NormalGenerator(double radians)`: the crease angle is stored as given (no clamp).
     pub fn with_crease_angle(radians: f64) -> Self {
-        Self { crease_angle: radians }
+        Self {
+            crease_angle: radians,
+        }
     }
 
     /// `setCreaseAngle(double radians)`: clamped to [0, π].
@@ -61,14 +63,19 @@ impl NormalGenerator {
     /// Fails (IllegalArgument, IndexOutOfBounds) when the GeometryInfo's data is inconsistent.
     pub fn generate_normals(&self, gi: &mut GeometryInfo) -> Result<()> {
         gi.normals = Channel::default();
-        let old = OldPrimitive { primitive: gi.primitive, strip_counts: gi.strip_counts.clone() };
+        let old = OldPrimitive {
+            primitive: gi.primitive,
+            strip_counts: gi.strip_counts.clone(),
+        };
         gi.convert_to_indexed_triangles()?;
         let quads = old.primitive == GeometryInfo::QUAD_ARRAY;
         if old.primitive != GeometryInfo::POLYGON_ARRAY {
             gi.old = Some(old);
         }
         let (Some(coords), Some(corners)) = (&gi.coords.data, &gi.coords.indices) else {
-            return Err(J3dError::IllegalState("GeometryInfo: no indexed coordinates after triangulation".into()));
+            return Err(J3dError::IllegalState(
+                "GeometryInfo: no indexed coordinates after triangulation".into(),
+            ));
         };
         let facets = facet_normals(coords, corners, quads);
         let (normals, indices) = if self.crease_angle != 0.0 {
@@ -78,7 +85,10 @@ impl NormalGenerator {
         } else {
             (facets, (0..corners.len()).map(|c| c / 3).collect())
         };
-        gi.normals = Channel { data: Some(normals), indices: Some(indices) };
+        gi.normals = Channel {
+            data: Some(normals),
+            indices: Some(indices),
+        };
         Ok(())
     }
 }
@@ -93,7 +103,11 @@ fn java_normalize(v: Vector3f) -> Vector3f {
 
 /// `Vector3f.cross(a, b)`, written out so the float operations are exactly Java's.
 fn cross(a: Vector3f, b: Vector3f) -> Vector3f {
-    Vector3f::new(a.y * b.z - a.z * b.y, b.x * a.z - b.z * a.x, a.x * b.y - a.y * b.x)
+    Vector3f::new(
+        a.y * b.z - a.z * b.y,
+        b.x * a.z - b.z * a.x,
+        a.x * b.y - a.y * b.x,
+    )
 }
 
 fn dot(a: Vector3f, b: Vector3f) -> f32 {
@@ -124,7 +138,11 @@ fn facet_normals(coords: &[Point3f], corners: &[usize], quads: bool) -> Vec<Vect
 
 /// The next corner of the same triangle.
 fn next(k: usize) -> usize {
-    if (k + 1).is_multiple_of(3) { k - 2 } else { k + 1 }
+    if (k + 1).is_multiple_of(3) {
+        k - 2
+    } else {
+        k + 1
+    }
 }
 
 /// The previous corner of the same triangle.
@@ -142,7 +160,9 @@ fn smoothing_groups(corners: &[usize], facets: &[Vector3f], threshold: f32) -> V
     let mut edges: HashMap<(usize, usize), usize> = HashMap::with_capacity(corners.len());
     for t in (0..corners.len()).step_by(3) {
         for v in 0..3 {
-            edges.entry((corners[t + v], corners[t + (v + 1) % 3])).or_insert(t + (v + 2) % 3);
+            edges
+                .entry((corners[t + v], corners[t + (v + 1) % 3]))
+                .or_insert(t + (v + 2) % 3);
         }
     }
     let mut group_of = vec![usize::MAX; corners.len()];
@@ -198,7 +218,11 @@ fn smoothing_groups(corners: &[usize], facets: &[Vector3f], threshold: f32) -> V
 
 /// `NormalGenerator.calculateVertexNormals`: one normal per group, the normalised sum of the
 /// group's distinct facet normals, and the normal index of every corner.
-fn vertex_normals(groups: &[Vec<usize>], facets: &[Vector3f], corners: usize) -> (Vec<Vector3f>, Vec<usize>) {
+fn vertex_normals(
+    groups: &[Vec<usize>],
+    facets: &[Vector3f],
+    corners: usize,
+) -> (Vec<Vector3f>, Vec<usize>) {
     let mut indices = vec![0; corners];
     let normals = groups
         .iter()
@@ -230,7 +254,10 @@ pub(super) fn convert_back(gi: &mut GeometryInfo, old: &OldPrimitive) -> Result<
     let expected = match old.primitive {
         GeometryInfo::QUAD_ARRAY => corners - corners % 6,
         GeometryInfo::TRIANGLE_FAN_ARRAY | GeometryInfo::TRIANGLE_STRIP_ARRAY => {
-            3 * old_counts.iter().map(|&n| n.saturating_sub(2)).sum::<usize>()
+            3 * old_counts
+                .iter()
+                .map(|&n| n.saturating_sub(2))
+                .sum::<usize>()
         }
         _ => return Ok(()),
     };
@@ -242,7 +269,11 @@ pub(super) fn convert_back(gi: &mut GeometryInfo, old: &OldPrimitive) -> Result<
     let ni = normal_indices(gi);
     let counts = match old.primitive {
         GeometryInfo::QUAD_ARRAY => {
-            gi.map_index_lists(|l| l.chunks_exact(6).flat_map(|t| [t[0], t[1], t[2], t[5]]).collect());
+            gi.map_index_lists(|l| {
+                l.chunks_exact(6)
+                    .flat_map(|t| [t[0], t[1], t[2], t[5]])
+                    .collect()
+            });
             None
         }
         GeometryInfo::TRIANGLE_FAN_ARRAY => {
@@ -264,7 +295,11 @@ pub(super) fn convert_back(gi: &mut GeometryInfo, old: &OldPrimitive) -> Result<
 
 /// The normal indices (the coordinate indices if there are none, which never splits).
 fn normal_indices(gi: &GeometryInfo) -> Vec<usize> {
-    gi.normals.indices.clone().or_else(|| gi.coords.indices.clone()).unwrap_or_default()
+    gi.normals
+        .indices
+        .clone()
+        .or_else(|| gi.coords.indices.clone())
+        .unwrap_or_default()
 }
 
 /// `triToFanIndices` / `triToStripIndices`: each new fan or strip takes its first triangle
@@ -346,7 +381,10 @@ mod tests {
     #[test]
     fn crease_angle_rules() {
         assert!((NormalGenerator::new().get_crease_angle() - 0.767944871).abs() < 1e-9);
-        assert_eq!(NormalGenerator::with_crease_angle(7.0).get_crease_angle(), 7.0);
+        assert_eq!(
+            NormalGenerator::with_crease_angle(7.0).get_crease_angle(),
+            7.0
+        );
         let mut ng = NormalGenerator::default();
         ng.set_crease_angle(7.0);
         assert_eq!(ng.get_crease_angle(), PI);

@@ -74,7 +74,13 @@ impl Primitive {
             group.add_child(&shape)?;
             shapes.push(shape);
         }
-        let primitive = Self { group, parts: shapes, flags, num_vertices, num_triangles };
+        let primitive = Self {
+            group,
+            parts: shapes,
+            flags,
+            num_vertices,
+            num_triangles,
+        };
         match appearance {
             Some(app) => primitive.set_appearance(&app)?,
             None => primitive.set_default_appearance()?,
@@ -99,7 +105,9 @@ impl Primitive {
 
     /// `setAppearance(Appearance)`: gives every part the same appearance.
     pub fn set_appearance(&self, appearance: &Appearance) -> Result<()> {
-        self.parts.iter().try_for_each(|s| s.set_appearance(Some(appearance.clone())))
+        self.parts
+            .iter()
+            .try_for_each(|s| s.set_appearance(Some(appearance.clone())))
     }
 
     /// `setAppearance(int partId, Appearance)`: IllegalArgument for an unknown part id.
@@ -157,7 +165,11 @@ impl Primitive {
 
     fn part(&self, part_id: usize) -> Result<&Shape3D> {
         self.parts.get(part_id).ok_or_else(|| {
-            J3dError::IllegalArgument(format!("{}: no part {part_id} (it has {})", self.group.class_name(), self.parts.len()))
+            J3dError::IllegalArgument(format!(
+                "{}: no part {part_id} (it has {})",
+                self.group.class_name(),
+                self.parts.len()
+            ))
         })
     }
 }
@@ -180,7 +192,9 @@ pub(crate) fn check_size(class: &str, what: &str, value: f32) -> Result<()> {
     if value.is_finite() && value >= 0.0 {
         Ok(())
     } else {
-        Err(J3dError::IllegalArgument(format!("{class}: the {what} must be finite and not negative, got {value}")))
+        Err(J3dError::IllegalArgument(format!(
+            "{class}: the {what} must be finite and not negative, got {value}"
+        )))
     }
 }
 
@@ -189,7 +203,9 @@ pub(crate) fn check_divisions(class: &str, what: &str, value: i32) -> Result<()>
     if value >= 1 {
         Ok(())
     } else {
-        Err(J3dError::IllegalArgument(format!("{class}: {what} must be at least 1, got {value}")))
+        Err(J3dError::IllegalArgument(format!(
+            "{class}: {what} must be at least 1, got {value}"
+        )))
     }
 }
 
@@ -228,17 +244,27 @@ macro_rules! primitive_handle {
             }
 
             /// `setAppearance(Appearance)`: gives every part the same appearance.
-            pub fn set_appearance(&self, appearance: &j3d_core::Appearance) -> j3d_core::Result<()> {
+            pub fn set_appearance(
+                &self,
+                appearance: &j3d_core::Appearance,
+            ) -> j3d_core::Result<()> {
                 self.primitive.set_appearance(appearance)
             }
 
             /// `setAppearance(int partId, Appearance)`: IllegalArgument for an unknown part id.
-            pub fn set_appearance_part(&self, part_id: usize, appearance: &j3d_core::Appearance) -> j3d_core::Result<()> {
+            pub fn set_appearance_part(
+                &self,
+                part_id: usize,
+                appearance: &j3d_core::Appearance,
+            ) -> j3d_core::Result<()> {
                 self.primitive.set_appearance_part(part_id, appearance)
             }
 
             /// `getAppearance(int partId)`: `None` for an unknown part id.
-            pub fn get_appearance_part(&self, part_id: usize) -> j3d_core::Result<Option<j3d_core::Appearance>> {
+            pub fn get_appearance_part(
+                &self,
+                part_id: usize,
+            ) -> j3d_core::Result<Option<j3d_core::Appearance>> {
                 self.primitive.get_appearance_part(part_id)
             }
 

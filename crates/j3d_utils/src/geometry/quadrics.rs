@@ -28,7 +28,14 @@ pub(crate) struct Style {
 impl Style {
     /// Checks the parameters Cylinder and Cone share (IllegalArgument for a negative or
     /// non-finite radius or height, or fewer than 1 division) and derives the style.
-    pub(crate) fn checked(class: &str, radius: f32, height: f32, flags: i32, xdiv: i32, ydiv: i32) -> Result<Self> {
+    pub(crate) fn checked(
+        class: &str,
+        radius: f32,
+        height: f32,
+        flags: i32,
+        xdiv: i32,
+        ydiv: i32,
+    ) -> Result<Self> {
         check_size(class, "radius", radius)?;
         check_size(class, "height", height)?;
         check_divisions(class, "xdivision", xdiv)?;
@@ -73,8 +80,16 @@ pub(crate) fn disk(style: Style, radius: f64, y: f64, outside: bool) -> Result<B
     gb.begin();
     gb.vertex(DVec3::new(0.0, y, 0.0), normal, DVec2::new(0.5, 0.5));
     for (c, s) in style.ring(outside) {
-        let t = if outside { 0.5 - s * 0.5 } else { 0.5 + s * 0.5 };
-        gb.vertex(DVec3::new(radius * c, y, radius * s), normal, DVec2::new(0.5 + c * 0.5, tex_t(t, style.y_up)));
+        let t = if outside {
+            0.5 - s * 0.5
+        } else {
+            0.5 + s * 0.5
+        };
+        gb.vertex(
+            DVec3::new(radius * c, y, radius * s),
+            normal,
+            DVec2::new(0.5 + c * 0.5, tex_t(t, style.y_up)),
+        );
     }
     gb.end();
     gb.into_geometry(style.flags)
@@ -122,8 +137,16 @@ pub(crate) fn band(style: Style, b: Band) -> Result<BuiltGeometry> {
             // steps s from 2·du; this reproduces its rounding.
             let s_here = if pair == 1 { s + du } else { s };
             let normal = DVec3::new(px * sign, b.normal_y, pz * sign);
-            gb.vertex(DVec3::new(px * (r + dr), qy, pz * (r + dr)), normal, DVec2::new(s_here, tex_t(t + b.dv, style.y_up)));
-            gb.vertex(DVec3::new(px * r, py, pz * r), normal, DVec2::new(s_here, tex_t(t, style.y_up)));
+            gb.vertex(
+                DVec3::new(px * (r + dr), qy, pz * (r + dr)),
+                normal,
+                DVec2::new(s_here, tex_t(t + b.dv, style.y_up)),
+            );
+            gb.vertex(
+                DVec3::new(px * r, py, pz * r),
+                normal,
+                DVec2::new(s_here, tex_t(t, style.y_up)),
+            );
             match pair {
                 0 => {}
                 1 => s += du * 2.0,
@@ -141,7 +164,13 @@ pub(crate) fn band(style: Style, b: Band) -> Result<BuiltGeometry> {
 /// `Quadrics.coneTop`: a fan from the apex at `bottom + height` (tex (0.5, 1)) to a ring of
 /// `radius` at `bottom` (tex t = `t`), with normals (cos, r/h, sin) that the buffer
 /// normalises (the apex normal becomes (0, ±1, 0)).
-pub(crate) fn cone_top(style: Style, bottom: f64, radius: f64, height: f64, t: f64) -> Result<BuiltGeometry> {
+pub(crate) fn cone_top(
+    style: Style,
+    bottom: f64,
+    radius: f64,
+    height: f64,
+    t: f64,
+) -> Result<BuiltGeometry> {
     check_vertex_budget("Quadrics", style.ring_len() + 1)?;
     let sign = style.sign();
     let normal_y = radius / height * sign;
@@ -149,11 +178,19 @@ pub(crate) fn cone_top(style: Style, bottom: f64, radius: f64, height: f64, t: f
     let mut gb = GeomBuffer::new(Topology::Fans, style.ring_len() as usize + 1);
     gb.begin();
     let apex_t = if style.y_up { 0.0 } else { 1.0 };
-    gb.vertex(DVec3::new(0.0, bottom + height, 0.0), DVec3::new(0.0, normal_y, 0.0), DVec2::new(0.5, apex_t));
+    gb.vertex(
+        DVec3::new(0.0, bottom + height, 0.0),
+        DVec3::new(0.0, normal_y, 0.0),
+        DVec2::new(0.5, apex_t),
+    );
     let mut s = 0.0;
     for (px, pz) in style.ring(style.outside) {
         let normal = DVec3::new(px * sign, normal_y, pz * sign);
-        gb.vertex(DVec3::new(px * radius, bottom, pz * radius), normal, DVec2::new(s, tex_t(t, style.y_up)));
+        gb.vertex(
+            DVec3::new(px * radius, bottom, pz * radius),
+            normal,
+            DVec2::new(s, tex_t(t, style.y_up)),
+        );
         s += du;
     }
     gb.end();

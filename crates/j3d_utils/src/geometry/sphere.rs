@@ -59,7 +59,12 @@ impl Sphere {
     /// The divisions (segments around the equator) are rounded up to a multiple of 4; fewer
     /// than 4 become 4. IllegalArgument for a negative or non-finite radius or a resolution
     /// too large to allocate.
-    pub fn with_divisions(radius: f32, flags: i32, divisions: i32, appearance: Option<Appearance>) -> Result<Self> {
+    pub fn with_divisions(
+        radius: f32,
+        flags: i32,
+        divisions: i32,
+        appearance: Option<Appearance>,
+    ) -> Result<Self> {
         check_size("Sphere", "radius", radius)?;
         let n = effective_divisions(divisions);
         let nstep = n / 4;
@@ -67,8 +72,16 @@ impl Sphere {
         let vertex_count = 8 * nstep * (nstep + 2);
         check_vertex_budget("Sphere", vertex_count)?;
         let mut gb = GeomBuffer::new(Topology::Strips, vertex_count as usize);
-        let sign = if flags & Primitive::GENERATE_NORMALS_INWARD != 0 { -1.0 } else { 1.0 };
-        let patch = Patch { sign, nstep, radius: f64::from(radius) };
+        let sign = if flags & Primitive::GENERATE_NORMALS_INWARD != 0 {
+            -1.0
+        } else {
+            1.0
+        };
+        let patch = Patch {
+            sign,
+            nstep,
+            radius: f64::from(radius),
+        };
         for quadrant in 0..4 {
             let start = f64::from(quadrant) * PI / 2.0;
             let end = f64::from(quadrant + 1) * PI / 2.0;
@@ -80,7 +93,11 @@ impl Sphere {
         }
         let body = gb.into_geometry(flags)?;
         let primitive = Primitive::assemble("Sphere", flags, vec![vec![body]], appearance)?;
-        Ok(Self { primitive, radius, divisions })
+        Ok(Self {
+            primitive,
+            radius,
+            divisions,
+        })
     }
 
     /// `getRadius()`.
@@ -122,7 +139,13 @@ impl Patch {
             let dt = -PI / (2.0 * rows);
             (dt, PI + dt, -1.0, sign < 0.0)
         };
-        let tex_t = |theta: f64| if sign > 0.0 { 1.0 - theta / PI } else { theta / PI };
+        let tex_t = |theta: f64| {
+            if sign > 0.0 {
+                1.0 - theta / PI
+            } else {
+                theta / PI
+            }
+        };
         for i in 1..=self.nstep {
             let (h, r) = (theta.cos(), theta.sin());
             let t = tex_t(theta);
@@ -169,7 +192,11 @@ impl Patch {
                 ring(gb, start);
             }
             gb.end();
-            theta = if i < self.nstep { theta + dt } else { FRAC_PI_2 };
+            theta = if i < self.nstep {
+                theta + dt
+            } else {
+                FRAC_PI_2
+            };
         }
     }
 }
@@ -181,7 +208,18 @@ mod tests {
 
     #[test]
     fn divisions_round_up_to_multiples_of_four() {
-        let cases = [(i32::MIN, 4), (-3, 4), (0, 4), (3, 4), (4, 4), (5, 8), (10, 12), (15, 16), (16, 16), (31, 32)];
+        let cases = [
+            (i32::MIN, 4),
+            (-3, 4),
+            (0, 4),
+            (3, 4),
+            (4, 4),
+            (5, 8),
+            (10, 12),
+            (15, 16),
+            (16, 16),
+            (31, 32),
+        ];
         for (given, expected) in cases {
             assert_eq!(effective_divisions(given), expected, "divisions {given}");
         }
@@ -192,8 +230,12 @@ mod tests {
         let s = Sphere::new()?;
         assert_eq!(s.get_divisions(), 16);
         assert_eq!((s.get_num_vertices(), s.get_num_triangles()), (192, 128));
-        let g = s.get_shape(Sphere::BODY).and_then(|b| b.geometries_unchecked().into_iter().next());
-        let Some(g) = g else { panic!("the body has no geometry") };
+        let g = s
+            .get_shape(Sphere::BODY)
+            .and_then(|b| b.geometries_unchecked().into_iter().next());
+        let Some(g) = g else {
+            panic!("the body has no geometry")
+        };
         let strips: Vec<usize> = [3, 5, 7, 9].repeat(8);
         assert_eq!(g.kind(), GeometryKind::TriangleStrips(strips));
         assert!(s.get_shape(1).is_none());
@@ -203,7 +245,10 @@ mod tests {
     #[test]
     fn bad_radius_is_rejected() {
         for r in [-1.0, f32::NAN, f32::INFINITY] {
-            assert!(matches!(Sphere::with_radius(r), Err(J3dError::IllegalArgument(_))), "radius {r}");
+            assert!(
+                matches!(Sphere::with_radius(r), Err(J3dError::IllegalArgument(_))),
+                "radius {r}"
+            );
         }
         assert!(matches!(
             Sphere::with_divisions(1.0, Primitive::GENERATE_NORMALS, i32::MAX, None),

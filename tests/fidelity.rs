@@ -248,6 +248,16 @@ fn lecture_references() {
         ("MovingSpotLight_t1000", "moving_spot_light", 1000.0),
         ("ShadingExample", "shading_example", 0.0),
         ("TesselationResolution", "tesselation_resolution", 0.0),
+        ("StaticSceneExample", "static_scene_example", 0.0),
+        ("SimpleAnimation3d_t0", "simple_animation3d", 0.0),
+        ("SimpleAnimation3d_t3000", "simple_animation3d", 3000.0),
+        ("SimpleAnimation3d_t7000", "simple_animation3d", 7000.0),
+        ("SimpleAnimation3d_t8500", "simple_animation3d", 8500.0),
+        ("SimpleAnimation3d_t10000", "simple_animation3d", 10000.0),
+        ("ViewParallelProjection", "view_parallel_projection", 0.0),
+        ("ClippingPlanes", "clipping_planes", 0.0),
+        ("GeomArrayExample", "geom_array_example", 0.0),
+        ("NormalsForGeomArrays", "normals_for_geom_arrays", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

@@ -6,7 +6,9 @@
 //! id is its Java class name in snake_case.
 
 pub mod frame;
+pub mod geometry;
 pub mod lighting;
+pub mod scene;
 pub mod shading;
 
 use j3d_core::Result;
@@ -109,6 +111,54 @@ pub const LECTURES: &[Lecture] = &[
         Shading,
         false,
         shading::tesselation_resolution
+    ),
+    lecture!(
+        "static_scene_example",
+        "StaticSceneExample",
+        "Static scene composed of elementary objects",
+        Scene,
+        false,
+        scene::static_scene_example
+    ),
+    lecture!(
+        "simple_animation3d",
+        "SimpleAnimation3d",
+        "A simple animation",
+        Animation,
+        true,
+        scene::simple_animation3d
+    ),
+    lecture!(
+        "view_parallel_projection",
+        "ViewParallelProjection",
+        "Parallel projection",
+        Scene,
+        false,
+        scene::view_parallel_projection
+    ),
+    lecture!(
+        "clipping_planes",
+        "ClippingPlanes",
+        "Static scene with elementary objects badly clipped",
+        Scene,
+        false,
+        scene::clipping_planes
+    ),
+    lecture!(
+        "geom_array_example",
+        "GeomArrayExample",
+        "A tetrahedron",
+        Geometry,
+        false,
+        geometry::geom_array_example
+    ),
+    lecture!(
+        "normals_for_geom_arrays",
+        "NormalsForGeomArrays",
+        "Statische Szene aus elementaren Objekten",
+        Geometry,
+        false,
+        geometry::normals_for_geom_arrays
     ),
 ];
 

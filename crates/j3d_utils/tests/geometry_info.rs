@@ -212,17 +212,18 @@ fn strips_are_cut_at_creases_and_keep_their_triangles() -> Result<()> {
     let GeometryKind::TriangleStrips(counts) = g.kind() else {
         panic!("not a strip array: {:?}", g.kind())
     };
-    assert!(
-        counts.len() > 1,
-        "the 90° fold must cut the strip: {counts:?}"
+    assert_eq!(
+        counts,
+        vec![4, 4],
+        "the 90° fold cuts the strip between triangles 1 and 2"
     );
     assert_eq!(
         triangles(&g),
         before,
         "the same triangles in the same order and winding"
     );
-    for (t, n) in triangles(&g).iter().zip(g.to_mesh().triangles.iter()) {
-        let m = g.to_mesh();
+    let m = g.to_mesh();
+    for (t, n) in triangles(&g).iter().zip(m.triangles.iter()) {
         let face = (t[1] - t[0]).cross(t[2] - t[0]).normalize();
         assert!(
             n.iter().all(|&i| close(m.normals[i as usize], face)),

@@ -42,3 +42,40 @@ pub fn render_universe(
     )?;
     Ok(frame.image.clone())
 }
+
+/// The body of every `cargo run --example <id>` program: renders the lecture example `id`
+/// on its original 700×700 window to `<id>.png` (an optional `--time MS` argument picks the
+/// animation time) and reports where the picture went.
+pub fn run_example(id: &str) -> std::process::ExitCode {
+    let args: Vec<String> = std::env::args().collect();
+    let time = args
+        .iter()
+        .position(|a| a == "--time")
+        .and_then(|i| args.get(i + 1))
+        .and_then(|t| t.parse::<f64>().ok())
+        .unwrap_or(0.0);
+    let result = (|| -> Result<std::path::PathBuf, String> {
+        let lecture = lectures::find(id).ok_or_else(|| format!("no lecture example '{id}'"))?;
+        let universe = (lecture.build)().map_err(|e| e.to_string())?;
+        let mut renderer = render::Renderer::default();
+        let (w, h) = lecture.window;
+        let img =
+            render_universe(&mut renderer, &universe, w, h, time).map_err(|e| e.to_string())?;
+        let path = std::path::PathBuf::from(format!("{id}.png"));
+        image::DynamicImage::ImageRgba8(img)
+            .to_rgb8()
+            .save(&path)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        Ok(path)
+    })();
+    match result {
+        Ok(p) => {
+            println!("{id}: wrote {}", p.display());
+            std::process::ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("{id}: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,55 @@
+//! Golden images of every lecture port, compared byte for byte. They guard the renderer
+//! against unintended changes; the fidelity tests say how close the goldens are to Java 3D.
+//!
+//! Regenerate on purpose only, and look at every image that changed:
+//! `J3D_UPDATE_GOLDEN=1 cargo test --test golden`.
+
+mod common;
+
+use common::*;
+
+/// (lecture id, animation time in ms) at 400×400.
+const FRAMES: &[(&str, f64)] = &[
+    ("lighting_example", 0.0),
+    ("lighting_example2", 1000.0),
+    ("moving_light", 1000.0),
+    ("moving_spot_light", 500.0),
+    ("shading_example", 0.0),
+    ("tesselation_resolution", 0.0),
+    ("static_scene_example", 0.0),
+    ("simple_animation3d", 7000.0),
+    ("view_parallel_projection", 0.0),
+    ("clipping_planes", 0.0),
+    ("geom_array_example", 0.0),
+    ("normals_for_geom_arrays", 0.0),
+];
+
+#[test]
+fn lecture_goldens() {
+    let update = std::env::var_os("J3D_UPDATE_GOLDEN").is_some();
+    let dir = root().join("tests/golden");
+    let mut changed = Vec::new();
+    for &(id, t) in FRAMES {
+        let lecture = j3d::lectures::find(id).unwrap();
+        let ours = render(&(lecture.build)().unwrap(), 400, 400, t);
+        let path = dir.join(format!("{id}_t{t}.png"));
+        if update {
+            std::fs::create_dir_all(&dir).unwrap();
+            ours.save(&path).unwrap();
+            continue;
+        }
+        let golden = load(&path);
+        let d = diff(&ours, &golden);
+        if d.max != 0 {
+            save_for_inspection(&format!("golden_{id}"), &ours);
+            changed.push(format!(
+                "{id} at {t} ms: max |d| = {} at {:?}",
+                d.max, d.worst_at
+            ));
+        }
+    }
+    assert!(
+        changed.is_empty(),
+        "frames differ from their golden images: {changed:#?}"
+    );
+}

@@ -27,6 +27,7 @@ pub mod quantize;
 pub mod raster;
 pub mod screen_door;
 pub mod snapshot;
+pub mod span_simd;
 pub mod vertex;
 
 use framebuffer::{Framebuffer, TILE, TILE_PIXELS};

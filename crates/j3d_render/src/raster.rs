@@ -16,6 +16,7 @@ use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
 use crate::quantize::{pack_rgba, unorm8};
 use crate::screen_door::keeps;
+use crate::span_simd::{opaque_span, SpanParams};
 use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
@@ -70,7 +71,8 @@ impl DrawState {
                 _ => 16,
             },
             depth_test: a.depth_test,
-            depth_write: a.depth_write,
+            // As in OpenGL, no depth is written while the depth test is off.
+            depth_write: a.depth_write && a.depth_test,
         }
     }
 }
@@ -103,6 +105,7 @@ pub struct TileTarget<'a> {
     pub depth: &'a mut [f32],
 }
 
+/// Floor division (rounding towards −∞).
 #[inline]
 fn floor_div(a: i64, b: i64) -> i64 {
     a.div_euclid(b)
@@ -133,18 +136,30 @@ impl Edge {
     }
 }
 
+/// The smallest k ≥ 0 with `e + step·k ≥ 0` for `step > 0`: a float estimate, corrected to
+/// the exact integer answer (an i64 division costs several times more).
+#[inline]
+fn first_inside(e: i64, step: i64) -> i64 {
+    // Truncation is within one of the ceiling, and the division within one more.
+    let mut k = ((-e) as f64 / step as f64) as i64;
+    while e + step * k < 0 {
+        k += 1;
+    }
+    while e + step * (k - 1) >= 0 {
+        k -= 1;
+    }
+    k
+}
+
 /// Pixel column range [lo, hi) on a row where `e_row + a·256·(x − x0) ≥ 0`.
 #[inline]
 fn edge_span(e: &Edge, e_row: i64, x0: i64, lo: &mut i64, hi: &mut i64) {
     let step = e.a * SUBPIXEL;
     if step > 0 {
-        // x − x0 ≥ ceil(−e_row / step)
-        let k = -floor_div(e_row, step);
-        *lo = (*lo).max(x0 + k);
+        *lo = (*lo).max(x0 + first_inside(e_row, step));
     } else if step < 0 {
-        // x − x0 ≤ floor(e_row / −step)
-        let k = floor_div(e_row, -step);
-        *hi = (*hi).min(x0 + k + 1);
+        // The last x with e_row + step·(x − x0) ≥ 0 is one before the first outside.
+        *hi = (*hi).min(x0 + first_inside(-e_row - 1, -step));
     } else if e_row < 0 {
         *hi = *lo;
     }
@@ -180,6 +195,8 @@ struct Setup {
     z: [f32; 3],
     inv_w: [f32; 3],
     perspective: bool,
+    /// Every pixel of the rectangle [x_lo, x_hi) × [y_lo, y_hi) is inside the triangle.
+    covers_rect: bool,
 }
 
 fn setup(
@@ -217,6 +234,11 @@ fn setup(
         return None;
     }
     let inv_w = s.map(|v| v.inv_w);
+    // When the four corner pixels are inside every edge, so is the whole rectangle (edge
+    // functions are linear): then no row needs its span solved.
+    let centre = |x: i64, y: i64| (x * SUBPIXEL + SUBPIXEL / 2, y * SUBPIXEL + SUBPIXEL / 2);
+    let corners = [centre(x_lo, y_lo), centre(x_hi - 1, y_lo), centre(x_lo, y_hi - 1), centre(x_hi - 1, y_hi - 1)];
+    let covers_rect = corners.iter().all(|&(px, py)| edges.iter().all(|e| e.at(px, py) >= 0));
     Some(Setup {
         edges,
         inv_area: 1.0 / area as f32,
@@ -227,43 +249,44 @@ fn setup(
         z: s.map(|v| v.z),
         perspective: !(inv_w[0] == inv_w[1] && inv_w[1] == inv_w[2]),
         inv_w,
+        covers_rect,
     })
 }
 
 /// What a fragment gets: its perspective-correct barycentric weights of vertices 1 and 2.
 trait Shader {
     fn shade(&self, p1: f32, p2: f32) -> Vec4;
+    /// The colour planes when the colour is linear in the barycentrics (then the SIMD span
+    /// loop can draw it).
+    fn color_planes(&self) -> Option<[Vec4; 3]> {
+        None
+    }
 }
 
-/// Interpolated (Gouraud) or constant (flat) colour: primary and specular colours are
-/// interpolated separately and added per fragment (OpenGL's separate specular colour).
+/// Interpolated (Gouraud) or constant (flat) colour. The primary and the specular colour
+/// were clamped separately at the vertices (OpenGL's separate specular colour); since
+/// interpolation is linear, interpolating their sum equals adding them per fragment.
 struct ColorShader {
     c0: Vec4,
     d1: Vec4,
     d2: Vec4,
-    s0: Vec4,
-    s1: Vec4,
-    s2: Vec4,
 }
 
 impl ColorShader {
     fn new(a: &Vertex, b: &Vertex, c: &Vertex) -> ColorShader {
-        let s = |v: &Vertex| v.specular.extend(0.0);
-        ColorShader {
-            c0: a.color,
-            d1: b.color - a.color,
-            d2: c.color - a.color,
-            s0: s(a),
-            s1: s(b) - s(a),
-            s2: s(c) - s(a),
-        }
+        let total = |v: &Vertex| v.color + v.specular.extend(0.0);
+        ColorShader { c0: total(a), d1: total(b) - total(a), d2: total(c) - total(a) }
     }
 }
 
 impl Shader for ColorShader {
     #[inline(always)]
     fn shade(&self, p1: f32, p2: f32) -> Vec4 {
-        (self.c0 + self.d1 * p1 + self.d2 * p2) + (self.s0 + self.s1 * p1 + self.s2 * p2)
+        self.c0 + self.d1 * p1 + self.d2 * p2
+    }
+
+    fn color_planes(&self) -> Option<[Vec4; 3]> {
+        Some([self.c0, self.d1, self.d2])
     }
 }
 
@@ -309,19 +332,27 @@ fn draw_triangle(
         return 0;
     };
     let state = &input.states[shape];
-    // Hierarchical depth: a large triangle entirely behind the tile's farthest depth is skipped.
-    if state.depth_test && (s.x_hi - s.x_lo) * (s.y_hi - s.y_lo) >= 256 {
-        if tile_max_depth.is_nan() {
-            *tile_max_depth = tile.depth.iter().copied().fold(0.0f32, f32::max);
-        }
-        if s.z.iter().copied().fold(f32::INFINITY, f32::min) > *tile_max_depth {
-            return 0;
-        }
+    // Hierarchical depth: `tile_max_depth` bounds every depth the tile holds, so a triangle
+    // whose nearest point is behind it cannot pass the depth test anywhere in the tile.
+    let z_near = s.z[0].min(s.z[1]).min(s.z[2]);
+    let z_far = s.z[0].max(s.z[1]).max(s.z[2]);
+    if state.depth_test && z_near > *tile_max_depth {
+        return 0;
     }
-    if state.depth_write {
-        // Writes may lower the farthest depth; recompute it the next time it is needed.
-        *tile_max_depth = f32::NAN;
+    let fragments = shade_triangle(input, shape, buf, tri, &s, tile);
+    // Depths only ever decrease (LESS_OR_EQUAL), so the bound stays valid; a triangle that
+    // covers the whole tile lowers it to the triangle's farthest depth.
+    let tile_x1 = (tile.x0 as i64 + TILE as i64).min(input.width as i64);
+    let tile_y1 = (tile.y0 as i64 + TILE as i64).min(input.height as i64);
+    let whole_tile = s.x_lo == tile.x0 as i64 && s.y_lo == tile.y0 as i64 && s.x_hi == tile_x1 && s.y_hi == tile_y1;
+    if state.depth_write && s.covers_rect && whole_tile {
+        *tile_max_depth = tile_max_depth.min(z_far);
     }
+    fragments
+}
+
+fn shade_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, s: &Setup, tile: &mut TileTarget) -> u64 {
+    let state = &input.states[shape];
     let v = tri.v.map(|i| buf.verts[i as usize]);
     match state.shade {
         ShadeModel::Phong => {
@@ -330,11 +361,11 @@ fn draw_triangle(
                 v,
                 lighting: input.lighting,
             };
-            dispatch(input, state, &s, &sh, tile)
+            dispatch(input, state, s, &sh, tile)
         }
         ShadeModel::Flat => {
             let p = &buf.verts[tri.provoking as usize];
-            dispatch(input, state, &s, &ColorShader::new(p, p, p), tile)
+            dispatch(input, state, s, &ColorShader::new(p, p, p), tile)
         }
         ShadeModel::Gouraud => dispatch(
             input,
@@ -395,16 +426,19 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     let [w0, w1, w2] = s.inv_w;
     let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
     let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    // The common case goes through the SIMD loop, which computes the same values.
+    let simd = if !BLEND && state.depth_test && state.screen_door == 16 { sh.color_planes() } else { None };
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
-        let px0 = s.x_lo * SUBPIXEL + half;
-        let r = [e0.at(px0, py), e1.at(px0, py), e2.at(px0, py)];
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);
-        edge_span(&e0, r[0], s.x_lo, &mut lo, &mut hi);
-        edge_span(&e1, r[1], s.x_lo, &mut lo, &mut hi);
-        edge_span(&e2, r[2], s.x_lo, &mut lo, &mut hi);
-        if lo >= hi {
-            continue;
+        if !s.covers_rect {
+            let px0 = s.x_lo * SUBPIXEL + half;
+            edge_span(&e0, e0.at(px0, py), s.x_lo, &mut lo, &mut hi);
+            edge_span(&e1, e1.at(px0, py), s.x_lo, &mut lo, &mut hi);
+            edge_span(&e2, e2.at(px0, py), s.x_lo, &mut lo, &mut hi);
+            if lo >= hi {
+                continue;
+            }
         }
         // Barycentrics at the span start, then linear steps along the row.
         let pxs = lo * SUBPIXEL + half;
@@ -416,7 +450,14 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
         let depth = &mut tile.depth[base..base + len];
         let color = &mut tile.color[base..base + len];
         let y_gl = input.height as i64 - 1 - y;
-        for k in 0..len {
+        let mut start = 0;
+        if let Some(color_planes) = simd {
+            let params = SpanParams { l1s, l2s, dl1, dl2, z: [z0, dz1, dz2], inv_w: s.inv_w, color: color_planes, depth_write: state.depth_write };
+            let (done, n) = opaque_span::<PERSP>(&params, depth, color);
+            start = done;
+            passed += n;
+        }
+        for k in start..len {
             let kf = k as f32;
             let l1 = l1s + dl1 * kf;
             let l2 = l2s + dl2 * kf;

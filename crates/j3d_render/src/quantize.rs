@@ -11,11 +11,28 @@ const ROUND_MAGIC: f32 = 12_582_912.0;
 /// One channel: clamp to [0, 1], scale by 255 in f32, round half to even.
 #[inline(always)]
 pub fn unorm8(c: f32) -> u8 {
+    byte_of_scaled(c * 255.0)
+}
+
+/// One channel already scaled to 0..255: clamp, round half to even.
+#[inline(always)]
+pub fn byte_of_scaled(v: f32) -> u8 {
     // max/min (not clamp) so that NaN becomes 0 instead of staying NaN.
     #[allow(clippy::manual_clamp)]
-    let v = (c * 255.0).max(0.0).min(255.0);
+    let v = v.max(0.0).min(255.0);
     // After the addition the integer sits in the low mantissa bits.
     ((v + ROUND_MAGIC).to_bits() & 0xFF) as u8
+}
+
+/// An RGBA colour whose channels are already scaled to 0..255, packed as bytes R, G, B, A.
+#[inline(always)]
+pub fn pack_scaled(c: glam::Vec4) -> u32 {
+    u32::from_le_bytes([
+        byte_of_scaled(c.x),
+        byte_of_scaled(c.y),
+        byte_of_scaled(c.z),
+        byte_of_scaled(c.w),
+    ])
 }
 
 /// An RGBA colour packed as little-endian bytes R, G, B, A.

@@ -14,10 +14,10 @@
 
 use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
-use crate::quantize::{pack_rgba, unorm8};
+use crate::quantize::{pack_rgba, pack_scaled, unorm8};
 use crate::screen_door::keeps;
-use crate::span_simd::{opaque_span, SpanParams};
 use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
+use crate::span_simd::{SpanParams, opaque_span};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
 use j3d_core::ShadeModel;
@@ -237,8 +237,15 @@ fn setup(
     // When the four corner pixels are inside every edge, so is the whole rectangle (edge
     // functions are linear): then no row needs its span solved.
     let centre = |x: i64, y: i64| (x * SUBPIXEL + SUBPIXEL / 2, y * SUBPIXEL + SUBPIXEL / 2);
-    let corners = [centre(x_lo, y_lo), centre(x_hi - 1, y_lo), centre(x_lo, y_hi - 1), centre(x_hi - 1, y_hi - 1)];
-    let covers_rect = corners.iter().all(|&(px, py)| edges.iter().all(|e| e.at(px, py) >= 0));
+    let corners = [
+        centre(x_lo, y_lo),
+        centre(x_hi - 1, y_lo),
+        centre(x_lo, y_hi - 1),
+        centre(x_hi - 1, y_hi - 1),
+    ];
+    let covers_rect = corners
+        .iter()
+        .all(|&(px, py)| edges.iter().all(|e| e.at(px, py) >= 0));
     Some(Setup {
         edges,
         inv_area: 1.0 / area as f32,
@@ -275,7 +282,11 @@ struct ColorShader {
 impl ColorShader {
     fn new(a: &Vertex, b: &Vertex, c: &Vertex) -> ColorShader {
         let total = |v: &Vertex| v.color + v.specular.extend(0.0);
-        ColorShader { c0: total(a), d1: total(b) - total(a), d2: total(c) - total(a) }
+        ColorShader {
+            c0: total(a),
+            d1: total(b) - total(a),
+            d2: total(c) - total(a),
+        }
     }
 }
 
@@ -344,14 +355,24 @@ fn draw_triangle(
     // covers the whole tile lowers it to the triangle's farthest depth.
     let tile_x1 = (tile.x0 as i64 + TILE as i64).min(input.width as i64);
     let tile_y1 = (tile.y0 as i64 + TILE as i64).min(input.height as i64);
-    let whole_tile = s.x_lo == tile.x0 as i64 && s.y_lo == tile.y0 as i64 && s.x_hi == tile_x1 && s.y_hi == tile_y1;
+    let whole_tile = s.x_lo == tile.x0 as i64
+        && s.y_lo == tile.y0 as i64
+        && s.x_hi == tile_x1
+        && s.y_hi == tile_y1;
     if state.depth_write && s.covers_rect && whole_tile {
         *tile_max_depth = tile_max_depth.min(z_far);
     }
     fragments
 }
 
-fn shade_triangle(input: &RasterInput, shape: usize, buf: &ShapeBuffers, tri: Tri, s: &Setup, tile: &mut TileTarget) -> u64 {
+fn shade_triangle(
+    input: &RasterInput,
+    shape: usize,
+    buf: &ShapeBuffers,
+    tri: Tri,
+    s: &Setup,
+    tile: &mut TileTarget,
+) -> u64 {
     let state = &input.states[shape];
     let v = tri.v.map(|i| buf.verts[i as usize]);
     match state.shade {
@@ -392,6 +413,17 @@ fn dispatch<S: Shader>(
     }
 }
 
+/// The colour at the span start and its step per pixel, both scaled to 0..255, for a
+/// colour linear in the barycentrics with planes `c0 + d1·λ1 + d2·λ2`.
+#[inline]
+fn affine_color(planes: &[Vec4; 3], l1s: f32, l2s: f32, dl1: f32, dl2: f32) -> (Vec4, Vec4) {
+    let [c0, d1, d2] = *planes;
+    (
+        (c0 + d1 * l1s + d2 * l2s) * 255.0,
+        (d1 * dl1 + d2 * dl2) * 255.0,
+    )
+}
+
 /// `round(a·b/255)` on bytes, the fixed-point multiply of llvmpipe's blending.
 #[inline(always)]
 fn mul8(a: u32, b: u32) -> u32 {
@@ -427,7 +459,11 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
     let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
     // The common case goes through the SIMD loop, which computes the same values.
-    let simd = if !BLEND && state.depth_test && state.screen_door == 16 { sh.color_planes() } else { None };
+    let simd = if !BLEND && state.depth_test && state.screen_door == 16 {
+        sh.color_planes()
+    } else {
+        None
+    };
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);
@@ -450,18 +486,49 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
         let depth = &mut tile.depth[base..base + len];
         let color = &mut tile.color[base..base + len];
         let y_gl = input.height as i64 - 1 - y;
+        // Along the span everything is linear in k when w is constant (no perspective
+        // correction): then depth and colour are `start + step·k`, as in the SIMD loop.
+        let (zs, dzk) = (z0 + dz1 * l1s + dz2 * l2s, dz1 * dl1 + dz2 * dl2);
         let mut start = 0;
-        if let Some(color_planes) = simd {
-            let params = SpanParams { l1s, l2s, dl1, dl2, z: [z0, dz1, dz2], inv_w: s.inv_w, color: color_planes, depth_write: state.depth_write };
-            let (done, n) = opaque_span::<PERSP>(&params, depth, color);
+        if let Some(planes) = simd {
+            let params = if PERSP {
+                SpanParams::Perspective {
+                    l1s,
+                    l2s,
+                    dl1,
+                    dl2,
+                    z: [z0, dz1, dz2],
+                    inv_w: s.inv_w,
+                    color: planes,
+                }
+            } else {
+                let (cs, dc) = affine_color(&planes, l1s, l2s, dl1, dl2);
+                SpanParams::Affine {
+                    z: zs,
+                    dz: dzk,
+                    color: cs,
+                    dcolor: dc,
+                }
+            };
+            let (done, n) = opaque_span(&params, state.depth_write, depth, color);
             start = done;
             passed += n;
         }
+        let affine = (!PERSP)
+            .then(|| {
+                sh.color_planes()
+                    .map(|pl| affine_color(&pl, l1s, l2s, dl1, dl2))
+            })
+            .flatten();
         for k in start..len {
             let kf = k as f32;
             let l1 = l1s + dl1 * kf;
             let l2 = l2s + dl2 * kf;
-            let z = z0 + dz1 * l1 + dz2 * l2;
+            let z = if PERSP {
+                z0 + dz1 * l1 + dz2 * l2
+            } else {
+                zs + dzk * kf
+            };
             if state.depth_test && z > depth[k] {
                 continue;
             }
@@ -476,11 +543,21 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
             } else {
                 (l1, l2)
             };
-            let c = sh.shade(p1, p2);
-            if BLEND {
-                color[k] = blend8(c, color[k]);
+            if let Some((cs, dc)) = affine {
+                // Colour already scaled to 0..255 (the same arithmetic as the SIMD loop).
+                let c = cs + dc * kf;
+                color[k] = if BLEND {
+                    blend8(c / 255.0, color[k])
+                } else {
+                    pack_scaled(c)
+                };
             } else {
-                color[k] = pack_rgba(c.x, c.y, c.z, c.w);
+                let c = sh.shade(p1, p2);
+                color[k] = if BLEND {
+                    blend8(c, color[k])
+                } else {
+                    pack_rgba(c.x, c.y, c.z, c.w)
+                };
             }
             if state.depth_write {
                 depth[k] = z;

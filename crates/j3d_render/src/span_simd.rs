@@ -6,86 +6,191 @@
 
 use glam::Vec4;
 
-/// The per-span inputs: barycentrics of vertices 1 and 2 at the span start and their steps
-/// per pixel, the depth plane, 1/w at the vertices and the colour planes.
-pub struct SpanParams {
-    /// λ1 at the first pixel.
-    pub l1s: f32,
-    /// λ2 at the first pixel.
-    pub l2s: f32,
-    /// λ1 step per pixel.
-    pub dl1: f32,
-    /// λ2 step per pixel.
-    pub dl2: f32,
-    /// Depth at vertex 0 and its differences to vertices 1 and 2.
-    pub z: [f32; 3],
-    /// 1/w at the three vertices (perspective correction).
-    pub inv_w: [f32; 3],
-    /// Colour at vertex 0 and its differences to vertices 1 and 2.
-    pub color: [Vec4; 3],
-    /// Write depth for passing pixels.
-    pub depth_write: bool,
+/// The per-span inputs.
+pub enum SpanParams {
+    /// Constant w: depth and colour (scaled to 0..255) are `start + step·k` at pixel k.
+    Affine {
+        /// Depth at the first pixel.
+        z: f32,
+        /// Depth step per pixel.
+        dz: f32,
+        /// Colour at the first pixel, scaled to 0..255.
+        color: Vec4,
+        /// Colour step per pixel, scaled to 0..255.
+        dcolor: Vec4,
+    },
+    /// Perspective-correct: barycentrics λ1, λ2 at the first pixel and their steps, the
+    /// depth plane, 1/w at the vertices and the colour planes `c0 + d1·p1 + d2·p2`.
+    Perspective {
+        /// λ1 at the first pixel.
+        l1s: f32,
+        /// λ2 at the first pixel.
+        l2s: f32,
+        /// λ1 step per pixel.
+        dl1: f32,
+        /// λ2 step per pixel.
+        dl2: f32,
+        /// Depth at vertex 0 and its differences to vertices 1 and 2.
+        z: [f32; 3],
+        /// 1/w at the three vertices.
+        inv_w: [f32; 3],
+        /// Colour at vertex 0 and its differences to vertices 1 and 2.
+        color: [Vec4; 3],
+    },
 }
 
 /// Draws the longest prefix of the span whose length is a multiple of 4; returns how many
 /// pixels it covered and how many passed the depth test. The caller finishes the rest.
 #[cfg(target_arch = "x86_64")]
-pub fn opaque_span<const PERSP: bool>(p: &SpanParams, depth: &mut [f32], color: &mut [u32]) -> (usize, u64) {
+pub fn opaque_span(
+    p: &SpanParams,
+    depth_write: bool,
+    depth: &mut [f32],
+    color: &mut [u32],
+) -> (usize, u64) {
     // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU has it.
-    unsafe { opaque_span_sse2::<PERSP>(p, depth, color) }
+    unsafe {
+        match p {
+            SpanParams::Affine { .. } => opaque_span_sse2::<false>(p, depth_write, depth, color),
+            SpanParams::Perspective { .. } => {
+                opaque_span_sse2::<true>(p, depth_write, depth, color)
+            }
+        }
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "sse2")]
-fn opaque_span_sse2<const PERSP: bool>(p: &SpanParams, depth: &mut [f32], color: &mut [u32]) -> (usize, u64) {
+fn opaque_span_sse2<const PERSP: bool>(
+    p: &SpanParams,
+    depth_write: bool,
+    depth: &mut [f32],
+    color: &mut [u32],
+) -> (usize, u64) {
     use std::arch::x86_64::*;
     let n = depth.len().min(color.len()) & !3;
     let mut passed = 0u64;
     let splat = _mm_set1_ps;
     let lane = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
-    let (l1s, l2s, dl1, dl2) = (splat(p.l1s), splat(p.l2s), splat(p.dl1), splat(p.dl2));
-    let (z0, dz1, dz2) = (splat(p.z[0]), splat(p.z[1]), splat(p.z[2]));
-    let (w0, w1, w2) = (splat(p.inv_w[0]), splat(p.inv_w[1]), splat(p.inv_w[2]));
-    let one = splat(1.0);
-    let planes: [[__m128; 3]; 4] = std::array::from_fn(|ch| [splat(p.color[0][ch]), splat(p.color[1][ch]), splat(p.color[2][ch])]);
-    let (zero, max) = (_mm_setzero_ps(), splat(255.0));
+    let (zero, max, one) = (_mm_setzero_ps(), splat(255.0), splat(1.0));
+    // Affine: [start, step] per quantity; perspective: the planes.
+    let (mut a, mut b) = ([zero; 5], [zero; 5]);
+    let mut persp = [zero; 7];
+    let mut planes = [[zero; 3]; 4];
+    match p {
+        SpanParams::Affine {
+            z,
+            dz,
+            color,
+            dcolor,
+        } => {
+            a[0] = splat(*z);
+            b[0] = splat(*dz);
+            for ch in 0..4 {
+                a[ch + 1] = splat(color[ch]);
+                b[ch + 1] = splat(dcolor[ch]);
+            }
+        }
+        SpanParams::Perspective {
+            l1s,
+            l2s,
+            dl1,
+            dl2,
+            z,
+            inv_w,
+            color,
+        } => {
+            persp = [
+                splat(*l1s),
+                splat(*l2s),
+                splat(*dl1),
+                splat(*dl2),
+                splat(inv_w[0]),
+                splat(inv_w[1]),
+                splat(inv_w[2]),
+            ];
+            a[0] = splat(z[0]);
+            b[0] = splat(z[1]);
+            b[1] = splat(z[2]);
+            planes = std::array::from_fn(|ch| {
+                [
+                    splat(color[0][ch]),
+                    splat(color[1][ch]),
+                    splat(color[2][ch]),
+                ]
+            });
+        }
+    }
     let mut k = 0;
     while k < n {
         let kf = _mm_add_ps(splat(k as f32), lane);
-        let l1 = _mm_add_ps(l1s, _mm_mul_ps(dl1, kf));
-        let l2 = _mm_add_ps(l2s, _mm_mul_ps(dl2, kf));
-        let z = _mm_add_ps(_mm_add_ps(z0, _mm_mul_ps(dz1, l1)), _mm_mul_ps(dz2, l2));
+        let (z, l) = if PERSP {
+            let l1 = _mm_add_ps(persp[0], _mm_mul_ps(persp[2], kf));
+            let l2 = _mm_add_ps(persp[1], _mm_mul_ps(persp[3], kf));
+            (
+                _mm_add_ps(_mm_add_ps(a[0], _mm_mul_ps(b[0], l1)), _mm_mul_ps(b[1], l2)),
+                (l1, l2),
+            )
+        } else {
+            (_mm_add_ps(a[0], _mm_mul_ps(b[0], kf)), (zero, zero))
+        };
         // SAFETY: k + 4 <= n <= depth.len(), so the four floats are in bounds.
         let d = unsafe { _mm_loadu_ps(depth.as_ptr().add(k)) };
         let pass = _mm_cmple_ps(z, d);
         let bits = _mm_movemask_ps(pass);
         if bits != 0 {
             passed += bits.count_ones() as u64;
-            let (p1, p2) = if PERSP {
-                let l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
-                let q = _mm_div_ps(one, _mm_add_ps(_mm_add_ps(_mm_mul_ps(l0, w0), _mm_mul_ps(l1, w1)), _mm_mul_ps(l2, w2)));
-                (_mm_mul_ps(_mm_mul_ps(l1, w1), q), _mm_mul_ps(_mm_mul_ps(l2, w2), q))
-            } else {
-                (l1, l2)
-            };
-            // One channel: ×255, clamp (NaN becomes 0), round half to even (the default
-            // MXCSR rounding), as 32-bit integers.
-            let channel = |pl: &[__m128; 3]| {
-                let v = _mm_add_ps(_mm_add_ps(pl[0], _mm_mul_ps(pl[1], p1)), _mm_mul_ps(pl[2], p2));
-                _mm_cvtps_epi32(_mm_min_ps(_mm_max_ps(_mm_mul_ps(v, max), zero), max))
+            // One channel, scaled to 0..255: clamp (NaN becomes 0), round half to even (the
+            // default MXCSR rounding), as a 32-bit integer.
+            let channel = |ch: usize| {
+                let v = if PERSP {
+                    let (l1, l2) = l;
+                    let l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
+                    let q = _mm_div_ps(
+                        one,
+                        _mm_add_ps(
+                            _mm_add_ps(_mm_mul_ps(l0, persp[4]), _mm_mul_ps(l1, persp[5])),
+                            _mm_mul_ps(l2, persp[6]),
+                        ),
+                    );
+                    let (p1, p2) = (
+                        _mm_mul_ps(_mm_mul_ps(l1, persp[5]), q),
+                        _mm_mul_ps(_mm_mul_ps(l2, persp[6]), q),
+                    );
+                    let pl = &planes[ch];
+                    _mm_mul_ps(
+                        _mm_add_ps(
+                            _mm_add_ps(pl[0], _mm_mul_ps(pl[1], p1)),
+                            _mm_mul_ps(pl[2], p2),
+                        ),
+                        max,
+                    )
+                } else {
+                    _mm_add_ps(a[ch + 1], _mm_mul_ps(b[ch + 1], kf))
+                };
+                _mm_cvtps_epi32(_mm_min_ps(_mm_max_ps(v, zero), max))
             };
             let rgba = _mm_or_si128(
-                _mm_or_si128(channel(&planes[0]), _mm_slli_epi32::<8>(channel(&planes[1]))),
-                _mm_or_si128(_mm_slli_epi32::<16>(channel(&planes[2])), _mm_slli_epi32::<24>(channel(&planes[3]))),
+                _mm_or_si128(channel(0), _mm_slli_epi32::<8>(channel(1))),
+                _mm_or_si128(
+                    _mm_slli_epi32::<16>(channel(2)),
+                    _mm_slli_epi32::<24>(channel(3)),
+                ),
             );
             let m = _mm_castps_si128(pass);
             // SAFETY: k + 4 <= n <= color.len() and depth.len().
             unsafe {
                 let cp = color.as_mut_ptr().add(k) as *mut __m128i;
                 let old = _mm_loadu_si128(cp);
-                _mm_storeu_si128(cp, _mm_or_si128(_mm_and_si128(m, rgba), _mm_andnot_si128(m, old)));
-                if p.depth_write {
-                    _mm_storeu_ps(depth.as_mut_ptr().add(k), _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, d)));
+                _mm_storeu_si128(
+                    cp,
+                    _mm_or_si128(_mm_and_si128(m, rgba), _mm_andnot_si128(m, old)),
+                );
+                if depth_write {
+                    _mm_storeu_ps(
+                        depth.as_mut_ptr().add(k),
+                        _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, d)),
+                    );
                 }
             }
         }
@@ -96,6 +201,6 @@ fn opaque_span_sse2<const PERSP: bool>(p: &SpanParams, depth: &mut [f32], color:
 
 /// Without SSE2 every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
-pub fn opaque_span<const PERSP: bool>(_: &SpanParams, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
+pub fn opaque_span(_: &SpanParams, _: bool, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
     (0, 0)
 }

@@ -19,6 +19,7 @@
 //! frame.image.save("out.png").unwrap();
 //! ```
 
+pub mod blend;
 pub mod camera;
 pub mod clip;
 pub mod framebuffer;

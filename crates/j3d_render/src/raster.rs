@@ -12,12 +12,13 @@
 //!   Mesa llvmpipe does, optionally through Java 3D's screen-door stipple.
 //! * A tile skips a large triangle that lies behind everything the tile already holds.
 
+use crate::blend::blend;
 use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
-use crate::quantize::{pack_rgba, pack_scaled, unorm8};
+use crate::quantize::{pack_rgba, pack_scaled};
 use crate::screen_door::keeps;
 use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
-use crate::span_simd::{SpanParams, opaque_span};
+use crate::span_simd::{SpanParams, span};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
 use j3d_core::ShadeModel;
@@ -424,25 +425,6 @@ fn affine_color(planes: &[Vec4; 3], l1s: f32, l2s: f32, dl1: f32, dl2: f32) -> (
     )
 }
 
-/// `round(a·b/255)` on bytes, the fixed-point multiply of llvmpipe's blending.
-#[inline(always)]
-fn mul8(a: u32, b: u32) -> u32 {
-    (a * b + 127) / 255
-}
-
-/// `src·α + dst·(1 − α)` in 8-bit fixed point, per channel (alpha too).
-#[inline(always)]
-fn blend8(src: Vec4, dst: u32) -> u32 {
-    let a8 = unorm8(src.w) as u32;
-    let d = dst.to_le_bytes();
-    let s = [unorm8(src.x), unorm8(src.y), unorm8(src.z), a8 as u8];
-    let mut out = [0u8; 4];
-    for k in 0..4 {
-        out[k] = (mul8(s[k] as u32, a8) + mul8(d[k] as u32, 255 - a8)).min(255) as u8;
-    }
-    u32::from_le_bytes(out)
-}
-
 fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     input: &RasterInput,
     state: &DrawState,
@@ -459,7 +441,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
     let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
     // The common case goes through the SIMD loop, which computes the same values.
-    let simd = if !BLEND && state.depth_test && state.screen_door == 16 {
+    let simd = if state.depth_test && state.screen_door == 16 {
         sh.color_planes()
     } else {
         None
@@ -510,7 +492,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                     dcolor: dc,
                 }
             };
-            let (done, n) = opaque_span(&params, state.depth_write, depth, color);
+            let (done, n) = span(&params, BLEND, state.depth_write, depth, color);
             start = done;
             passed += n;
         }
@@ -547,14 +529,14 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                 // Colour already scaled to 0..255 (the same arithmetic as the SIMD loop).
                 let c = cs + dc * kf;
                 color[k] = if BLEND {
-                    blend8(c / 255.0, color[k])
+                    blend(pack_scaled(c), color[k])
                 } else {
                     pack_scaled(c)
                 };
             } else {
                 let c = sh.shade(p1, p2);
                 color[k] = if BLEND {
-                    blend8(c, color[k])
+                    blend(pack_rgba(c.x, c.y, c.z, c.w), color[k])
                 } else {
                     pack_rgba(c.x, c.y, c.z, c.w)
                 };

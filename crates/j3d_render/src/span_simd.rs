@@ -1,5 +1,5 @@
-//! The hot loop of the rasterizer, four pixels at a time: opaque, depth-tested spans of
-//! Gouraud- or flat-shaded triangles (the common case, and all of the fill-bound
+//! The hot loop of the rasterizer, four pixels at a time: depth-tested spans of Gouraud- or
+//! flat-shaded triangles, opaque or blended (the common case, and all of the fill-bound
 //! benchmarks). It computes exactly what the scalar loop in `raster.rs` computes, with the
 //! same floating-point operations in the same order, so a pixel's value does not depend on
 //! which loop drew it; SSE2 is part of every x86-64 CPU, so no detection is needed.
@@ -41,27 +41,31 @@ pub enum SpanParams {
 
 /// Draws the longest prefix of the span whose length is a multiple of 4; returns how many
 /// pixels it covered and how many passed the depth test. The caller finishes the rest.
+/// Draws the longest prefix of the span whose length is a multiple of 4; returns how many
+/// pixels it covered and how many passed the depth test. The caller finishes the rest.
 #[cfg(target_arch = "x86_64")]
-pub fn opaque_span(
+pub fn span(
     p: &SpanParams,
+    blend: bool,
     depth_write: bool,
     depth: &mut [f32],
     color: &mut [u32],
 ) -> (usize, u64) {
+    let persp = matches!(p, SpanParams::Perspective { .. });
     // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU has it.
     unsafe {
-        match p {
-            SpanParams::Affine { .. } => opaque_span_sse2::<false>(p, depth_write, depth, color),
-            SpanParams::Perspective { .. } => {
-                opaque_span_sse2::<true>(p, depth_write, depth, color)
-            }
+        match (persp, blend) {
+            (false, false) => span_sse2::<false, false>(p, depth_write, depth, color),
+            (true, false) => span_sse2::<true, false>(p, depth_write, depth, color),
+            (false, true) => span_sse2::<false, true>(p, depth_write, depth, color),
+            (true, true) => span_sse2::<true, true>(p, depth_write, depth, color),
         }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "sse2")]
-fn opaque_span_sse2<const PERSP: bool>(
+fn span_sse2<const PERSP: bool, const BLEND: bool>(
     p: &SpanParams,
     depth_write: bool,
     depth: &mut [f32],
@@ -73,7 +77,8 @@ fn opaque_span_sse2<const PERSP: bool>(
     let splat = _mm_set1_ps;
     let lane = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
     let (zero, max, one) = (_mm_setzero_ps(), splat(255.0), splat(1.0));
-    // Affine: [start, step] per quantity; perspective: the planes.
+    // Affine: start (a) and step (b) of depth and the four channels. Perspective: the
+    // barycentric and 1/w values, the depth plane in a[0], b[0], b[1], and the colour planes.
     let (mut a, mut b) = ([zero; 5], [zero; 5]);
     let mut persp = [zero; 7];
     let mut planes = [[zero; 3]; 4];
@@ -121,18 +126,22 @@ fn opaque_span_sse2<const PERSP: bool>(
             });
         }
     }
+    let bytes = _mm_set1_epi32(0xFF);
+    let c127 = _mm_set1_epi32(127);
+    let c1 = _mm_set1_epi32(1);
     let mut k = 0;
     while k < n {
         let kf = _mm_add_ps(splat(k as f32), lane);
-        let (z, l) = if PERSP {
+        let (z, l1, l2) = if PERSP {
             let l1 = _mm_add_ps(persp[0], _mm_mul_ps(persp[2], kf));
             let l2 = _mm_add_ps(persp[1], _mm_mul_ps(persp[3], kf));
             (
                 _mm_add_ps(_mm_add_ps(a[0], _mm_mul_ps(b[0], l1)), _mm_mul_ps(b[1], l2)),
-                (l1, l2),
+                l1,
+                l2,
             )
         } else {
-            (_mm_add_ps(a[0], _mm_mul_ps(b[0], kf)), (zero, zero))
+            (_mm_add_ps(a[0], _mm_mul_ps(b[0], kf)), zero, zero)
         };
         // SAFETY: k + 4 <= n <= depth.len(), so the four floats are in bounds.
         let d = unsafe { _mm_loadu_ps(depth.as_ptr().add(k)) };
@@ -140,23 +149,24 @@ fn opaque_span_sse2<const PERSP: bool>(
         let bits = _mm_movemask_ps(pass);
         if bits != 0 {
             passed += bits.count_ones() as u64;
-            // One channel, scaled to 0..255: clamp (NaN becomes 0), round half to even (the
-            // default MXCSR rounding), as a 32-bit integer.
+            let (p1, p2) = if PERSP {
+                let l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
+                let sum = _mm_add_ps(
+                    _mm_add_ps(_mm_mul_ps(l0, persp[4]), _mm_mul_ps(l1, persp[5])),
+                    _mm_mul_ps(l2, persp[6]),
+                );
+                let q = _mm_div_ps(one, sum);
+                (
+                    _mm_mul_ps(_mm_mul_ps(l1, persp[5]), q),
+                    _mm_mul_ps(_mm_mul_ps(l2, persp[6]), q),
+                )
+            } else {
+                (zero, zero)
+            };
+            // One channel scaled to 0..255, clamped (NaN becomes 0) and rounded half to even
+            // (the default MXCSR rounding) to a 32-bit integer.
             let channel = |ch: usize| {
                 let v = if PERSP {
-                    let (l1, l2) = l;
-                    let l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
-                    let q = _mm_div_ps(
-                        one,
-                        _mm_add_ps(
-                            _mm_add_ps(_mm_mul_ps(l0, persp[4]), _mm_mul_ps(l1, persp[5])),
-                            _mm_mul_ps(l2, persp[6]),
-                        ),
-                    );
-                    let (p1, p2) = (
-                        _mm_mul_ps(_mm_mul_ps(l1, persp[5]), q),
-                        _mm_mul_ps(_mm_mul_ps(l2, persp[6]), q),
-                    );
                     let pl = &planes[ch];
                     _mm_mul_ps(
                         _mm_add_ps(
@@ -170,18 +180,40 @@ fn opaque_span_sse2<const PERSP: bool>(
                 };
                 _mm_cvtps_epi32(_mm_min_ps(_mm_max_ps(v, zero), max))
             };
+            let cp = color.as_mut_ptr().wrapping_add(k) as *mut __m128i;
+            // SAFETY: k + 4 <= n <= color.len().
+            let old = unsafe { _mm_loadu_si128(cp) };
+            let (r, g, bl, al) = (channel(0), channel(1), channel(2), channel(3));
+            let (r, g, bl, al) = if BLEND {
+                // The 8-bit blend of `blend.rs`: min(mul8(s, α) + mul8(d, 255 − α), 255).
+                let inv = _mm_sub_epi32(_mm_set1_epi32(255), al);
+                // Products of bytes fit in 16 bits, so the 16-bit multiply is exact;
+                // ⌊x/255⌋ = (x + 1 + (x >> 8)) >> 8.
+                let mul8 = |x: __m128i, y: __m128i| {
+                    let t = _mm_add_epi32(_mm_mullo_epi16(x, y), c127);
+                    _mm_srli_epi32::<8>(_mm_add_epi32(_mm_add_epi32(t, c1), _mm_srli_epi32::<8>(t)))
+                };
+                let mix = |s: __m128i, dst: __m128i| {
+                    let v = _mm_add_epi32(mul8(s, al), mul8(_mm_and_si128(dst, bytes), inv));
+                    let over = _mm_cmpgt_epi32(v, bytes);
+                    _mm_or_si128(_mm_andnot_si128(over, v), _mm_and_si128(over, bytes))
+                };
+                (
+                    mix(r, old),
+                    mix(g, _mm_srli_epi32::<8>(old)),
+                    mix(bl, _mm_srli_epi32::<16>(old)),
+                    mix(al, _mm_srli_epi32::<24>(old)),
+                )
+            } else {
+                (r, g, bl, al)
+            };
             let rgba = _mm_or_si128(
-                _mm_or_si128(channel(0), _mm_slli_epi32::<8>(channel(1))),
-                _mm_or_si128(
-                    _mm_slli_epi32::<16>(channel(2)),
-                    _mm_slli_epi32::<24>(channel(3)),
-                ),
+                _mm_or_si128(r, _mm_slli_epi32::<8>(g)),
+                _mm_or_si128(_mm_slli_epi32::<16>(bl), _mm_slli_epi32::<24>(al)),
             );
             let m = _mm_castps_si128(pass);
             // SAFETY: k + 4 <= n <= color.len() and depth.len().
             unsafe {
-                let cp = color.as_mut_ptr().add(k) as *mut __m128i;
-                let old = _mm_loadu_si128(cp);
                 _mm_storeu_si128(
                     cp,
                     _mm_or_si128(_mm_and_si128(m, rgba), _mm_andnot_si128(m, old)),
@@ -201,6 +233,6 @@ fn opaque_span_sse2<const PERSP: bool>(
 
 /// Without SSE2 every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
-pub fn opaque_span(_: &SpanParams, _: bool, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
+pub fn span(_: &SpanParams, _: bool, _: bool, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
     (0, 0)
 }

@@ -392,7 +392,7 @@ fn shade_triangle(
         ShadeModel::Gouraud => dispatch(
             input,
             state,
-            &s,
+            s,
             &ColorShader::new(&v[0], &v[1], &v[2]),
             tile,
         ),

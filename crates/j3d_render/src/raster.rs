@@ -465,8 +465,10 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
         let row = ((y - tile.y0 as i64) as usize) * TILE;
         let base = row + (lo - tile.x0 as i64) as usize;
         let len = (hi - lo) as usize;
-        let depth = &mut tile.depth[base..base + len];
-        let color = &mut tile.color[base..base + len];
+        // The rest of the tile from the span start: the SIMD loop may read (and write back
+        // unchanged) up to three pixels past the span's end.
+        let depth_rest = &mut tile.depth[base..];
+        let color_rest = &mut tile.color[base..];
         let y_gl = input.height as i64 - 1 - y;
         // Along the span everything is linear in k when w is constant (no perspective
         // correction): then depth and colour are `start + step·k`, as in the SIMD loop.
@@ -492,7 +494,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                     dcolor: dc,
                 }
             };
-            let (done, n) = span(&params, BLEND, state.depth_write, depth, color);
+            let (done, n) = span(&params, BLEND, state.depth_write, len, depth_rest, color_rest);
             start = done;
             passed += n;
         }
@@ -502,6 +504,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                     .map(|pl| affine_color(&pl, l1s, l2s, dl1, dl2))
             })
             .flatten();
+        let (depth, color) = (&mut depth_rest[..len], &mut color_rest[..len]);
         for k in start..len {
             let kf = k as f32;
             let l1 = l1s + dl1 * kf;

@@ -39,15 +39,22 @@ pub enum SpanParams {
     },
 }
 
-/// Draws the longest prefix of the span whose length is a multiple of 4; returns how many
-/// pixels it covered and how many passed the depth test. The caller finishes the rest.
-/// Draws the longest prefix of the span whose length is a multiple of 4; returns how many
-/// pixels it covered and how many passed the depth test. The caller finishes the rest.
+/// Draws the first `len` pixels of `depth` and `color` (the rest of the tile row and beyond
+/// it), four at a time. The last group of four may reach past `len`: those lanes are masked
+/// and their pixels written back unchanged; where it would reach past the slices it is left
+/// out. Returns how many pixels it drew and how many passed the depth test; the caller draws
+/// the rest.
+/// Draws the first `len` pixels of `depth` and `color` (the rest of the tile row and beyond
+/// it), four at a time. The last group of four may reach past `len`: those lanes are masked
+/// and their pixels written back unchanged; where it would reach past the slices it is left
+/// out. Returns how many pixels it drew and how many passed the depth test; the caller draws
+/// the rest.
 #[cfg(target_arch = "x86_64")]
 pub fn span(
     p: &SpanParams,
     blend: bool,
     depth_write: bool,
+    len: usize,
     depth: &mut [f32],
     color: &mut [u32],
 ) -> (usize, u64) {
@@ -55,10 +62,10 @@ pub fn span(
     // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU has it.
     unsafe {
         match (persp, blend) {
-            (false, false) => span_sse2::<false, false>(p, depth_write, depth, color),
-            (true, false) => span_sse2::<true, false>(p, depth_write, depth, color),
-            (false, true) => span_sse2::<false, true>(p, depth_write, depth, color),
-            (true, true) => span_sse2::<true, true>(p, depth_write, depth, color),
+            (false, false) => span_sse2::<false, false>(p, depth_write, len, depth, color),
+            (true, false) => span_sse2::<true, false>(p, depth_write, len, depth, color),
+            (false, true) => span_sse2::<false, true>(p, depth_write, len, depth, color),
+            (true, true) => span_sse2::<true, true>(p, depth_write, len, depth, color),
         }
     }
 }
@@ -68,11 +75,14 @@ pub fn span(
 fn span_sse2<const PERSP: bool, const BLEND: bool>(
     p: &SpanParams,
     depth_write: bool,
+    len: usize,
     depth: &mut [f32],
     color: &mut [u32],
 ) -> (usize, u64) {
     use std::arch::x86_64::*;
-    let n = depth.len().min(color.len()) & !3;
+    let room = depth.len().min(color.len());
+    let n = if len.next_multiple_of(4) <= room { len.next_multiple_of(4) } else { len.min(room) & !3 };
+    let len_f = _mm_set1_ps(len as f32);
     let mut passed = 0u64;
     let splat = _mm_set1_ps;
     let lane = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
@@ -145,7 +155,7 @@ fn span_sse2<const PERSP: bool, const BLEND: bool>(
         };
         // SAFETY: k + 4 <= n <= depth.len(), so the four floats are in bounds.
         let d = unsafe { _mm_loadu_ps(depth.as_ptr().add(k)) };
-        let pass = _mm_cmple_ps(z, d);
+        let pass = _mm_and_ps(_mm_cmple_ps(z, d), _mm_cmplt_ps(kf, len_f));
         let bits = _mm_movemask_ps(pass);
         if bits != 0 {
             passed += bits.count_ones() as u64;
@@ -228,11 +238,11 @@ fn span_sse2<const PERSP: bool, const BLEND: bool>(
         }
         k += 4;
     }
-    (n, passed)
+    (n.min(len), passed)
 }
 
 /// Without SSE2 every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
-pub fn span(_: &SpanParams, _: bool, _: bool, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
+pub fn span(_: &SpanParams, _: bool, _: bool, _: usize, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
     (0, 0)
 }

@@ -142,6 +142,18 @@ impl Illumination {
     }
 }
 
+/// `cos^n` for the highlight. Whole exponents (the usual case) use repeated multiplication,
+/// which is several times faster than `powf` and agrees with it to a few units in the last
+/// place.
+#[inline]
+pub fn shine(cos: f32, n: f32) -> f32 {
+    if n.fract() == 0.0 && (0.0..=128.0).contains(&n) {
+        cos.powi(n as i32)
+    } else {
+        cos.powf(n)
+    }
+}
+
 /// Evaluates the equation at eye-space point `p` with unit normal `n` (not clamped: the
 /// caller clamps, as OpenGL does). `each` sees every light's term; pass `|_, _| {}` when
 /// only the sum is wanted (it compiles away).
@@ -220,7 +232,12 @@ pub fn illuminate(
                 }
             };
             term.specular_vector = v;
-            term.specular = light.color * m.specular * (cos.max(0.0).powf(m.shininess) * scale);
+            if cos > 0.0 && m.specular != Vec3::ZERO {
+                term.specular = light.color * m.specular * (shine(cos, m.shininess) * scale);
+            } else if m.shininess == 0.0 && m.specular != Vec3::ZERO {
+                // 0⁰ = 1: with shininess 0 every lit point gets the whole specular colour.
+                term.specular = light.color * m.specular * scale;
+            }
             c.primary += term.diffuse;
             c.specular += term.specular;
         }

@@ -24,7 +24,7 @@ use glam::Vec4;
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
-const SUBPIXEL: i64 = 256;
+pub const SUBPIXEL: i64 = 256;
 
 /// A reference from a tile's bin to a triangle.
 #[derive(Clone, Copy, Debug)]
@@ -208,22 +208,12 @@ fn setup(
     height: u32,
 ) -> Option<Setup> {
     let s = tri.v.map(|i| buf.screen[i as usize]);
-    let fx = s.map(|v| (v.x * SUBPIXEL as f32).round() as i64);
-    let fy = s.map(|v| (v.y * SUBPIXEL as f32).round() as i64);
-    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
-    if area <= 0 {
-        return None;
-    }
-    let edges = [
-        Edge::new(fx[1], fy[1], fx[2], fy[2]),
-        Edge::new(fx[2], fy[2], fx[0], fy[0]),
-        Edge::new(fx[0], fy[0], fx[1], fy[1]),
-    ];
-    // Pixels whose centre (x + ½) lies within the bounding box, limited to tile and canvas.
-    let min_x = fx.iter().min()?;
-    let max_x = fx.iter().max()?;
-    let min_y = fy.iter().min()?;
-    let max_y = fy.iter().max()?;
+    let fx = s.map(|v| v.fx as i64);
+    let fy = s.map(|v| v.fy as i64);
+    // Pixels whose centre (x + ½) lies within the bounding box, limited to tile and canvas
+    // (most tiny triangles cover no pixel centre and stop here).
+    let (min_x, max_x) = (fx[0].min(fx[1]).min(fx[2]), fx[0].max(fx[1]).max(fx[2]));
+    let (min_y, max_y) = (fy[0].min(fy[1]).min(fy[2]), fy[0].max(fy[1]).max(fy[2]));
     let half = SUBPIXEL / 2;
     let tx1 = (tile.x0 as i64 + TILE as i64).min(width as i64);
     let ty1 = (tile.y0 as i64 + TILE as i64).min(height as i64);
@@ -234,6 +224,15 @@ fn setup(
     if x_lo >= x_hi || y_lo >= y_hi {
         return None;
     }
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    if area <= 0 {
+        return None;
+    }
+    let edges = [
+        Edge::new(fx[1], fy[1], fx[2], fy[2]),
+        Edge::new(fx[2], fy[2], fx[0], fy[0]),
+        Edge::new(fx[0], fy[0], fx[1], fy[1]),
+    ];
     let inv_w = s.map(|v| v.inv_w);
     // When the four corner pixels are inside every edge, so is the whole rectangle (edge
     // functions are linear): then no row needs its span solved.
@@ -494,7 +493,14 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                     dcolor: dc,
                 }
             };
-            let (done, n) = span(&params, BLEND, state.depth_write, len, depth_rest, color_rest);
+            let (done, n) = span(
+                &params,
+                BLEND,
+                state.depth_write,
+                len,
+                depth_rest,
+                color_rest,
+            );
             start = done;
             passed += n;
         }

@@ -81,7 +81,11 @@ fn span_sse2<const PERSP: bool, const BLEND: bool>(
 ) -> (usize, u64) {
     use std::arch::x86_64::*;
     let room = depth.len().min(color.len());
-    let n = if len.next_multiple_of(4) <= room { len.next_multiple_of(4) } else { len.min(room) & !3 };
+    let n = if len.next_multiple_of(4) <= room {
+        len.next_multiple_of(4)
+    } else {
+        len.min(room) & !3
+    };
     let len_f = _mm_set1_ps(len as f32);
     let mut passed = 0u64;
     let splat = _mm_set1_ps;
@@ -243,6 +247,13 @@ fn span_sse2<const PERSP: bool, const BLEND: bool>(
 
 /// Without SSE2 every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
-pub fn span(_: &SpanParams, _: bool, _: bool, _: usize, _: &mut [f32], _: &mut [u32]) -> (usize, u64) {
+pub fn span(
+    _: &SpanParams,
+    _: bool,
+    _: bool,
+    _: usize,
+    _: &mut [f32],
+    _: &mut [u32],
+) -> (usize, u64) {
     (0, 0)
 }

@@ -48,6 +48,18 @@ pub struct ScreenVertex {
     pub z: f32,
     /// 1/w, for perspective-correct interpolation.
     pub inv_w: f32,
+    /// `x` snapped to 1/256 pixel (rounded half away from zero), for the exact edge tests.
+    pub fx: i32,
+    /// `y` snapped to 1/256 pixel.
+    pub fy: i32,
+}
+
+/// Snaps a window coordinate to the rasterizer's 1/256-pixel grid (the guard band keeps it
+/// well inside i32; `as` saturates anything else). Same as `round()`, without a libm call.
+#[inline]
+fn snap(v: f32) -> i32 {
+    let s = v * crate::raster::SUBPIXEL as f32;
+    (s + 0.5f32.copysign(s)) as i32
 }
 
 /// A triangle ready for rasterization: three vertex indices (already wound so that the
@@ -145,11 +157,15 @@ pub fn process_shape(
     let (w, h) = (width as f32, height as f32);
     let to_screen = |v: &Vertex| {
         let inv_w = 1.0 / v.clip.w;
+        let x = (v.clip.x * inv_w + 1.0) * 0.5 * w;
+        let y = (1.0 - v.clip.y * inv_w) * 0.5 * h;
         ScreenVertex {
-            x: (v.clip.x * inv_w + 1.0) * 0.5 * w,
-            y: (1.0 - v.clip.y * inv_w) * 0.5 * h,
+            x,
+            y,
             z: (v.clip.z * inv_w + 1.0) * 0.5,
             inv_w,
+            fx: snap(x),
+            fy: snap(y),
         }
     };
     out.screen.extend(out.verts.iter().map(to_screen));

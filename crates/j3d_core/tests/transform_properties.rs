@@ -7,6 +7,15 @@ use glam::{DMat3, DMat4, DVec3, DVec4};
 use j3d_core::*;
 use proptest::prelude::*;
 
+/// `cases` random cases, and no regression files written next to the tests.
+fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Helpers
 
@@ -122,7 +131,7 @@ fn unit() -> impl Strategy<Value = DVec3> {
 // Transform3D algebra
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(config(256))]
 
     /// inverse · t = identity and t · inverse = identity for well-conditioned affine t.
     #[test]
@@ -328,7 +337,7 @@ proptest! {
 // Bounds under transforms
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(config(256))]
 
     /// A sphere moved by a rigid transform contains the moved points it contained.
     #[test]
@@ -409,7 +418,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(256))]
+    #![proptest_config(config(256))]
 
     /// A sphere moved by a general affine map (with shear) must still contain the moved
     /// points. Java 3D's `getScale()` is the largest singular value (an SVD), which bounds

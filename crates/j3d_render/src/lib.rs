@@ -19,6 +19,7 @@
 //! frame.image.save("out.png").unwrap();
 //! ```
 
+pub mod binning;
 pub mod blend;
 pub mod camera;
 pub mod clip;
@@ -31,11 +32,12 @@ pub mod snapshot;
 pub mod span_simd;
 pub mod vertex;
 
+use binning::Bins;
 use framebuffer::{Framebuffer, TILE, TILE_PIXELS};
 use image::RgbaImage;
 use j3d_core::{Locale, ShadeModel, View};
 use lighting::{LightingOptions, SpecularModel};
-use raster::{BinEntry, DrawState, RasterInput, TileTarget, raster_tile};
+use raster::{DrawState, RasterInput, TileTarget, raster_tile};
 use rayon::prelude::*;
 use snapshot::Snapshot;
 use vertex::{ShapeBuffers, process_shape};
@@ -95,7 +97,7 @@ pub struct Renderer {
     pub options: RenderOptions,
     buffers: Vec<ShapeBuffers>,
     states: Vec<DrawState>,
-    bins: Vec<Vec<BinEntry>>,
+    bins: Bins,
     framebuffer: Framebuffer,
     image: RgbaImage,
 }
@@ -180,40 +182,14 @@ impl Renderer {
 
         self.framebuffer.resize(width, height);
         let fb = &mut self.framebuffer;
-        let (tiles_x, tiles_y) = (fb.tiles_x, fb.tiles_y);
-        self.bins.resize_with(fb.tile_count(), Vec::new);
-        for b in &mut self.bins {
-            b.clear();
-        }
+        let tiles_x = fb.tiles_x;
         let buffers = &self.buffers[..snap.shapes.len()];
         let mut stats = FrameStats::default();
-        for (si, buf) in buffers.iter().enumerate() {
-            stats.triangles_submitted += snap.shapes[si].mesh.triangles.len() as u64;
+        for (shape, buf) in snap.shapes.iter().zip(buffers) {
+            stats.triangles_submitted += shape.mesh.triangles.len() as u64;
             stats.triangles_drawn += buf.tris.len() as u64;
-            for (ti, t) in buf.tris.iter().enumerate() {
-                let s = t.v.map(|i| buf.screen[i as usize]);
-                let (min_x, max_x) = (
-                    s[0].x.min(s[1].x).min(s[2].x),
-                    s[0].x.max(s[1].x).max(s[2].x),
-                );
-                let (min_y, max_y) = (
-                    s[0].y.min(s[1].y).min(s[2].y),
-                    s[0].y.max(s[1].y).max(s[2].y),
-                );
-                let tx0 = ((min_x - 0.5).floor().max(0.0) as usize / TILE).min(tiles_x);
-                let tx1 = (((max_x + 0.5).max(0.0) as usize) / TILE).min(tiles_x - 1);
-                let ty0 = ((min_y - 0.5).floor().max(0.0) as usize / TILE).min(tiles_y);
-                let ty1 = (((max_y + 0.5).max(0.0) as usize) / TILE).min(tiles_y - 1);
-                for ty in ty0..=ty1 {
-                    for tx in tx0..=tx1 {
-                        self.bins[ty * tiles_x + tx].push(BinEntry {
-                            shape: si as u32,
-                            tri: ti as u32,
-                        });
-                    }
-                }
-            }
         }
+        self.bins.fill(buffers, width, height);
         let clear = quantize::pack_rgba(
             snap.clear_color.x,
             snap.clear_color.y,
@@ -244,7 +220,7 @@ impl Renderer {
                     depth,
                 };
                 let mut max_depth = 1.0;
-                raster_tile(&input, &[&bins[t]], &mut tile, &mut max_depth)
+                raster_tile(&input, &bins.tile(t), &mut tile, &mut max_depth)
             })
             .sum();
         fb.write_image(&mut self.image);

@@ -18,6 +18,15 @@ use j3d_utils::universe::SimpleUniverse;
 use proptest::prelude::*;
 use std::f64::consts::PI;
 
+/// `cases` random cases, and no regression files written next to the tests.
+fn config(cases: u32) -> ProptestConfig {
+    ProptestConfig {
+        cases,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The camera model, by hand
 
@@ -258,7 +267,7 @@ fn color() -> impl Strategy<Value = Color3f> {
 const S: u32 = 96;
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(config(48))]
 
     /// A random convex quad drawn as a QuadArray (two triangles sharing a diagonal).
     #[test]
@@ -408,7 +417,7 @@ fn floor_scene(h: f64, z_front: f64, z_back: f64, c: Color3f, as_quad: bool) -> 
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(config(32))]
 
     /// Every pixel whose ray meets the floor between the near and far planes shows it;
     /// every other pixel (clearly) does not: the parts behind the eye are clipped away, the
@@ -505,7 +514,7 @@ fn triangle_with_a_vertex_behind_the_eye() {
 // 3. Perspective-correct interpolation
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(32))]
+    #![proptest_config(config(32))]
 
     /// A receding floor quad whose per-vertex colours are an affine function of the
     /// object-space position: red follows z, green follows x, blue is constant. The colour at

@@ -1,0 +1,108 @@
+//! Binning: which triangles touch which 64×64 tile. The shapes are split into a few
+//! contiguous groups that are binned in parallel, each into its own lists; a tile then
+//! reads the groups' lists in order, so it still sees its triangles in submission order
+//! whatever the number of groups.
+
+use crate::framebuffer::TILE;
+use crate::raster::{BinEntry, SUBPIXEL};
+use crate::vertex::ShapeBuffers;
+use rayon::prelude::*;
+
+/// The most groups binned in parallel.
+pub const MAX_GROUPS: usize = 8;
+
+/// Per group, per tile, the triangles in order. Kept between frames to reuse the memory.
+#[derive(Default)]
+pub struct Bins {
+    groups: Vec<Vec<Vec<BinEntry>>>,
+    used: usize,
+}
+
+impl Bins {
+    /// Bins every triangle of `buffers` for a canvas of `width × height` pixels.
+    pub fn fill(&mut self, buffers: &[ShapeBuffers], width: u32, height: u32) {
+        let tiles_x = (width as usize).div_ceil(TILE);
+        let tiles = tiles_x * (height as usize).div_ceil(TILE);
+        let groups = rayon::current_num_threads()
+            .clamp(1, MAX_GROUPS)
+            .min(buffers.len().max(1));
+        // Contiguous ranges of shapes with about the same number of triangles each.
+        let total: usize = buffers.iter().map(|b| b.tris.len()).sum();
+        let mut ranges = Vec::with_capacity(groups);
+        let (mut start, mut acc) = (0, 0);
+        for (i, b) in buffers.iter().enumerate() {
+            acc += b.tris.len();
+            if acc * groups >= total * (ranges.len() + 1) && ranges.len() + 1 < groups {
+                ranges.push(start..i + 1);
+                start = i + 1;
+            }
+        }
+        ranges.push(start..buffers.len());
+        self.used = ranges.len();
+        if self.groups.len() < self.used {
+            self.groups.resize_with(self.used, Vec::new);
+        }
+        self.groups[..self.used]
+            .par_iter_mut()
+            .zip(ranges)
+            .for_each(|(lists, range)| {
+                lists.resize_with(tiles, Vec::new);
+                for l in lists.iter_mut() {
+                    l.clear();
+                }
+                for si in range {
+                    bin_shape(si, &buffers[si], lists, tiles_x, width, height);
+                }
+            });
+    }
+
+    /// The lists of tile `t`, one per group, in submission order.
+    pub fn tile(&self, t: usize) -> [&[BinEntry]; MAX_GROUPS] {
+        std::array::from_fn(|g| {
+            if g < self.used {
+                self.groups[g][t].as_slice()
+            } else {
+                &[]
+            }
+        })
+    }
+}
+
+fn bin_shape(
+    si: usize,
+    buf: &ShapeBuffers,
+    lists: &mut [Vec<BinEntry>],
+    tiles_x: usize,
+    width: u32,
+    height: u32,
+) {
+    let half = SUBPIXEL / 2;
+    for (ti, t) in buf.tris.iter().enumerate() {
+        let s = t.v.map(|i| buf.screen[i as usize]);
+        let (min_x, max_x) = (
+            s[0].fx.min(s[1].fx).min(s[2].fx) as i64,
+            s[0].fx.max(s[1].fx).max(s[2].fx) as i64,
+        );
+        let (min_y, max_y) = (
+            s[0].fy.min(s[1].fy).min(s[2].fy) as i64,
+            s[0].fy.max(s[1].fy).max(s[2].fy) as i64,
+        );
+        // The pixels whose centres lie in the bounding box; none means nothing to draw.
+        let x0 = (min_x - half + SUBPIXEL - 1).div_euclid(SUBPIXEL).max(0);
+        let x1 = (max_x - half).div_euclid(SUBPIXEL).min(width as i64 - 1);
+        let y0 = (min_y - half + SUBPIXEL - 1).div_euclid(SUBPIXEL).max(0);
+        let y1 = (max_y - half).div_euclid(SUBPIXEL).min(height as i64 - 1);
+        if x0 > x1 || y0 > y1 {
+            continue;
+        }
+        let entry = BinEntry {
+            shape: si as u32,
+            tri: ti as u32,
+        };
+        for ty in y0 as usize / TILE..=y1 as usize / TILE {
+            for tx in x0 as usize / TILE..=x1 as usize / TILE {
+                lists[ty * tiles_x + tx].push(entry);
+            }
+        }
+    }
+}

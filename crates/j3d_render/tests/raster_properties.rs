@@ -755,3 +755,49 @@ fn image_is_identical_for_any_number_of_threads() {
         assert_eq!(stats, ref_stats);
     }
 }
+
+proptest! {
+    #![proptest_config(config(16))]
+
+    /// Random overlapping triangles, blended (so the drawing order shows in the picture) and
+    /// opaque, at random depths: the same bytes from 1, 2 and 5 threads.
+    #[test]
+    fn random_triangle_soup_is_identical_for_any_number_of_threads(
+        tris in proptest::collection::vec(
+            (
+                proptest::collection::vec((-1.5f32..1.5, -1.2f32..1.2, -3.0f32..0.5), 3),
+                color(),
+                any::<bool>(),
+            ),
+            1..40,
+        ),
+    ) {
+        let root = BranchGroup::new();
+        for (pts, c, blended) in &tris {
+            let p: Vec<Point3f> = pts.iter().map(|&(x, y, z)| Point3f::new(x, y, z)).collect();
+            root.add_child(&Shape3D::new(Some(triangles(&p)), Some(unlit(*c, *blended))))
+                .unwrap();
+        }
+        let u = universe(&root);
+        let (w, h) = (150, 110);
+        let shoot = |n: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(n)
+                .build()
+                .unwrap()
+                .install(|| {
+                    let mut r = Renderer::default();
+                    let f = r
+                        .render(u.get_locale(), u.get_viewer().get_view(), w, h, 0.0)
+                        .unwrap();
+                    (f.image.as_raw().clone(), f.stats)
+                })
+        };
+        let (one, s1) = shoot(1);
+        for n in [2, 5] {
+            let (img, s) = shoot(n);
+            prop_assert!(img == one, "{} threads: the picture differs", n);
+            prop_assert_eq!(s, s1);
+        }
+    }
+}

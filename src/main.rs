@@ -13,7 +13,7 @@ use std::process::ExitCode;
 )]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand)]
@@ -55,7 +55,16 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
-    match cli.command {
+    let Some(command) = cli.command else {
+        // The egui viewer will open here; until then, say what the command line offers.
+        println!(
+            "j3d: the viewer is not built yet. Render an example instead, e.g.\n  cargo run --release -- render lighting_example -o lighting.png\n\nThe examples:"
+        );
+        return run(Cli {
+            command: Some(Command::List),
+        });
+    };
+    match command {
         Command::List => {
             for l in j3d::lectures::LECTURES {
                 println!(
@@ -96,7 +105,26 @@ fn run(cli: Cli) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // --help and --version print as clap formats them.
+        Err(e) if !e.use_stderr() => {
+            print!("{e}");
+            return ExitCode::SUCCESS;
+        }
+        // Mistakes get one line, like every other error of the command.
+        Err(e) => {
+            let text = e.to_string();
+            let first = text
+                .lines()
+                .next()
+                .unwrap_or("invalid arguments")
+                .trim_start_matches("error: ");
+            eprintln!("j3d: {first} (see `j3d --help`)");
+            return ExitCode::from(2);
+        }
+    };
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("j3d: {e}");

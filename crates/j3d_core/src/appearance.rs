@@ -736,12 +736,16 @@ macro_rules! appearance_slot {
         #[doc = concat!("`", $jset, "`: installs (or with `None` removes) the component.")]
         pub fn $set(&self, c: impl Into<Option<$ty>>) -> Result<()> {
             let c = c.into();
-            if self.0.is_live_or_compiled() {
-                if let Some(c) = &c {
-                    c.0.set_live();
-                }
+            let mut v = self.0.write_checked($write, $jset)?;
+            // The live users of this appearance now use the new component instead of the old.
+            let users = self.0.live_count();
+            if let Some(old) = &v.$field {
+                old.0.adjust_live(users, false);
             }
-            self.0.write_checked($write, $jset)?.$field = c;
+            if let Some(new) = &c {
+                new.0.adjust_live(users, true);
+            }
+            v.$field = c;
             Ok(())
         }
         #[doc = concat!("`", $jget, "`.")]
@@ -838,34 +842,24 @@ impl Appearance {
         "getPolygonAttributes"
     );
 
-    /// Marks the appearance and every component it holds live (`live = true`, when its shape
-    /// goes live) or compiled (`live = false`, under `BranchGroup::compile`).
-    pub(crate) fn mark(&self, live: bool) {
-        macro_rules! mark {
-            ($c:expr) => {
-                if live {
-                    $c.set_live()
-                } else {
-                    $c.set_compiled()
-                }
-            };
-        }
-        mark!(self.0);
+    /// Applies `mark` to the appearance and to every component it holds.
+    pub(crate) fn mark(&self, mark: crate::node::Mark) {
+        mark.apply(&self.0);
         let v = self.0.read();
         if let Some(c) = &v.material {
-            mark!(c.0)
+            mark.apply(&c.0)
         }
         if let Some(c) = &v.coloring_attributes {
-            mark!(c.0)
+            mark.apply(&c.0)
         }
         if let Some(c) = &v.polygon_attributes {
-            mark!(c.0)
+            mark.apply(&c.0)
         }
         if let Some(c) = &v.rendering_attributes {
-            mark!(c.0)
+            mark.apply(&c.0)
         }
         if let Some(c) = &v.transparency_attributes {
-            mark!(c.0)
+            mark.apply(&c.0)
         }
     }
 }

@@ -138,6 +138,11 @@ impl Alpha {
                 "Alpha durations must not be negative: {durations:?}"
             )));
         }
+        if durations.iter().any(|&d| d > i64::MAX / 8) {
+            return Err(J3dError::IllegalArgument(format!(
+                "Alpha durations must be below 2^60 ms: {durations:?}"
+            )));
+        }
         if mode & Self::INCREASING_ENABLE != 0 && increasing_duration + at_one_duration == 0
             || mode & Self::DECREASING_ENABLE != 0 && decreasing_duration + at_zero_duration == 0
         {
@@ -189,7 +194,7 @@ impl Alpha {
         }
         let mut v = self.0.write_unchecked();
         if let Some(p) = v.pause_time.take() {
-            v.start_time += time - p;
+            v.start_time = v.start_time.saturating_add(time.saturating_sub(p));
         }
         Ok(())
     }
@@ -307,7 +312,7 @@ impl Alpha {
     pub fn last_change_time(&self, t_ms: f64) -> Option<f64> {
         let v = self.values();
         let t = v.pause_time.map_or(t_ms, |p| p as f64);
-        let origin = (v.start_time + v.trigger_time + v.phase_delay) as f64;
+        let origin = v.start_time as f64 + v.trigger_time as f64 + v.phase_delay as f64;
         let period = Self::period(&v);
         if t <= origin || period <= 0.0 {
             return None;

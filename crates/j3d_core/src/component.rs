@@ -5,12 +5,14 @@
 use crate::error::{J3dError, Result};
 use parking_lot::{RwLock, RwLockReadGuard, RwLockWriteGuard};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// A node component's shared state: its data behind a lock plus its capability bits.
 pub(crate) struct ComponentCell<T> {
     caps: AtomicU64,
-    live: AtomicBool,
+    /// How many live nodes use this component (directly or through an Appearance); it is
+    /// live while the count is above zero, as in Java 3D.
+    live: AtomicUsize,
     compiled: AtomicBool,
     class: &'static str,
     data: RwLock<T>,
@@ -31,7 +33,7 @@ impl<T> Component<T> {
     pub(crate) fn new(class: &'static str, data: T, default_caps: u64) -> Self {
         Self(Arc::new(ComponentCell {
             caps: AtomicU64::new(default_caps),
-            live: AtomicBool::new(false),
+            live: AtomicUsize::new(0),
             compiled: AtomicBool::new(false),
             class,
             data: RwLock::new(data),
@@ -72,15 +74,29 @@ impl<T> Component<T> {
     }
 
     pub(crate) fn is_live_or_compiled(&self) -> bool {
-        self.0.live.load(Ordering::Relaxed) || self.0.compiled.load(Ordering::Relaxed)
+        self.is_live() || self.0.compiled.load(Ordering::Relaxed)
     }
 
     pub(crate) fn is_live(&self) -> bool {
+        self.live_count() > 0
+    }
+
+    pub(crate) fn live_count(&self) -> usize {
         self.0.live.load(Ordering::Relaxed)
     }
 
-    pub(crate) fn set_live(&self) {
-        self.0.live.store(true, Ordering::Relaxed);
+    /// Adds `n` live users (or, with `live = false`, removes them).
+    pub(crate) fn adjust_live(&self, n: usize, live: bool) {
+        if live {
+            self.0.live.fetch_add(n, Ordering::Relaxed);
+        } else {
+            let _ = self
+                .0
+                .live
+                .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |c| {
+                    Some(c.saturating_sub(n))
+                });
+        }
     }
 
     pub(crate) fn set_compiled(&self) {

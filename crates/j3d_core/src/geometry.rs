@@ -778,12 +778,3 @@ fn build_mesh(d: &GeometryData) -> TriangleMesh {
     }
     m
 }
-
-/// Marks a geometry array live or compiled (called when its shape goes live / is compiled).
-pub(crate) fn mark_geometry(g: &GeometryArray, live: bool) {
-    if live {
-        g.0.set_live()
-    } else {
-        g.0.set_compiled()
-    }
-}

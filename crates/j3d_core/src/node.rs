@@ -11,7 +11,7 @@ use crate::appearance::Appearance;
 use crate::behavior::BehaviorData;
 use crate::bounds::Bounds;
 use crate::error::{J3dError, Result};
-use crate::geometry::{GeometryArray, mark_geometry};
+use crate::geometry::GeometryArray;
 use crate::lights::LightData;
 use crate::transform3d::Transform3D;
 use crate::vecmath::Color3f;
@@ -287,23 +287,35 @@ impl Node {
     /// Marks this node and its whole subgraph (with the node components it uses) live or
     /// not live.
     pub(crate) fn set_live_recursive(&self, live: bool) {
-        let children: Vec<Node> = {
+        self.set_live_below(live, &mut Vec::new());
+    }
+
+    /// `shared` holds the SharedGroups on the path from the branch root: a Link back to one
+    /// of them would be a cycle (Java 3D's SceneGraphCycleException) and is not followed.
+    fn set_live_below(&self, live: bool, shared: &mut Vec<usize>) {
+        let (children, via_link) = {
             let mut s = self.0.state.write();
             s.live = live;
             match &s.kind {
-                NodeKind::Group(g) => g.children.clone(),
-                NodeKind::Link(Some(sg)) => vec![sg.clone()],
-                NodeKind::Shape(sh) => {
-                    if live {
-                        mark_shape_components(sh, true);
-                    }
-                    Vec::new()
+                NodeKind::Group(g) => (g.children.clone(), false),
+                NodeKind::Link(Some(sg)) if !shared.contains(&sg.object_id()) => {
+                    (vec![sg.clone()], true)
                 }
-                _ => Vec::new(),
+                NodeKind::Shape(sh) => {
+                    mark_shape_components(sh, if live { Mark::Live } else { Mark::NotLive });
+                    (Vec::new(), false)
+                }
+                _ => (Vec::new(), false),
             }
         };
         for c in children {
-            c.set_live_recursive(live);
+            if via_link {
+                shared.push(c.object_id());
+            }
+            c.set_live_below(live, shared);
+            if via_link {
+                shared.pop();
+            }
         }
     }
 
@@ -315,7 +327,7 @@ impl Node {
             match &s.kind {
                 NodeKind::Group(g) => g.children.clone(),
                 NodeKind::Shape(sh) => {
-                    mark_shape_components(sh, false);
+                    mark_shape_components(sh, Mark::Compiled);
                     Vec::new()
                 }
                 _ => Vec::new(),
@@ -344,12 +356,33 @@ pub(crate) fn check_cap_state(s: &NodeState, class: &str, bit: u32, method: &str
     Ok(())
 }
 
-fn mark_shape_components(sh: &ShapeData, live: bool) {
+/// What happens to a node component when a node that uses it changes state.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Mark {
+    /// One more live user.
+    Live,
+    /// One live user fewer.
+    NotLive,
+    /// Under a compiled branch.
+    Compiled,
+}
+
+impl Mark {
+    pub(crate) fn apply<T>(self, c: &crate::component::Component<T>) {
+        match self {
+            Mark::Live => c.adjust_live(1, true),
+            Mark::NotLive => c.adjust_live(1, false),
+            Mark::Compiled => c.set_compiled(),
+        }
+    }
+}
+
+pub(crate) fn mark_shape_components(sh: &ShapeData, mark: Mark) {
     if let Some(a) = &sh.appearance {
-        a.mark(live);
+        a.mark(mark);
     }
     for g in &sh.geometries {
-        mark_geometry(g, live);
+        mark.apply(&g.0);
     }
 }
 

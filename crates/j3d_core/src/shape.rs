@@ -4,7 +4,9 @@ use crate::appearance::Appearance;
 use crate::bounds::BoundingBox;
 use crate::error::Result;
 use crate::geometry::GeometryArray;
-use crate::node::{Node, NodeKind, ShapeData, check_cap_state, node_handle};
+use crate::node::{
+    Mark, Node, NodeKind, ShapeData, check_cap_state, mark_shape_components, node_handle,
+};
 
 node_handle!(
     /// `javax.media.j3d.Shape3D`.
@@ -56,14 +58,13 @@ impl Shape3D {
         check_cap_state(&s, "Shape3D", bit, method)?;
         let live = s.live;
         if let NodeKind::Shape(sh) = &mut s.kind {
+            // A live shape stops using its old components and starts using the new ones.
+            if live {
+                mark_shape_components(sh, Mark::NotLive);
+            }
             f(sh);
             if live {
-                if let Some(a) = &sh.appearance {
-                    a.mark(true);
-                }
-                for g in &sh.geometries {
-                    crate::geometry::mark_geometry(g, true);
-                }
+                mark_shape_components(sh, Mark::Live);
             }
         }
         Ok(())

@@ -125,10 +125,14 @@ impl Transform3D {
         self.m.w_axis = DVec4::new(t.x, t.y, t.z, 1.0);
     }
 
-    /// `getScale()`: the largest of the three axis scale factors.
+    /// `getScale()`: the largest scale factor of the upper 3×3, i.e. its largest singular
+    /// value (Java 3D takes it from an SVD). For a rotation with uniform scale s it is s;
+    /// under shear it exceeds every column length.
     pub fn get_scale(&self) -> f64 {
-        let s = self.scale_xyz();
-        s.x.max(s.y).max(s.z)
+        let m3 = DMat3::from_mat4(self.m);
+        largest_eigenvalue_symmetric(m3.transpose() * m3)
+            .max(0.0)
+            .sqrt()
     }
 
     /// The length of each column of the upper 3×3: the scale along each local axis.
@@ -283,6 +287,25 @@ impl Transform3D {
         }
         Ok(())
     }
+}
+
+/// The largest eigenvalue of a symmetric 3×3 matrix, in closed form (the trigonometric
+/// solution of the characteristic cubic).
+fn largest_eigenvalue_symmetric(a: DMat3) -> f64 {
+    let (a00, a11, a22) = (a.x_axis.x, a.y_axis.y, a.z_axis.z);
+    let (a01, a02, a12) = (a.y_axis.x, a.z_axis.x, a.z_axis.y);
+    let off = a01 * a01 + a02 * a02 + a12 * a12;
+    if off == 0.0 {
+        return a00.max(a11).max(a22);
+    }
+    let q = (a00 + a11 + a22) / 3.0;
+    let p = (((a00 - q).powi(2) + (a11 - q).powi(2) + (a22 - q).powi(2) + 2.0 * off) / 6.0).sqrt();
+    if p == 0.0 || !p.is_finite() {
+        return q;
+    }
+    let b = (a - DMat3::from_diagonal(DVec3::splat(q))) * (1.0 / p);
+    let r = (b.determinant() / 2.0).clamp(-1.0, 1.0);
+    q + 2.0 * p * (r.acos() / 3.0).cos()
 }
 
 impl std::ops::Mul for Transform3D {

@@ -424,7 +424,6 @@ proptest! {
     /// points. Java 3D's `getScale()` is the largest singular value (an SVD), which bounds
     /// how far any point can move from the centre; the largest column length does not.
     #[test]
-    #[ignore = "library bug: Transform3D::get_scale uses the largest column length, not the largest singular value, so Bounds::transform shrinks spheres under shear"]
     fn sphere_moved_by_sheared_transform_contains_moved_points(
         t in sheared(), c in vec3(5.0), r in 0.1f64..5.0, u in unit(), k in 0.0f64..0.999,
     ) {
@@ -438,7 +437,6 @@ proptest! {
 
 /// The smallest example of the shear problem above, without randomness.
 #[test]
-#[ignore = "library bug: Transform3D::get_scale uses the largest column length, not the largest singular value (Java 3D: SVD)"]
 fn get_scale_of_a_shear_is_its_largest_singular_value() {
     // Rows [1 1 0; 0 1 0; 0 0 1]: singular values (1+√5)/2, 1, (√5−1)/2.
     let t = Transform3D::from_row_major([

@@ -2,6 +2,7 @@
 //! owns a contiguous, cache-friendly block of memory.
 
 use image::RgbaImage;
+use rayon::prelude::*;
 
 /// Tile edge in pixels.
 pub const TILE: usize = 64;
@@ -42,23 +43,25 @@ impl Framebuffer {
         self.tiles_x * self.tiles_y
     }
 
-    /// Copies the canvas into an image (row 0 at the top).
+    /// Copies the canvas into an image (row 0 at the top), rows in parallel.
     pub fn write_image(&self, img: &mut RgbaImage) {
         if img.width() != self.width || img.height() != self.height {
             *img = RgbaImage::new(self.width, self.height);
         }
         let w = self.width as usize;
         let buf: &mut [u8] = img.as_mut();
-        for (row, out) in buf.chunks_exact_mut(w * 4).enumerate() {
-            let (ty, ry) = (row / TILE, row % TILE);
-            for tx in 0..self.tiles_x {
-                let x0 = tx * TILE;
-                let n = TILE.min(w - x0);
-                let src = &self.color[(ty * self.tiles_x + tx) * TILE_PIXELS + ry * TILE..][..n];
-                for (k, px) in src.iter().enumerate() {
-                    out[(x0 + k) * 4..(x0 + k) * 4 + 4].copy_from_slice(&px.to_le_bytes());
+        buf.par_chunks_exact_mut(w * 4)
+            .enumerate()
+            .for_each(|(row, out)| {
+                let (ty, ry) = (row / TILE, row % TILE);
+                for tx in 0..self.tiles_x {
+                    let x0 = tx * TILE;
+                    let n = TILE.min(w - x0);
+                    let src =
+                        &self.color[(ty * self.tiles_x + tx) * TILE_PIXELS + ry * TILE..][..n];
+                    // Colours are stored as little-endian RGBA words, i.e. bytes R, G, B, A.
+                    out[x0 * 4..(x0 + n) * 4].copy_from_slice(bytemuck::cast_slice(src));
                 }
-            }
-        }
+            });
     }
 }

@@ -18,7 +18,7 @@ use crate::lighting::{LightingOptions, illuminate};
 use crate::quantize::{pack_rgba, pack_scaled};
 use crate::screen_door::keeps;
 use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
-use crate::span_simd::{SpanParams, span};
+use crate::span_simd::{Row, TriangleParams, span_rows};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
 use j3d_core::ShadeModel;
@@ -413,17 +413,6 @@ fn dispatch<S: Shader>(
     }
 }
 
-/// The colour at the span start and its step per pixel, both scaled to 0..255, for a
-/// colour linear in the barycentrics with planes `c0 + d1·λ1 + d2·λ2`.
-#[inline]
-fn affine_color(planes: &[Vec4; 3], l1s: f32, l2s: f32, dl1: f32, dl2: f32) -> (Vec4, Vec4) {
-    let [c0, d1, d2] = *planes;
-    (
-        (c0 + d1 * l1s + d2 * l2s) * 255.0,
-        (d1 * dl1 + d2 * dl2) * 255.0,
-    )
-}
-
 fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     input: &RasterInput,
     state: &DrawState,
@@ -432,19 +421,33 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     tile: &mut TileTarget,
 ) -> u64 {
     let mut passed = 0u64;
+    let planes = sh.color_planes();
+    ROWS.with_borrow_mut(|rows| {
+        rows.clear();
+        collect_rows(input, s, tile, planes, rows);
+        passed += draw_rows::<S, BLEND, PERSP>(state, s, sh, planes, rows, tile);
+    });
+    passed
+}
+
+thread_local! {
+    /// The rows of the triangle being drawn, reused so that drawing allocates nothing.
+    static ROWS: std::cell::RefCell<Vec<Row>> = std::cell::RefCell::new(Vec::with_capacity(TILE));
+}
+
+/// The covered span of every row of the triangle in the tile, with the values at its
+/// first pixel.
+fn collect_rows(
+    input: &RasterInput,
+    s: &Setup,
+    tile: &TileTarget,
+    planes: Option<[Vec4; 3]>,
+    rows: &mut Vec<Row>,
+) {
     let [e0, e1, e2] = s.edges;
     let half = SUBPIXEL / 2;
     let [z0, z1, z2] = s.z;
     let (dz1, dz2) = (z1 - z0, z2 - z0);
-    let [w0, w1, w2] = s.inv_w;
-    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
-    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
-    // The common case goes through the SIMD loop, which computes the same values.
-    let simd = if state.depth_test && state.screen_door == 16 {
-        sh.color_planes()
-    } else {
-        None
-    };
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);
@@ -457,99 +460,101 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
                 continue;
             }
         }
-        // Barycentrics at the span start, then linear steps along the row.
         let pxs = lo * SUBPIXEL + half;
-        let l1s = e1.at(pxs, py) as f32 * s.inv_area;
-        let l2s = e2.at(pxs, py) as f32 * s.inv_area;
-        let row = ((y - tile.y0 as i64) as usize) * TILE;
-        let base = row + (lo - tile.x0 as i64) as usize;
-        let len = (hi - lo) as usize;
-        // The rest of the tile from the span start: the SIMD loop may read (and write back
-        // unchanged) up to three pixels past the span's end.
-        let depth_rest = &mut tile.depth[base..];
-        let color_rest = &mut tile.color[base..];
-        let y_gl = input.height as i64 - 1 - y;
-        // Along the span everything is linear in k when w is constant (no perspective
-        // correction): then depth and colour are `start + step·k`, as in the SIMD loop.
-        let (zs, dzk) = (z0 + dz1 * l1s + dz2 * l2s, dz1 * dl1 + dz2 * dl2);
-        let mut start = 0;
-        if let Some(planes) = simd {
-            let params = if PERSP {
-                SpanParams::Perspective {
-                    l1s,
-                    l2s,
-                    dl1,
-                    dl2,
-                    z: [z0, dz1, dz2],
-                    inv_w: s.inv_w,
-                    color: planes,
-                }
-            } else {
-                let (cs, dc) = affine_color(&planes, l1s, l2s, dl1, dl2);
-                SpanParams::Affine {
-                    z: zs,
-                    dz: dzk,
-                    color: cs,
-                    dcolor: dc,
-                }
-            };
-            let (done, n) = span(
-                &params,
-                BLEND,
-                state.depth_write,
-                len,
-                depth_rest,
-                color_rest,
-            );
-            start = done;
-            passed += n;
-        }
-        let affine = (!PERSP)
-            .then(|| {
-                sh.color_planes()
-                    .map(|pl| affine_color(&pl, l1s, l2s, dl1, dl2))
-            })
-            .flatten();
-        let (depth, color) = (&mut depth_rest[..len], &mut color_rest[..len]);
-        for k in start..len {
+        let l1 = e1.at(pxs, py) as f32 * s.inv_area;
+        let l2 = e2.at(pxs, py) as f32 * s.inv_area;
+        rows.push(Row {
+            base: ((y - tile.y0 as i64) as usize) * TILE + (lo - tile.x0 as i64) as usize,
+            len: (hi - lo) as usize,
+            done: 0,
+            x: lo,
+            y_gl: input.height as i64 - 1 - y,
+            l1,
+            l2,
+            z: z0 + dz1 * l1 + dz2 * l2,
+            color: planes.map_or(Vec4::ZERO, |[c0, d1, d2]| (c0 + d1 * l1 + d2 * l2) * 255.0),
+        });
+    }
+}
+
+/// Draws the rows: the common case through the SIMD loop (which computes the same values),
+/// everything else pixel by pixel.
+fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    sh: &S,
+    planes: Option<[Vec4; 3]>,
+    rows: &mut [Row],
+    tile: &mut TileTarget,
+) -> u64 {
+    let mut passed = 0;
+    let [e1, e2] = [s.edges[1], s.edges[2]];
+    let [z0, z1, z2] = s.z;
+    let (dz1, dz2) = (z1 - z0, z2 - z0);
+    let [w0, w1, w2] = s.inv_w;
+    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
+    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    let dzk = dz1 * dl1 + dz2 * dl2;
+    let dcolor = planes.map_or(Vec4::ZERO, |[_, d1, d2]| (d1 * dl1 + d2 * dl2) * 255.0);
+    // The common case: the SIMD loop (it computes the same values as the loop below).
+    if let (Some(color), true, 16) = (planes, state.depth_test, state.screen_door) {
+        let params = if PERSP {
+            TriangleParams::Perspective {
+                dl1,
+                dl2,
+                z: [z0, dz1, dz2],
+                inv_w: s.inv_w,
+                color,
+            }
+        } else {
+            TriangleParams::Affine { dz: dzk, dcolor }
+        };
+        passed += span_rows(
+            &params,
+            BLEND,
+            state.depth_write,
+            rows,
+            tile.depth,
+            tile.color,
+        );
+    }
+    // 3. Everything else, pixel by pixel.
+    for r in rows.iter() {
+        let (depth, color) = (
+            &mut tile.depth[r.base..r.base + r.len],
+            &mut tile.color[r.base..r.base + r.len],
+        );
+        for k in r.done..r.len {
             let kf = k as f32;
-            let l1 = l1s + dl1 * kf;
-            let l2 = l2s + dl2 * kf;
+            let l1 = r.l1 + dl1 * kf;
+            let l2 = r.l2 + dl2 * kf;
             let z = if PERSP {
                 z0 + dz1 * l1 + dz2 * l2
             } else {
-                zs + dzk * kf
+                r.z + dzk * kf
             };
             if state.depth_test && z > depth[k] {
                 continue;
             }
-            if state.screen_door < 16 && !keeps(state.screen_door, lo + k as i64, y_gl) {
+            if state.screen_door < 16 && !keeps(state.screen_door, r.x + k as i64, r.y_gl) {
                 continue;
             }
             passed += 1;
-            let (p1, p2) = if PERSP {
-                let l0 = 1.0 - l1 - l2;
-                let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
-                (l1 * w1 * q, l2 * w2 * q)
-            } else {
-                (l1, l2)
-            };
-            if let Some((cs, dc)) = affine {
+            let rgba = if let (false, Some(_)) = (PERSP, planes) {
                 // Colour already scaled to 0..255 (the same arithmetic as the SIMD loop).
-                let c = cs + dc * kf;
-                color[k] = if BLEND {
-                    blend(pack_scaled(c), color[k])
-                } else {
-                    pack_scaled(c)
-                };
+                pack_scaled(r.color + dcolor * kf)
             } else {
-                let c = sh.shade(p1, p2);
-                color[k] = if BLEND {
-                    blend(pack_rgba(c.x, c.y, c.z, c.w), color[k])
+                let (p1, p2) = if PERSP {
+                    let l0 = 1.0 - l1 - l2;
+                    let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
+                    (l1 * w1 * q, l2 * w2 * q)
                 } else {
-                    pack_rgba(c.x, c.y, c.z, c.w)
+                    (l1, l2)
                 };
-            }
+                let c = sh.shade(p1, p2);
+                pack_rgba(c.x, c.y, c.z, c.w)
+            };
+            color[k] = if BLEND { blend(rgba, color[k]) } else { rgba };
             if state.depth_write {
                 depth[k] = z;
             }

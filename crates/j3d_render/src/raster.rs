@@ -152,17 +152,95 @@ fn first_inside(e: i64, step: i64) -> i64 {
     k
 }
 
-/// Pixel column range [lo, hi) on a row where `e_row + a·256·(x − x0) ≥ 0`.
-#[inline]
-fn edge_span(e: &Edge, e_row: i64, x0: i64, lo: &mut i64, hi: &mut i64) {
-    let step = e.a * SUBPIXEL;
-    if step > 0 {
-        *lo = (*lo).max(x0 + first_inside(e_row, step));
-    } else if step < 0 {
-        // The last x with e_row + step·(x − x0) ≥ 0 is one before the first outside.
-        *hi = (*hi).min(x0 + first_inside(-e_row - 1, -step));
-    } else if e_row < 0 {
-        *hi = *lo;
+/// One edge's bound on the covered span, walked row by row with integers only: at each
+/// row `x0 + k` is the first column inside a left edge (or the first outside a right
+/// edge), with remainder `r = value(x0 + k) ∈ [0, step)`. Moving down a row adds `B·256` to
+/// the edge value, which moves k by the precomputed whole part `dk` and r by the rest `dr`.
+#[derive(Clone, Copy)]
+enum EdgeWalk {
+    /// The edge limits the span on the left (x ≥ x0 + k).
+    Left {
+        k: i64,
+        r: i64,
+        step: i64,
+        dk: i64,
+        dr: i64,
+    },
+    /// The edge limits the span on the right (x < x0 + k).
+    Right {
+        k: i64,
+        r: i64,
+        step: i64,
+        dk: i64,
+        dr: i64,
+    },
+    /// A horizontal edge: every row is inside or outside as a whole (value at the row start).
+    Flat { value: i64, dy: i64 },
+}
+
+impl EdgeWalk {
+    /// The walk of edge `e` over columns from `x0`, starting on the row whose value at
+    /// column x0 is `e_row`.
+    fn new(e: &Edge, e_row: i64) -> EdgeWalk {
+        let dy = e.b * SUBPIXEL;
+        let step = e.a * SUBPIXEL;
+        let start = |value: i64, step: i64, dy: i64| {
+            let k = first_inside(value, step);
+            let dk = dy.div_euclid(step);
+            (k, value + step * k, dk, dy - dk * step)
+        };
+        if step > 0 {
+            let (k, r, dk, dr) = start(e_row, step, dy);
+            EdgeWalk::Left {
+                k,
+                r,
+                step,
+                dk: -dk,
+                dr,
+            }
+        } else if step < 0 {
+            // x is inside while value + step·(x − x0) ≥ 0, i.e. −value − 1 + (−step)·(x − x0) < 0.
+            let (k, r, dk, dr) = start(-e_row - 1, -step, -dy);
+            EdgeWalk::Right {
+                k,
+                r,
+                step: -step,
+                dk: -dk,
+                dr,
+            }
+        } else {
+            EdgeWalk::Flat { value: e_row, dy }
+        }
+    }
+
+    /// Narrows [lo, hi) on the current row.
+    #[inline]
+    fn clip(&self, x0: i64, lo: &mut i64, hi: &mut i64) {
+        match *self {
+            EdgeWalk::Left { k, .. } => *lo = (*lo).max(x0 + k),
+            EdgeWalk::Right { k, .. } => *hi = (*hi).min(x0 + k),
+            EdgeWalk::Flat { value, .. } => {
+                if value < 0 {
+                    *hi = *lo;
+                }
+            }
+        }
+    }
+
+    /// Moves to the next row.
+    #[inline]
+    fn next_row(&mut self) {
+        match self {
+            EdgeWalk::Left { k, r, step, dk, dr } | EdgeWalk::Right { k, r, step, dk, dr } => {
+                *k += *dk;
+                *r += *dr;
+                if *r >= *step {
+                    *r -= *step;
+                    *k -= 1;
+                }
+            }
+            EdgeWalk::Flat { value, dy } => *value += *dy,
+        }
     }
 }
 
@@ -448,14 +526,16 @@ fn collect_rows(
     let half = SUBPIXEL / 2;
     let [z0, z1, z2] = s.z;
     let (dz1, dz2) = (z1 - z0, z2 - z0);
+    let (px0, py0) = (s.x_lo * SUBPIXEL + half, s.y_lo * SUBPIXEL + half);
+    let mut walks = [e0, e1, e2].map(|e| EdgeWalk::new(&e, e.at(px0, py0)));
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);
         if !s.covers_rect {
-            let px0 = s.x_lo * SUBPIXEL + half;
-            edge_span(&e0, e0.at(px0, py), s.x_lo, &mut lo, &mut hi);
-            edge_span(&e1, e1.at(px0, py), s.x_lo, &mut lo, &mut hi);
-            edge_span(&e2, e2.at(px0, py), s.x_lo, &mut lo, &mut hi);
+            for w in &mut walks {
+                w.clip(s.x_lo, &mut lo, &mut hi);
+                w.next_row();
+            }
             if lo >= hi {
                 continue;
             }

@@ -1,8 +1,11 @@
-//! The hot loop of the rasterizer, four pixels at a time: depth-tested spans of Gouraud- or
-//! flat-shaded triangles, opaque or blended (the common case, and all of the fill-bound
+//! The hot loop of the rasterizer, several pixels at a time: depth-tested spans of Gouraud-
+//! or flat-shaded triangles, opaque or blended (the common case, and all of the fill-bound
 //! benchmarks). It computes exactly what the scalar loop in `raster.rs` computes, with the
-//! same floating-point operations in the same order, so a pixel's value does not depend on
-//! which loop drew it; SSE2 is part of every x86-64 CPU, so no detection is needed.
+//! same floating-point operations in the same order (no fused multiply-add), so a pixel's
+//! value does not depend on which loop drew it, nor on the CPU.
+//!
+//! The loop is written once, over the [`Lanes`] operations, and compiled twice: for SSE2
+//! (4 pixels; part of every x86-64 CPU) and for AVX2 (8 pixels; used when the CPU has it).
 
 use glam::Vec4;
 
@@ -55,10 +58,10 @@ pub enum TriangleParams {
     },
 }
 
-/// Draws the rows of a triangle into the tile buffers, four pixels at a time, and sets
-/// each row's `done`. A row's last group of four may reach past its end: those lanes are
-/// masked and their pixels written back unchanged; where the group would leave the buffers
-/// it is left to the caller. Returns the number of pixels that passed the depth test.
+/// Draws the rows of a triangle into the tile buffers and sets each row's `done`. A row's
+/// last group of pixels may reach past its end: those lanes are masked and their pixels
+/// written back unchanged; where the group would leave the buffers it is left to the caller.
+/// Returns the number of pixels that passed the depth test.
 #[cfg(target_arch = "x86_64")]
 pub fn span_rows(
     p: &TriangleParams,
@@ -68,34 +71,146 @@ pub fn span_rows(
     depth: &mut [f32],
     color: &mut [u32],
 ) -> u64 {
-    let persp = matches!(p, TriangleParams::Perspective { .. });
-    // SAFETY: SSE2 is part of the x86-64 baseline, so every x86-64 CPU has it.
-    unsafe {
-        match (persp, blend) {
-            (false, false) => rows_sse2::<false, false>(p, depth_write, rows, depth, color),
-            (true, false) => rows_sse2::<true, false>(p, depth_write, rows, depth, color),
-            (false, true) => rows_sse2::<false, true>(p, depth_write, rows, depth, color),
-            (true, true) => rows_sse2::<true, true>(p, depth_write, rows, depth, color),
-        }
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        unsafe { rows_avx2(p, blend, depth_write, rows, depth, color) }
+    } else {
+        // SAFETY: SSE2 is part of the x86-64 baseline.
+        unsafe { rows_sse2(p, blend, depth_write, rows, depth, color) }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn rows_avx2(
+    p: &TriangleParams,
+    blend: bool,
+    depth_write: bool,
+    rows: &mut [Row],
+    depth: &mut [f32],
+    color: &mut [u32],
+) -> u64 {
+    dispatch::<x86::Avx2>(p, blend, depth_write, rows, depth, color)
+}
+
+#[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "sse2")]
-fn rows_sse2<const PERSP: bool, const BLEND: bool>(
+fn rows_sse2(
+    p: &TriangleParams,
+    blend: bool,
+    depth_write: bool,
+    rows: &mut [Row],
+    depth: &mut [f32],
+    color: &mut [u32],
+) -> u64 {
+    dispatch::<x86::Sse2>(p, blend, depth_write, rows, depth, color)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn dispatch<L: Lanes>(
+    p: &TriangleParams,
+    blend: bool,
+    depth_write: bool,
+    rows: &mut [Row],
+    depth: &mut [f32],
+    color: &mut [u32],
+) -> u64 {
+    let persp = matches!(p, TriangleParams::Perspective { .. });
+    match (persp, blend) {
+        (false, false) => draw::<L, false, false>(p, depth_write, rows, depth, color),
+        (true, false) => draw::<L, true, false>(p, depth_write, rows, depth, color),
+        (false, true) => draw::<L, false, true>(p, depth_write, rows, depth, color),
+        (true, true) => draw::<L, true, true>(p, depth_write, rows, depth, color),
+    }
+}
+
+/// The vector operations the loop needs, on `N` lanes of f32 (`F`) or i32 (`I`).
+///
+/// # Safety
+/// Implementations use CPU-specific instructions: call them only from code compiled for a
+/// CPU that has them (the `#[target_feature]` functions above).
+pub unsafe trait Lanes {
+    /// Lanes per vector.
+    const N: usize;
+    /// A vector of f32 (or a lane mask).
+    type F: Copy;
+    /// A vector of i32.
+    type I: Copy;
+    /// All lanes `x`.
+    fn splat(x: f32) -> Self::F;
+    /// Lane i holds i.
+    fn index() -> Self::F;
+    /// a + b.
+    fn add(a: Self::F, b: Self::F) -> Self::F;
+    /// a − b.
+    fn sub(a: Self::F, b: Self::F) -> Self::F;
+    /// a · b.
+    fn mul(a: Self::F, b: Self::F) -> Self::F;
+    /// a / b.
+    fn div(a: Self::F, b: Self::F) -> Self::F;
+    /// max(a, b), b when either is NaN.
+    fn max(a: Self::F, b: Self::F) -> Self::F;
+    /// min(a, b), b when either is NaN.
+    fn min(a: Self::F, b: Self::F) -> Self::F;
+    /// Mask of a ≤ b.
+    fn le(a: Self::F, b: Self::F) -> Self::F;
+    /// Mask of a < b.
+    fn lt(a: Self::F, b: Self::F) -> Self::F;
+    /// Bitwise and of masks.
+    fn and(a: Self::F, b: Self::F) -> Self::F;
+    /// `m ? a : b` per lane.
+    fn select(m: Self::F, a: Self::F, b: Self::F) -> Self::F;
+    /// One bit per lane of the mask.
+    fn bits(m: Self::F) -> u32;
+    /// Round half to even to i32.
+    fn round(a: Self::F) -> Self::I;
+    /// Loads N floats.
+    unsafe fn load(p: *const f32) -> Self::F;
+    /// Stores N floats.
+    unsafe fn store(p: *mut f32, v: Self::F);
+    /// Loads N words.
+    unsafe fn load_i(p: *const u32) -> Self::I;
+    /// Stores N words.
+    unsafe fn store_i(p: *mut u32, v: Self::I);
+    /// All lanes `x`.
+    fn splat_i(x: i32) -> Self::I;
+    /// a + b.
+    fn add_i(a: Self::I, b: Self::I) -> Self::I;
+    /// a − b.
+    fn sub_i(a: Self::I, b: Self::I) -> Self::I;
+    /// a · b for values below 2¹⁶ whose product fits 16 bits.
+    fn mul16(a: Self::I, b: Self::I) -> Self::I;
+    /// Bitwise and.
+    fn and_i(a: Self::I, b: Self::I) -> Self::I;
+    /// Bitwise or.
+    fn or_i(a: Self::I, b: Self::I) -> Self::I;
+    /// Mask of a > b (signed).
+    fn gt_i(a: Self::I, b: Self::I) -> Self::I;
+    /// `m ? a : b` per lane.
+    fn select_i(m: Self::I, a: Self::I, b: Self::I) -> Self::I;
+    /// Logical shift right by S bits.
+    fn shr<const S: i32>(a: Self::I) -> Self::I;
+    /// Shift left by S bits.
+    fn shl<const S: i32>(a: Self::I) -> Self::I;
+    /// A float mask as an integer mask.
+    fn mask_i(m: Self::F) -> Self::I;
+}
+
+/// The loop itself, for any lane width.
+#[inline(always)]
+fn draw<L: Lanes, const PERSP: bool, const BLEND: bool>(
     p: &TriangleParams,
     depth_write: bool,
     rows: &mut [Row],
     depth: &mut [f32],
     color: &mut [u32],
 ) -> u64 {
-    use std::arch::x86_64::*;
     let room = depth.len().min(color.len());
     let mut passed = 0u64;
-    let splat = _mm_set1_ps;
-    let lane = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
-    let (zero, max, one) = (_mm_setzero_ps(), splat(255.0), splat(1.0));
-    let (bytes, c127, c1) = (_mm_set1_epi32(0xFF), _mm_set1_epi32(127), _mm_set1_epi32(1));
+    let splat = L::splat;
+    let (zero, one) = (splat(0.0), splat(1.0));
+    let c255 = L::splat_i(255);
     // Affine: the steps of depth and the four channels. Perspective: λ steps, the depth
     // plane, 1/w and the colour planes.
     let mut step = [zero; 5];
@@ -136,10 +251,10 @@ fn rows_sse2<const PERSP: bool, const BLEND: bool>(
     }
     for row in rows.iter_mut() {
         let (base, len) = (row.base, row.len);
-        let n = if base + len.next_multiple_of(4) <= room {
-            len.next_multiple_of(4)
+        let n = if base + len.next_multiple_of(L::N) <= room {
+            len.next_multiple_of(L::N)
         } else {
-            len.min(room - base) & !3
+            (len.min(room - base) / L::N) * L::N
         };
         let len_f = splat(len as f32);
         let (l1s, l2s) = (splat(row.l1), splat(row.l2));
@@ -152,113 +267,380 @@ fn rows_sse2<const PERSP: bool, const BLEND: bool>(
         ];
         let mut k = 0;
         while k < n {
-            let kf = _mm_add_ps(splat(k as f32), lane);
+            let kf = L::add(splat(k as f32), L::index());
             let (z, l1, l2) = if PERSP {
-                let l1 = _mm_add_ps(l1s, _mm_mul_ps(persp[0], kf));
-                let l2 = _mm_add_ps(l2s, _mm_mul_ps(persp[1], kf));
+                let l1 = L::add(l1s, L::mul(persp[0], kf));
+                let l2 = L::add(l2s, L::mul(persp[1], kf));
                 (
-                    _mm_add_ps(
-                        _mm_add_ps(persp[2], _mm_mul_ps(persp[3], l1)),
-                        _mm_mul_ps(persp[4], l2),
-                    ),
+                    L::add(L::add(persp[2], L::mul(persp[3], l1)), L::mul(persp[4], l2)),
                     l1,
                     l2,
                 )
             } else {
-                (_mm_add_ps(start[0], _mm_mul_ps(step[0], kf)), zero, zero)
+                (L::add(start[0], L::mul(step[0], kf)), zero, zero)
             };
-            // SAFETY: base + k + 4 <= base + n <= room <= depth.len().
-            let dp = unsafe { depth.as_mut_ptr().add(base + k) };
-            let d = unsafe { _mm_loadu_ps(dp) };
-            let pass = _mm_and_ps(_mm_cmple_ps(z, d), _mm_cmplt_ps(kf, len_f));
-            let bits = _mm_movemask_ps(pass);
+            // SAFETY: base + k + N <= base + n <= room <= depth.len(), color.len().
+            let (dp, cp) = unsafe {
+                (
+                    depth.as_mut_ptr().add(base + k),
+                    color.as_mut_ptr().add(base + k),
+                )
+            };
+            let d = unsafe { L::load(dp) };
+            let pass = L::and(L::le(z, d), L::lt(kf, len_f));
+            let bits = L::bits(pass);
             if bits != 0 {
                 passed += bits.count_ones() as u64;
                 let (p1, p2) = if PERSP {
-                    let l0 = _mm_sub_ps(_mm_sub_ps(one, l1), l2);
-                    let sum = _mm_add_ps(
-                        _mm_add_ps(_mm_mul_ps(l0, persp[5]), _mm_mul_ps(l1, persp[6])),
-                        _mm_mul_ps(l2, persp[7]),
+                    let l0 = L::sub(L::sub(one, l1), l2);
+                    let sum = L::add(
+                        L::add(L::mul(l0, persp[5]), L::mul(l1, persp[6])),
+                        L::mul(l2, persp[7]),
                     );
-                    let q = _mm_div_ps(one, sum);
+                    let q = L::div(one, sum);
                     (
-                        _mm_mul_ps(_mm_mul_ps(l1, persp[6]), q),
-                        _mm_mul_ps(_mm_mul_ps(l2, persp[7]), q),
+                        L::mul(L::mul(l1, persp[6]), q),
+                        L::mul(L::mul(l2, persp[7]), q),
                     )
                 } else {
                     (zero, zero)
                 };
-                // One channel scaled to 0..255, clamped (NaN becomes 0) and rounded half to
-                // even (the default MXCSR rounding) to a 32-bit integer.
                 let channel = |ch: usize| {
-                    let v = if PERSP {
-                        let pl = &planes[ch];
-                        _mm_mul_ps(
-                            _mm_add_ps(
-                                _mm_add_ps(pl[0], _mm_mul_ps(pl[1], p1)),
-                                _mm_mul_ps(pl[2], p2),
-                            ),
-                            max,
-                        )
+                    if PERSP {
+                        persp_channel::<L>(&planes[ch], p1, p2)
                     } else {
-                        _mm_add_ps(start[ch + 1], _mm_mul_ps(step[ch + 1], kf))
-                    };
-                    _mm_cvtps_epi32(_mm_min_ps(_mm_max_ps(v, zero), max))
+                        L::add(start[ch + 1], L::mul(step[ch + 1], kf))
+                    }
                 };
-                // SAFETY: base + k + 4 <= room <= color.len().
-                let cp = unsafe { color.as_mut_ptr().add(base + k) } as *mut __m128i;
-                let old = unsafe { _mm_loadu_si128(cp) };
-                let (r, g, bl, al) = (channel(0), channel(1), channel(2), channel(3));
-                let (r, g, bl, al) = if BLEND {
-                    // The 8-bit blend of `blend.rs`: min(mul8(s, α) + mul8(d, 255 − α), 255).
-                    let inv = _mm_sub_epi32(_mm_set1_epi32(255), al);
-                    // Products of bytes fit in 16 bits, so the 16-bit multiply is exact;
-                    // ⌊x/255⌋ = (x + 1 + (x >> 8)) >> 8.
-                    let mul8 = |x: __m128i, y: __m128i| {
-                        let t = _mm_add_epi32(_mm_mullo_epi16(x, y), c127);
-                        _mm_srli_epi32::<8>(_mm_add_epi32(
-                            _mm_add_epi32(t, c1),
-                            _mm_srli_epi32::<8>(t),
-                        ))
-                    };
-                    let mix = |s: __m128i, dst: __m128i| {
-                        let v = _mm_add_epi32(mul8(s, al), mul8(_mm_and_si128(dst, bytes), inv));
-                        let over = _mm_cmpgt_epi32(v, bytes);
-                        _mm_or_si128(_mm_andnot_si128(over, v), _mm_and_si128(over, bytes))
-                    };
+                // SAFETY: as above.
+                let old = unsafe { L::load_i(cp) };
+                let (r, g, b, a) = (
+                    to_byte::<L>(channel(0)),
+                    to_byte::<L>(channel(1)),
+                    to_byte::<L>(channel(2)),
+                    to_byte::<L>(channel(3)),
+                );
+                let (r, g, b, a) = if BLEND {
+                    let inv = L::sub_i(c255, a);
                     (
-                        mix(r, old),
-                        mix(g, _mm_srli_epi32::<8>(old)),
-                        mix(bl, _mm_srli_epi32::<16>(old)),
-                        mix(al, _mm_srli_epi32::<24>(old)),
+                        mix::<L>(r, a, old, inv),
+                        mix::<L>(g, a, L::shr::<8>(old), inv),
+                        mix::<L>(b, a, L::shr::<16>(old), inv),
+                        mix::<L>(a, a, L::shr::<24>(old), inv),
                     )
                 } else {
-                    (r, g, bl, al)
+                    (r, g, b, a)
                 };
-                let rgba = _mm_or_si128(
-                    _mm_or_si128(r, _mm_slli_epi32::<8>(g)),
-                    _mm_or_si128(_mm_slli_epi32::<16>(bl), _mm_slli_epi32::<24>(al)),
+                let rgba = L::or_i(
+                    L::or_i(r, L::shl::<8>(g)),
+                    L::or_i(L::shl::<16>(b), L::shl::<24>(a)),
                 );
-                let m = _mm_castps_si128(pass);
-                // SAFETY: the same four pixels as the loads above.
+                // SAFETY: the same pixels as the loads above.
                 unsafe {
-                    _mm_storeu_si128(
-                        cp,
-                        _mm_or_si128(_mm_and_si128(m, rgba), _mm_andnot_si128(m, old)),
-                    );
+                    L::store_i(cp, L::select_i(L::mask_i(pass), rgba, old));
                     if depth_write {
-                        _mm_storeu_ps(dp, _mm_or_ps(_mm_and_ps(pass, z), _mm_andnot_ps(pass, d)));
+                        L::store(dp, L::select(pass, z, d));
                     }
                 }
             }
-            k += 4;
+            k += L::N;
         }
         row.done = n.min(len);
     }
     passed
 }
 
-/// Without SSE2 every pixel goes through the scalar loop.
+/// A colour plane `c0 + d1·p1 + d2·p2` at the perspective-correct weights, scaled to 0..255.
+#[inline(always)]
+fn persp_channel<L: Lanes>(pl: &[L::F; 3], p1: L::F, p2: L::F) -> L::F {
+    L::mul(
+        L::add(L::add(pl[0], L::mul(pl[1], p1)), L::mul(pl[2], p2)),
+        L::splat(255.0),
+    )
+}
+
+/// A channel scaled to 0..255, clamped (NaN becomes 0) and rounded half to even.
+#[inline(always)]
+fn to_byte<L: Lanes>(v: L::F) -> L::I {
+    L::round(L::min(L::max(v, L::splat(0.0)), L::splat(255.0)))
+}
+
+/// `round(x·y/255)` for bytes, with ⌊t/255⌋ = (t + 1 + (t >> 8)) >> 8 (as in `blend.rs`).
+#[inline(always)]
+fn mul8<L: Lanes>(x: L::I, y: L::I) -> L::I {
+    let t = L::add_i(L::mul16(x, y), L::splat_i(127));
+    L::shr::<8>(L::add_i(L::add_i(t, L::splat_i(1)), L::shr::<8>(t)))
+}
+
+/// One channel of the 8-bit blend of `blend.rs`: min(mul8(s, α) + mul8(d, 255 − α), 255),
+/// with the destination channel in the low byte of `dst`.
+#[inline(always)]
+fn mix<L: Lanes>(s: L::I, alpha: L::I, dst: L::I, inv: L::I) -> L::I {
+    let bytes = L::splat_i(0xFF);
+    let v = L::add_i(mul8::<L>(s, alpha), mul8::<L>(L::and_i(dst, bytes), inv));
+    L::select_i(L::gt_i(v, bytes), bytes, v)
+}
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::Lanes;
+    use std::arch::x86_64::*;
+
+    /// SSE2: four lanes.
+    pub struct Sse2;
+    /// AVX2: eight lanes.
+    pub struct Avx2;
+
+    // SAFETY: only used inside `#[target_feature(enable = "sse2")]` code (and SSE2 is part of
+    // every x86-64 CPU).
+    unsafe impl Lanes for Sse2 {
+        const N: usize = 4;
+        type F = __m128;
+        type I = __m128i;
+        #[inline(always)]
+        fn splat(x: f32) -> __m128 {
+            unsafe { _mm_set1_ps(x) }
+        }
+        #[inline(always)]
+        fn index() -> __m128 {
+            unsafe { _mm_setr_ps(0.0, 1.0, 2.0, 3.0) }
+        }
+        #[inline(always)]
+        fn add(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_add_ps(a, b) }
+        }
+        #[inline(always)]
+        fn sub(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_sub_ps(a, b) }
+        }
+        #[inline(always)]
+        fn mul(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_mul_ps(a, b) }
+        }
+        #[inline(always)]
+        fn div(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_div_ps(a, b) }
+        }
+        #[inline(always)]
+        fn max(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_max_ps(a, b) }
+        }
+        #[inline(always)]
+        fn min(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_min_ps(a, b) }
+        }
+        #[inline(always)]
+        fn le(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_cmple_ps(a, b) }
+        }
+        #[inline(always)]
+        fn lt(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_cmplt_ps(a, b) }
+        }
+        #[inline(always)]
+        fn and(a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_and_ps(a, b) }
+        }
+        #[inline(always)]
+        fn select(m: __m128, a: __m128, b: __m128) -> __m128 {
+            unsafe { _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)) }
+        }
+        #[inline(always)]
+        fn bits(m: __m128) -> u32 {
+            unsafe { _mm_movemask_ps(m) as u32 }
+        }
+        #[inline(always)]
+        fn round(a: __m128) -> __m128i {
+            unsafe { _mm_cvtps_epi32(a) }
+        }
+        #[inline(always)]
+        unsafe fn load(p: *const f32) -> __m128 {
+            unsafe { _mm_loadu_ps(p) }
+        }
+        #[inline(always)]
+        unsafe fn store(p: *mut f32, v: __m128) {
+            unsafe { _mm_storeu_ps(p, v) }
+        }
+        #[inline(always)]
+        unsafe fn load_i(p: *const u32) -> __m128i {
+            unsafe { _mm_loadu_si128(p as *const __m128i) }
+        }
+        #[inline(always)]
+        unsafe fn store_i(p: *mut u32, v: __m128i) {
+            unsafe { _mm_storeu_si128(p as *mut __m128i, v) }
+        }
+        #[inline(always)]
+        fn splat_i(x: i32) -> __m128i {
+            unsafe { _mm_set1_epi32(x) }
+        }
+        #[inline(always)]
+        fn add_i(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_add_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn sub_i(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_sub_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn mul16(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_mullo_epi16(a, b) }
+        }
+        #[inline(always)]
+        fn and_i(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_and_si128(a, b) }
+        }
+        #[inline(always)]
+        fn or_i(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_or_si128(a, b) }
+        }
+        #[inline(always)]
+        fn gt_i(a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_cmpgt_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn select_i(m: __m128i, a: __m128i, b: __m128i) -> __m128i {
+            unsafe { _mm_or_si128(_mm_and_si128(m, a), _mm_andnot_si128(m, b)) }
+        }
+        #[inline(always)]
+        fn shr<const S: i32>(a: __m128i) -> __m128i {
+            unsafe { _mm_srli_epi32::<S>(a) }
+        }
+        #[inline(always)]
+        fn shl<const S: i32>(a: __m128i) -> __m128i {
+            unsafe { _mm_slli_epi32::<S>(a) }
+        }
+        #[inline(always)]
+        fn mask_i(m: __m128) -> __m128i {
+            unsafe { _mm_castps_si128(m) }
+        }
+    }
+
+    // SAFETY: only used inside `#[target_feature(enable = "avx2")]` code, which runs only
+    // after `is_x86_feature_detected!("avx2")`.
+    unsafe impl Lanes for Avx2 {
+        const N: usize = 8;
+        type F = __m256;
+        type I = __m256i;
+        #[inline(always)]
+        fn splat(x: f32) -> __m256 {
+            unsafe { _mm256_set1_ps(x) }
+        }
+        #[inline(always)]
+        fn index() -> __m256 {
+            unsafe { _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0) }
+        }
+        #[inline(always)]
+        fn add(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_add_ps(a, b) }
+        }
+        #[inline(always)]
+        fn sub(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_sub_ps(a, b) }
+        }
+        #[inline(always)]
+        fn mul(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_mul_ps(a, b) }
+        }
+        #[inline(always)]
+        fn div(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_div_ps(a, b) }
+        }
+        #[inline(always)]
+        fn max(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_max_ps(a, b) }
+        }
+        #[inline(always)]
+        fn min(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_min_ps(a, b) }
+        }
+        #[inline(always)]
+        fn le(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_cmp_ps::<_CMP_LE_OS>(a, b) }
+        }
+        #[inline(always)]
+        fn lt(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_cmp_ps::<_CMP_LT_OS>(a, b) }
+        }
+        #[inline(always)]
+        fn and(a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_and_ps(a, b) }
+        }
+        #[inline(always)]
+        fn select(m: __m256, a: __m256, b: __m256) -> __m256 {
+            unsafe { _mm256_blendv_ps(b, a, m) }
+        }
+        #[inline(always)]
+        fn bits(m: __m256) -> u32 {
+            unsafe { _mm256_movemask_ps(m) as u32 }
+        }
+        #[inline(always)]
+        fn round(a: __m256) -> __m256i {
+            unsafe { _mm256_cvtps_epi32(a) }
+        }
+        #[inline(always)]
+        unsafe fn load(p: *const f32) -> __m256 {
+            unsafe { _mm256_loadu_ps(p) }
+        }
+        #[inline(always)]
+        unsafe fn store(p: *mut f32, v: __m256) {
+            unsafe { _mm256_storeu_ps(p, v) }
+        }
+        #[inline(always)]
+        unsafe fn load_i(p: *const u32) -> __m256i {
+            unsafe { _mm256_loadu_si256(p as *const __m256i) }
+        }
+        #[inline(always)]
+        unsafe fn store_i(p: *mut u32, v: __m256i) {
+            unsafe { _mm256_storeu_si256(p as *mut __m256i, v) }
+        }
+        #[inline(always)]
+        fn splat_i(x: i32) -> __m256i {
+            unsafe { _mm256_set1_epi32(x) }
+        }
+        #[inline(always)]
+        fn add_i(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_add_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn sub_i(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_sub_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn mul16(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_mullo_epi16(a, b) }
+        }
+        #[inline(always)]
+        fn and_i(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_and_si256(a, b) }
+        }
+        #[inline(always)]
+        fn or_i(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_or_si256(a, b) }
+        }
+        #[inline(always)]
+        fn gt_i(a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_cmpgt_epi32(a, b) }
+        }
+        #[inline(always)]
+        fn select_i(m: __m256i, a: __m256i, b: __m256i) -> __m256i {
+            unsafe { _mm256_blendv_epi8(b, a, m) }
+        }
+        #[inline(always)]
+        fn shr<const S: i32>(a: __m256i) -> __m256i {
+            unsafe { _mm256_srli_epi32::<S>(a) }
+        }
+        #[inline(always)]
+        fn shl<const S: i32>(a: __m256i) -> __m256i {
+            unsafe { _mm256_slli_epi32::<S>(a) }
+        }
+        #[inline(always)]
+        fn mask_i(m: __m256) -> __m256i {
+            unsafe { _mm256_castps_si256(m) }
+        }
+    }
+}
+
+/// Without x86-64 SIMD every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
 pub fn span_rows(
     _: &TriangleParams,

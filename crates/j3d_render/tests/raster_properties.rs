@@ -424,7 +424,9 @@ proptest! {
     /// rest is drawn.
     #[test]
     fn floor_through_the_eye_is_clipped_not_dropped(
-        h in 0.15f64..2.0,
+        // Up to 1.5 below the eye the floor is always in view: the lowest ray of the 64×48
+        // canvas falls 0.31 per unit and meets it within the 5.4 units to z_front ≤ −3.
+        h in 0.15f64..1.5,
         z_front in -40.0f64..-3.0,
         behind in 0.5f64..60.0,
         c in color(),

@@ -166,12 +166,24 @@ pub unsafe trait Lanes {
     /// Round half to even to i32.
     fn round(a: Self::F) -> Self::I;
     /// Loads N floats.
+    ///
+    /// # Safety
+    /// `p` must point to N readable floats.
     unsafe fn load(p: *const f32) -> Self::F;
     /// Stores N floats.
+    ///
+    /// # Safety
+    /// `p` must point to N writable floats.
     unsafe fn store(p: *mut f32, v: Self::F);
     /// Loads N words.
+    ///
+    /// # Safety
+    /// `p` must point to N readable words.
     unsafe fn load_i(p: *const u32) -> Self::I;
     /// Stores N words.
+    ///
+    /// # Safety
+    /// `p` must point to N writable words.
     unsafe fn store_i(p: *mut u32, v: Self::I);
     /// All lanes `x`.
     fn splat_i(x: i32) -> Self::I;

@@ -180,13 +180,19 @@ enum EdgeWalk {
 
 impl EdgeWalk {
     /// The walk of edge `e` over columns from `x0`, starting on the row whose value at
-    /// column x0 is `e_row`.
-    fn new(e: &Edge, e_row: i64) -> EdgeWalk {
+    /// column x0 is `e_row`; `more_rows` is false when there is only this row (then the
+    /// per-row steps are not needed).
+    fn new(e: &Edge, e_row: i64, more_rows: bool) -> EdgeWalk {
         let dy = e.b * SUBPIXEL;
         let step = e.a * SUBPIXEL;
         let start = |value: i64, step: i64, dy: i64| {
             let k = first_inside(value, step);
-            let dk = dy.div_euclid(step);
+            // ⌊dy/step⌋ = −⌈−dy/step⌉, the same exact division first_inside makes.
+            let dk = if more_rows {
+                -first_inside(dy, step)
+            } else {
+                0
+            };
             (k, value + step * k, dk, dy - dk * step)
         };
         if step > 0 {
@@ -527,7 +533,8 @@ fn collect_rows(
     let [z0, z1, z2] = s.z;
     let (dz1, dz2) = (z1 - z0, z2 - z0);
     let (px0, py0) = (s.x_lo * SUBPIXEL + half, s.y_lo * SUBPIXEL + half);
-    let mut walks = [e0, e1, e2].map(|e| EdgeWalk::new(&e, e.at(px0, py0)));
+    let more_rows = s.y_hi - s.y_lo > 1;
+    let mut walks = [e0, e1, e2].map(|e| EdgeWalk::new(&e, e.at(px0, py0), more_rows));
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);

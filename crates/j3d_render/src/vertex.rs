@@ -83,6 +83,8 @@ pub struct ShapeBuffers {
     pub screen: Vec<ScreenVertex>,
     /// Triangles that survived clipping and culling.
     pub tris: Vec<Tri>,
+    /// The clip planes each mesh vertex lies outside of (see `clip::outcode`).
+    codes: Vec<u8>,
     clip: ClipScratch,
 }
 
@@ -169,19 +171,25 @@ pub fn process_shape(
         }
     };
     out.screen.extend(out.verts.iter().map(to_screen));
+    out.codes.clear();
+    out.codes.extend(out.verts.iter().map(|v| outcode(v.clip)));
     let ShapeBuffers {
         verts,
         screen,
         tris,
+        codes: vertex_codes,
         clip,
     } = out;
-    let n_mesh = verts.len();
     for t in &mesh.triangles {
         let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
-        if idx.iter().any(|&i| i >= n_mesh) {
+        let (Some(&c0), Some(&c1), Some(&c2)) = (
+            vertex_codes.get(idx[0]),
+            vertex_codes.get(idx[1]),
+            vertex_codes.get(idx[2]),
+        ) else {
             continue;
-        }
-        let codes = idx.map(|i| outcode(verts[i].clip));
+        };
+        let codes = [c0, c1, c2];
         if codes[0] & codes[1] & codes[2] != 0 {
             continue;
         }

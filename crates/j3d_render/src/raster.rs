@@ -533,19 +533,31 @@ fn collect_rows(
     let [z0, z1, z2] = s.z;
     let (dz1, dz2) = (z1 - z0, z2 - z0);
     let (px0, py0) = (s.x_lo * SUBPIXEL + half, s.y_lo * SUBPIXEL + half);
+    // A bounding box of a few pixels is cheaper to test pixel by pixel than to walk.
+    let tiny = (s.x_hi - s.x_lo) * (s.y_hi - s.y_lo) <= 4;
     let more_rows = s.y_hi - s.y_lo > 1;
-    let mut walks = [e0, e1, e2].map(|e| EdgeWalk::new(&e, e.at(px0, py0), more_rows));
+    let mut walks = (!tiny && !s.covers_rect)
+        .then(|| [e0, e1, e2].map(|e| EdgeWalk::new(&e, e.at(px0, py0), more_rows)));
     for y in s.y_lo..s.y_hi {
         let py = y * SUBPIXEL + half;
         let (mut lo, mut hi) = (s.x_lo, s.x_hi);
-        if !s.covers_rect {
-            for w in &mut walks {
+        if let Some(walks) = &mut walks {
+            for w in walks.iter_mut() {
                 w.clip(s.x_lo, &mut lo, &mut hi);
                 w.next_row();
             }
-            if lo >= hi {
-                continue;
+        } else if tiny && !s.covers_rect {
+            // The covered pixels of a row are contiguous (the triangle is convex).
+            let inside = |x: i64| s.edges.iter().all(|e| e.at(x * SUBPIXEL + half, py) >= 0);
+            while lo < hi && !inside(lo) {
+                lo += 1;
             }
+            while hi > lo && !inside(hi - 1) {
+                hi -= 1;
+            }
+        }
+        if lo >= hi {
+            continue;
         }
         let pxs = lo * SUBPIXEL + half;
         let l1 = e1.at(pxs, py) as f32 * s.inv_area;

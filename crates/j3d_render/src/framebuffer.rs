@@ -24,6 +24,11 @@ pub struct Framebuffer {
     pub color: Vec<u32>,
     /// Depths, `TILE_PIXELS` per tile.
     pub depth: Vec<f32>,
+    /// Per tile: whether anything was drawn into it this frame (if not, its buffers are
+    /// stale and the tile is the clear colour).
+    pub drawn: Vec<bool>,
+    /// The clear colour of this frame (packed RGBA8).
+    pub clear_color: u32,
 }
 
 impl Framebuffer {
@@ -36,6 +41,7 @@ impl Framebuffer {
         let n = self.tiles_x * self.tiles_y * TILE_PIXELS;
         self.color.resize(n, 0);
         self.depth.resize(n, 1.0);
+        self.drawn.resize(self.tiles_x * self.tiles_y, false);
     }
 
     /// Number of tiles.
@@ -57,10 +63,23 @@ impl Framebuffer {
                 for tx in 0..self.tiles_x {
                     let x0 = tx * TILE;
                     let n = TILE.min(w - x0);
-                    let src =
-                        &self.color[(ty * self.tiles_x + tx) * TILE_PIXELS + ry * TILE..][..n];
-                    // Colours are stored as little-endian RGBA words, i.e. bytes R, G, B, A.
-                    out[x0 * 4..(x0 + n) * 4].copy_from_slice(bytemuck::cast_slice(src));
+                    let dst = &mut out[x0 * 4..(x0 + n) * 4];
+                    let t = ty * self.tiles_x + tx;
+                    if !self.drawn[t] {
+                        for px in dst.chunks_exact_mut(4) {
+                            px.copy_from_slice(&self.clear_color.to_le_bytes());
+                        }
+                        continue;
+                    }
+                    let src = &self.color[t * TILE_PIXELS + ry * TILE..][..n];
+                    if cfg!(target_endian = "little") {
+                        // Colours are little-endian RGBA words: in memory, bytes R, G, B, A.
+                        dst.copy_from_slice(bytemuck::cast_slice(src));
+                    } else {
+                        for (px, c) in dst.chunks_exact_mut(4).zip(src) {
+                            px.copy_from_slice(&c.to_le_bytes());
+                        }
+                    }
                 }
             });
     }

@@ -205,12 +205,21 @@ impl Renderer {
             lighting,
         };
         let bins = &self.bins;
+        fb.clear_color = clear;
         stats.fragments = fb
             .color
             .par_chunks_mut(TILE_PIXELS)
             .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
+            .zip(fb.drawn.par_iter_mut())
             .enumerate()
-            .map(|(t, (color, depth))| {
+            .map(|(t, ((color, depth), drawn))| {
+                let lists = bins.tile(t);
+                // A tile no triangle touches is only ever the clear colour: it is written
+                // straight into the image, without clearing its buffers.
+                *drawn = lists.iter().any(|l| !l.is_empty());
+                if !*drawn {
+                    return 0;
+                }
                 color.fill(clear);
                 depth.fill(1.0);
                 let mut tile = TileTarget {
@@ -220,7 +229,7 @@ impl Renderer {
                     depth,
                 };
                 let mut max_depth = 1.0;
-                raster_tile(&input, &bins.tile(t), &mut tile, &mut max_depth)
+                raster_tile(&input, &lists, &mut tile, &mut max_depth)
             })
             .sum();
         fb.write_image(&mut self.image);

@@ -1,7 +1,7 @@
 //! `com.sun.j3d.utils.geometry.Cone`.
 
 use super::primitive::{Primitive, primitive_handle};
-use super::quadrics::{Band, Style, band, cone_top, disk};
+use super::quadrics::{Band, Style, band, cone_top, disk, side_normal_y};
 use j3d_core::{Appearance, Result};
 
 /// A capped cone centred at the origin (the centre of its bounding box) with its axis along
@@ -108,7 +108,7 @@ impl Cone {
                     top_radius: tip_r,
                     rows: ydivisions - 1,
                     dv: 1.0 / f64::from(ydivisions),
-                    normal_y: (bottom_r - tip_r) / (ring_y - bottom) * style.sign(),
+                    normal_y: side_normal_y(bottom_r - tip_r, ring_y - bottom) * style.sign(),
                 },
             )?);
         }

@@ -173,7 +173,7 @@ pub(crate) fn cone_top(
 ) -> Result<BuiltGeometry> {
     check_vertex_budget("Quadrics", style.ring_len() + 1)?;
     let sign = style.sign();
-    let normal_y = radius / height * sign;
+    let normal_y = side_normal_y(radius, height) * sign;
     let du = 1.0 / f64::from(style.xdiv);
     let mut gb = GeomBuffer::new(Topology::Fans, style.ring_len() as usize + 1);
     gb.begin();
@@ -195,4 +195,12 @@ pub(crate) fn cone_top(
     }
     gb.end();
     gb.into_geometry(style.flags)
+}
+
+/// The y part of a cone side's normal before normalisation: radius over height. A cone of
+/// zero height is a flat disc, whose normal is the limit (0, 1, 0): a very large finite
+/// value gives exactly that after normalisation, where Java 3D would produce NaN normals.
+pub(crate) fn side_normal_y(dr: f64, dh: f64) -> f64 {
+    let n = dr / dh;
+    if n.is_finite() { n } else { 1e30 }
 }

@@ -1234,3 +1234,15 @@ fn of_two_interpolators_on_one_target_the_last_changed_wins() {
         }
     }
 }
+
+#[test]
+fn six_argument_alpha_is_increasing_only() {
+    // Alpha(loopCount 2, trigger 100, phase 50, increasing 1000, ramp 0, atOne 500).
+    let a = Alpha::with_increasing(2, 100, 50, 1000, 0, 500).unwrap();
+    assert_eq!(a.values().mode, Alpha::INCREASING_ENABLE);
+    assert_eq!(a.value_at(150.0), 0.0);
+    assert!((a.value_at(650.0) - 0.5).abs() < 1e-6);
+    assert_eq!(a.value_at(1400.0), 1.0);
+    assert!((a.value_at(1650.0 + 250.0) - 0.25).abs() < 1e-6);
+    assert_eq!(a.value_at(10_000.0), 1.0);
+}

@@ -96,6 +96,31 @@ impl Alpha {
         )
     }
 
+    /// The six-argument constructor `Alpha(loopCount, triggerTime, phaseDelayDuration,
+    /// increasingAlphaDuration, increasingAlphaRampDuration, alphaAtOneDuration)`:
+    /// INCREASING_ENABLE, no decreasing phase.
+    pub fn with_increasing(
+        loop_count: i32,
+        trigger_time: i64,
+        phase_delay: i64,
+        increasing_duration: i64,
+        increasing_ramp: i64,
+        at_one_duration: i64,
+    ) -> Result<Self> {
+        Self::with_phases(
+            loop_count,
+            Self::INCREASING_ENABLE,
+            trigger_time,
+            phase_delay,
+            increasing_duration,
+            increasing_ramp,
+            at_one_duration,
+            0,
+            0,
+            0,
+        )
+    }
+
     /// The ten-argument constructor:
     /// `Alpha(loopCount, mode, triggerTime, phaseDelayDuration, increasingAlphaDuration,
     /// increasingAlphaRampDuration, alphaAtOneDuration, decreasingAlphaDuration,

@@ -71,13 +71,14 @@ pub fn lighting_example() -> Result<SimpleUniverse> {
     standard_universe(&scene, &bg_light)
 }
 
-/// Light rig R1 (§3.2): a white directional light turning about Y once every 4 s, plus a
-/// fixed grey ambient light.
-fn rotating_light_rig() -> Result<BranchGroup> {
+/// The rotating light rigs of §3.2–3.4: `light` under a TransformGroup that a
+/// RotationInterpolator turns about Y once every 4 s (Alpha(−1, 4000), 0 → 2π), plus a fixed
+/// grey ambient light (0.5) outside the turning group.
+fn rotating_light_rig(light: &impl AsRef<Node>) -> Result<BranchGroup> {
     let bg_light = BranchGroup::new();
     let tfm_light = TransformGroup::new();
     tfm_light.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)?;
-    tfm_light.add_child(&directional(WHITE, 0.0, 0.0, -1.0, bounds_max())?)?;
+    tfm_light.add_child(light)?;
     let alpha = Alpha::with_loop(-1, 4000)?;
     let rot = RotationInterpolator::with_axis(
         &alpha,
@@ -91,6 +92,11 @@ fn rotating_light_rig() -> Result<BranchGroup> {
     bg_light.add_child(&tfm_light)?;
     bg_light.add_child(&ambient(c(0.5, 0.5, 0.5), bounds_max())?)?;
     Ok(bg_light)
+}
+
+/// Rig R1 (§3.2): a white directional light travelling along −Z, turning about Y.
+fn rotating_directional_light() -> Result<BranchGroup> {
+    rotating_light_rig(&directional(WHITE, 0.0, 0.0, -1.0, bounds_max())?)
 }
 
 /// §3.2 "Unrealistic illumination effects": materials whose four colours all differ.
@@ -111,7 +117,7 @@ pub fn lighting_example2() -> Result<SimpleUniverse> {
             20.0,
         )?,
     )?;
-    standard_universe(&scene, &rotating_light_rig()?)
+    standard_universe(&scene, &rotating_directional_light()?)
 }
 
 /// The scene of MovingLight and MovingSpotLight: a cyan sphere and cube.
@@ -140,14 +146,11 @@ fn moving_light_scene() -> Result<BranchGroup> {
 
 /// §3.3 "A moving light source": the directional light of rig R1 circles the objects.
 pub fn moving_light() -> Result<SimpleUniverse> {
-    standard_universe(&moving_light_scene()?, &rotating_light_rig()?)
+    standard_universe(&moving_light_scene()?, &rotating_directional_light()?)
 }
 
 /// §3.4 "A moving spotlight": a hard-edged (concentration 0) 45° spot circling at radius 1.
 pub fn moving_spot_light() -> Result<SimpleUniverse> {
-    let bg_light = BranchGroup::new();
-    let tfm_light = TransformGroup::new();
-    tfm_light.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)?;
     let sl = SpotLight::with_cone(
         c(0.3, 0.3, 0.3),
         Point3f::new(0.0, 0.0, 1.0),
@@ -157,18 +160,5 @@ pub fn moving_spot_light() -> Result<SimpleUniverse> {
         0.0,
     )?;
     sl.set_influencing_bounds(bounds_max())?;
-    tfm_light.add_child(&sl)?;
-    let alpha = Alpha::with_loop(-1, 4000)?;
-    let rot = RotationInterpolator::with_axis(
-        &alpha,
-        &tfm_light,
-        &Transform3D::new(),
-        0.0,
-        (PI * 2.0) as f32,
-    );
-    rot.set_scheduling_bounds(bounds_max())?;
-    tfm_light.add_child(&rot)?;
-    bg_light.add_child(&tfm_light)?;
-    bg_light.add_child(&ambient(c(0.5, 0.5, 0.5), bounds_max())?)?;
-    standard_universe(&moving_light_scene()?, &bg_light)
+    standard_universe(&moving_light_scene()?, &rotating_light_rig(&sl)?)
 }

@@ -51,6 +51,18 @@ fn rotor(col: &Colors) -> Result<Box> {
     Box::with_size(ROTOR_LENGTH, 0.0001, 0.01, Some(col.blue.clone()))
 }
 
+/// The cabin: a green sphere under its own (identity) TransformGroup.
+fn cabin(col: &Colors) -> Result<TransformGroup> {
+    let sphere = Sphere::with_appearance(CABIN_RADIUS, Some(col.green.clone()))?;
+    tg(&Transform3D::new(), &[&sphere])
+}
+
+/// The tail boom, to the right of the cabin.
+fn tail(col: &Colors) -> Result<TransformGroup> {
+    let boom = Box::with_size(TAIL_LENGTH, 0.02, 0.02, Some(col.green.clone()))?;
+    tg(&translation(CABIN_RADIUS + TAIL_LENGTH, 0.0, 0.0), &[&boom])
+}
+
 fn platform(col: &Colors) -> Result<TransformGroup> {
     let b = Box::with_size(
         PLATFORM_SIZE,
@@ -65,15 +77,10 @@ fn static_scene(shininess: f32, white_background: bool) -> Result<BranchGroup> {
     let col = colors(shininess)?;
     let the_scene = BranchGroup::new();
     let tg_helicopter = tg(&translation(0.0, PLATFORM_SIZE + CABIN_RADIUS, 0.0), &[])?;
-    let cabin = Sphere::with_appearance(CABIN_RADIUS, Some(col.green.clone()))?;
-    tg_helicopter.add_child(&tg(&Transform3D::new(), &[&cabin])?)?;
+    tg_helicopter.add_child(&cabin(&col)?)?;
     let blades = rotor(&col)?;
     tg_helicopter.add_child(&tg(&translation(0.0, CABIN_RADIUS, 0.0), &[&blades])?)?;
-    let tail = Box::with_size(TAIL_LENGTH, 0.02, 0.02, Some(col.green.clone()))?;
-    tg_helicopter.add_child(&tg(
-        &translation(CABIN_RADIUS + TAIL_LENGTH, 0.0, 0.0),
-        &[&tail],
-    )?)?;
+    tg_helicopter.add_child(&tail(&col)?)?;
     let tg_platform = platform(&col)?;
     the_scene.add_child(&tg(
         &translation(0.0, PLATFORM_SIZE, 0.0),
@@ -186,14 +193,9 @@ pub fn simple_animation3d() -> Result<SimpleUniverse> {
 
     let tgm_helicopter = TransformGroup::new();
     tgm_helicopter.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)?;
-    let cabin = Sphere::with_appearance(CABIN_RADIUS, Some(col.green.clone()))?;
-    tgm_helicopter.add_child(&tg(&Transform3D::new(), &[&cabin])?)?;
+    tgm_helicopter.add_child(&cabin(&col)?)?;
     tgm_helicopter.add_child(&tg_rotor)?;
-    let tail = Box::with_size(TAIL_LENGTH, 0.02, 0.02, Some(col.green.clone()))?;
-    tgm_helicopter.add_child(&tg(
-        &translation(CABIN_RADIUS + TAIL_LENGTH, 0.0, 0.0),
-        &[&tail],
-    )?)?;
+    tgm_helicopter.add_child(&tail(&col)?)?;
     let flight_alpha = Alpha::with_phases(
         1,
         Alpha::INCREASING_ENABLE + Alpha::DECREASING_ENABLE,

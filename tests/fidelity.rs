@@ -231,6 +231,55 @@ fn background_color() {
     check("BackgroundColor", &root);
 }
 
+/// Blended and ScreenDoor: an opaque box behind a sphere with transparency 0.5.
+fn transparent_sphere_over_box(mode: i32) -> BranchGroup {
+    let root = BranchGroup::new();
+    let tb =
+        TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(0.2, 0.2, -0.5)))
+            .unwrap();
+    tb.add_child(
+        &Box::with_size(
+            0.3,
+            0.3,
+            0.3,
+            Some(material([0.7, 0.1, 0.1], [0.7, 0.1, 0.1], [0.0; 3], 1.0)),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    root.add_child(&tb).unwrap();
+    let ap = material([0.1, 0.1, 0.9], [0.1, 0.1, 0.9], [0.0; 3], 1.0);
+    ap.set_transparency_attributes(TransparencyAttributes::with_mode(mode, 0.5).unwrap())
+        .unwrap();
+    let ts = TransformGroup::with_transform(&Transform3D::translation(glam::DVec3::new(
+        -0.1, -0.1, 0.2,
+    )))
+    .unwrap();
+    ts.add_child(&sphere(0.4, ap)).unwrap();
+    root.add_child(&ts).unwrap();
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
+    l.set_influencing_bounds(bounds100()).unwrap();
+    root.add_child(&l).unwrap();
+    root.add_child(&ambient(0.2)).unwrap();
+    root
+}
+
+#[test]
+fn blended() {
+    check(
+        "Blended",
+        &transparent_sphere_over_box(TransparencyAttributes::BLENDED),
+    );
+}
+
+#[test]
+fn screen_door() {
+    check(
+        "ScreenDoor",
+        &transparent_sphere_over_box(TransparencyAttributes::SCREEN_DOOR),
+    );
+}
+
 /// Every lecture reference of shared/java3d-oracle/out/lectures/ this issue covers, rendered
 /// through the lecture ports at the reference's size and time.
 #[test]
@@ -258,6 +307,7 @@ fn lecture_references() {
         ("ClippingPlanes", "clipping_planes", 0.0),
         ("GeomArrayExample", "geom_array_example", 0.0),
         ("NormalsForGeomArrays", "normals_for_geom_arrays", 0.0),
+        ("TransparencyExample", "transparency_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

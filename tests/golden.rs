@@ -22,6 +22,7 @@ const FRAMES: &[(&str, f64)] = &[
     ("clipping_planes", 0.0),
     ("geom_array_example", 0.0),
     ("normals_for_geom_arrays", 0.0),
+    ("transparency_example", 0.0),
 ];
 
 #[test]

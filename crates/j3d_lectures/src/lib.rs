@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod lighting;
 pub mod scene;
 pub mod shading;
+pub mod transparency;
 
 use j3d_core::Result;
 use j3d_utils::universe::SimpleUniverse;
@@ -23,6 +24,8 @@ pub enum Topic {
     Shading,
     /// Scenes, views and projections.
     Scene,
+    /// Blended and screen-door transparency.
+    Transparency,
     /// Alpha and interpolators.
     Animation,
     /// Geometry arrays and normals.
@@ -159,6 +162,14 @@ pub const LECTURES: &[Lecture] = &[
         Geometry,
         false,
         geometry::normals_for_geom_arrays
+    ),
+    lecture!(
+        "transparency_example",
+        "TransparencyExample",
+        "Interpolated and screen door transparency",
+        Transparency,
+        false,
+        transparency::transparency_example
     ),
 ];
 

@@ -308,6 +308,8 @@ fn lecture_references() {
         ("GeomArrayExample", "geom_array_example", 0.0),
         ("NormalsForGeomArrays", "normals_for_geom_arrays", 0.0),
         ("TransparencyExample", "transparency_example", 0.0),
+        ("LinFogExample", "lin_fog_example", 0.0),
+        ("ExpFogExample", "exp_fog_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

@@ -23,6 +23,8 @@ const FRAMES: &[(&str, f64)] = &[
     ("geom_array_example", 0.0),
     ("normals_for_geom_arrays", 0.0),
     ("transparency_example", 0.0),
+    ("lin_fog_example", 0.0),
+    ("exp_fog_example", 0.0),
 ];
 
 #[test]

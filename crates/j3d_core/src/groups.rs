@@ -523,6 +523,8 @@ pub enum NodeRef {
     Behavior(crate::behavior::Behavior),
     /// A ViewPlatform.
     ViewPlatform(Node),
+    /// A LinearFog or ExponentialFog.
+    Fog(crate::fog::Fog),
 }
 
 impl Node {
@@ -543,6 +545,7 @@ impl Node {
             NodeKind::BoundingLeaf(_) => NodeRef::BoundingLeaf(crate::background::BoundingLeaf(n)),
             NodeKind::Behavior(_) => NodeRef::Behavior(crate::behavior::Behavior(n)),
             NodeKind::ViewPlatform => NodeRef::ViewPlatform(n),
+            NodeKind::Fog(_) => NodeRef::Fog(crate::fog::Fog(n)),
         }
     }
 }

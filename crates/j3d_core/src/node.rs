@@ -76,6 +76,7 @@ pub(crate) enum NodeKind {
     Light(LightData),
     Background(BackgroundData),
     BoundingLeaf(Option<Bounds>),
+    Fog(crate::fog::FogValues),
     Behavior(BehaviorData),
     ViewPlatform,
 }

@@ -5,6 +5,7 @@
 //! traps of the original kept (the lost `rotY`, the unclamped shininess 150, …). A lecture's
 //! id is its Java class name in snake_case.
 
+pub mod fog;
 pub mod frame;
 pub mod geometry;
 pub mod lighting;
@@ -26,6 +27,8 @@ pub enum Topic {
     Scene,
     /// Blended and screen-door transparency.
     Transparency,
+    /// Fog.
+    Fog,
     /// Alpha and interpolators.
     Animation,
     /// Geometry arrays and normals.
@@ -170,6 +173,22 @@ pub const LECTURES: &[Lecture] = &[
         Transparency,
         false,
         transparency::transparency_example
+    ),
+    lecture!(
+        "lin_fog_example",
+        "LinFogExample",
+        "Linear fog",
+        Fog,
+        false,
+        fog::lin_fog_example
+    ),
+    lecture!(
+        "exp_fog_example",
+        "ExpFogExample",
+        "Exponential fog",
+        Fog,
+        false,
+        fog::exp_fog_example
     ),
 ];
 

@@ -40,7 +40,7 @@ use lighting::{LightingOptions, SpecularModel};
 use raster::{DrawState, RasterInput, TileTarget, raster_tile};
 use rayon::prelude::*;
 use snapshot::Snapshot;
-use vertex::{ShapeBuffers, process_shape};
+use vertex::{ShapeBuffers, VertexContext, process_shape};
 
 /// The largest canvas edge accepted.
 pub const MAX_CANVAS_EDGE: u32 = 16_384;
@@ -66,6 +66,10 @@ pub struct RenderOptions {
     pub specular: SpecularModel,
     /// The lecture's attenuation clamp `min(1/(c1 + c2·d + c3·d²), 1)`.
     pub clamp_attenuation: bool,
+    /// Fog distances in physical metres, as Java 3D 1.3 applied them, instead of virtual
+    /// units (Java 3D 1.5.2 and 1.6). A virtual unit is half the canvas width in metres at
+    /// 90 dpi, so the older fog is much thinner (EXAMPLES-SPEC.md §1.7).
+    pub fog_in_metres: bool,
 }
 
 /// Counts from the last frame.
@@ -158,20 +162,24 @@ impl Renderer {
             self.buffers
                 .resize_with(snap.shapes.len(), ShapeBuffers::default);
         }
-        let projection = snap.camera.projection;
+        let ctx = VertexContext {
+            projection: snap.camera.projection,
+            width,
+            height,
+            lighting,
+            shade_override,
+            // One virtual unit is half the canvas width, in metres at 90 dpi.
+            fog_unit: if self.options.fog_in_metres {
+                width as f32 * 0.0254 / 90.0 / 2.0
+            } else {
+                1.0
+            },
+        };
         self.buffers[..snap.shapes.len()]
             .par_iter_mut()
             .zip(snap.shapes.par_iter())
             .for_each(|(buf, shape)| {
-                process_shape(
-                    shape,
-                    &projection,
-                    width,
-                    height,
-                    &lighting,
-                    shade_override,
-                    buf,
-                );
+                process_shape(shape, &ctx, buf);
             });
         self.states.clear();
         self.states.extend(

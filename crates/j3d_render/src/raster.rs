@@ -15,9 +15,9 @@
 use crate::blend::blend;
 use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
-use crate::quantize::{pack_rgba, pack_scaled};
+use crate::quantize::pack_scaled;
 use crate::screen_door::keeps;
-use crate::snapshot::{ShapeSnapshot, Transparency, vertex_material};
+use crate::snapshot::{EyeFog, ShapeSnapshot, Transparency, vertex_material};
 use crate::span_simd::{Row, TriangleParams, span_rows};
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
 use glam::Vec4;
@@ -48,6 +48,8 @@ pub struct DrawState {
     pub depth_test: bool,
     /// Depth writes on.
     pub depth_write: bool,
+    /// The fog applied to every fragment, if any.
+    pub fog: Option<EyeFog>,
 }
 
 impl DrawState {
@@ -74,6 +76,7 @@ impl DrawState {
             depth_test: a.depth_test,
             // As in OpenGL, no depth is written while the depth test is off.
             depth_write: a.depth_write && a.depth_test,
+            fog: shape.fog,
         }
     }
 }
@@ -282,6 +285,8 @@ struct Setup {
     perspective: bool,
     /// Every pixel of the rectangle [x_lo, x_hi) × [y_lo, y_hi) is inside the triangle.
     covers_rect: bool,
+    /// Fog depth at the three vertices.
+    fog: [f32; 3],
 }
 
 fn setup(
@@ -341,6 +346,7 @@ fn setup(
         perspective: !(inv_w[0] == inv_w[1] && inv_w[1] == inv_w[2]),
         inv_w,
         covers_rect,
+        fog: tri.v.map(|i| buf.verts[i as usize].fog),
     })
 }
 
@@ -596,7 +602,8 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
     let dzk = dz1 * dl1 + dz2 * dl2;
     let dcolor = planes.map_or(Vec4::ZERO, |[_, d1, d2]| (d1 * dl1 + d2 * dl2) * 255.0);
     // The common case: the SIMD loop (it computes the same values as the loop below).
-    if let (Some(color), true, 16) = (planes, state.depth_test, state.screen_door) {
+    if let (Some(color), true, 16, None) = (planes, state.depth_test, state.screen_door, state.fog)
+    {
         let params = if PERSP {
             TriangleParams::Perspective {
                 dl1,
@@ -639,20 +646,27 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 continue;
             }
             passed += 1;
-            let rgba = if let (false, Some(_)) = (PERSP, planes) {
-                // Colour already scaled to 0..255 (the same arithmetic as the SIMD loop).
-                pack_scaled(r.color + dcolor * kf)
+            let (p1, p2) = if PERSP {
+                let l0 = 1.0 - l1 - l2;
+                let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
+                (l1 * w1 * q, l2 * w2 * q)
             } else {
-                let (p1, p2) = if PERSP {
-                    let l0 = 1.0 - l1 - l2;
-                    let q = 1.0 / (l0 * w0 + l1 * w1 + l2 * w2);
-                    (l1 * w1 * q, l2 * w2 * q)
-                } else {
-                    (l1, l2)
-                };
-                let c = sh.shade(p1, p2);
-                pack_rgba(c.x, c.y, c.z, c.w)
+                (l1, l2)
             };
+            // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
+            let mut c = if let (false, Some(_)) = (PERSP, planes) {
+                r.color + dcolor * kf
+            } else {
+                sh.shade(p1, p2) * 255.0
+            };
+            if let Some(fog) = &state.fog {
+                // Fog after lighting (and texturing), before blending: f·C + (1 − f)·fog.
+                let [f0, f1, f2] = s.fog;
+                let f = fog.kind.factor(f0 + (f1 - f0) * p1 + (f2 - f0) * p2);
+                let rgb = c.truncate() * f + fog.color * (255.0 * (1.0 - f));
+                c = rgb.extend(c.w);
+            }
+            let rgba = pack_scaled(c);
             color[k] = if BLEND { blend(rgba, color[k]) } else { rgba };
             if state.depth_write {
                 depth[k] = z;

@@ -97,6 +97,19 @@ pub struct ShapeSnapshot {
     pub ambient: Vec3,
     /// Its bounds in virtual-world coordinates.
     pub vworld_bounds: BoundingBox,
+    /// The fog that reaches it, if any.
+    pub fog: Option<EyeFog>,
+}
+
+/// A fog as the pipeline applies it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EyeFog {
+    /// Fog colour.
+    pub color: Vec3,
+    /// The law and its parameters, in the fog node's units.
+    pub kind: j3d_core::FogKind,
+    /// Fog units per eye-space unit (the inverse of the fog node's scale to the eye).
+    pub per_eye_unit: f32,
 }
 
 /// A light as the snapshot found it.
@@ -134,6 +147,7 @@ struct ShapeVisit {
 struct Collected {
     shapes: Vec<ShapeVisit>,
     lights: Vec<LightSnapshot>,
+    fogs: Vec<(j3d_core::FogValues, Transform3D, Option<Bounds>)>,
     backgrounds: Vec<(j3d_core::Background, Transform3D)>,
     warnings: Vec<String>,
 }
@@ -196,6 +210,14 @@ fn walk(node: &Node, m: &Transform3D, ancestors: &mut Vec<usize>, out: &mut Coll
             });
         }
         NodeRef::Background(b) => out.backgrounds.push((b, *m)),
+        NodeRef::Fog(f) => {
+            let values = f.values();
+            let region = match &values.influencing_bounding_leaf {
+                Some(leaf) => leaf.vworld_region(),
+                None => values.influencing_bounds.as_ref().map(|b| b.transform(m)),
+            };
+            out.fogs.push((values, *m, region));
+        }
         NodeRef::BoundingLeaf(_) | NodeRef::Behavior(_) | NodeRef::ViewPlatform(_) => {}
     }
     ancestors.pop();
@@ -243,13 +265,14 @@ impl Snapshot {
         let mut blended = Vec::new();
         for s in &c.shapes {
             for mesh in s.node.geometries_unchecked().iter().map(|g| g.to_mesh()) {
-                let snap = shape_snapshot(
+                let mut snap = shape_snapshot(
                     s,
                     mesh,
                     &c.lights,
                     &camera,
                     view_values.depth_buffer_freeze_transparent,
                 );
+                snap.fog = shape_fog(&snap.vworld_bounds, &c.fogs, &camera);
                 if snap.appearance.transparency == Transparency::Blended {
                     blended.push(snap);
                 } else {
@@ -433,7 +456,27 @@ fn shape_snapshot(
         light_ids,
         ambient: ambient.min(Vec3::ONE),
         vworld_bounds,
+        fog: None,
     }
+}
+
+/// The fog that reaches a shape (the first whose region meets its bounds), in eye units.
+fn shape_fog(
+    bounds: &BoundingBox,
+    fogs: &[(j3d_core::FogValues, Transform3D, Option<Bounds>)],
+    cam: &Camera,
+) -> Option<EyeFog> {
+    let shape = Bounds::from(*bounds);
+    let (values, m, _) = fogs
+        .iter()
+        .find(|(_, _, r)| r.as_ref().is_some_and(|r| r.intersect(&shape)))?;
+    // Depths count in the fog node's own units: divide by its scale to the eye.
+    let scale = Transform3D::from_matrix(cam.view.matrix() * m.matrix()).get_scale() as f32;
+    Some(EyeFog {
+        color: values.color,
+        kind: values.kind,
+        per_eye_unit: if scale > 0.0 { 1.0 / scale } else { 1.0 },
+    })
 }
 
 /// A light in eye coordinates (`None` for an ambient light).

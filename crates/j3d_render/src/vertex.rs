@@ -22,6 +22,8 @@ pub struct Vertex {
     pub normal: Vec3,
     /// Eye-space position (Phong only).
     pub eye: Vec3,
+    /// Depth for the fog: eye-space depth in the fog's units (shapes with fog only).
+    pub fog: f32,
 }
 
 impl Vertex {
@@ -33,6 +35,7 @@ impl Vertex {
             specular: self.specular.lerp(other.specular, t),
             normal: self.normal.lerp(other.normal, t),
             eye: self.eye.lerp(other.eye, t),
+            fog: self.fog + (other.fog - self.fog) * t,
         }
     }
 }
@@ -88,16 +91,34 @@ pub struct ShapeBuffers {
     clip: ClipScratch,
 }
 
+/// What the vertex stage needs besides the shape.
+#[derive(Clone, Copy, Debug)]
+pub struct VertexContext {
+    /// Eye to clip space.
+    pub projection: Mat4,
+    /// Canvas width in pixels.
+    pub width: u32,
+    /// Canvas height in pixels.
+    pub height: u32,
+    /// Lighting switches.
+    pub lighting: LightingOptions,
+    /// Shade model for every lit shape instead of its own.
+    pub shade_override: Option<ShadeModel>,
+    /// Fog distance units per virtual-world unit (1, or metres for the older Java 3D fog).
+    pub fog_unit: f32,
+}
+
 /// Runs the vertex stage for one shape into `out`.
-pub fn process_shape(
-    shape: &ShapeSnapshot,
-    projection: &Mat4,
-    width: u32,
-    height: u32,
-    opts: &LightingOptions,
-    shade_override: Option<ShadeModel>,
-    out: &mut ShapeBuffers,
-) {
+pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut ShapeBuffers) {
+    let VertexContext {
+        projection,
+        width,
+        height,
+        lighting: opts,
+        shade_override,
+        fog_unit,
+    } = ctx;
+    let (width, height, shade_override) = (*width, *height, *shade_override);
     out.verts.clear();
     out.screen.clear();
     out.tris.clear();
@@ -126,6 +147,9 @@ pub fn process_shape(
             clip,
             ..Vertex::default()
         };
+        if let Some(fog) = &shape.fog {
+            v.fog = -shape.model_view.transform_point3(p).z * fog.per_eye_unit * fog_unit;
+        }
         if lit {
             let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
             let mut n = shape.normal_matrix * n;

@@ -274,3 +274,88 @@ fn background_colour_clears_with_ties_to_even() {
     let p = f.image.get_pixel(3, 3);
     assert_eq!([p[0], p[1], p[2]], [51, 76, 128]);
 }
+
+/// An unlit white quad facing the viewer at z = `z`, under fog, over a black background.
+fn fogged_quad(z: f32, fog: Fog) -> SimpleUniverse {
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
+    q.set_coordinates(
+        0,
+        &[
+            Point3f::new(-0.2, -0.2, z),
+            Point3f::new(0.2, -0.2, z),
+            Point3f::new(0.2, 0.2, z),
+            Point3f::new(-0.2, 0.2, z),
+        ],
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(q), None)).unwrap();
+    fog.set_influencing_bounds(everywhere()).unwrap();
+    root.add_child(&fog).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    universe
+}
+
+fn centre_pixel(u: &SimpleUniverse, options: j3d_render::RenderOptions) -> [u8; 3] {
+    let mut r = Renderer::new(options);
+    let f = r
+        .render(u.get_locale(), u.get_viewer().get_view(), SIZE, SIZE, 0.0)
+        .unwrap();
+    let p = f.image.get_pixel(SIZE / 2, SIZE / 2);
+    [p[0], p[1], p[2]]
+}
+
+#[test]
+fn linear_fog_at_a_known_depth() {
+    // The quad at z = 1 is 1.414 from the eye: f = (4 − 1.414)/(4 − 0.1), colour
+    // f·1 + (1 − f)·0.5. Java 3D measured 212 (LECTURES.md finding 3).
+    let u = fogged_quad(
+        1.0,
+        LinearFog::with_distances(Color3f::splat(0.5), 0.1, 4.0).unwrap(),
+    );
+    let d = 2.414_213_6 - 1.0;
+    let f = (4.0 - d) / 3.9;
+    assert_eq!(
+        centre_pixel(&u, Default::default()),
+        expected([f + (1.0 - f) * 0.5; 3])
+    );
+    assert_eq!(expected([f + (1.0 - f) * 0.5; 3]), [212; 3]);
+}
+
+#[test]
+fn exponential_fog_at_a_known_depth() {
+    // Density 0.5 at 2.414 from the eye (z = 0): f = e^(−1.207).
+    let u = fogged_quad(
+        0.0,
+        ExponentialFog::with_density(Color3f::splat(0.5), 0.5).unwrap(),
+    );
+    let f = (-0.5f64 * 2.414_213_6).exp();
+    assert_eq!(
+        centre_pixel(&u, Default::default()),
+        expected([f + (1.0 - f) * 0.5; 3])
+    );
+}
+
+#[test]
+fn fog_in_metres_is_thinner() {
+    // In metres a virtual unit is half the canvas width: 256 px at 90 dpi → 0.0361 m.
+    let u = fogged_quad(
+        0.0,
+        ExponentialFog::with_density(Color3f::splat(0.5), 0.5).unwrap(),
+    );
+    let metres = 2.414_213_6 * 256.0 * 0.0254 / 90.0 / 2.0;
+    let f = (-0.5f64 * metres).exp();
+    let options = j3d_render::RenderOptions {
+        fog_in_metres: true,
+        ..Default::default()
+    };
+    assert_eq!(
+        centre_pixel(&u, options),
+        expected([f + (1.0 - f) * 0.5; 3])
+    );
+}

@@ -28,29 +28,30 @@ impl Bins {
             .min(buffers.len().max(1));
         // Contiguous ranges of shapes with about the same number of triangles each.
         let total: usize = buffers.iter().map(|b| b.tris.len()).sum();
-        let mut ranges = Vec::with_capacity(groups);
-        let (mut start, mut acc) = (0, 0);
+        let mut ranges: [std::ops::Range<usize>; MAX_GROUPS] = Default::default();
+        let (mut used, mut start, mut acc) = (0, 0, 0);
         for (i, b) in buffers.iter().enumerate() {
             acc += b.tris.len();
-            if acc * groups >= total * (ranges.len() + 1) && ranges.len() + 1 < groups {
-                ranges.push(start..i + 1);
+            if acc * groups >= total * (used + 1) && used + 1 < groups {
+                ranges[used] = start..i + 1;
+                used += 1;
                 start = i + 1;
             }
         }
-        ranges.push(start..buffers.len());
-        self.used = ranges.len();
+        ranges[used] = start..buffers.len();
+        self.used = used + 1;
         if self.groups.len() < self.used {
             self.groups.resize_with(self.used, Vec::new);
         }
         self.groups[..self.used]
             .par_iter_mut()
-            .zip(ranges)
+            .zip(&ranges[..self.used])
             .for_each(|(lists, range)| {
                 lists.resize_with(tiles, Vec::new);
                 for l in lists.iter_mut() {
                     l.clear();
                 }
-                for si in range {
+                for si in range.clone() {
                     bin_shape(si, &buffers[si], lists, tiles_x, width, height);
                 }
             });

@@ -102,6 +102,7 @@ pub struct Renderer {
     buffers: Vec<ShapeBuffers>,
     states: Vec<DrawState>,
     bins: Bins,
+    rows: Vec<Vec<span_simd::Row>>,
     framebuffer: Framebuffer,
     image: RgbaImage,
 }
@@ -198,6 +199,8 @@ impl Renderer {
             stats.triangles_drawn += buf.tris.len() as u64;
         }
         self.bins.fill(buffers, width, height);
+        self.rows
+            .resize_with(fb.tile_count(), || Vec::with_capacity(TILE));
         let clear = quantize::pack_rgba(
             snap.clear_color.x,
             snap.clear_color.y,
@@ -219,8 +222,9 @@ impl Renderer {
             .par_chunks_mut(TILE_PIXELS)
             .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
             .zip(fb.drawn.par_iter_mut())
+            .zip(self.rows.par_iter_mut())
             .enumerate()
-            .map(|(t, ((color, depth), drawn))| {
+            .map(|(t, (((color, depth), drawn), rows))| {
                 let lists = bins.tile(t);
                 // A tile no triangle touches is only ever the clear colour: it is written
                 // straight into the image, without clearing its buffers.
@@ -235,6 +239,7 @@ impl Renderer {
                     y0: ((t / tiles_x) * TILE) as u32,
                     color,
                     depth,
+                    rows,
                 };
                 let mut max_depth = 1.0;
                 raster_tile(&input, &lists, &mut tile, &mut max_depth)

@@ -107,6 +107,8 @@ pub struct TileTarget<'a> {
     pub color: &'a mut [u32],
     /// Window depths.
     pub depth: &'a mut [f32],
+    /// Scratch for the rows of the triangle being drawn (kept between frames).
+    pub rows: &'a mut Vec<Row>,
 }
 
 /// Floor division (rounding towards −∞).
@@ -512,17 +514,13 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
 ) -> u64 {
     let mut passed = 0u64;
     let planes = sh.color_planes();
-    ROWS.with_borrow_mut(|rows| {
-        rows.clear();
-        collect_rows(input, s, tile, planes, rows);
-        passed += draw_rows::<S, BLEND, PERSP>(state, s, sh, planes, rows, tile);
-    });
+    // Borrow the tile's row scratch while the tile's buffers are drawn into.
+    let mut rows = std::mem::take(tile.rows);
+    rows.clear();
+    collect_rows(input, s, tile, planes, &mut rows);
+    passed += draw_rows::<S, BLEND, PERSP>(state, s, sh, planes, &mut rows, tile);
+    *tile.rows = rows;
     passed
-}
-
-thread_local! {
-    /// The rows of the triangle being drawn, reused so that drawing allocates nothing.
-    static ROWS: std::cell::RefCell<Vec<Row>> = std::cell::RefCell::new(Vec::with_capacity(TILE));
 }
 
 /// The covered span of every row of the triangle in the tile, with the values at its

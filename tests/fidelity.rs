@@ -310,6 +310,8 @@ fn lecture_references() {
         ("TransparencyExample", "transparency_example", 0.0),
         ("LinFogExample", "lin_fog_example", 0.0),
         ("ExpFogExample", "exp_fog_example", 0.0),
+        ("TesselationExample", "tesselation_example", 0.0),
+        ("TesselationBWExample", "tesselation_bw_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

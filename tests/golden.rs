@@ -25,6 +25,8 @@ const FRAMES: &[(&str, f64)] = &[
     ("transparency_example", 0.0),
     ("lin_fog_example", 0.0),
     ("exp_fog_example", 0.0),
+    ("tesselation_example", 0.0),
+    ("tesselation_bw_example", 0.0),
 ];
 
 #[test]

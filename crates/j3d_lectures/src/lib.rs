@@ -190,6 +190,22 @@ pub const LECTURES: &[Lecture] = &[
         false,
         fog::exp_fog_example
     ),
+    lecture!(
+        "tesselation_example",
+        "TesselationExample",
+        "Some objects as wire frame models",
+        Shading,
+        false,
+        scene::tesselation_example
+    ),
+    lecture!(
+        "tesselation_bw_example",
+        "TesselationBWExample",
+        "Objects as wire frame models",
+        Shading,
+        false,
+        scene::tesselation_bw_example
+    ),
 ];
 
 /// The example with this id (snake_case) or Java class name.

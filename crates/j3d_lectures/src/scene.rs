@@ -74,7 +74,10 @@ fn platform(col: &Colors) -> Result<TransformGroup> {
 }
 
 fn static_scene(shininess: f32, white_background: bool) -> Result<BranchGroup> {
-    let col = colors(shininess)?;
+    static_scene_in(colors(shininess)?, white_background)
+}
+
+fn static_scene_in(col: Colors, white_background: bool) -> Result<BranchGroup> {
     let the_scene = BranchGroup::new();
     let tg_helicopter = tg(&translation(0.0, PLATFORM_SIZE + CABIN_RADIUS, 0.0), &[])?;
     tg_helicopter.add_child(&cabin(&col)?)?;
@@ -224,4 +227,31 @@ pub fn simple_animation3d() -> Result<SimpleUniverse> {
     )?)?;
     the_scene.add_child(&tree(&col)?)?;
     standard_universe(&the_scene, &helicopter_light()?)
+}
+
+fn wire_frame() -> Result<PolygonAttributes> {
+    let pa = PolygonAttributes::new();
+    pa.set_polygon_mode(PolygonAttributes::POLYGON_LINE)?;
+    Ok(pa)
+}
+
+/// §3.20 "Some objects as wire frame models": the green parts (cabin, tail, tree top) drawn
+/// with POLYGON_LINE, back faces still culled.
+pub fn tesselation_example() -> Result<SimpleUniverse> {
+    let col = colors(120.0)?;
+    col.green.set_polygon_attributes(wire_frame()?)?;
+    standard_universe(&static_scene_in(col, true)?, &helicopter_light()?)
+}
+
+/// §3.21 "Objects as wire frame models": every part with one black POLYGON_LINE appearance.
+pub fn tesselation_bw_example() -> Result<SimpleUniverse> {
+    let black = my_default(BLACK, 120.0)?;
+    black.set_polygon_attributes(wire_frame()?)?;
+    let col = Colors {
+        red: black.clone(),
+        green: black.clone(),
+        blue: black.clone(),
+        brown: black,
+    };
+    standard_universe(&static_scene_in(col, true)?, &helicopter_light()?)
 }

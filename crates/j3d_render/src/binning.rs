@@ -4,7 +4,7 @@
 //! whatever the number of groups.
 
 use crate::framebuffer::TILE;
-use crate::raster::{BinEntry, SUBPIXEL};
+use crate::raster::{BinEntry, LINE, SUBPIXEL};
 use crate::vertex::ShapeBuffers;
 use rayon::prelude::*;
 
@@ -99,6 +99,29 @@ fn bin_shape(
         let entry = BinEntry {
             shape: si as u32,
             tri: ti as u32,
+        };
+        for ty in y0 as usize / TILE..=y1 as usize / TILE {
+            for tx in x0 as usize / TILE..=x1 as usize / TILE {
+                lists[ty * tiles_x + tx].push(entry);
+            }
+        }
+    }
+    for (li, l) in buf.lines.iter().enumerate() {
+        let (a, b) = (buf.screen[l[0] as usize], buf.screen[l[1] as usize]);
+        // Every pixel the segment passes through (generous by one pixel at each end).
+        let x0 = (a.x.min(b.x).floor() as i64 - 1).max(0);
+        let x1 = (a.x.max(b.x).floor() as i64 + 1).min(width as i64 - 1);
+        let y0 = (a.y.min(b.y).floor() as i64 - 1).max(0);
+        let y1 = (a.y.max(b.y).floor() as i64 + 1).min(height as i64 - 1);
+        if !(a.x.is_finite() && b.x.is_finite() && a.y.is_finite() && b.y.is_finite())
+            || x0 > x1
+            || y0 > y1
+        {
+            continue;
+        }
+        let entry = BinEntry {
+            shape: si as u32,
+            tri: LINE | li as u32,
         };
         for ty in y0 as usize / TILE..=y1 as usize / TILE {
             for tx in x0 as usize / TILE..=x1 as usize / TILE {

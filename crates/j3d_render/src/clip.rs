@@ -116,3 +116,41 @@ pub fn clip_triangle<'a>(
     }
     &s.a
 }
+
+/// Clips the segment a–b against every plane in `planes` (Liang–Barsky in clip space):
+/// `None` when nothing is left, otherwise the two end points (each an original vertex or a
+/// new one on a plane).
+pub fn clip_segment(
+    verts: &[Vertex],
+    a: usize,
+    b: usize,
+    planes: u8,
+) -> Option<(PolyVertex, PolyVertex)> {
+    let (va, vb) = (verts[a], verts[b]);
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for bit in [NEAR, FAR, LEFT, RIGHT, BOTTOM, TOP] {
+        if planes & bit == 0 {
+            continue;
+        }
+        let (da, db) = (distance(va.clip, bit), distance(vb.clip, bit));
+        if da < 0.0 && db < 0.0 {
+            return None;
+        }
+        if da < 0.0 {
+            t0 = t0.max(da / (da - db));
+        } else if db < 0.0 {
+            t1 = t1.min(da / (da - db));
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
+    let end = |t: f32, i: usize| {
+        if t == 0.0 && i == a || t == 1.0 && i == b {
+            PolyVertex::Original(i)
+        } else {
+            PolyVertex::New(va.lerp(&vb, t))
+        }
+    };
+    Some((end(t0, a), end(t1, b)))
+}

@@ -25,6 +25,7 @@ pub mod camera;
 pub mod clip;
 pub mod framebuffer;
 pub mod lighting;
+pub mod lines;
 pub mod quantize;
 pub mod raster;
 pub mod screen_door;

@@ -26,7 +26,10 @@ use j3d_core::ShadeModel;
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
 pub const SUBPIXEL: i64 = 256;
 
-/// A reference from a tile's bin to a triangle.
+/// Marks a bin entry as a line segment (the index is then into the shape's lines).
+pub const LINE: u32 = 1 << 31;
+
+/// A reference from a tile's bin to a triangle (or, with [`LINE`], a line segment).
 #[derive(Clone, Copy, Debug)]
 pub struct BinEntry {
     /// Index of the shape.
@@ -268,6 +271,12 @@ pub fn raster_tile(
         for e in bin.iter() {
             let shape = e.shape as usize;
             let buf = &input.buffers[shape];
+            if e.tri & LINE != 0 {
+                let seg = buf.lines[(e.tri & !LINE) as usize];
+                fragments += crate::lines::draw_line(input, shape, buf, seg, tile);
+                // Depths only decrease, so the tile's depth bound stays valid.
+                continue;
+            }
             let tri = buf.tris[e.tri as usize];
             fragments += draw_triangle(input, shape, buf, tri, tile, tile_max_depth);
         }

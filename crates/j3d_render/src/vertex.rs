@@ -2,7 +2,7 @@
 //! (Gouraud and flat shading) or the attributes per-pixel lighting needs (Phong), then
 //! clipping, the perspective divide, the viewport transform and face culling.
 
-use crate::clip::{ClipScratch, clip_triangle, outcode};
+use crate::clip::{ClipScratch, PolyVertex, clip_segment, clip_triangle, outcode};
 use crate::lighting::{LightingOptions, illuminate};
 use crate::snapshot::{Cull, ShapeSnapshot, vertex_material};
 use glam::{Mat4, Vec3, Vec4};
@@ -86,6 +86,8 @@ pub struct ShapeBuffers {
     pub screen: Vec<ScreenVertex>,
     /// Triangles that survived clipping and culling.
     pub tris: Vec<Tri>,
+    /// Line segments (LineArrays, and the edges of polygons drawn as POLYGON_LINE).
+    pub lines: Vec<[u32; 2]>,
     /// The clip planes each mesh vertex lies outside of (see `clip::outcode`).
     codes: Vec<u8>,
     clip: ClipScratch,
@@ -122,9 +124,13 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     out.verts.clear();
     out.screen.clear();
     out.tris.clear();
+    out.lines.clear();
     let app = &shape.appearance;
     let mesh = &*shape.mesh;
-    if mesh.triangles.is_empty() || app.polygon_mode != j3d_core::PolygonAttributes::POLYGON_FILL {
+    let wire = app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_LINE;
+    if (mesh.triangles.is_empty() && mesh.lines.is_empty())
+        || app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_POINT
+    {
         return;
     }
     let shade = if app.lit {
@@ -201,9 +207,41 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
         verts,
         screen,
         tris,
+        lines,
         codes: vertex_codes,
         clip,
     } = out;
+    // A segment, clipped where it leaves the clip volume.
+    let mut push_line =
+        |verts: &mut Vec<Vertex>, screen: &mut Vec<ScreenVertex>, a: u32, b: u32, codes: u8| {
+            if codes == 0 {
+                lines.push([a, b]);
+                return;
+            }
+            if let Some((p, q)) = clip_segment(verts, a as usize, b as usize, codes) {
+                let mut id = |v: PolyVertex| match v {
+                    PolyVertex::Original(i) => i as u32,
+                    PolyVertex::New(v) => {
+                        verts.push(v);
+                        screen.push(to_screen(&v));
+                        (verts.len() - 1) as u32
+                    }
+                };
+                let (p, q) = (id(p), id(q));
+                lines.push([p, q]);
+            }
+        };
+    for l in &mesh.lines {
+        let (Some(&ca), Some(&cb)) = (
+            vertex_codes.get(l[0] as usize),
+            vertex_codes.get(l[1] as usize),
+        ) else {
+            continue;
+        };
+        if ca & cb == 0 {
+            push_line(verts, screen, l[0], l[1], ca | cb);
+        }
+    }
     for t in &mesh.triangles {
         let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
         let (Some(&c0), Some(&c1), Some(&c2)) = (
@@ -218,6 +256,20 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
             continue;
         }
         let provoking = t[2];
+        if wire {
+            // POLYGON_LINE: a face that survives culling draws its three edges.
+            if codes[0] | codes[1] | codes[2] == 0
+                && facing(screen, [t[0], t[1], t[2]], app.cull).is_none()
+            {
+                continue;
+            }
+            for (a, b) in [(0, 1), (1, 2), (2, 0)] {
+                if codes[a] & codes[b] == 0 {
+                    push_line(verts, screen, t[a], t[b], codes[a] | codes[b]);
+                }
+            }
+            continue;
+        }
         if codes[0] | codes[1] | codes[2] == 0 {
             push_tri(tris, screen, [t[0], t[1], t[2]], provoking, app.cull);
             continue;
@@ -251,11 +303,23 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
 /// Culls by the winding in window space (counter-clockwise in OpenGL's y-up window
 /// coordinates is the front) and stores the triangle wound for the rasterizer.
 fn push_tri(tris: &mut Vec<Tri>, screen: &[ScreenVertex], v: [u32; 3], provoking: u32, cull: Cull) {
+    if let Some((v, back_facing)) = facing(screen, v, cull) {
+        tris.push(Tri {
+            v,
+            provoking,
+            back_facing,
+        });
+    }
+}
+
+/// The triangle wound with positive area on screen and whether it faces away, or `None`
+/// when it is culled or has no area.
+fn facing(screen: &[ScreenVertex], v: [u32; 3], cull: Cull) -> Option<([u32; 3], bool)> {
     let [a, b, c] = v.map(|i| screen[i as usize]);
     // Signed area in y-down pixel coordinates: negative means counter-clockwise in GL.
     let area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if !area.is_finite() || area == 0.0 {
-        return;
+        return None;
     }
     let back_facing = area > 0.0;
     let culled = match cull {
@@ -264,12 +328,10 @@ fn push_tri(tris: &mut Vec<Tri>, screen: &[ScreenVertex], v: [u32; 3], provoking
         Cull::Front => !back_facing,
     };
     if culled {
-        return;
+        return None;
     }
-    let v = if back_facing { v } else { [v[0], v[2], v[1]] };
-    tris.push(Tri {
-        v,
-        provoking,
+    Some((
+        if back_facing { v } else { [v[0], v[2], v[1]] },
         back_facing,
-    });
+    ))
 }

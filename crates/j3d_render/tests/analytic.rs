@@ -359,3 +359,38 @@ fn fog_in_metres_is_thinner() {
         expected([f + (1.0 - f) * 0.5; 3])
     );
 }
+
+#[test]
+fn a_line_covers_the_pixel_centres_it_passes() {
+    // World x from −0.5 to 0.5 at y = 0.1 is pixels 64.0 to 192.0 on row 115.2 of a
+    // 256-pixel canvas: the centres 64.5 … 191.5, i.e. 128 pixels on row 115; neither end
+    // lies inside a pixel's diamond, so nothing is added or dropped there.
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let line = LineArray::new(2, GeometryArray::COORDINATES).unwrap();
+    line.set_coordinates(
+        0,
+        &[Point3f::new(-0.5, 0.1, 0.0), Point3f::new(0.5, 0.1, 0.0)],
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(line), None)).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    assert_eq!(f.stats.fragments, 128);
+    let white = |x, y| f.image.get_pixel(x, y)[0] == 255;
+    assert!(white(64, 115) && white(191, 115));
+    assert!(!white(63, 115) && !white(192, 115) && !white(100, 114) && !white(100, 116));
+}

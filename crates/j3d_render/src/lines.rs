@@ -1,0 +1,126 @@
+//! One-pixel lines: LineArrays, and the edges of polygons drawn with POLYGON_LINE (wire
+//! frames).
+//!
+//! A line steps along its major axis one pixel centre at a time, over the half-open range
+//! from its first end point to its last (so lines that meet at a vertex do not draw it
+//! twice), and at each centre takes the pixel the line passes through on the minor axis:
+//! the "diamond exit" rule of OpenGL in its usual form. Depth and colour are interpolated
+//! along the line (the colour perspective-correctly), then depth test, screen door, fog and
+//! blending as for triangles.
+
+use crate::blend::blend;
+use crate::framebuffer::TILE;
+use crate::quantize::pack_scaled;
+use crate::raster::{RasterInput, TileTarget};
+use crate::screen_door::keeps;
+use crate::vertex::ShapeBuffers;
+use glam::Vec4;
+use j3d_core::ShadeModel;
+
+/// Draws segment `seg` of shape `shape` into the tile; returns the fragments that passed.
+pub fn draw_line(
+    input: &RasterInput,
+    shape: usize,
+    buf: &ShapeBuffers,
+    seg: [u32; 2],
+    tile: &mut TileTarget,
+) -> u64 {
+    let state = &input.states[shape];
+    let [a, b] = seg.map(|i| buf.screen[i as usize]);
+    let [va, vb] = seg.map(|i| buf.verts[i as usize]);
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    if !(dx.is_finite() && dy.is_finite()) || (dx == 0.0 && dy == 0.0) {
+        return 0;
+    }
+    let x_major = dx.abs() >= dy.abs();
+    let (s0, s1, d, m0, dm) = if x_major {
+        (a.x, b.x, dx, a.y, dy)
+    } else {
+        (a.y, b.y, dy, a.x, dx)
+    };
+    // Pixel centres i + ½ in [s0, s1) (or (s1, s0] when the line runs backwards).
+    let (mut first, mut last) = if s0 <= s1 {
+        ((s0 - 0.5).ceil() as i64, (s1 - 0.5).ceil() as i64 - 1)
+    } else {
+        ((s1 - 0.5).floor() as i64 + 1, (s0 - 0.5).floor() as i64)
+    };
+    // The diamond-exit rule at the ends: a line leaves the diamond |x−xc| + |y−yc| < ½ of the
+    // pixel it starts in, so that pixel is drawn even when the start lies past its centre;
+    // it never leaves the diamond of a pixel it ends in, so that one is not drawn.
+    let in_diamond =
+        |x: f32, y: f32| (x - x.floor() - 0.5).abs() + (y - y.floor() - 0.5).abs() < 0.5;
+    let major_pixel = |v: f32| v.floor() as i64;
+    let forward = s0 <= s1;
+    if in_diamond(a.x, a.y) {
+        let p = major_pixel(s0);
+        if forward {
+            first = first.min(p)
+        } else {
+            last = last.max(p)
+        }
+    }
+    if in_diamond(b.x, b.y) {
+        let p = major_pixel(s1);
+        if forward {
+            last = last.min(p - 1)
+        } else {
+            first = first.max(p + 1)
+        }
+    }
+    let (tx0, ty0) = (tile.x0 as i64, tile.y0 as i64);
+    let (tx1, ty1) = (
+        (tx0 + TILE as i64).min(input.width as i64),
+        (ty0 + TILE as i64).min(input.height as i64),
+    );
+    let (lo, hi) = if x_major { (tx0, tx1) } else { (ty0, ty1) };
+    // Flat shading: the colour of the last (provoking) vertex along the whole line.
+    let (ca, cb) = if state.shade == ShadeModel::Flat {
+        let c = vb.color + vb.specular.extend(0.0);
+        (c, c)
+    } else {
+        (
+            va.color + va.specular.extend(0.0),
+            vb.color + vb.specular.extend(0.0),
+        )
+    };
+    let mut passed = 0;
+    for i in first.max(lo)..=last.min(hi - 1) {
+        let c = i as f32 + 0.5;
+        let t = (c - s0) / d;
+        // The pixel the line passes through on the minor axis. Exactly on a pixel border,
+        // OpenGL (y up) takes the lower pixel: the left column, and in our y-down rows the
+        // lower row on screen, which is the larger row index.
+        let m = m0 + t * dm;
+        let j = if x_major { m.floor() } else { m.ceil() - 1.0 } as i64;
+        let (x, y) = if x_major { (i, j) } else { (j, i) };
+        if x < tx0 || x >= tx1 || y < ty0 || y >= ty1 {
+            continue;
+        }
+        let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
+        let z = a.z + t * (b.z - a.z);
+        if state.depth_test && z > tile.depth[k] {
+            continue;
+        }
+        if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
+            continue;
+        }
+        passed += 1;
+        // Perspective-correct weight of the far end.
+        let p = t * b.inv_w / ((1.0 - t) * a.inv_w + t * b.inv_w);
+        let mut col: Vec4 = (ca + (cb - ca) * p) * 255.0;
+        if let Some(fog) = &state.fog {
+            let f = fog.kind.factor(va.fog + (vb.fog - va.fog) * p);
+            col = (col.truncate() * f + fog.color * (255.0 * (1.0 - f))).extend(col.w);
+        }
+        let rgba = pack_scaled(col);
+        tile.color[k] = if state.blend {
+            blend(rgba, tile.color[k])
+        } else {
+            rgba
+        };
+        if state.depth_write {
+            tile.depth[k] = z;
+        }
+    }
+    passed
+}

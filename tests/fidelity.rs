@@ -280,6 +280,50 @@ fn screen_door() {
     );
 }
 
+#[test]
+fn textured() {
+    // A 64×64 checker of 8×8-texel cells, white where (cx + cy) is even and blue otherwise,
+    // with a red marker in the top-left cell of the picture; REPLACE, unlit, nearest, WRAP.
+    let pixels: Vec<[u8; 4]> = (0..64 * 64)
+        .map(|k| {
+            let (cx, cy) = ((k % 64) / 8, (k / 64) / 8);
+            match (cx, cy) {
+                (0, 0) => [230, 30, 30, 255],
+                _ if (cx + cy) % 2 == 0 => [255, 255, 255, 255],
+                _ => [40, 80, 200, 255],
+            }
+        })
+        .collect();
+    let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap();
+    let texture = Texture2D::new(Texture2D::BASE_LEVEL, Texture2D::RGB, 64, 64).unwrap();
+    texture.set_image(0, &image).unwrap();
+    let ap = Appearance::new();
+    ap.set_texture(texture).unwrap();
+    let ta = TextureAttributes::new();
+    ta.set_texture_mode(TextureAttributes::REPLACE).unwrap();
+    ap.set_texture_attributes(ta).unwrap();
+    let mut t = Transform3D::new();
+    t.rot_y(40f64.to_radians());
+    let mut rx = Transform3D::new();
+    rx.rot_x(30f64.to_radians());
+    t.mul(&rx);
+    let tg = TransformGroup::with_transform(&t).unwrap();
+    tg.add_child(
+        &Box::with_flags(
+            0.4,
+            0.4,
+            0.4,
+            Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
+            Some(ap),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&tg).unwrap();
+    check("Textured", &root);
+}
+
 /// Every lecture reference of shared/java3d-oracle/out/lectures/ this issue covers, rendered
 /// through the lecture ports at the reference's size and time.
 #[test]
@@ -312,6 +356,7 @@ fn lecture_references() {
         ("ExpFogExample", "exp_fog_example", 0.0),
         ("TesselationExample", "tesselation_example", 0.0),
         ("TesselationBWExample", "tesselation_bw_example", 0.0),
+        ("TextureExample", "texture_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {
@@ -329,4 +374,11 @@ fn lecture_references() {
         "lecture references that differ: {:?}",
         failures.iter().map(|f| f.0).collect::<Vec<_>>()
     );
+}
+
+#[test]
+fn lecture_texture_asset_is_the_formula_image() {
+    let ours = j3d::lectures::assets::lecture_texture();
+    let reference = fixture("lecture_texture");
+    assert_eq!(diff(&ours, &reference).max, 0);
 }

@@ -27,6 +27,7 @@ const FRAMES: &[(&str, f64)] = &[
     ("exp_fog_example", 0.0),
     ("tesselation_example", 0.0),
     ("tesselation_bw_example", 0.0),
+    ("texture_example", 0.0),
 ];
 
 #[test]

@@ -718,6 +718,12 @@ pub struct AppearanceValues {
     pub rendering_attributes: Option<RenderingAttributes>,
     /// Transparency mode and value.
     pub transparency_attributes: Option<TransparencyAttributes>,
+    /// The texture.
+    pub texture: Option<crate::texture::Texture2D>,
+    /// How the texture combines with the colour (REPLACE when `None`).
+    pub texture_attributes: Option<crate::texture::TextureAttributes>,
+    /// Texture coordinates computed from positions.
+    pub tex_coord_generation: Option<crate::texture::TexCoordGeneration>,
 }
 
 /// `javax.media.j3d.Appearance`: the bundle of node components a Shape3D is drawn with.
@@ -842,6 +848,37 @@ impl Appearance {
         "getPolygonAttributes"
     );
 
+    appearance_slot!(
+        set_texture,
+        get_texture,
+        texture,
+        crate::texture::Texture2D,
+        2,
+        3,
+        "setTexture",
+        "getTexture"
+    );
+    appearance_slot!(
+        set_texture_attributes,
+        get_texture_attributes,
+        texture_attributes,
+        crate::texture::TextureAttributes,
+        6,
+        7,
+        "setTextureAttributes",
+        "getTextureAttributes"
+    );
+    appearance_slot!(
+        set_tex_coord_generation,
+        get_tex_coord_generation,
+        tex_coord_generation,
+        crate::texture::TexCoordGeneration,
+        4,
+        5,
+        "setTexCoordGeneration",
+        "getTexCoordGeneration"
+    );
+
     /// Applies `mark` to the appearance and to every component it holds.
     pub(crate) fn mark(&self, mark: crate::node::Mark) {
         mark.apply(&self.0);
@@ -859,6 +896,15 @@ impl Appearance {
             mark.apply(&c.0)
         }
         if let Some(c) = &v.transparency_attributes {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.texture {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.texture_attributes {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.tex_coord_generation {
             mark.apply(&c.0)
         }
     }

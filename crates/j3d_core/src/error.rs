@@ -37,6 +37,10 @@ pub enum J3dError {
     /// `java.lang.ArrayIndexOutOfBoundsException`: an index past the end of a list or array.
     #[error("ArrayIndexOutOfBoundsException: {0}")]
     IndexOutOfBounds(String),
+    /// A file that could not be read or decoded (TextureLoader, loaders); the message names
+    /// the file.
+    #[error("cannot load {0}")]
+    FileLoad(String),
 }
 
 /// The result type of every fallible Java 3D call.

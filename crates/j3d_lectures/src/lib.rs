@@ -5,12 +5,14 @@
 //! traps of the original kept (the lost `rotY`, the unclamped shininess 150, …). A lecture's
 //! id is its Java class name in snake_case.
 
+pub mod assets;
 pub mod fog;
 pub mod frame;
 pub mod geometry;
 pub mod lighting;
 pub mod scene;
 pub mod shading;
+pub mod texture;
 pub mod transparency;
 
 use j3d_core::Result;
@@ -29,6 +31,8 @@ pub enum Topic {
     Transparency,
     /// Fog.
     Fog,
+    /// Textures.
+    Textures,
     /// Alpha and interpolators.
     Animation,
     /// Geometry arrays and normals.
@@ -205,6 +209,14 @@ pub const LECTURES: &[Lecture] = &[
         Shading,
         false,
         scene::tesselation_bw_example
+    ),
+    lecture!(
+        "texture_example",
+        "TextureExample",
+        "Use of texture",
+        Textures,
+        false,
+        texture::texture_example
     ),
 ];
 

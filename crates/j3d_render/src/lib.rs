@@ -31,6 +31,7 @@ pub mod raster;
 pub mod screen_door;
 pub mod snapshot;
 pub mod span_simd;
+pub mod texturing;
 pub mod vertex;
 
 use binning::Bins;

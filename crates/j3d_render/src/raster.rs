@@ -19,8 +19,9 @@ use crate::quantize::pack_scaled;
 use crate::screen_door::keeps;
 use crate::snapshot::{EyeFog, ShapeSnapshot, Transparency, vertex_material};
 use crate::span_simd::{Row, TriangleParams, span_rows};
+use crate::texturing::Texturing;
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
-use glam::Vec4;
+use glam::{Vec2, Vec4};
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
@@ -407,6 +408,43 @@ struct PhongShader<'a> {
     shape: &'a ShapeSnapshot,
     v: [Vertex; 3],
     lighting: LightingOptions,
+    texturing: Option<&'a Texturing>,
+    minified: bool,
+}
+
+/// Gouraud or flat colours with a texture: the texture stage applies to the interpolated
+/// primary colour, then the specular colour is added (OpenGL's separate specular colour).
+struct TextureShader<'a> {
+    /// The vertices whose colours are interpolated (three times the provoking vertex when
+    /// flat shaded).
+    colors: [Vertex; 3],
+    /// Texture coordinates at the three vertices.
+    uv: [Vec2; 3],
+    texturing: &'a Texturing,
+    minified: bool,
+}
+
+impl Shader for TextureShader<'_> {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        let p0 = 1.0 - p1 - p2;
+        let [a, b, c] = &self.colors;
+        let primary = a.color * p0 + b.color * p1 + c.color * p2;
+        let specular = a.specular * p0 + b.specular * p1 + c.specular * p2;
+        let uv = self.uv[0] * p0 + self.uv[1] * p1 + self.uv[2] * p2;
+        let texel = self.texturing.image.sample(uv, self.minified);
+        self.texturing.apply(primary, specular, texel)
+    }
+}
+
+/// Whether a triangle shows more than one texel per pixel (then the minification filter
+/// applies), from the ratio of its areas in texels and in pixels.
+fn minified(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> bool {
+    let [a, b, c] = tri.v.map(|i| buf.verts[i as usize].uv);
+    let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
+    let texels = ((b - a).perp_dot(c - a)).abs() * (t.image.width * t.image.height) as f32;
+    let pixels = ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
+    texels > pixels
 }
 
 impl Shader for PhongShader<'_> {
@@ -428,7 +466,14 @@ impl Shader for PhongShader<'_> {
             &self.lighting,
             |_, _| {},
         );
-        c.total().extend(base.w)
+        match self.texturing {
+            Some(t) => {
+                let uv = a.uv * p0 + b.uv * p1 + self.v[2].uv * p2;
+                let texel = t.image.sample(uv, self.minified);
+                t.apply(c.primary.extend(base.w), c.specular, texel)
+            }
+            None => c.total().extend(base.w),
+        }
     }
 }
 
@@ -476,12 +521,30 @@ fn shade_triangle(
 ) -> u64 {
     let state = &input.states[shape];
     let v = tri.v.map(|i| buf.verts[i as usize]);
+    let texturing = input.shapes[shape].appearance.texturing.as_ref();
+    let minified = texturing.is_some_and(|t| minified(buf, &tri, t));
+    if let (Some(texturing), false) = (texturing, state.shade == ShadeModel::Phong) {
+        let colors = if state.shade == ShadeModel::Flat {
+            [buf.verts[tri.provoking as usize]; 3]
+        } else {
+            v
+        };
+        let sh = TextureShader {
+            colors,
+            uv: v.map(|x| x.uv),
+            texturing,
+            minified,
+        };
+        return dispatch(input, state, s, &sh, tile);
+    }
     match state.shade {
         ShadeModel::Phong => {
             let sh = PhongShader {
                 shape: &input.shapes[shape],
                 v,
                 lighting: input.lighting,
+                texturing,
+                minified,
             };
             dispatch(input, state, s, &sh, tile)
         }

@@ -70,6 +70,10 @@ pub struct ResolvedAppearance {
     pub depth_write: bool,
     /// POLYGON_FILL, POLYGON_LINE or POLYGON_POINT.
     pub polygon_mode: i32,
+    /// The texture stage, if the appearance has an enabled texture with an image.
+    pub texturing: Option<crate::texturing::Texturing>,
+    /// Texture coordinates computed from positions, if any.
+    pub tex_coord_generation: Option<j3d_core::TexCoordGenerationValues>,
 }
 
 /// One geometry of one Shape3D, ready to draw.
@@ -392,6 +396,23 @@ fn resolve_appearance(
         depth_write: rendering.depth_buffer_write_enable
             && !(transparency == Transparency::Blended && freeze_transparent),
         polygon_mode: polygon.polygon_mode,
+        texturing: v
+            .texture
+            .as_ref()
+            .and_then(crate::texturing::TextureImage::from_texture)
+            .map(|image| {
+                let ta = v.texture_attributes.as_ref().map(|t| t.values());
+                crate::texturing::Texturing {
+                    image,
+                    mode: ta.map_or(j3d_core::TextureAttributes::REPLACE, |t| t.mode),
+                    blend_color: ta.map_or(Vec4::ZERO, |t| t.blend_color),
+                }
+            }),
+        tex_coord_generation: v
+            .tex_coord_generation
+            .as_ref()
+            .map(|t| t.values())
+            .filter(|t| t.enable),
     }
 }
 

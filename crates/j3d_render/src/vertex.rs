@@ -5,7 +5,7 @@
 use crate::clip::{ClipScratch, PolyVertex, clip_segment, clip_triangle, outcode};
 use crate::lighting::{LightingOptions, illuminate};
 use crate::snapshot::{Cull, ShapeSnapshot, vertex_material};
-use glam::{Mat4, Vec3, Vec4};
+use glam::{Mat4, Vec2, Vec3, Vec4};
 use j3d_core::ShadeModel;
 
 /// A vertex after the vertex stage.
@@ -24,6 +24,8 @@ pub struct Vertex {
     pub eye: Vec3,
     /// Depth for the fog: eye-space depth in the fog's units (shapes with fog only).
     pub fog: f32,
+    /// Texture coordinates (textured shapes only).
+    pub uv: Vec2,
 }
 
 impl Vertex {
@@ -36,6 +38,7 @@ impl Vertex {
             normal: self.normal.lerp(other.normal, t),
             eye: self.eye.lerp(other.eye, t),
             fog: self.fog + (other.fog - self.fog) * t,
+            uv: self.uv.lerp(other.uv, t),
         }
     }
 }
@@ -91,6 +94,38 @@ pub struct ShapeBuffers {
     /// The clip planes each mesh vertex lies outside of (see `clip::outcode`).
     codes: Vec<u8>,
     clip: ClipScratch,
+}
+
+/// The texture coordinates of mesh vertex `i` at local position `p`: generated
+/// (TexCoordGeneration) or from the geometry (zero when it has none).
+fn texture_coordinate(shape: &ShapeSnapshot, i: usize, p: Vec3) -> Vec2 {
+    let Some(tcg) = &shape.appearance.tex_coord_generation else {
+        return shape.mesh.texcoords.get(i).copied().unwrap_or(Vec2::ZERO);
+    };
+    let plane = |q: Vec4| Vec2::new(tcg.plane_s.dot(q), tcg.plane_t.dot(q));
+    match tcg.mode {
+        // The planes are fixed in virtual-world coordinates (how Java 3D loads them).
+        j3d_core::TexCoordGeneration::EYE_LINEAR => plane(
+            shape
+                .local_to_vworld
+                .as_mat4()
+                .transform_point3(p)
+                .extend(1.0),
+        ),
+        j3d_core::TexCoordGeneration::SPHERE_MAP => {
+            let n = shape.mesh.normals.get(i).copied().unwrap_or(Vec3::Z);
+            let n = (shape.normal_matrix * n).normalize_or_zero();
+            let u = shape.model_view.transform_point3(p).normalize_or_zero();
+            let r = u - 2.0 * n.dot(u) * n;
+            let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
+            if m > 0.0 {
+                Vec2::new(r.x / m + 0.5, r.y / m + 0.5)
+            } else {
+                Vec2::splat(0.5)
+            }
+        }
+        _ => plane(p.extend(1.0)),
+    }
 }
 
 /// What the vertex stage needs besides the shape.
@@ -155,6 +190,9 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
         };
         if let Some(fog) = &shape.fog {
             v.fog = -shape.model_view.transform_point3(p).z * fog.per_eye_unit * fog_unit;
+        }
+        if app.texturing.is_some() {
+            v.uv = texture_coordinate(shape, i, p);
         }
         if lit {
             let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);

@@ -2,7 +2,9 @@
 //!
 //! * [`geometry`]: Box, Sphere, Cylinder, Cone, ColorCube, GeometryInfo and NormalGenerator,
 //!   tessellated exactly as Java 3D's utility classes do.
+//! * [`image`] has the TextureLoader.
 //! * [`universe`]: SimpleUniverse, ViewingPlatform and Viewer.
 
 pub mod geometry;
+pub mod image;
 pub mod universe;

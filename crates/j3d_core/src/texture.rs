@@ -1,0 +1,470 @@
+//! Textures: `ImageComponent2D`, `Texture2D`, `TextureAttributes` and `TexCoordGeneration`.
+//!
+//! A texel is looked up at (s, t) ∈ [0, 1]², with t = 0 at the **bottom** row of the image
+//! (Java 3D's default `yUp = false` flips the rows of a top-down picture). The default
+//! filter is nearest (`BASE_LEVEL_POINT`), the default boundary mode WRAP, and the default
+//! texture mode REPLACE: the surface shows the texel, and the separate specular highlight is
+//! added on top of it.
+
+use crate::component::{Component, bits, component_capabilities};
+use crate::error::{J3dError, Result};
+use crate::vecmath::{Color4f, Vector4f};
+
+// ---------------------------------------------------------------------------------------------
+// ImageComponent2D
+
+/// The pixels of an [`ImageComponent2D`]: RGBA8, rows from the **top** of the picture.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImageData {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width · height` RGBA pixels, row 0 at the top of the picture.
+    pub pixels: Vec<[u8; 4]>,
+    /// FORMAT_RGB (alpha ignored) or FORMAT_RGBA.
+    pub format: i32,
+    /// Whether row 0 is the bottom of the picture (`yUp`; default false).
+    pub y_up: bool,
+}
+
+/// `javax.media.j3d.ImageComponent2D`: an image for textures and backgrounds.
+#[derive(Clone)]
+pub struct ImageComponent2D(pub(crate) Component<ImageData>);
+component_capabilities!(ImageComponent2D);
+
+impl ImageComponent2D {
+    /// `FORMAT_RGB`.
+    pub const FORMAT_RGB: i32 = 1;
+    /// `FORMAT_RGBA`.
+    pub const FORMAT_RGBA: i32 = 2;
+    /// The largest image edge accepted.
+    pub const MAX_EDGE: u32 = 16_384;
+
+    /// An image of `width × height` RGBA pixels given top row first (what a decoded PNG
+    /// holds), in FORMAT_RGB or FORMAT_RGBA, with `yUp = false`.
+    pub fn new(format: i32, width: u32, height: u32, pixels: Vec<[u8; 4]>) -> Result<Self> {
+        if format != Self::FORMAT_RGB && format != Self::FORMAT_RGBA {
+            return Err(J3dError::IllegalArgument(format!(
+                "ImageComponent2D format {format} is not FORMAT_RGB or FORMAT_RGBA"
+            )));
+        }
+        if width == 0 || height == 0 || width > Self::MAX_EDGE || height > Self::MAX_EDGE {
+            return Err(J3dError::IllegalArgument(format!(
+                "ImageComponent2D size {width}x{height} is not in 1..={}",
+                Self::MAX_EDGE
+            )));
+        }
+        if pixels.len() != (width * height) as usize {
+            return Err(J3dError::IllegalArgument(format!(
+                "ImageComponent2D: {} pixels given for {width}x{height}",
+                pixels.len()
+            )));
+        }
+        Ok(Self(Component::new(
+            "ImageComponent2D",
+            ImageData {
+                width,
+                height,
+                pixels,
+                format,
+                y_up: false,
+            },
+            bits(&[0, 1, 2]),
+        )))
+    }
+
+    /// `getWidth()`.
+    pub fn get_width(&self) -> u32 {
+        self.0.read().width
+    }
+
+    /// `getHeight()`.
+    pub fn get_height(&self) -> u32 {
+        self.0.read().height
+    }
+
+    /// `setYUp(boolean)`: row 0 of the pixels is the bottom of the picture.
+    pub fn set_y_up(&self, y_up: bool) {
+        self.0.write_unchecked().y_up = y_up;
+    }
+
+    /// The pixels, without a capability check (for renderers).
+    pub fn data(&self) -> ImageData {
+        self.0.read().clone()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Texture2D
+
+/// The fields of a [`Texture2D`].
+#[derive(Clone)]
+pub struct TextureValues {
+    /// Whether texturing is on (default true).
+    pub enable: bool,
+    /// BASE_LEVEL or MULTI_LEVEL_MIPMAP.
+    pub mipmap_mode: i32,
+    /// RGB, RGBA, …
+    pub format: i32,
+    /// Width of level 0.
+    pub width: u32,
+    /// Height of level 0.
+    pub height: u32,
+    /// WRAP (default), CLAMP, CLAMP_TO_EDGE or CLAMP_TO_BOUNDARY along s.
+    pub boundary_mode_s: i32,
+    /// The same along t.
+    pub boundary_mode_t: i32,
+    /// Minification filter (default BASE_LEVEL_POINT).
+    pub min_filter: i32,
+    /// Magnification filter (default BASE_LEVEL_POINT).
+    pub mag_filter: i32,
+    /// The boundary colour for CLAMP_TO_BOUNDARY (default transparent black).
+    pub boundary_color: Color4f,
+    /// The image of each level (level 0 first).
+    pub images: Vec<Option<ImageComponent2D>>,
+}
+
+/// `javax.media.j3d.Texture2D`.
+#[derive(Clone)]
+pub struct Texture2D(pub(crate) Component<TextureValues>);
+component_capabilities!(Texture2D);
+
+impl Texture2D {
+    /// `BASE_LEVEL`: one image.
+    pub const BASE_LEVEL: i32 = 1;
+    /// `MULTI_LEVEL_MIPMAP`.
+    pub const MULTI_LEVEL_MIPMAP: i32 = 2;
+    /// `RGB`.
+    pub const RGB: i32 = 5;
+    /// `RGBA`.
+    pub const RGBA: i32 = 6;
+    /// `CLAMP`.
+    pub const CLAMP: i32 = 2;
+    /// `WRAP` (the default).
+    pub const WRAP: i32 = 3;
+    /// `CLAMP_TO_EDGE`.
+    pub const CLAMP_TO_EDGE: i32 = 4;
+    /// `CLAMP_TO_BOUNDARY`.
+    pub const CLAMP_TO_BOUNDARY: i32 = 5;
+    /// `FASTEST` filter (nearest).
+    pub const FASTEST: i32 = 0;
+    /// `NICEST` filter (linear).
+    pub const NICEST: i32 = 1;
+    /// `BASE_LEVEL_POINT`: nearest texel (the default).
+    pub const BASE_LEVEL_POINT: i32 = 2;
+    /// `BASE_LEVEL_LINEAR`: bilinear.
+    pub const BASE_LEVEL_LINEAR: i32 = 3;
+
+    /// `new Texture2D(int mipMapMode, int format, int width, int height)`.
+    pub fn new(mipmap_mode: i32, format: i32, width: i32, height: i32) -> Result<Self> {
+        if !(1..=2).contains(&mipmap_mode) {
+            return Err(J3dError::IllegalArgument(format!(
+                "Texture2D mipmap mode {mipmap_mode} is not BASE_LEVEL or MULTI_LEVEL_MIPMAP"
+            )));
+        }
+        if !(1..=6).contains(&format) {
+            return Err(J3dError::IllegalArgument(format!(
+                "Texture2D format {format} is not in 1..6"
+            )));
+        }
+        if width < 1
+            || height < 1
+            || width as u32 > ImageComponent2D::MAX_EDGE
+            || height as u32 > ImageComponent2D::MAX_EDGE
+        {
+            return Err(J3dError::IllegalArgument(format!(
+                "Texture2D size {width}x{height} is not in 1..={}",
+                ImageComponent2D::MAX_EDGE
+            )));
+        }
+        Ok(Self(Component::new(
+            "Texture2D",
+            TextureValues {
+                enable: true,
+                mipmap_mode,
+                format,
+                width: width as u32,
+                height: height as u32,
+                boundary_mode_s: Self::WRAP,
+                boundary_mode_t: Self::WRAP,
+                min_filter: Self::BASE_LEVEL_POINT,
+                mag_filter: Self::BASE_LEVEL_POINT,
+                boundary_color: Color4f::ZERO,
+                images: vec![None],
+            },
+            bits(&[0, 2, 4, 6, 8, 10, 12]),
+        )))
+    }
+
+    /// `setImage(int level, ImageComponent2D image)`: the image must measure exactly
+    /// `(width >> level) × (height >> level)` (at least 1).
+    pub fn set_image(&self, level: usize, image: &ImageComponent2D) -> Result<()> {
+        let mut v = self.0.write_checked(1, "setImage")?;
+        let (w, h) = ((v.width >> level).max(1), (v.height >> level).max(1));
+        let d = image.0.read();
+        if d.width != w || d.height != h {
+            return Err(J3dError::IllegalArgument(format!(
+                "Texture2D.setImage: level {level} needs a {w}x{h} image, got {}x{}",
+                d.width, d.height
+            )));
+        }
+        if v.images.len() <= level {
+            v.images.resize(level + 1, None);
+        }
+        v.images[level] = Some(image.clone());
+        Ok(())
+    }
+
+    fn check_mode(mode: i32) -> Result<i32> {
+        if (2..=5).contains(&mode) {
+            Ok(mode)
+        } else {
+            Err(J3dError::IllegalArgument(format!(
+                "boundary mode {mode} is not CLAMP, WRAP, CLAMP_TO_EDGE or CLAMP_TO_BOUNDARY"
+            )))
+        }
+    }
+
+    /// `setBoundaryModeS(int)`.
+    pub fn set_boundary_mode_s(&self, mode: i32) -> Result<()> {
+        let mode = Self::check_mode(mode)?;
+        self.0.write_checked(3, "setBoundaryModeS")?.boundary_mode_s = mode;
+        Ok(())
+    }
+
+    /// `setBoundaryModeT(int)`.
+    pub fn set_boundary_mode_t(&self, mode: i32) -> Result<()> {
+        let mode = Self::check_mode(mode)?;
+        self.0.write_checked(3, "setBoundaryModeT")?.boundary_mode_t = mode;
+        Ok(())
+    }
+
+    fn check_filter(f: i32) -> Result<i32> {
+        if (0..=5).contains(&f) {
+            Ok(f)
+        } else {
+            Err(J3dError::IllegalArgument(format!(
+                "texture filter {f} is not in 0..5"
+            )))
+        }
+    }
+
+    /// `setMinFilter(int)`.
+    pub fn set_min_filter(&self, f: i32) -> Result<()> {
+        let f = Self::check_filter(f)?;
+        self.0.write_checked(5, "setMinFilter")?.min_filter = f;
+        Ok(())
+    }
+
+    /// `setMagFilter(int)`.
+    pub fn set_mag_filter(&self, f: i32) -> Result<()> {
+        let f = Self::check_filter(f)?;
+        self.0.write_checked(5, "setMagFilter")?.mag_filter = f;
+        Ok(())
+    }
+
+    /// `setBoundaryColor(Color4f)`.
+    pub fn set_boundary_color(&self, c: Color4f) -> Result<()> {
+        if !c.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "boundary colour must be finite, got {c:?}"
+            )));
+        }
+        self.0.write_checked(3, "setBoundaryColor")?.boundary_color = c;
+        Ok(())
+    }
+
+    /// `setEnable(boolean)`.
+    pub fn set_enable(&self, on: bool) -> Result<()> {
+        self.0.write_checked(13, "setEnable")?.enable = on;
+        Ok(())
+    }
+
+    /// `getWidth()`.
+    pub fn get_width(&self) -> u32 {
+        self.0.read().width
+    }
+
+    /// `getHeight()`.
+    pub fn get_height(&self) -> u32 {
+        self.0.read().height
+    }
+
+    /// The fields, without a capability check (for renderers).
+    pub fn values(&self) -> TextureValues {
+        self.0.read().clone()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// TextureAttributes
+
+/// The fields of a [`TextureAttributes`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TextureAttributesValues {
+    /// MODULATE, DECAL, BLEND or REPLACE (default).
+    pub mode: i32,
+    /// The colour BLEND mixes towards.
+    pub blend_color: Color4f,
+}
+
+/// `javax.media.j3d.TextureAttributes`: how the texel combines with the lit colour.
+#[derive(Clone)]
+pub struct TextureAttributes(pub(crate) Component<TextureAttributesValues>);
+component_capabilities!(TextureAttributes);
+
+impl Default for TextureAttributes {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl TextureAttributes {
+    /// `MODULATE`: C·T.
+    pub const MODULATE: i32 = 2;
+    /// `DECAL`: C·(1 − Tα) + T·Tα.
+    pub const DECAL: i32 = 3;
+    /// `BLEND`: C·(1 − T) + Cb·T.
+    pub const BLEND: i32 = 4;
+    /// `REPLACE` (the default): T.
+    pub const REPLACE: i32 = 5;
+    /// `ALLOW_MODE_WRITE`.
+    pub const ALLOW_MODE_WRITE: u32 = 1;
+
+    /// `new TextureAttributes()`: REPLACE.
+    pub fn new() -> Self {
+        Self(Component::new(
+            "TextureAttributes",
+            TextureAttributesValues {
+                mode: Self::REPLACE,
+                blend_color: Color4f::ZERO,
+            },
+            bits(&[0, 2, 4]),
+        ))
+    }
+
+    /// `setTextureMode(int)`: MODULATE, DECAL, BLEND or REPLACE.
+    pub fn set_texture_mode(&self, mode: i32) -> Result<()> {
+        if !(2..=5).contains(&mode) {
+            return Err(J3dError::IllegalArgument(format!(
+                "texture mode {mode} is not MODULATE, DECAL, BLEND or REPLACE"
+            )));
+        }
+        self.0
+            .write_checked(Self::ALLOW_MODE_WRITE, "setTextureMode")?
+            .mode = mode;
+        Ok(())
+    }
+
+    /// `setTextureBlendColor(Color4f)`.
+    pub fn set_texture_blend_color(&self, c: Color4f) -> Result<()> {
+        if !c.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "blend colour must be finite, got {c:?}"
+            )));
+        }
+        self.0.write_checked(3, "setTextureBlendColor")?.blend_color = c;
+        Ok(())
+    }
+
+    /// The fields, without a capability check.
+    pub fn values(&self) -> TextureAttributesValues {
+        *self.0.read()
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// TexCoordGeneration
+
+/// The fields of a [`TexCoordGeneration`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TexCoordGenerationValues {
+    /// Whether generation is on (default true).
+    pub enable: bool,
+    /// OBJECT_LINEAR (default), EYE_LINEAR or SPHERE_MAP.
+    pub mode: i32,
+    /// The s plane (default (1, 0, 0, 0)).
+    pub plane_s: Vector4f,
+    /// The t plane (default (0, 1, 0, 0)).
+    pub plane_t: Vector4f,
+}
+
+/// `javax.media.j3d.TexCoordGeneration`: texture coordinates computed from positions.
+#[derive(Clone)]
+pub struct TexCoordGeneration(pub(crate) Component<TexCoordGenerationValues>);
+component_capabilities!(TexCoordGeneration);
+
+impl Default for TexCoordGeneration {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl TexCoordGeneration {
+    /// `OBJECT_LINEAR`: s = plane_s · (x, y, z, 1) in object coordinates.
+    pub const OBJECT_LINEAR: i32 = 0;
+    /// `EYE_LINEAR`: the same with planes fixed in virtual-world coordinates (as Java 3D's
+    /// pipeline loads them).
+    pub const EYE_LINEAR: i32 = 1;
+    /// `SPHERE_MAP`: environment mapping from the reflection vector.
+    pub const SPHERE_MAP: i32 = 2;
+    /// `TEXTURE_COORDINATE_2`.
+    pub const TEXTURE_COORDINATE_2: i32 = 0;
+
+    /// `new TexCoordGeneration()`: OBJECT_LINEAR, s = x, t = y.
+    pub fn new() -> Self {
+        Self::with_mode(Self::OBJECT_LINEAR, Self::TEXTURE_COORDINATE_2).expect("valid defaults")
+    }
+
+    /// `new TexCoordGeneration(int genMode, int format)`.
+    pub fn with_mode(mode: i32, format: i32) -> Result<Self> {
+        if !(0..=2).contains(&mode) {
+            return Err(J3dError::IllegalArgument(format!(
+                "TexCoordGeneration mode {mode} is not OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP"
+            )));
+        }
+        if format != Self::TEXTURE_COORDINATE_2 {
+            return Err(J3dError::IllegalArgument(format!(
+                "TexCoordGeneration format {format}: only TEXTURE_COORDINATE_2 is supported"
+            )));
+        }
+        Ok(Self(Component::new(
+            "TexCoordGeneration",
+            TexCoordGenerationValues {
+                enable: true,
+                mode,
+                plane_s: Vector4f::new(1.0, 0.0, 0.0, 0.0),
+                plane_t: Vector4f::new(0.0, 1.0, 0.0, 0.0),
+            },
+            bits(&[0, 2, 4]),
+        )))
+    }
+
+    /// `setPlaneS(Vector4f)`.
+    pub fn set_plane_s(&self, p: Vector4f) -> Result<()> {
+        if !p.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "plane must be finite, got {p:?}"
+            )));
+        }
+        self.0.write_checked(5, "setPlaneS")?.plane_s = p;
+        Ok(())
+    }
+
+    /// `setPlaneT(Vector4f)`.
+    pub fn set_plane_t(&self, p: Vector4f) -> Result<()> {
+        if !p.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "plane must be finite, got {p:?}"
+            )));
+        }
+        self.0.write_checked(5, "setPlaneT")?.plane_t = p;
+        Ok(())
+    }
+
+    /// The fields, without a capability check.
+    pub fn values(&self) -> TexCoordGenerationValues {
+        *self.0.read()
+    }
+}

@@ -1,0 +1,150 @@
+//! `com.sun.j3d.utils.image.TextureLoader`: images from PNG and JPEG files (through the
+//! `image` crate) as ImageComponent2D and Texture2D.
+//!
+//! A missing or undecodable file is `Err(J3dError::FileLoad)` with the file's name, never a
+//! panic.
+
+use j3d_core::{ImageComponent2D, J3dError, Result, Texture2D};
+use std::path::Path;
+
+/// `com.sun.j3d.utils.image.TextureLoader`.
+pub struct TextureLoader {
+    width: u32,
+    height: u32,
+    /// RGBA, top row first.
+    pixels: Vec<[u8; 4]>,
+    has_alpha: bool,
+    flags: i32,
+}
+
+impl TextureLoader {
+    /// `GENERATE_MIPMAP` (accepted; only the base level is used by the renderer so far).
+    pub const GENERATE_MIPMAP: i32 = 0x01;
+    /// `BY_REFERENCE` (accepted and ignored: images are always copied).
+    pub const BY_REFERENCE: i32 = 0x02;
+    /// `Y_UP`: the image's row 0 is its bottom row.
+    pub const Y_UP: i32 = 0x04;
+
+    /// `new TextureLoader(String fname, Component observer)` with `flags`.
+    pub fn from_file(path: impl AsRef<Path>, flags: i32) -> Result<Self> {
+        let path = path.as_ref();
+        let img = image::open(path)
+            .map_err(|e| J3dError::FileLoad(format!("{}: {e}", path.display())))?;
+        Ok(Self::from_dynamic(&img, flags))
+    }
+
+    /// A loader for an image already in memory.
+    pub fn from_image(img: &image::DynamicImage, flags: i32) -> Self {
+        Self::from_dynamic(img, flags)
+    }
+
+    fn from_dynamic(img: &image::DynamicImage, flags: i32) -> Self {
+        let has_alpha = img.color().has_alpha();
+        let rgba = img.to_rgba8();
+        Self {
+            width: rgba.width(),
+            height: rgba.height(),
+            pixels: rgba.pixels().map(|p| p.0).collect(),
+            has_alpha,
+            flags,
+        }
+    }
+
+    fn format(&self) -> i32 {
+        if self.has_alpha {
+            ImageComponent2D::FORMAT_RGBA
+        } else {
+            ImageComponent2D::FORMAT_RGB
+        }
+    }
+
+    fn component(&self, width: u32, height: u32, pixels: Vec<[u8; 4]>) -> Result<ImageComponent2D> {
+        let ic = ImageComponent2D::new(self.format(), width, height, pixels)?;
+        ic.set_y_up(self.flags & Self::Y_UP != 0);
+        Ok(ic)
+    }
+
+    /// `getImage()`: the image as it is.
+    pub fn get_image(&self) -> Result<ImageComponent2D> {
+        self.component(self.width, self.height, self.pixels.clone())
+    }
+
+    /// `getScaledImage(int width, int height)`: scaled as Java 3D's TextureLoader does it,
+    /// with Java2D's nearest-neighbour sampling: destination pixel (i, j) takes the source pixel
+    /// whose area holds its centre, `((2i + 1)·W) / (2w)` (integer division).
+    pub fn get_scaled_image(&self, width: u32, height: u32) -> Result<ImageComponent2D> {
+        if width == 0
+            || height == 0
+            || width > ImageComponent2D::MAX_EDGE
+            || height > ImageComponent2D::MAX_EDGE
+        {
+            return Err(J3dError::IllegalArgument(format!(
+                "getScaledImage: size {width}x{height} is not allowed"
+            )));
+        }
+        let (w, h) = (self.width as u64, self.height as u64);
+        let mut out = Vec::with_capacity((width * height) as usize);
+        for j in 0..height as u64 {
+            let sy = ((2 * j + 1) * h / (2 * height as u64)).min(h - 1);
+            for i in 0..width as u64 {
+                let sx = ((2 * i + 1) * w / (2 * width as u64)).min(w - 1);
+                out.push(self.pixels[(sy * w + sx) as usize]);
+            }
+        }
+        self.component(width, height, out)
+    }
+
+    /// `getTexture()`: a BASE_LEVEL Texture2D of the image at its own size.
+    pub fn get_texture(&self) -> Result<Texture2D> {
+        let format = if self.has_alpha {
+            Texture2D::RGBA
+        } else {
+            Texture2D::RGB
+        };
+        let t = Texture2D::new(
+            Texture2D::BASE_LEVEL,
+            format,
+            self.width as i32,
+            self.height as i32,
+        )?;
+        t.set_image(0, &self.get_image()?)?;
+        Ok(t)
+    }
+
+    /// The size of the loaded image.
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_missing_file_is_an_error_naming_it() {
+        let err = TextureLoader::from_file("/no/such/texture.png", 0)
+            .err()
+            .unwrap();
+        assert!(err.to_string().contains("/no/such/texture.png"), "{err}");
+    }
+
+    #[test]
+    fn a_corrupt_file_is_an_error_naming_it() {
+        let dir = std::env::temp_dir().join(format!("j3d-corrupt-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("broken.png");
+        std::fs::write(&p, b"\\x89PNG not really").unwrap();
+        let err = TextureLoader::from_file(&p, 0).err().unwrap();
+        assert!(err.to_string().contains("broken.png"), "{err}");
+    }
+
+    #[test]
+    fn scaled_image_is_nearest_neighbour() {
+        // 4×2 image scaled to 2×1: columns 1 and 3, row 1 ((2·0+1)·2/2 = 1).
+        let img = image::RgbaImage::from_fn(4, 2, |x, y| image::Rgba([x as u8, y as u8, 0, 255]));
+        let l = TextureLoader::from_image(&image::DynamicImage::ImageRgba8(img), 0);
+        let s = l.get_scaled_image(2, 1).unwrap().data();
+        assert_eq!(s.pixels, vec![[1, 1, 0, 255], [3, 1, 0, 255]]);
+    }
+}

@@ -382,3 +382,32 @@ fn lecture_texture_asset_is_the_formula_image() {
     let reference = fixture("lecture_texture");
     assert_eq!(diff(&ours, &reference).max, 0);
 }
+
+/// BackgroundExample at its window size and at half of it: the image is not scaled, so the
+/// small canvas shows only the image's top-left quarter.
+#[test]
+fn background_example_at_two_sizes() {
+    let u = (j3d::lectures::find("background_example").unwrap().build)().unwrap();
+    for (name, w, h) in [
+        ("BackgroundExample", 1000, 700),
+        ("BackgroundExample_500x350", 500, 350),
+    ] {
+        assert_matches_java3d(
+            name,
+            &render(&u, w, h, 0.0),
+            &fixture(&format!("lectures/{name}")),
+        );
+    }
+}
+
+#[test]
+fn lecture_clouds_asset_is_the_formula_image() {
+    assert_eq!(
+        diff(
+            &j3d::lectures::assets::lecture_clouds(),
+            &fixture("lecture_clouds")
+        )
+        .max,
+        0
+    );
+}

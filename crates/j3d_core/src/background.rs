@@ -19,6 +19,10 @@ node_handle!(
 pub struct BackgroundValues {
     /// The clear colour.
     pub color: Color3f,
+    /// The image drawn over the colour, if any.
+    pub image: Option<crate::texture::ImageComponent2D>,
+    /// How the image is fitted to the canvas (default SCALE_NONE).
+    pub image_scale_mode: i32,
     /// The application region in local coordinates.
     pub application_bounds: Option<Bounds>,
     /// The application bounding leaf (overrides the bounds when set).
@@ -43,11 +47,59 @@ impl Background {
             "Background",
             NodeKind::Background(BackgroundData {
                 color: Color3f::ZERO,
+                image: None,
+                image_scale_mode: Self::SCALE_NONE,
                 application_bounds: None,
                 application_leaf: None,
             }),
             (1 << 12) | (1 << 14) | (1 << 16) | (1 << 18) | (1 << 20),
         ))
+    }
+
+    /// `SCALE_NONE` (the default): the image at its own size, top-left aligned, cropped.
+    pub const SCALE_NONE: i32 = 0;
+    /// `SCALE_FIT_MIN`: scaled uniformly to fit inside the canvas, top-left aligned.
+    pub const SCALE_FIT_MIN: i32 = 1;
+    /// `SCALE_FIT_MAX`: scaled uniformly to cover the canvas, top-left aligned, cropped.
+    pub const SCALE_FIT_MAX: i32 = 2;
+    /// `SCALE_FIT_ALL`: stretched to the canvas.
+    pub const SCALE_FIT_ALL: i32 = 3;
+    /// `SCALE_REPEAT`: tiled at its own size from the top-left corner.
+    pub const SCALE_REPEAT: i32 = 4;
+    /// `SCALE_NONE_CENTER`: at its own size, centred.
+    pub const SCALE_NONE_CENTER: i32 = 5;
+    /// `ALLOW_IMAGE_WRITE`.
+    pub const ALLOW_IMAGE_WRITE: u32 = 15;
+    /// `ALLOW_IMAGE_SCALE_MODE_WRITE`.
+    pub const ALLOW_IMAGE_SCALE_MODE_WRITE: u32 = 21;
+
+    /// `new Background(ImageComponent2D image)`: the image over black.
+    pub fn with_image(image: &crate::texture::ImageComponent2D) -> Self {
+        let b = Self::new();
+        if let NodeKind::Background(d) = &mut b.0.0.state.write().kind {
+            d.image = Some(image.clone());
+        }
+        b
+    }
+
+    /// `setImage(ImageComponent2D)`.
+    pub fn set_image(&self, image: Option<&crate::texture::ImageComponent2D>) -> Result<()> {
+        let image = image.cloned();
+        self.update(Self::ALLOW_IMAGE_WRITE, "setImage", |b| b.image = image)
+    }
+
+    /// `setImageScaleMode(int)`: SCALE_NONE … SCALE_NONE_CENTER.
+    pub fn set_image_scale_mode(&self, mode: i32) -> Result<()> {
+        if !(0..=5).contains(&mode) {
+            return Err(crate::J3dError::IllegalArgument(format!(
+                "image scale mode {mode} is not in 0..5"
+            )));
+        }
+        self.update(
+            Self::ALLOW_IMAGE_SCALE_MODE_WRITE,
+            "setImageScaleMode",
+            |b| b.image_scale_mode = mode,
+        )
     }
 
     /// `new Background(Color3f)`.
@@ -97,6 +149,8 @@ impl Background {
         match &self.0.0.state.read().kind {
             NodeKind::Background(b) => BackgroundValues {
                 color: b.color,
+                image: b.image.clone(),
+                image_scale_mode: b.image_scale_mode,
                 application_bounds: b.application_bounds.clone(),
                 application_bounding_leaf: b.application_leaf.clone().map(BoundingLeaf),
             },

@@ -64,6 +64,8 @@ pub(crate) struct ShapeData {
 
 pub(crate) struct BackgroundData {
     pub(crate) color: Color3f,
+    pub(crate) image: Option<crate::texture::ImageComponent2D>,
+    pub(crate) image_scale_mode: i32,
     pub(crate) application_bounds: Option<Bounds>,
     pub(crate) application_leaf: Option<Node>,
 }

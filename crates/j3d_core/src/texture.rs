@@ -33,6 +33,13 @@ pub struct ImageData {
 pub struct ImageComponent2D(pub(crate) Component<ImageData>);
 component_capabilities!(ImageComponent2D);
 
+impl std::fmt::Debug for ImageComponent2D {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let d = self.0.read();
+        write!(f, "ImageComponent2D({}x{})", d.width, d.height)
+    }
+}
+
 impl ImageComponent2D {
     /// `FORMAT_RGB`.
     pub const FORMAT_RGB: i32 = 1;

@@ -6,6 +6,7 @@
 //! id is its Java class name in snake_case.
 
 pub mod assets;
+pub mod background;
 pub mod fog;
 pub mod frame;
 pub mod geometry;
@@ -218,6 +219,17 @@ pub const LECTURES: &[Lecture] = &[
         false,
         texture::texture_example
     ),
+    Lecture {
+        window: (1000, 700),
+        ..lecture!(
+            "background_example",
+            "BackgroundExample",
+            "An image as a background",
+            Textures,
+            false,
+            background::background_example
+        )
+    },
 ];
 
 /// The example with this id (snake_case) or Java class name.

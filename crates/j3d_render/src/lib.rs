@@ -19,6 +19,7 @@
 //! frame.image.save("out.png").unwrap();
 //! ```
 
+pub mod background_image;
 pub mod binning;
 pub mod blend;
 pub mod camera;
@@ -218,6 +219,7 @@ impl Renderer {
             lighting,
         };
         let bins = &self.bins;
+        let background = snap.background_image.as_deref();
         fb.clear_color = clear;
         stats.fragments = fb
             .color
@@ -230,11 +232,15 @@ impl Renderer {
                 let lists = bins.tile(t);
                 // A tile no triangle touches is only ever the clear colour: it is written
                 // straight into the image, without clearing its buffers.
-                *drawn = lists.iter().any(|l| !l.is_empty());
+                *drawn = background.is_some() || lists.iter().any(|l| !l.is_empty());
                 if !*drawn {
                     return 0;
                 }
-                color.fill(clear);
+                let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
+                match background {
+                    Some(img) => img.fill_tile(color, (x0, y0), (width, height), clear),
+                    None => color.fill(clear),
+                }
                 depth.fill(1.0);
                 let mut tile = TileTarget {
                     x0: ((t % tiles_x) * TILE) as u32,

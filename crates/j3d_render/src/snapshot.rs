@@ -3,6 +3,7 @@
 //! Nothing after this stage touches the scene graph, so the rest of the frame runs in
 //! parallel without locks.
 
+use crate::background_image::BackgroundImage;
 use crate::camera::Camera;
 use crate::lighting::{EyeLight, EyeLightKind, SpotCone, SurfaceMaterial};
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
@@ -133,6 +134,8 @@ pub struct Snapshot {
     pub camera: Camera,
     /// The clear colour (the active Background's, black without one).
     pub clear_color: Vec3,
+    /// The active background's image, drawn over the clear colour.
+    pub background_image: Option<Arc<BackgroundImage>>,
     /// Shapes, opaque ones first, then blended ones in draw order.
     pub shapes: Vec<ShapeSnapshot>,
     /// Every light in the graph.
@@ -262,7 +265,7 @@ impl Snapshot {
         warnings.append(&mut c.warnings);
 
         let camera = Camera::new(view, width, height);
-        let clear_color = active_background(&c.backgrounds, &activation);
+        let (clear_color, background_image) = active_background(&c.backgrounds, &activation);
         let view_values = view.values();
 
         let mut opaque = Vec::new();
@@ -294,6 +297,7 @@ impl Snapshot {
         Snapshot {
             camera,
             clear_color,
+            background_image,
             shapes: opaque,
             lights: c.lights,
             warnings,
@@ -301,12 +305,15 @@ impl Snapshot {
     }
 }
 
-fn active_background(bgs: &[(j3d_core::Background, Transform3D)], activation: &Bounds) -> Vec3 {
+fn active_background(
+    bgs: &[(j3d_core::Background, Transform3D)],
+    activation: &Bounds,
+) -> (Vec3, Option<Arc<BackgroundImage>>) {
     let centre = match activation {
         Bounds::Sphere(s) => s.center,
         _ => j3d_core::Point3d::ZERO,
     };
-    let mut best: Option<(f64, Vec3)> = None;
+    let mut best: Option<(f64, &j3d_core::Background)> = None;
     for (bg, m) in bgs {
         let v = bg.values();
         let region = match &v.application_bounding_leaf {
@@ -320,10 +327,21 @@ fn active_background(bgs: &[(j3d_core::Background, Transform3D)], activation: &B
         let d = (region.bounding_box().center() - centre).length();
         let d = if d.is_finite() { d } else { 0.0 };
         if best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, v.color));
+            best = Some((d, bg));
         }
     }
-    best.map_or(Vec3::ZERO, |(_, c)| c)
+    match best {
+        None => (Vec3::ZERO, None),
+        Some((_, bg)) => {
+            let v = bg.values();
+            (
+                v.color,
+                v.image
+                    .as_ref()
+                    .map(|i| BackgroundImage::new(i, v.image_scale_mode)),
+            )
+        }
+    }
 }
 
 /// OpenGL accepts shininess in [0, 128] and ignores other values, keeping the previous one:

@@ -4,7 +4,7 @@
 //! whatever the number of groups.
 
 use crate::framebuffer::TILE;
-use crate::raster::{BinEntry, LINE, SUBPIXEL};
+use crate::raster::{BinEntry, LINE, POINT, SUBPIXEL};
 use crate::vertex::ShapeBuffers;
 use rayon::prelude::*;
 
@@ -105,6 +105,17 @@ fn bin_shape(
                 lists[ty * tiles_x + tx].push(entry);
             }
         }
+    }
+    for (pi, &p) in buf.points.iter().enumerate() {
+        let v = buf.screen[p as usize];
+        let (x, y) = (v.x.floor(), v.y.floor());
+        if !(x >= 0.0 && y >= 0.0 && x < width as f32 && y < height as f32) {
+            continue;
+        }
+        lists[(y as usize / TILE) * tiles_x + x as usize / TILE].push(BinEntry {
+            shape: si as u32,
+            tri: POINT | pi as u32,
+        });
     }
     for (li, l) in buf.lines.iter().enumerate() {
         let (a, b) = (buf.screen[l[0] as usize], buf.screen[l[1] as usize]);

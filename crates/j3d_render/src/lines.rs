@@ -1,5 +1,5 @@
-//! One-pixel lines: LineArrays, and the edges of polygons drawn with POLYGON_LINE (wire
-//! frames).
+//! One-pixel lines and points: LineArrays and PointArrays, and the edges or vertices of
+//! polygons drawn with POLYGON_LINE (wire frames) or POLYGON_POINT.
 //!
 //! A line steps along its major axis one pixel centre at a time, over the half-open range
 //! from its first end point to its last (so lines that meet at a vertex do not draw it
@@ -8,13 +8,10 @@
 //! along the line (the colour perspective-correctly), then depth test, screen door, fog and
 //! blending as for triangles.
 
-use crate::blend::blend;
 use crate::framebuffer::TILE;
-use crate::quantize::pack_scaled;
-use crate::raster::{RasterInput, TileTarget};
+use crate::raster::{RasterInput, TileTarget, finish_fragment};
 use crate::screen_door::keeps;
 use crate::vertex::ShapeBuffers;
-use glam::Vec4;
 use j3d_core::ShadeModel;
 
 /// Draws segment `seg` of shape `shape` into the tile; returns the fragments that passed.
@@ -107,20 +104,49 @@ pub fn draw_line(
         passed += 1;
         // Perspective-correct weight of the far end.
         let p = t * b.inv_w / ((1.0 - t) * a.inv_w + t * b.inv_w);
-        let mut col: Vec4 = (ca + (cb - ca) * p) * 255.0;
-        if let Some(fog) = &state.fog {
-            let f = fog.kind.factor(va.fog + (vb.fog - va.fog) * p);
-            col = (col.truncate() * f + fog.color * (255.0 * (1.0 - f))).extend(col.w);
-        }
-        let rgba = pack_scaled(col);
-        tile.color[k] = if state.blend {
-            blend(rgba, tile.color[k])
-        } else {
-            rgba
-        };
+        tile.color[k] = finish_fragment(
+            state,
+            (ca + (cb - ca) * p) * 255.0,
+            va.fog + (vb.fog - va.fog) * p,
+            tile.color[k],
+        );
         if state.depth_write {
             tile.depth[k] = z;
         }
     }
     passed
+}
+
+/// Draws vertex `p` of shape `shape` as a one-pixel point (the pixel that contains it).
+pub fn draw_point(
+    input: &RasterInput,
+    shape: usize,
+    buf: &ShapeBuffers,
+    p: u32,
+    tile: &mut TileTarget,
+) -> u64 {
+    let state = &input.states[shape];
+    let (s, v) = (buf.screen[p as usize], buf.verts[p as usize]);
+    let (x, y) = (s.x.floor() as i64, s.y.floor() as i64);
+    let (tx0, ty0) = (tile.x0 as i64, tile.y0 as i64);
+    if x < tx0 || y < ty0 || x >= tx0 + TILE as i64 || y >= ty0 + TILE as i64 {
+        return 0;
+    }
+    let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
+    if state.depth_test && s.z > tile.depth[k] {
+        return 0;
+    }
+    if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
+        return 0;
+    }
+    tile.color[k] = finish_fragment(
+        state,
+        (v.color + v.specular.extend(0.0)) * 255.0,
+        v.fog,
+        tile.color[k],
+    );
+    if state.depth_write {
+        tile.depth[k] = s.z;
+    }
+    1
 }

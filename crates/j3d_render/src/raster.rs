@@ -29,6 +29,20 @@ pub const SUBPIXEL: i64 = 256;
 
 /// Marks a bin entry as a line segment (the index is then into the shape's lines).
 pub const LINE: u32 = 1 << 31;
+/// Marks a bin entry as a point (the index is then into the shape's points).
+pub const POINT: u32 = 1 << 30;
+
+/// The last stages of every fragment: fog on the colour (scaled to 0..255) at fog depth
+/// `fog_depth`, `f·C + (1 − f)·fog`, then quantisation and blending over `dst`.
+#[inline]
+pub(crate) fn finish_fragment(state: &DrawState, mut c: Vec4, fog_depth: f32, dst: u32) -> u32 {
+    if let Some(fog) = &state.fog {
+        let f = fog.kind.factor(fog_depth);
+        c = (c.truncate() * f + fog.color * (255.0 * (1.0 - f))).extend(c.w);
+    }
+    let rgba = pack_scaled(c);
+    if state.blend { blend(rgba, dst) } else { rgba }
+}
 
 /// A reference from a tile's bin to a triangle (or, with [`LINE`], a line segment).
 #[derive(Clone, Copy, Debug)]
@@ -54,6 +68,8 @@ pub struct DrawState {
     pub depth_write: bool,
     /// The fog applied to every fragment, if any.
     pub fog: Option<EyeFog>,
+    /// Back faces are lit with the flipped normal (two-sided lighting).
+    pub two_sided: bool,
 }
 
 impl DrawState {
@@ -81,6 +97,7 @@ impl DrawState {
             // As in OpenGL, no depth is written while the depth test is off.
             depth_write: a.depth_write && a.depth_test,
             fog: shape.fog,
+            two_sided: a.two_sided,
         }
     }
 }
@@ -272,6 +289,11 @@ pub fn raster_tile(
         for e in bin.iter() {
             let shape = e.shape as usize;
             let buf = &input.buffers[shape];
+            if e.tri & POINT != 0 {
+                let p = buf.points[(e.tri & !POINT) as usize];
+                fragments += crate::lines::draw_point(input, shape, buf, p, tile);
+                continue;
+            }
             if e.tri & LINE != 0 {
                 let seg = buf.lines[(e.tri & !LINE) as usize];
                 fragments += crate::lines::draw_line(input, shape, buf, seg, tile);
@@ -520,12 +542,28 @@ fn shade_triangle(
     tile: &mut TileTarget,
 ) -> u64 {
     let state = &input.states[shape];
-    let v = tri.v.map(|i| buf.verts[i as usize]);
+    let mut v = tri.v.map(|i| buf.verts[i as usize]);
+    let mut provoking = buf.verts[tri.provoking as usize];
+    if state.two_sided && tri.back_facing {
+        // Two-sided lighting: a face seen from behind shows the colours lit with the flipped
+        // normal (per-pixel lighting flips the interpolated normal itself).
+        let back = |vert: &mut Vertex, i: u32| {
+            if let Some(&(c, sp)) = buf.back_colors.get(i as usize) {
+                vert.color = c;
+                vert.specular = sp;
+            }
+            vert.normal = -vert.normal;
+        };
+        for (vert, &i) in v.iter_mut().zip(&tri.v) {
+            back(vert, i);
+        }
+        back(&mut provoking, tri.provoking);
+    }
     let texturing = input.shapes[shape].appearance.texturing.as_ref();
     let minified = texturing.is_some_and(|t| minified(buf, &tri, t));
     if let (Some(texturing), false) = (texturing, state.shade == ShadeModel::Phong) {
         let colors = if state.shade == ShadeModel::Flat {
-            [buf.verts[tri.provoking as usize]; 3]
+            [provoking; 3]
         } else {
             v
         };
@@ -548,10 +586,13 @@ fn shade_triangle(
             };
             dispatch(input, state, s, &sh, tile)
         }
-        ShadeModel::Flat => {
-            let p = &buf.verts[tri.provoking as usize];
-            dispatch(input, state, s, &ColorShader::new(p, p, p), tile)
-        }
+        ShadeModel::Flat => dispatch(
+            input,
+            state,
+            s,
+            &ColorShader::new(&provoking, &provoking, &provoking),
+            tile,
+        ),
         ShadeModel::Gouraud => dispatch(
             input,
             state,
@@ -724,20 +765,13 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 (l1, l2)
             };
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
-            let mut c = if let (false, Some(_)) = (PERSP, planes) {
+            let c = if let (false, Some(_)) = (PERSP, planes) {
                 r.color + dcolor * kf
             } else {
                 sh.shade(p1, p2) * 255.0
             };
-            if let Some(fog) = &state.fog {
-                // Fog after lighting (and texturing), before blending: f·C + (1 − f)·fog.
-                let [f0, f1, f2] = s.fog;
-                let f = fog.kind.factor(f0 + (f1 - f0) * p1 + (f2 - f0) * p2);
-                let rgb = c.truncate() * f + fog.color * (255.0 * (1.0 - f));
-                c = rgb.extend(c.w);
-            }
-            let rgba = pack_scaled(c);
-            color[k] = if BLEND { blend(rgba, color[k]) } else { rgba };
+            let [f0, f1, f2] = s.fog;
+            color[k] = finish_fragment(state, c, f0 + (f1 - f0) * p1 + (f2 - f0) * p2, color[k]);
             if state.depth_write {
                 depth[k] = z;
             }

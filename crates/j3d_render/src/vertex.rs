@@ -91,6 +91,11 @@ pub struct ShapeBuffers {
     pub tris: Vec<Tri>,
     /// Line segments (LineArrays, and the edges of polygons drawn as POLYGON_LINE).
     pub lines: Vec<[u32; 2]>,
+    /// Points (PointArrays, and the vertices of polygons drawn as POLYGON_POINT).
+    pub points: Vec<u32>,
+    /// With two-sided lighting: each vertex's colours lit with the flipped normal, for the
+    /// triangles that face away (primary, specular).
+    pub back_colors: Vec<(Vec4, Vec3)>,
     /// The clip planes each mesh vertex lies outside of (see `clip::outcode`).
     codes: Vec<u8>,
     clip: ClipScratch,
@@ -160,12 +165,13 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     out.screen.clear();
     out.tris.clear();
     out.lines.clear();
+    out.points.clear();
+    out.back_colors.clear();
     let app = &shape.appearance;
     let mesh = &*shape.mesh;
     let wire = app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_LINE;
-    if (mesh.triangles.is_empty() && mesh.lines.is_empty())
-        || app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_POINT
-    {
+    let dots = app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_POINT;
+    if mesh.triangles.is_empty() && mesh.lines.is_empty() && mesh.points.is_empty() {
         return;
     }
     let shade = if app.lit {
@@ -213,6 +219,12 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
                 let c =
                     illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {}).clamped();
                 v.color = c.primary.extend(alpha.clamp(0.0, 1.0));
+                if app.two_sided {
+                    let b = illuminate(&m, shape.ambient, &shape.lights, -n, eye, opts, |_, _| {})
+                        .clamped();
+                    out.back_colors
+                        .push((b.primary.extend(alpha.clamp(0.0, 1.0)), b.specular));
+                }
                 v.specular = c.specular;
             }
         } else {
@@ -246,8 +258,10 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
         screen,
         tris,
         lines,
+        points,
         codes: vertex_codes,
         clip,
+        ..
     } = out;
     // A segment, clipped where it leaves the clip volume.
     let mut push_line =
@@ -269,6 +283,11 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
                 lines.push([p, q]);
             }
         };
+    for &i in &mesh.points {
+        if vertex_codes.get(i as usize) == Some(&0) {
+            points.push(i);
+        }
+    }
     for l in &mesh.lines {
         let (Some(&ca), Some(&cb)) = (
             vertex_codes.get(l[0] as usize),
@@ -294,6 +313,20 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
             continue;
         }
         let provoking = t[2];
+        if dots {
+            // POLYGON_POINT: a face that survives culling draws its vertices inside the view.
+            if codes[0] | codes[1] | codes[2] == 0
+                && facing(screen, [t[0], t[1], t[2]], app.cull).is_none()
+            {
+                continue;
+            }
+            for k in 0..3 {
+                if codes[k] == 0 {
+                    points.push(t[k]);
+                }
+            }
+            continue;
+        }
         if wire {
             // POLYGON_LINE: a face that survives culling draws its three edges.
             if codes[0] | codes[1] | codes[2] == 0

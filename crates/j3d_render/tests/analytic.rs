@@ -394,3 +394,92 @@ fn a_line_covers_the_pixel_centres_it_passes() {
     assert!(white(64, 115) && white(191, 115));
     assert!(!white(63, 115) && !white(192, 115) && !white(100, 114) && !white(100, 116));
 }
+
+fn back_facing_triangle(flip: bool) -> [u8; 3] {
+    // The triangle of `scene`, wound clockwise as seen from the viewer, with its normal still
+    // pointing at the viewer; the light comes from behind it (travels along +Z).
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let tri = TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+    tri.set_coordinates(
+        0,
+        &[
+            Point3f::new(0.5, -0.5, 0.0),
+            Point3f::new(-0.5, -0.5, 0.0),
+            Point3f::ZERO,
+        ],
+    )
+    .unwrap();
+    tri.set_normals(0, &[Vector3f::Z; 3]).unwrap();
+    let app = Appearance::new();
+    app.set_material(material(
+        [0.0; 3],
+        [0.0; 3],
+        [1.0, 0.5, 0.25],
+        [0.0; 3],
+        1.0,
+    ))
+    .unwrap();
+    app.set_polygon_attributes(
+        PolygonAttributes::with_normal_flip(
+            PolygonAttributes::POLYGON_FILL,
+            PolygonAttributes::CULL_NONE,
+            0.0,
+            flip,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
+    let l = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, 1.0)).unwrap();
+    l.set_influencing_bounds(everywhere()).unwrap();
+    root.add_child(&l).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    probe(Scene {
+        universe,
+        lights: BranchGroup::new(),
+    })
+}
+
+#[test]
+fn two_sided_lighting_flips_the_normal_of_back_faces() {
+    // Without the flip the back face is lit with its own normal (+Z) by a light from −Z
+    // travelling along +Z: n·l = −1, dark. With backFaceNormalFlip and CULL_NONE it is lit
+    // with −Z: n·l = 1, the full diffuse colour.
+    assert_eq!(back_facing_triangle(false), [0, 0, 0]);
+    assert_eq!(back_facing_triangle(true), expected([1.0, 0.5, 0.25]));
+}
+
+#[test]
+fn points_draw_the_pixel_that_holds_them() {
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let pts = PointArray::new(2, GeometryArray::COORDINATES).unwrap();
+    // World (0, 0) is pixel (128.0, 128.0): the pixel (128, 128); world (−0.5, 0.1) is
+    // (64.0, 115.2): the pixel (64, 115).
+    pts.set_coordinates(0, &[Point3f::ZERO, Point3f::new(-0.5, 0.1, 0.0)])
+        .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(pts), None)).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    assert_eq!(f.stats.fragments, 2);
+    assert_eq!(f.image.get_pixel(128, 128)[0], 255);
+    assert_eq!(f.image.get_pixel(64, 115)[0], 255);
+}

@@ -114,6 +114,18 @@ impl Shape3D {
         self.with_data(|s| s.geometries.clone())
     }
 
+    /// `cloneTree()` of a leaf: a new Shape3D, not in any graph, that shares this one's
+    /// geometry and appearance (Java's default for node components).
+    pub fn clone_tree(&self) -> Shape3D {
+        let (geometries, appearance) =
+            self.with_data(|s| (s.geometries.clone(), s.appearance.clone()));
+        let copy = Shape3D::new(None, appearance);
+        if let NodeKind::Shape(sh) = &mut copy.0.0.state.write().kind {
+            sh.geometries = geometries;
+        }
+        copy
+    }
+
     /// The automatically computed local bounds: the box around all geometry.
     pub fn local_bounds(&self) -> BoundingBox {
         let mut b = BoundingBox::empty();

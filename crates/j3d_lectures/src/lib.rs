@@ -11,6 +11,7 @@ pub mod fog;
 pub mod frame;
 pub mod geometry;
 pub mod lighting;
+pub mod models;
 pub mod scene;
 pub mod shading;
 pub mod texture;
@@ -34,6 +35,8 @@ pub enum Topic {
     Fog,
     /// Textures.
     Textures,
+    /// Models loaded from files.
+    Models,
     /// Alpha and interpolators.
     Animation,
     /// Geometry arrays and normals.
@@ -230,6 +233,22 @@ pub const LECTURES: &[Lecture] = &[
             background::background_example
         )
     },
+    lecture!(
+        "load3d_example",
+        "Load3DExample",
+        "An object loaded from a file",
+        Models,
+        false,
+        models::load3d_example
+    ),
+    lecture!(
+        "extract3d_example",
+        "Extract3DExample",
+        "A part of an object loaded from a file",
+        Models,
+        false,
+        models::extract3d_example
+    ),
 ];
 
 /// The example with this id (snake_case) or Java class name.

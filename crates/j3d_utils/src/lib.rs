@@ -3,8 +3,10 @@
 //! * [`geometry`]: Box, Sphere, Cylinder, Cone, ColorCube, GeometryInfo and NormalGenerator,
 //!   tessellated exactly as Java 3D's utility classes do.
 //! * [`image`] has the TextureLoader.
+//! * [`loaders`] has the Wavefront OBJ loader ObjectFile.
 //! * [`universe`]: SimpleUniverse, ViewingPlatform and Viewer.
 
 pub mod geometry;
 pub mod image;
+pub mod loaders;
 pub mod universe;

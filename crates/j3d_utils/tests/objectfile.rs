@@ -1,0 +1,98 @@
+//! The OBJ loader on the project's own ship model, and its errors.
+
+use j3d_core::*;
+use j3d_utils::loaders::objectfile::ObjectFile;
+use std::path::PathBuf;
+
+fn ship() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/models/ship.obj")
+}
+
+#[test]
+fn groups_become_named_shapes_in_file_order() {
+    let scene = ObjectFile::new(0).load(ship()).unwrap();
+    let names: Vec<&str> = scene
+        .get_named_objects()
+        .iter()
+        .map(|(n, _)| n.as_str())
+        .collect();
+    assert_eq!(names, ["schiffsrumpf", "flugdeck", "bruecke", "antenne"]);
+    assert_eq!(scene.get_scene_group().num_children().unwrap(), 4);
+    // Each part is a box: 6 quads, fan-split into 12 triangles.
+    for (_, s) in scene.get_named_objects() {
+        assert_eq!(
+            s.get_geometry().unwrap().unwrap().to_mesh().triangles.len(),
+            12
+        );
+    }
+}
+
+#[test]
+fn resize_fits_the_model_into_the_unit_cube() {
+    let scene = ObjectFile::new(ObjectFile::RESIZE).load(ship()).unwrap();
+    let mut b = BoundingBox::empty();
+    for (_, s) in scene.get_named_objects() {
+        b.combine(&s.local_bounds());
+    }
+    // The ship spans x −1.9 … 2.0: centred and divided by half of that largest extent.
+    assert!(
+        (b.upper.x - 1.0).abs() < 1e-6 && (b.lower.x + 1.0).abs() < 1e-6,
+        "{b:?}"
+    );
+    assert!(b.upper.y <= 1.0 && b.lower.y >= -1.0 && b.upper.z <= 1.0 && b.lower.z >= -1.0);
+}
+
+#[test]
+fn materials_come_from_the_mtl_file() {
+    let scene = ObjectFile::new(0).load(ship()).unwrap();
+    let hull = scene.named_object("schiffsrumpf").unwrap();
+    let m = hull
+        .get_appearance()
+        .unwrap()
+        .unwrap()
+        .get_material()
+        .unwrap()
+        .unwrap()
+        .values();
+    assert_eq!(m.diffuse, Color3f::new(0.45, 0.45, 0.5));
+    assert_eq!(m.shininess, 40.0);
+}
+
+#[test]
+fn boxes_get_facet_normals_at_the_default_crease_angle() {
+    // 90° edges are sharper than Java 3D's real default crease angle of 1 rad, so every
+    // normal of the (axis-aligned) deck is a face normal: one of the axes.
+    let scene = ObjectFile::new(0).load(ship()).unwrap();
+    let deck = scene
+        .named_object("flugdeck")
+        .unwrap()
+        .get_geometry()
+        .unwrap()
+        .unwrap()
+        .to_mesh();
+    for n in &deck.normals {
+        assert!((n.abs().max_element() - 1.0).abs() < 1e-6, "{n:?}");
+    }
+}
+
+#[test]
+fn a_missing_file_is_an_error_that_names_it() {
+    let e = ObjectFile::new(0).load("/no/such/model.obj").err().unwrap();
+    assert!(
+        matches!(&e, J3dError::FileLoad(m) if m.contains("/no/such/model.obj")),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_malformed_file_is_an_error_not_a_panic() {
+    let e = ObjectFile::new(0)
+        .load_str("v 0 0 0\nv 1 0 0\nf 1 2 9\n", "", "broken.obj")
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("broken.obj"), "{e}");
+    let e = ObjectFile::new(0)
+        .load_str("v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "", "nan.obj")
+        .err();
+    assert!(e.is_some(), "a NaN vertex is refused");
+}

@@ -1,0 +1,7 @@
+//! Load3DExample: "An object loaded from a file", ported from the lecture's Java 3D program (on our own ship model).
+//!
+//! `cargo run --release --example load3d_example [-- --time MS]` renders it to `load3d_example.png`.
+
+fn main() -> std::process::ExitCode {
+    j3d::run_example("load3d_example")
+}

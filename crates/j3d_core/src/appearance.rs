@@ -626,10 +626,56 @@ impl TransparencyAttributes {
     pub const BLEND_SRC_ALPHA: i32 = 2;
     /// `BLEND_ONE_MINUS_SRC_ALPHA`.
     pub const BLEND_ONE_MINUS_SRC_ALPHA: i32 = 3;
+    /// `BLEND_DST_COLOR` (source factor only).
+    pub const BLEND_DST_COLOR: i32 = 4;
+    /// `BLEND_ONE_MINUS_DST_COLOR` (source factor only).
+    pub const BLEND_ONE_MINUS_DST_COLOR: i32 = 5;
+    /// `BLEND_SRC_COLOR` (destination factor only).
+    pub const BLEND_SRC_COLOR: i32 = 6;
+    /// `BLEND_ONE_MINUS_SRC_COLOR` (destination factor only).
+    pub const BLEND_ONE_MINUS_SRC_COLOR: i32 = 7;
     /// `ALLOW_MODE_WRITE`.
     pub const ALLOW_MODE_WRITE: u32 = 1;
     /// `ALLOW_VALUE_WRITE`.
     pub const ALLOW_VALUE_WRITE: u32 = 3;
+    /// `ALLOW_BLEND_FUNCTION_WRITE`.
+    pub const ALLOW_BLEND_FUNCTION_WRITE: u32 = 5;
+
+    /// `new TransparencyAttributes(int tMode, float tVal, int srcBlendFunction, int dstBlendFunction)`.
+    pub fn with_blend_functions(mode: i32, transparency: f32, src: i32, dst: i32) -> Result<Self> {
+        let t = Self::with_mode(mode, transparency)?;
+        t.set_src_blend_function(src)?;
+        t.set_dst_blend_function(dst)?;
+        Ok(t)
+    }
+
+    /// `setSrcBlendFunction(int)`: ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA, DST_COLOR or
+    /// ONE_MINUS_DST_COLOR.
+    pub fn set_src_blend_function(&self, f: i32) -> Result<()> {
+        if !(0..=5).contains(&f) {
+            return Err(J3dError::IllegalArgument(format!(
+                "source blend function {f} is not allowed"
+            )));
+        }
+        self.0
+            .write_checked(Self::ALLOW_BLEND_FUNCTION_WRITE, "setSrcBlendFunction")?
+            .src_blend = f;
+        Ok(())
+    }
+
+    /// `setDstBlendFunction(int)`: ZERO, ONE, SRC_ALPHA, ONE_MINUS_SRC_ALPHA, SRC_COLOR or
+    /// ONE_MINUS_SRC_COLOR.
+    pub fn set_dst_blend_function(&self, f: i32) -> Result<()> {
+        if !matches!(f, 0..=3 | 6 | 7) {
+            return Err(J3dError::IllegalArgument(format!(
+                "destination blend function {f} is not allowed"
+            )));
+        }
+        self.0
+            .write_checked(Self::ALLOW_BLEND_FUNCTION_WRITE, "setDstBlendFunction")?
+            .dst_blend = f;
+        Ok(())
+    }
 
     /// `new TransparencyAttributes()`: NONE, 0.0.
     pub fn new() -> Self {

@@ -30,6 +30,38 @@ pub fn blend(src: u32, dst: u32) -> u32 {
     u32::from_le_bytes(out)
 }
 
+/// The blend factors of TransparencyAttributes (`src·Fs + dst·Fd`), the defaults being
+/// (BLEND_SRC_ALPHA, BLEND_ONE_MINUS_SRC_ALPHA).
+pub type BlendFactors = (i32, i32);
+
+/// The factor bytes of one blend function for source `s` over destination `d`.
+fn factor(f: i32, s: [u8; 4], d: [u8; 4]) -> [u32; 4] {
+    use j3d_core::TransparencyAttributes as T;
+    let a = s[3] as u32;
+    let each = |g: &dyn Fn(usize) -> u32| [g(0), g(1), g(2), g(3)];
+    match f {
+        T::BLEND_ZERO => [0; 4],
+        T::BLEND_ONE => [255; 4],
+        T::BLEND_SRC_ALPHA => [a; 4],
+        T::BLEND_ONE_MINUS_SRC_ALPHA => [255 - a; 4],
+        T::BLEND_DST_COLOR => each(&|k| d[k] as u32),
+        T::BLEND_ONE_MINUS_DST_COLOR => each(&|k| 255 - d[k] as u32),
+        T::BLEND_SRC_COLOR => each(&|k| s[k] as u32),
+        _ => each(&|k| 255 - s[k] as u32),
+    }
+}
+
+/// Blends with any factors, in the same 8-bit fixed point as [`blend`].
+pub fn blend_with(src: u32, dst: u32, (fs, fd): BlendFactors) -> u32 {
+    let (s, d) = (src.to_le_bytes(), dst.to_le_bytes());
+    let (a, b) = (factor(fs, s, d), factor(fd, s, d));
+    let mut out = [0u8; 4];
+    for k in 0..4 {
+        out[k] = (mul8(s[k] as u32, a[k]) + mul8(d[k] as u32, b[k])).min(255) as u8;
+    }
+    u32::from_le_bytes(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -48,6 +80,29 @@ mod tests {
                 assert_eq!(mul8(a, b), ((a * b) as f64 / 255.0).round() as u32);
             }
         }
+    }
+
+    #[test]
+    fn general_factors_agree_with_the_default_blend() {
+        use j3d_core::TransparencyAttributes as T;
+        let (src, dst) = (
+            u32::from_le_bytes([200, 100, 0, 128]),
+            u32::from_le_bytes([0, 50, 250, 255]),
+        );
+        assert_eq!(
+            blend_with(src, dst, (T::BLEND_SRC_ALPHA, T::BLEND_ONE_MINUS_SRC_ALPHA)),
+            blend(src, dst)
+        );
+        // Additive: ONE, ONE saturates.
+        assert_eq!(
+            blend_with(src, dst, (T::BLEND_ONE, T::BLEND_ONE)).to_le_bytes(),
+            [200, 150, 250, 255]
+        );
+        // Multiplicative: DST_COLOR, ZERO.
+        assert_eq!(
+            blend_with(src, dst, (T::BLEND_DST_COLOR, T::BLEND_ZERO)).to_le_bytes()[..3],
+            [0, 20, 0]
+        );
     }
 
     #[test]

@@ -12,7 +12,7 @@
 //!   Mesa llvmpipe does, optionally through Java 3D's screen-door stipple.
 //! * A tile skips a large triangle that lies behind everything the tile already holds.
 
-use crate::blend::blend;
+use crate::blend::{BlendFactors, blend, blend_with};
 use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
 use crate::quantize::pack_scaled;
@@ -32,6 +32,12 @@ pub const LINE: u32 = 1 << 31;
 /// Marks a bin entry as a point (the index is then into the shape's points).
 pub const POINT: u32 = 1 << 30;
 
+/// Java 3D's default blend factors (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), which the SIMD loop does.
+const DEFAULT_BLEND: BlendFactors = (
+    j3d_core::TransparencyAttributes::BLEND_SRC_ALPHA,
+    j3d_core::TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
+);
+
 /// The last stages of every fragment: fog on the colour (scaled to 0..255) at fog depth
 /// `fog_depth`, `f·C + (1 − f)·fog`, then quantisation and blending over `dst`.
 #[inline]
@@ -41,7 +47,11 @@ pub(crate) fn finish_fragment(state: &DrawState, mut c: Vec4, fog_depth: f32, ds
         c = (c.truncate() * f + fog.color * (255.0 * (1.0 - f))).extend(c.w);
     }
     let rgba = pack_scaled(c);
-    if state.blend { blend(rgba, dst) } else { rgba }
+    match state.blend_factors {
+        _ if !state.blend => rgba,
+        DEFAULT_BLEND => blend(rgba, dst),
+        factors => blend_with(rgba, dst, factors),
+    }
 }
 
 /// A reference from a tile's bin to a triangle (or, with [`LINE`], a line segment).
@@ -60,6 +70,8 @@ pub struct DrawState {
     pub shade: ShadeModel,
     /// Blend into the frame instead of replacing.
     pub blend: bool,
+    /// The blend factors (source, destination).
+    pub blend_factors: BlendFactors,
     /// Screen-door level (16 = everything kept).
     pub screen_door: u8,
     /// Depth test on.
@@ -89,6 +101,7 @@ impl DrawState {
         DrawState {
             shade,
             blend: a.transparency == Transparency::Blended,
+            blend_factors: a.blend_factors,
             screen_door: match a.transparency {
                 Transparency::ScreenDoor { level } => level,
                 _ => 16,
@@ -713,8 +726,15 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
     let dzk = dz1 * dl1 + dz2 * dl2;
     let dcolor = planes.map_or(Vec4::ZERO, |[_, d1, d2]| (d1 * dl1 + d2 * dl2) * 255.0);
     // The common case: the SIMD loop (it computes the same values as the loop below).
-    if let (Some(color), true, 16, None) = (planes, state.depth_test, state.screen_door, state.fog)
-    {
+    // The SIMD loop blends with the default factors only.
+    let simd_blend = !state.blend || state.blend_factors == DEFAULT_BLEND;
+    if let (Some(color), true, 16, None, true) = (
+        planes,
+        state.depth_test,
+        state.screen_door,
+        state.fog,
+        simd_blend,
+    ) {
         let params = if PERSP {
             TriangleParams::Perspective {
                 dl1,

@@ -65,6 +65,8 @@ pub struct ResolvedAppearance {
     pub two_sided: bool,
     /// Opaque, blended or screen door.
     pub transparency: Transparency,
+    /// Blend factors (source, destination) of a blended shape.
+    pub blend_factors: crate::blend::BlendFactors,
     /// Depth test on.
     pub depth_test: bool,
     /// Depth writes on (already off for blended shapes when the View freezes depth).
@@ -410,6 +412,13 @@ fn resolve_appearance(
         cull,
         two_sided: polygon.back_face_normal_flip && cull != Cull::Back,
         transparency,
+        blend_factors: transp.map_or(
+            (
+                TransparencyAttributes::BLEND_SRC_ALPHA,
+                TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
+            ),
+            |t| (t.src_blend, t.dst_blend),
+        ),
         depth_test: rendering.depth_buffer_enable,
         depth_write: rendering.depth_buffer_write_enable
             && !(transparency == Transparency::Blended && freeze_transparent),

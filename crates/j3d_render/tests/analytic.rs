@@ -483,3 +483,79 @@ fn points_draw_the_pixel_that_holds_them() {
     assert_eq!(f.image.get_pixel(128, 128)[0], 255);
     assert_eq!(f.image.get_pixel(64, 115)[0], 255);
 }
+
+#[test]
+fn blended_pixel_over_a_known_background_with_each_factor_pair() {
+    // An unlit quad of colour (0.8, 0.4, 0.2) and transparency 0.25 (α = 0.75, 191) over the
+    // background (0.2, 0.3, 0.5) = (51, 76, 128): mul8(s, α) + mul8(d, 255 − α) per channel.
+    let mul8 = |a: u32, b: u32| (a * b + 127) / 255;
+    let (s, d) = ([204u32, 102, 51], [51u32, 76, 128]);
+    let cases = [
+        (
+            TransparencyAttributes::BLEND_SRC_ALPHA,
+            TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
+            s.iter()
+                .zip(d)
+                .map(|(&s, d)| mul8(s, 191) + mul8(d, 64))
+                .collect::<Vec<_>>(),
+        ),
+        (
+            TransparencyAttributes::BLEND_ONE,
+            TransparencyAttributes::BLEND_ONE,
+            s.iter().zip(d).map(|(&s, d)| (s + d).min(255)).collect(),
+        ),
+        (
+            TransparencyAttributes::BLEND_DST_COLOR,
+            TransparencyAttributes::BLEND_ZERO,
+            s.iter().zip(d).map(|(&s, d)| mul8(s, d)).collect(),
+        ),
+    ];
+    for (src, dst, want) in cases {
+        let universe = SimpleUniverse::new().unwrap();
+        universe
+            .get_viewing_platform()
+            .set_nominal_viewing_transform()
+            .unwrap();
+        let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
+        q.set_coordinates(
+            0,
+            &[
+                Point3f::new(-0.5, -0.5, 0.0),
+                Point3f::new(0.5, -0.5, 0.0),
+                Point3f::new(0.5, 0.5, 0.0),
+                Point3f::new(-0.5, 0.5, 0.0),
+            ],
+        )
+        .unwrap();
+        let app = Appearance::new();
+        app.set_coloring_attributes(
+            ColoringAttributes::with_color(
+                Color3f::new(0.8, 0.4, 0.2),
+                ColoringAttributes::SHADE_GOURAUD,
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        app.set_transparency_attributes(
+            TransparencyAttributes::with_blend_functions(
+                TransparencyAttributes::BLENDED,
+                0.25,
+                src,
+                dst,
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        let root = BranchGroup::new();
+        root.add_child(&Shape3D::new(Some(q), Some(app))).unwrap();
+        let bg = Background::with_color(Color3f::new(0.2, 0.3, 0.5)).unwrap();
+        bg.set_application_bounds(everywhere()).unwrap();
+        root.add_child(&bg).unwrap();
+        universe.add_branch_graph(&root).unwrap();
+        let p = probe(Scene {
+            universe,
+            lights: BranchGroup::new(),
+        });
+        assert_eq!(p.map(u32::from).to_vec(), want, "factors ({src}, {dst})");
+    }
+}

@@ -1432,3 +1432,50 @@ fn cli_negative_or_nan_time() {
         assert_eq!(stderr.lines().count(), 1, "--time {t}: {stderr:?}");
     }
 }
+
+#[test]
+fn bump_maps_reject_bad_scales_and_ignore_degenerate_texture_coordinates() {
+    let image = ImageComponent2D::new(
+        ImageComponent2D::FORMAT_RGB,
+        2,
+        1,
+        vec![[0, 0, 0, 255], [255, 0, 0, 255]],
+    )
+    .unwrap();
+    for b in bad_floats() {
+        assert!(is_illegal(&BumpMap::height_map(&image, b)));
+    }
+    // A lit triangle with no texture coordinates (all (0, 0)) has no ∂P/∂s: the bump map
+    // leaves the normal alone and the triangle is lit as without it, never NaN.
+    let draw = |bump: bool| {
+        let tri =
+            TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+        tri.set_coordinates(
+            0,
+            &[
+                Point3f::new(-0.5, -0.5, 0.0),
+                Point3f::new(0.5, -0.5, 0.0),
+                Point3f::new(0.0, 0.5, 0.0),
+            ],
+        )
+        .unwrap();
+        tri.set_normals(0, &[Vector3f::Z; 3]).unwrap();
+        let app = Appearance::new();
+        app.set_material(Material::new()).unwrap();
+        if bump {
+            app.set_bump_map(BumpMap::height_map(&image, 1.0).unwrap())
+                .unwrap();
+        }
+        let root = BranchGroup::new();
+        root.add_child(&Shape3D::new(Some(tri), Some(app))).unwrap();
+        let light = DirectionalLight::new();
+        light
+            .set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::ZERO, 100.0)))
+            .unwrap();
+        root.add_child(&light).unwrap();
+        render(&universe(&root), 64, 64, "bump without texture coordinates").image
+    };
+    let (plain, bumped) = (draw(false), draw(true));
+    assert_eq!(rgb(&bumped, 32, 40), rgb(&plain, 32, 40));
+    assert!(!all_black(&bumped));
+}

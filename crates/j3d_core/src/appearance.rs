@@ -770,6 +770,8 @@ pub struct AppearanceValues {
     pub texture_attributes: Option<crate::texture::TextureAttributes>,
     /// Texture coordinates computed from positions.
     pub tex_coord_generation: Option<crate::texture::TexCoordGeneration>,
+    /// Bump or normal map (our extension).
+    pub bump_map: Option<crate::texture::BumpMap>,
 }
 
 /// `javax.media.j3d.Appearance`: the bundle of node components a Shape3D is drawn with.
@@ -925,6 +927,17 @@ impl Appearance {
         "getTexCoordGeneration"
     );
 
+    appearance_slot!(
+        set_bump_map,
+        get_bump_map,
+        bump_map,
+        crate::texture::BumpMap,
+        2,
+        3,
+        "setBumpMap",
+        "getBumpMap"
+    );
+
     /// Applies `mark` to the appearance and to every component it holds.
     pub(crate) fn mark(&self, mark: crate::node::Mark) {
         mark.apply(&self.0);
@@ -951,6 +964,9 @@ impl Appearance {
             mark.apply(&c.0)
         }
         if let Some(c) = &v.tex_coord_generation {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.bump_map {
             mark.apply(&c.0)
         }
     }

@@ -475,3 +475,73 @@ impl TexCoordGeneration {
         *self.0.read()
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// BumpMap (our extension)
+
+/// How a [`BumpMap`] perturbs the normal.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum BumpKind {
+    /// The lecture's bump mapping: the image's red channel is a height B(s, t) (times
+    /// `scale`), and the normal n becomes (n + d)/|n + d| with
+    /// d = (∂B/∂s·(n × ∂P/∂t) − ∂B/∂t·(n × ∂P/∂s))/|n|.
+    Height {
+        /// Height per unit of the red channel (0..1).
+        scale: f32,
+    },
+    /// A tangent-space normal map: the colour (r, g, b) is the normal 2·(r, g, b) − 1 in the
+    /// frame (∂P/∂s, ∂P/∂t, n).
+    Normal,
+}
+
+/// The fields of a [`BumpMap`].
+#[derive(Clone, Debug)]
+pub struct BumpMapValues {
+    /// The height or normal image, looked up with the shape's texture coordinates.
+    pub image: ImageComponent2D,
+    /// Height map or normal map.
+    pub kind: BumpKind,
+}
+
+/// Bump mapping (not in Java 3D, which has no direct equivalent: our extension on the
+/// Appearance, `Appearance::set_bump_map`). It works per pixel, so a bump-mapped shape is
+/// always Phong shaded.
+#[derive(Clone)]
+pub struct BumpMap(pub(crate) Component<BumpMapValues>);
+component_capabilities!(BumpMap);
+
+impl BumpMap {
+    /// A height map: the red channel times `scale` is the height B(s, t).
+    pub fn height_map(image: &ImageComponent2D, scale: f32) -> Result<Self> {
+        if !scale.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "bump scale must be finite, got {scale}"
+            )));
+        }
+        Ok(Self(Component::new(
+            "BumpMap",
+            BumpMapValues {
+                image: image.clone(),
+                kind: BumpKind::Height { scale },
+            },
+            0,
+        )))
+    }
+
+    /// A tangent-space normal map.
+    pub fn normal_map(image: &ImageComponent2D) -> Self {
+        Self(Component::new(
+            "BumpMap",
+            BumpMapValues {
+                image: image.clone(),
+                kind: BumpKind::Normal,
+            },
+            0,
+        ))
+    }
+
+    /// The fields.
+    pub fn values(&self) -> BumpMapValues {
+        self.0.read().clone()
+    }
+}

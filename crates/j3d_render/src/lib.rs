@@ -22,6 +22,7 @@
 pub mod background_image;
 pub mod binning;
 pub mod blend;
+pub mod bump;
 pub mod camera;
 pub mod clip;
 pub mod framebuffer;

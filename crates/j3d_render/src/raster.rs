@@ -21,7 +21,7 @@ use crate::snapshot::{EyeFog, ShapeSnapshot, Transparency, vertex_material};
 use crate::span_simd::{Row, TriangleParams, span_rows};
 use crate::texturing::Texturing;
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
-use glam::{Vec2, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
@@ -92,6 +92,11 @@ impl DrawState {
             shade_override.unwrap_or(a.shade)
         } else {
             a.shade
+        };
+        let shade = if a.bump.is_some() && a.lit {
+            ShadeModel::Phong
+        } else {
+            shade
         };
         let shade = if shade == ShadeModel::Phong && !a.lit {
             ShadeModel::Gouraud
@@ -445,6 +450,8 @@ struct PhongShader<'a> {
     lighting: LightingOptions,
     texturing: Option<&'a Texturing>,
     minified: bool,
+    /// A bump map with the triangle's ∂P/∂s and ∂P/∂t in eye coordinates.
+    bump: Option<(&'a crate::bump::Bump, Vec3, Vec3)>,
 }
 
 /// Gouraud or flat colours with a texture: the texture stage applies to the interpolated
@@ -487,7 +494,10 @@ impl Shader for PhongShader<'_> {
     fn shade(&self, p1: f32, p2: f32) -> Vec4 {
         let p0 = 1.0 - p1 - p2;
         let [a, b, c] = &self.v;
-        let n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
+        let mut n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
+        if let Some((bump, ps, pt)) = self.bump {
+            n = bump.normal(n, ps, pt, a.uv * p0 + b.uv * p1 + c.uv * p2);
+        }
         let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
         let base = a.color * p0 + b.color * p1 + c.color * p2;
         let app = &self.shape.appearance;
@@ -596,6 +606,14 @@ fn shade_triangle(
                 lighting: input.lighting,
                 texturing,
                 minified,
+                bump: input.shapes[shape]
+                    .appearance
+                    .bump
+                    .as_deref()
+                    .and_then(|b| {
+                        crate::bump::surface_derivatives(v.map(|x| x.eye), v.map(|x| x.uv))
+                            .map(|(ps, pt)| (b, ps, pt))
+                    }),
             };
             dispatch(input, state, s, &sh, tile)
         }

@@ -77,6 +77,8 @@ pub struct ResolvedAppearance {
     pub texturing: Option<crate::texturing::Texturing>,
     /// Texture coordinates computed from positions, if any.
     pub tex_coord_generation: Option<j3d_core::TexCoordGenerationValues>,
+    /// Bump or normal mapping (lit shapes only; makes the shape Phong shaded).
+    pub bump: Option<Arc<crate::bump::Bump>>,
 }
 
 /// One geometry of one Shape3D, ready to draw.
@@ -440,6 +442,11 @@ fn resolve_appearance(
             .as_ref()
             .map(|t| t.values())
             .filter(|t| t.enable),
+        bump: v
+            .bump_map
+            .as_ref()
+            .filter(|_| lit)
+            .map(|b| Arc::new(crate::bump::Bump::new(b))),
     }
 }
 

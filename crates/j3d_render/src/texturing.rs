@@ -33,10 +33,22 @@ impl TextureImage {
     /// The base level of an enabled texture that has one, flipped so that row 0 is t = 0.
     pub fn from_texture(t: &Texture2D) -> Option<Arc<TextureImage>> {
         let v = t.values();
-        let img = v.images.first()?.as_ref()?.data();
         if !v.enable {
             return None;
         }
+        let image = v.images.first()?.as_ref()?;
+        let linear = |f: i32| f == Texture2D::BASE_LEVEL_LINEAR || f == Texture2D::NICEST || f == 5;
+        let mut img = Self::from_image(image, v.boundary_mode_s, linear(v.mag_filter));
+        img.wrap_t = v.boundary_mode_t;
+        img.linear_min = linear(v.min_filter);
+        img.boundary = v.boundary_color;
+        img.has_alpha &= v.format == Texture2D::RGBA;
+        Some(Arc::new(img))
+    }
+
+    /// An image as a texture with boundary mode `wrap` on both axes and one filter.
+    pub fn from_image(image: &j3d_core::ImageComponent2D, wrap: i32, linear: bool) -> TextureImage {
+        let img = image.data();
         let (w, h) = (img.width, img.height);
         let mut texels = Vec::with_capacity((w * h) as usize);
         for row in 0..h {
@@ -47,19 +59,17 @@ impl TextureImage {
                 texels.push(Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32) / 255.0);
             }
         }
-        let linear = |f: i32| f == Texture2D::BASE_LEVEL_LINEAR || f == Texture2D::NICEST || f == 5;
-        Some(Arc::new(TextureImage {
+        TextureImage {
             width: w,
             height: h,
             texels,
-            has_alpha: img.format == j3d_core::ImageComponent2D::FORMAT_RGBA
-                && (v.format == Texture2D::RGBA),
-            wrap_s: v.boundary_mode_s,
-            wrap_t: v.boundary_mode_t,
-            linear_mag: linear(v.mag_filter),
-            linear_min: linear(v.min_filter),
-            boundary: v.boundary_color,
-        }))
+            has_alpha: img.format == j3d_core::ImageComponent2D::FORMAT_RGBA,
+            wrap_s: wrap,
+            wrap_t: wrap,
+            linear_mag: linear,
+            linear_min: linear,
+            boundary: Vec4::ZERO,
+        }
     }
 
     /// The texel at integer coordinates, after the boundary mode (`None`: the boundary colour).

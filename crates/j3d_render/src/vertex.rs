@@ -181,7 +181,8 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     };
     let clip_of = *projection * shape.model_view;
     let lit = app.lit;
-    let per_pixel = lit && shade == ShadeModel::Phong;
+    // Bump mapping works per pixel, so it implies Phong shading.
+    let per_pixel = lit && (shade == ShadeModel::Phong || app.bump.is_some());
     out.verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
         let clip = clip_of * p.extend(1.0);
@@ -197,7 +198,7 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
         if let Some(fog) = &shape.fog {
             v.fog = -shape.model_view.transform_point3(p).z * fog.per_eye_unit * fog_unit;
         }
-        if app.texturing.is_some() {
+        if app.texturing.is_some() || app.bump.is_some() {
             v.uv = texture_coordinate(shape, i, p);
         }
         if lit {

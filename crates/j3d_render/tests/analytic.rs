@@ -559,3 +559,71 @@ fn blended_pixel_over_a_known_background_with_each_factor_pair() {
         assert_eq!(p.map(u32::from).to_vec(), want, "factors ({src}, {dst})");
     }
 }
+
+/// A lit quad at z = 0 with s = 0.5x + 0.5 and t = 0.5y + 0.5 from TexCoordGeneration,
+/// bump mapped by a height map that rises 4/255 per texel in s, lit by one directional light.
+fn bumped_quad_centre(height_scale: Option<f32>, light_direction: Vector3f) -> [u8; 3] {
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let q = QuadArray::new(4, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
+    q.set_coordinates(
+        0,
+        &[
+            Point3f::new(-0.5, -0.5, 0.0),
+            Point3f::new(0.5, -0.5, 0.0),
+            Point3f::new(0.5, 0.5, 0.0),
+            Point3f::new(-0.5, 0.5, 0.0),
+        ],
+    )
+    .unwrap();
+    q.set_normals(0, &[Vector3f::Z; 4]).unwrap();
+    let app = Appearance::new();
+    app.set_material(material([0.0; 3], [0.0; 3], [0.8; 3], [0.0; 3], 1.0))
+        .unwrap();
+    let tcg = TexCoordGeneration::new();
+    tcg.set_plane_s(Vector4f::new(0.5, 0.0, 0.0, 0.5)).unwrap();
+    tcg.set_plane_t(Vector4f::new(0.0, 0.5, 0.0, 0.5)).unwrap();
+    app.set_tex_coord_generation(tcg).unwrap();
+    if let Some(scale) = height_scale {
+        let ramp = (0..4)
+            .flat_map(|_| (0..64u8).map(|i| [i * 4, 0, 0, 255]))
+            .collect();
+        let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 4, ramp).unwrap();
+        app.set_bump_map(BumpMap::height_map(&image, scale).unwrap())
+            .unwrap();
+    }
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(q), Some(app))).unwrap();
+    let light = DirectionalLight::with_direction(Color3f::ONE, light_direction).unwrap();
+    light.set_influencing_bounds(everywhere()).unwrap();
+    root.add_child(&light).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    centre_pixel(&universe, j3d_render::RenderOptions::default())
+}
+
+#[test]
+fn a_height_map_tilts_the_normal_by_the_lectures_formula() {
+    // B(s) = scale·red(s) rises 4/255 per texel of 1/64, so ∂B/∂s = scale·4·64/255; scale
+    // 2·255/256 makes it 2. With ∂P/∂s = (2, 0, 0) and ∂P/∂t = (0, 2, 0) the lecture's
+    // n + d is (−2·∂B/∂s, 0, 4) = (−4, 0, 4): the normal leans 45° against the slope.
+    let scale = 2.0 * 255.0 / 256.0;
+    let head_on = Vector3f::new(0.0, 0.0, -1.0);
+    assert_eq!(bumped_quad_centre(None, head_on), expected([0.8; 3]));
+    let cos45 = 1.0 / 2f64.sqrt();
+    assert_eq!(
+        bumped_quad_centre(Some(scale), head_on),
+        expected([0.8 * cos45; 3])
+    );
+    // A light along the tilted normal lights it fully; one at right angles not at all.
+    assert_eq!(
+        bumped_quad_centre(Some(scale), Vector3f::new(1.0, 0.0, -1.0)),
+        expected([0.8; 3])
+    );
+    assert_eq!(
+        bumped_quad_centre(Some(scale), Vector3f::new(-1.0, 0.0, -1.0)),
+        [0, 0, 0]
+    );
+}

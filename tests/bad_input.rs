@@ -865,7 +865,11 @@ fn shapes_without_geometry_render() {
     root.add_child(&sw).unwrap();
     root.add_child(&TransformGroup::new()).unwrap();
     let f = render(&universe(&root), 32, 32, "empty shapes");
-    assert!(all_black(&f.image));
+    // Only the PointArray's points, all at the origin, draw: one white pixel, as in Java 3D.
+    for (x, y, p) in f.image.enumerate_pixels() {
+        let want = if (x, y) == (16, 16) { [255; 3] } else { [0; 3] };
+        assert_eq!([p[0], p[1], p[2]], want, "pixel ({x}, {y})");
+    }
 }
 
 #[test]

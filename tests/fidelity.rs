@@ -357,6 +357,7 @@ fn lecture_references() {
         ("TesselationExample", "tesselation_example", 0.0),
         ("TesselationBWExample", "tesselation_bw_example", 0.0),
         ("TextureExample", "texture_example", 0.0),
+        ("EnvironmentMapExample", "environment_map_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

@@ -222,6 +222,14 @@ pub const LECTURES: &[Lecture] = &[
         false,
         texture::texture_example
     ),
+    lecture!(
+        "environment_map_example",
+        "EnvironmentMapExample",
+        "Environment mapping (reconstruction, not a lecture program)",
+        Textures,
+        false,
+        texture::environment_map_example
+    ),
     Lecture {
         window: (1000, 700),
         ..lecture!(

@@ -14,6 +14,32 @@ use j3d_utils::universe::SimpleUniverse;
 
 /// §3.8 "Use of texture".
 pub fn texture_example() -> Result<SimpleUniverse> {
+    let mat = Material::new();
+    mat.set_shininess(120.0)?;
+    textured_sphere(
+        TextureAttributes::REPLACE,
+        mat,
+        TexCoordGeneration::OBJECT_LINEAR,
+    )
+}
+
+/// §4.1 environment mapping, a **reconstruction** (EXAMPLES-SPEC.md proposes it; no Klawonn
+/// program exists): TextureExample's sphere, light and texture with
+/// TexCoordGeneration SPHERE_MAP, MODULATE and the default Material. SPHERE_MAP looks the
+/// texture up by the reflection of the view direction, so the picture seems painted on a
+/// mirror ball around the viewer rather than on the sphere: its centre (s = t = 0.5) lies
+/// where the sphere faces the eye, and the edge of the disc reflects what is behind.
+pub fn environment_map_example() -> Result<SimpleUniverse> {
+    textured_sphere(
+        TextureAttributes::MODULATE,
+        Material::new(),
+        TexCoordGeneration::SPHERE_MAP,
+    )
+}
+
+/// The sphere of radius 0.5 (100 divisions) with the lecture texture scaled to 64×128,
+/// lit by one white directional light (0.2, −0.1, −1), in the standard frame.
+fn textured_sphere(mode: i32, mat: Material, generation: i32) -> Result<SimpleUniverse> {
     let texture_load =
         TextureLoader::from_image(&image::DynamicImage::ImageRgb8(lecture_texture()), 0);
     // Power-of-two sizes, as the original's comment asks for.
@@ -28,15 +54,10 @@ pub fn texture_example() -> Result<SimpleUniverse> {
     let texture_app = Appearance::new();
     texture_app.set_texture(a_texture)?;
     let texture_attr = TextureAttributes::new();
-    texture_attr.set_texture_mode(TextureAttributes::REPLACE)?;
+    texture_attr.set_texture_mode(mode)?;
     texture_app.set_texture_attributes(texture_attr)?;
-    let mat = Material::new();
-    mat.set_shininess(120.0)?;
     texture_app.set_material(mat)?;
-    let tcg = TexCoordGeneration::with_mode(
-        TexCoordGeneration::OBJECT_LINEAR,
-        TexCoordGeneration::TEXTURE_COORDINATE_2,
-    )?;
+    let tcg = TexCoordGeneration::with_mode(generation, TexCoordGeneration::TEXTURE_COORDINATE_2)?;
     texture_app.set_tex_coord_generation(tcg)?;
     let the_scene = BranchGroup::new();
     let sphere = Sphere::with_divisions(0.5, Primitive::GENERATE_NORMALS, 100, Some(texture_app))?;

@@ -647,6 +647,83 @@ fn components_of_a_detached_branch_are_no_longer_live() {
     m.set_diffuse_color(Color3f::ZERO).unwrap();
 }
 
+#[test]
+fn removing_a_child_that_was_never_live_keeps_shared_components_live() {
+    // One Material used by a live shape and by a shape in a group that is not live.
+    let m = Material::new();
+    let shape = || {
+        let app = Appearance::new();
+        app.set_material(m.clone()).unwrap();
+        Shape3D::new(None, Some(app))
+    };
+    let root = BranchGroup::new();
+    root.add_child(&shape()).unwrap();
+    let _u = universe(&root);
+    let g = Group::new();
+    g.add_child(&shape()).unwrap();
+    g.remove_child(0).unwrap();
+    assert!(m.is_live());
+    assert!(matches!(
+        m.set_diffuse_color(Color3f::ZERO),
+        Err(J3dError::CapabilityNotSet(_))
+    ));
+}
+
+#[test]
+fn a_branch_graph_detached_and_added_again_is_listed_once() {
+    let u = SimpleUniverse::new().unwrap();
+    // The SimpleUniverse's own view branch is one graph already.
+    let views = u.get_locale().num_branch_graphs();
+    let bg = BranchGroup::new();
+    bg.set_capability(BranchGroup::ALLOW_DETACH).unwrap();
+    u.add_branch_graph(&bg).unwrap();
+    bg.detach().unwrap();
+    u.add_branch_graph(&bg).unwrap();
+    assert_eq!(u.get_locale().num_branch_graphs(), views + 1);
+    assert_eq!(u.get_locale().roots().len(), views + 1);
+}
+
+#[test]
+fn a_locale_removes_only_its_own_branch_graphs() {
+    let (a, b) = (
+        SimpleUniverse::new().unwrap(),
+        SimpleUniverse::new().unwrap(),
+    );
+    let bg = BranchGroup::new();
+    bg.set_capability(BranchGroup::ALLOW_DETACH).unwrap();
+    a.add_branch_graph(&bg).unwrap();
+    assert!(matches!(
+        b.get_locale().remove_branch_graph(&bg),
+        Err(J3dError::IllegalArgument(_))
+    ));
+    assert!(bg.is_live());
+    a.get_locale().remove_branch_graph(&bg).unwrap();
+    assert!(!bg.is_live());
+}
+
+#[test]
+fn insert_child_needs_children_write_and_add_child_children_extend() {
+    let extend_only = BranchGroup::new();
+    extend_only
+        .set_capability(BranchGroup::ALLOW_CHILDREN_EXTEND)
+        .unwrap();
+    let write_only = BranchGroup::new();
+    write_only
+        .set_capability(BranchGroup::ALLOW_CHILDREN_WRITE)
+        .unwrap();
+    let _u = (universe(&extend_only), universe(&write_only));
+    assert!(matches!(
+        extend_only.insert_child(&BranchGroup::new(), 0),
+        Err(J3dError::CapabilityNotSet(_))
+    ));
+    extend_only.add_child(&BranchGroup::new()).unwrap();
+    write_only.insert_child(&BranchGroup::new(), 0).unwrap();
+    assert!(matches!(
+        write_only.add_child(&BranchGroup::new()),
+        Err(J3dError::CapabilityNotSet(_))
+    ));
+}
+
 // ---------------------------------------------------------------------------------------------
 // Switch and SharedGroup
 

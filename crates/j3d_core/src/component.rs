@@ -90,12 +90,8 @@ impl<T> Component<T> {
         if live {
             self.0.live.fetch_add(n, Ordering::Relaxed);
         } else {
-            let _ = self
-                .0
-                .live
-                .fetch_update(Ordering::Relaxed, Ordering::Relaxed, |c| {
-                    Some(c.saturating_sub(n))
-                });
+            let before = self.0.live.fetch_sub(n, Ordering::Relaxed);
+            debug_assert!(before >= n, "{n} live users removed from {before}");
         }
     }
 

@@ -118,7 +118,13 @@ fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &st
                     "{method}: only a BranchGroup may be added to a live or compiled group"
                 )));
             }
-            check_cap_state(&g, group.0.class, caps::ALLOW_CHILDREN_EXTEND, method)?;
+            // addChild extends the list; insertChild rewrites it (JAVA3D-REFERENCE.md §1.2).
+            let cap = if index.is_some() {
+                caps::ALLOW_CHILDREN_WRITE
+            } else {
+                caps::ALLOW_CHILDREN_EXTEND
+            };
+            check_cap_state(&g, group.0.class, cap, method)?;
         }
         let live = g.live;
         let NodeKind::Group(data) = &mut g.kind else {
@@ -142,8 +148,9 @@ fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &st
 }
 
 fn remove_child_at(group: &Node, index: usize) -> Result<()> {
-    let child = {
+    let (child, was_live) = {
         let mut g = group.0.state.write();
+        let was_live = g.live;
         let live = g.live || g.compiled;
         if live {
             check_cap_state(&g, group.0.class, caps::ALLOW_CHILDREN_WRITE, "removeChild")?;
@@ -167,10 +174,13 @@ fn remove_child_at(group: &Node, index: usize) -> Result<()> {
             child.check_cap(caps::ALLOW_DETACH, "removeChild")?;
         }
         data.children.remove(index);
-        child
+        (child, was_live)
     };
     child.0.state.write().parent = None;
-    child.set_live_recursive(false);
+    // Only a child that was live has live users to take back from its components.
+    if was_live {
+        child.set_live_recursive(false);
+    }
     Ok(())
 }
 
@@ -285,7 +295,9 @@ impl BranchGroup {
                     data.children.remove(i);
                 }
                 self.0.0.state.write().parent = None;
-                self.0.set_live_recursive(false);
+                if parent.is_live() {
+                    self.0.set_live_recursive(false);
+                }
             }
         }
         Ok(())

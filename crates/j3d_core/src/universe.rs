@@ -57,7 +57,10 @@ impl Locale {
             s.locale = self.id;
         }
         bg.0.set_live_recursive(true);
-        self.branches.write().push(bg.clone());
+        let mut branches = self.branches.write();
+        // A graph detached earlier may still be listed (the list is pruned lazily).
+        branches.retain(|g| !g.0.ptr_eq(&bg.0));
+        branches.push(bg.clone());
         Ok(())
     }
 
@@ -66,6 +69,12 @@ impl Locale {
         if !bg.get_capability(BranchGroup::ALLOW_DETACH) {
             return Err(J3dError::CapabilityNotSet(
                 "Locale.removeBranchGraph: the BranchGroup lacks ALLOW_DETACH".into(),
+            ));
+        }
+        if bg.0.0.state.read().locale != self.id {
+            return Err(J3dError::IllegalArgument(
+                "Locale.removeBranchGraph: the BranchGroup is not a branch graph of this Locale"
+                    .into(),
             ));
         }
         bg.detach()

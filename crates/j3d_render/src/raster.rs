@@ -570,17 +570,15 @@ fn shade_triangle(
     if state.two_sided && tri.back_facing {
         // Two-sided lighting: a face seen from behind shows the colours lit with the flipped
         // normal (per-pixel lighting flips the interpolated normal itself).
-        let back = |vert: &mut Vertex, i: u32| {
-            if let Some(&(c, sp)) = buf.back_colors.get(i as usize) {
-                vert.color = c;
-                vert.specular = sp;
+        let per_pixel = state.shade == ShadeModel::Phong;
+        for vert in v.iter_mut().chain(std::iter::once(&mut provoking)) {
+            if per_pixel {
+                vert.normal = -vert.normal;
+            } else {
+                vert.color = vert.back_color;
+                vert.specular = vert.back_specular;
             }
-            vert.normal = -vert.normal;
-        };
-        for (vert, &i) in v.iter_mut().zip(&tri.v) {
-            back(vert, i);
         }
-        back(&mut provoking, tri.provoking);
     }
     let texturing = input.shapes[shape].appearance.texturing.as_ref();
     let minified = texturing.is_some_and(|t| minified(buf, &tri, t));

@@ -61,7 +61,7 @@ pub struct ResolvedAppearance {
     pub shade: ShadeModel,
     /// Face culling.
     pub cull: Cull,
-    /// Two-sided lighting (back faces lit with the flipped normal).
+    /// Two-sided lighting (lit shapes only: back faces lit with the flipped normal).
     pub two_sided: bool,
     /// Opaque, blended or screen door.
     pub transparency: Transparency,
@@ -412,7 +412,7 @@ fn resolve_appearance(
         alpha,
         shade: coloring.map_or(ShadeModel::Gouraud, |c| c.effective_shade_model()),
         cull,
-        two_sided: polygon.back_face_normal_flip && cull != Cull::Back,
+        two_sided: lit && polygon.back_face_normal_flip && cull != Cull::Back,
         transparency,
         blend_factors: transp.map_or(
             (

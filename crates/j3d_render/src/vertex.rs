@@ -26,6 +26,12 @@ pub struct Vertex {
     pub fog: f32,
     /// Texture coordinates (textured shapes only).
     pub uv: Vec2,
+    /// Two-sided Gouraud/flat lighting: the primary colour lit with the flipped normal,
+    /// shown when the triangle faces away. Kept in the vertex so that the clipper
+    /// interpolates it like the front colour.
+    pub back_color: Vec4,
+    /// Two-sided Gouraud/flat lighting: the specular colour lit with the flipped normal.
+    pub back_specular: Vec3,
 }
 
 impl Vertex {
@@ -39,6 +45,8 @@ impl Vertex {
             eye: self.eye.lerp(other.eye, t),
             fog: self.fog + (other.fog - self.fog) * t,
             uv: self.uv.lerp(other.uv, t),
+            back_color: self.back_color.lerp(other.back_color, t),
+            back_specular: self.back_specular.lerp(other.back_specular, t),
         }
     }
 }
@@ -93,9 +101,6 @@ pub struct ShapeBuffers {
     pub lines: Vec<[u32; 2]>,
     /// Points (PointArrays, and the vertices of polygons drawn as POLYGON_POINT).
     pub points: Vec<u32>,
-    /// With two-sided lighting: each vertex's colours lit with the flipped normal, for the
-    /// triangles that face away (primary, specular).
-    pub back_colors: Vec<(Vec4, Vec3)>,
     /// The clip planes each mesh vertex lies outside of (see `clip::outcode`).
     codes: Vec<u8>,
     clip: ClipScratch,
@@ -166,7 +171,6 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     out.tris.clear();
     out.lines.clear();
     out.points.clear();
-    out.back_colors.clear();
     let app = &shape.appearance;
     let mesh = &*shape.mesh;
     let wire = app.polygon_mode == j3d_core::PolygonAttributes::POLYGON_LINE;
@@ -223,8 +227,8 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
                 if app.two_sided {
                     let b = illuminate(&m, shape.ambient, &shape.lights, -n, eye, opts, |_, _| {})
                         .clamped();
-                    out.back_colors
-                        .push((b.primary.extend(alpha.clamp(0.0, 1.0)), b.specular));
+                    v.back_color = b.primary.extend(alpha.clamp(0.0, 1.0));
+                    v.back_specular = b.specular;
                 }
                 v.specular = c.specular;
             }

@@ -395,9 +395,10 @@ fn a_line_covers_the_pixel_centres_it_passes() {
     assert!(!white(63, 115) && !white(192, 115) && !white(100, 114) && !white(100, 116));
 }
 
-fn back_facing_triangle(flip: bool) -> [u8; 3] {
-    // The triangle of `scene`, wound clockwise as seen from the viewer, with its normal still
-    // pointing at the viewer; the light comes from behind it (travels along +Z).
+fn back_facing_triangle(flip: bool, half_width: f32) -> [u8; 3] {
+    // The triangle of `scene` (at half width 0.5), wound clockwise as seen from the viewer,
+    // with its normal still pointing at the viewer; the light comes from behind it (travels
+    // along +Z).
     let universe = SimpleUniverse::new().unwrap();
     universe
         .get_viewing_platform()
@@ -407,8 +408,8 @@ fn back_facing_triangle(flip: bool) -> [u8; 3] {
     tri.set_coordinates(
         0,
         &[
-            Point3f::new(0.5, -0.5, 0.0),
-            Point3f::new(-0.5, -0.5, 0.0),
+            Point3f::new(half_width, -half_width, 0.0),
+            Point3f::new(-half_width, -half_width, 0.0),
             Point3f::ZERO,
         ],
     )
@@ -450,8 +451,14 @@ fn two_sided_lighting_flips_the_normal_of_back_faces() {
     // Without the flip the back face is lit with its own normal (+Z) by a light from −Z
     // travelling along +Z: n·l = −1, dark. With backFaceNormalFlip and CULL_NONE it is lit
     // with −Z: n·l = 1, the full diffuse colour.
-    assert_eq!(back_facing_triangle(false), [0, 0, 0]);
-    assert_eq!(back_facing_triangle(true), expected([1.0, 0.5, 0.25]));
+    assert_eq!(back_facing_triangle(false, 0.5), [0, 0, 0]);
+    assert_eq!(back_facing_triangle(true, 0.5), expected([1.0, 0.5, 0.25]));
+    // So do the pieces the clipper cuts from a triangle far larger than the view.
+    assert_eq!(back_facing_triangle(false, 1000.0), [0, 0, 0]);
+    assert_eq!(
+        back_facing_triangle(true, 1000.0),
+        expected([1.0, 0.5, 0.25])
+    );
 }
 
 #[test]

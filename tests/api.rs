@@ -429,6 +429,17 @@ fn not_live_objects_need_no_capabilities() {
     let g = Group::new();
     g.add_child(&s).unwrap();
     g.remove_child(0).unwrap();
+    // Every write took effect, and the reads need no capability either.
+    assert_eq!(tg.get_transform().unwrap().get_translation(), DVec3::X);
+    assert!(!l.get_enable().unwrap());
+    assert_eq!(l.get_color().unwrap(), Color3f::splat(0.5));
+    let app = s.get_appearance().unwrap().unwrap();
+    assert_eq!(
+        app.get_material().unwrap().unwrap().values().diffuse,
+        Color3f::splat(0.3)
+    );
+    assert_eq!(sw.get_which_child(), Switch::CHILD_ALL);
+    assert_eq!(g.num_children().unwrap(), 0);
 }
 
 #[test]

@@ -230,7 +230,11 @@ fn huge_but_finite_transforms_render() {
         ))
         .unwrap();
         let (u, _root) = live_universe_with(&tg);
-        render(&u, 32, 32, &format!("scale {s}"));
+        // Scaled by 1e30 and more and moved as far, the triangle is far outside the view (or
+        // its vertices overflow f32 and it is dropped); scaled by 1e-300 it collapses to a
+        // point. Either way nothing is drawn, and nothing panics.
+        let f = render(&u, 32, 32, &format!("scale {s}"));
+        assert!(all_black(&f.image), "scale {s}");
     }
 }
 
@@ -374,7 +378,7 @@ fn negative_or_non_finite_attenuation_is_rejected() {
 
 /// Zero attenuation (1/0) is accepted, as in Java 3D; drawing with it must not panic.
 #[test]
-fn zero_attenuation_renders() {
+fn zero_attenuation_saturates_as_in_java3d() {
     let p = PointLight::with_position(Color3f::ONE, Point3f::new(0.0, 0.0, 1.0), Point3f::ZERO)
         .unwrap();
     p.set_influencing_bounds(everywhere()).unwrap();
@@ -386,7 +390,11 @@ fn zero_attenuation_renders() {
     ))
     .unwrap();
     let u = universe(&root);
-    render(&u, 32, 32, "zero attenuation");
+    let f = render(&u, 32, 32, "zero attenuation");
+    // 1/(0 + 0·d + 0·d²) = ∞: the light saturates the triangle (tests/fidelity.rs
+    // zero_attenuation checks the same against real Java 3D), and nothing turns NaN.
+    assert_eq!(rgb(&f.image, 16, 22), [255; 3]);
+    assert_eq!(rgb(&f.image, 2, 2), [0; 3]);
 }
 
 fn spot_values(s: &SpotLight) -> (f32, f32) {
@@ -873,7 +881,7 @@ fn shapes_without_geometry_render() {
 }
 
 #[test]
-fn a_view_without_a_view_platform_renders() {
+fn a_view_without_a_view_platform_looks_from_the_origin() {
     let u = VirtualUniverse::new();
     let locale = Locale::new(&u);
     let root = BranchGroup::new();
@@ -885,10 +893,14 @@ fn a_view_without_a_view_platform_renders() {
     .unwrap();
     locale.add_branch_graph(&root).unwrap();
     let view = View::new();
-    within(60, "view without platform", move || {
+    let f = within(60, "view without platform", move || {
         let mut r = Renderer::default();
-        r.render(&locale, &view, 16, 16, 0.0).unwrap();
+        r.render(&locale, &view, 16, 16, 0.0).unwrap().image.clone()
     });
+    // Without a platform the eye frame is the identity (snapshot::view_platform_transform):
+    // the white triangle 3 units down −Z covers the centre, the corners stay black.
+    assert_eq!(rgb(&f, 8, 8), [255; 3]);
+    assert_eq!(rgb(&f, 0, 0), [0; 3]);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -110,6 +110,12 @@ fn point_attenuation() {
     );
 }
 
+/// Attenuation (0, 0, 0): 1/0 in OpenGL saturates the light; Java 3D draws the sphere white.
+#[test]
+fn zero_attenuation() {
+    check("ZeroAttenuation", &point_light_scene(Point3f::ZERO));
+}
+
 #[test]
 fn spot_light_scene() {
     // A 64×64 grid of quads over [-1, 1]² at z = 0, each (x0,y0),(x1,y0),(x1,y1),(x0,y1).

@@ -188,9 +188,6 @@ pub fn illuminate(
                 let d = to.length();
                 let l = if d > 0.0 { to / d } else { Vec3::ZERO };
                 let mut att = 1.0 / (k.x + k.y * d + k.z * d * d);
-                if !att.is_finite() {
-                    att = 0.0;
-                }
                 if opts.clamp_attenuation {
                     att = att.min(1.0);
                 }
@@ -219,7 +216,13 @@ pub fn illuminate(
             diffuse: Vec3::ZERO,
             specular: Vec3::ZERO,
         };
-        if n_dot_l > 0.0 && scale > 0.0 {
+        if !attenuation.is_finite() {
+            // Attenuation (0, 0, 0), or a denominator that reaches 0: OpenGL multiplies by
+            // +∞ (and 0·∞), and real Java 3D on Mesa shows every point the light reaches as
+            // white (ZeroAttenuation reference). The saturated term reproduces that.
+            term.diffuse = Vec3::ONE;
+            c.primary += term.diffuse;
+        } else if n_dot_l > 0.0 && scale > 0.0 {
             term.diffuse = light.color * m.diffuse * (n_dot_l * scale);
             let (v, cos) = match opts.specular {
                 SpecularModel::HalfVector => {

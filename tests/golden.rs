@@ -63,3 +63,24 @@ fn lecture_goldens() {
         "frames differ from their golden images: {changed:#?}"
     );
 }
+
+/// The SIMD span loops (AVX2 where the CPU has it, SSE2) and the scalar loop compute the
+/// same operations in the same order, so every lecture frame comes out byte-identical
+/// whichever loop draws it.
+#[test]
+fn every_span_loop_draws_the_same_bytes() {
+    use j3d::render::{RenderOptions, Renderer, SpanLoop};
+    for &(id, t) in FRAMES {
+        let u = (j3d::lectures::find(id).unwrap().build)().unwrap();
+        let draw = |span_loop| {
+            let mut r = Renderer::new(RenderOptions {
+                span_loop,
+                ..RenderOptions::default()
+            });
+            j3d::render_universe(&mut r, &u, 200, 200, t).unwrap()
+        };
+        let auto = draw(SpanLoop::Auto);
+        assert!(auto == draw(SpanLoop::Sse2), "{id}: SSE2 differs");
+        assert!(auto == draw(SpanLoop::Scalar), "{id}: scalar differs");
+    }
+}

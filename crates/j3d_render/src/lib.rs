@@ -74,6 +74,21 @@ pub struct RenderOptions {
     /// units (Java 3D 1.5.2 and 1.6). A virtual unit is half the canvas width in metres at
     /// 90 dpi, so the older fog is much thinner (EXAMPLES-SPEC.md §1.7).
     pub fog_in_metres: bool,
+    /// Which span loop draws the common case. Every choice gives the same bytes (the tests
+    /// check it); `Scalar` and `Sse2` exist to show that and to compare their speed.
+    pub span_loop: SpanLoop,
+}
+
+/// The loop that draws depth-tested Gouraud and flat spans (see `span_simd`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum SpanLoop {
+    /// The widest the CPU has: AVX2 (8 pixels) or SSE2 (4 pixels).
+    #[default]
+    Auto,
+    /// SSE2 (4 pixels), even where AVX2 is available.
+    Sse2,
+    /// One pixel at a time.
+    Scalar,
 }
 
 /// Counts from the last frame.
@@ -218,6 +233,7 @@ impl Renderer {
             width,
             height,
             lighting,
+            span_loop: self.options.span_loop,
         };
         let bins = &self.bins;
         let background = snap.background_image.as_deref();

@@ -134,6 +134,8 @@ pub struct RasterInput<'a> {
     pub height: u32,
     /// Lighting switches (per-pixel lighting uses them).
     pub lighting: LightingOptions,
+    /// Which span loop draws the common case.
+    pub span_loop: crate::SpanLoop,
 }
 
 /// One tile's colour and depth (`TILE × TILE`, row-major) and where it sits.
@@ -660,7 +662,7 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     let mut rows = std::mem::take(tile.rows);
     rows.clear();
     collect_rows(input, s, tile, planes, &mut rows);
-    passed += draw_rows::<S, BLEND, PERSP>(state, s, sh, planes, &mut rows, tile);
+    passed += draw_rows::<S, BLEND, PERSP>(input.span_loop, state, s, sh, planes, &mut rows, tile);
     *tile.rows = rows;
     passed
 }
@@ -725,6 +727,7 @@ fn collect_rows(
 /// Draws the rows: the common case through the SIMD loop (which computes the same values),
 /// everything else pixel by pixel.
 fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
+    span_loop: crate::SpanLoop,
     state: &DrawState,
     s: &Setup,
     sh: &S,
@@ -744,12 +747,13 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
     // The common case: the SIMD loop (it computes the same values as the loop below).
     // The SIMD loop blends with the default factors only.
     let simd_blend = !state.blend || state.blend_factors == DEFAULT_BLEND;
-    if let (Some(color), true, 16, None, true) = (
+    if let (Some(color), true, 16, None, true, false) = (
         planes,
         state.depth_test,
         state.screen_door,
         state.fog,
         simd_blend,
+        span_loop == crate::SpanLoop::Scalar,
     ) {
         let params = if PERSP {
             TriangleParams::Perspective {
@@ -763,6 +767,7 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             TriangleParams::Affine { dz: dzk, dcolor }
         };
         passed += span_rows(
+            span_loop == crate::SpanLoop::Sse2,
             &params,
             BLEND,
             state.depth_write,

@@ -61,9 +61,11 @@ pub enum TriangleParams {
 /// Draws the rows of a triangle into the tile buffers and sets each row's `done`. A row's
 /// last group of pixels may reach past its end: those lanes are masked and their pixels
 /// written back unchanged; where the group would leave the buffers it is left to the caller.
-/// Returns the number of pixels that passed the depth test.
+/// Returns the number of pixels that passed the depth test. `sse2_only` keeps to SSE2 on
+/// a CPU with AVX2.
 #[cfg(target_arch = "x86_64")]
-pub fn span_rows(
+pub(crate) fn span_rows(
+    sse2_only: bool,
     p: &TriangleParams,
     blend: bool,
     depth_write: bool,
@@ -71,7 +73,7 @@ pub fn span_rows(
     depth: &mut [f32],
     color: &mut [u32],
 ) -> u64 {
-    if std::is_x86_feature_detected!("avx2") {
+    if !sse2_only && std::is_x86_feature_detected!("avx2") {
         // SAFETY: the CPU has AVX2, checked just above.
         unsafe { rows_avx2(p, blend, depth_write, rows, depth, color) }
     } else {
@@ -654,7 +656,8 @@ mod x86 {
 
 /// Without x86-64 SIMD every pixel goes through the scalar loop.
 #[cfg(not(target_arch = "x86_64"))]
-pub fn span_rows(
+pub(crate) fn span_rows(
+    _: bool,
     _: &TriangleParams,
     _: bool,
     _: bool,

@@ -1,5 +1,5 @@
-//! The `j3d` command: render lecture examples to PNG files, list them, and benchmark the
-//! renderer on the standard workloads.
+//! The `j3d` command: open the viewer (the default), render lecture examples to PNG files,
+//! list them, and benchmark the renderer on the standard workloads.
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -9,7 +9,7 @@ use std::process::ExitCode;
 #[command(
     name = "j3d",
     version,
-    about = "Java 3D for Rust: render the lecture examples, list them, benchmark the renderer"
+    about = "Java 3D for Rust: view the lecture examples, render them, list them, benchmark the renderer"
 )]
 struct Cli {
     #[command(subcommand)]
@@ -18,6 +18,14 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Open the viewer (the default): every lecture example live in a window.
+    View {
+        /// The example to show first (id or Java class name).
+        scene: Option<String>,
+        /// Save a screenshot of the window to this PNG once the picture shows, then close.
+        #[arg(long)]
+        screenshot: Option<PathBuf>,
+    },
     /// Render a lecture example to a PNG file.
     Render {
         /// The example's id (its Java class name in snake_case) or Java class name.
@@ -55,16 +63,15 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
-    let Some(command) = cli.command else {
-        // The egui viewer will open here; until then, say what the command line offers.
-        println!(
-            "j3d: the viewer is not built yet. Render an example instead, e.g.\n  cargo run --release -- render lighting_example -o lighting.png\n\nThe examples:"
-        );
-        return run(Cli {
-            command: Some(Command::List),
-        });
-    };
+    let command = cli.command.unwrap_or(Command::View {
+        scene: None,
+        screenshot: None,
+    });
     match command {
+        Command::View { scene, screenshot } => j3d_viewer::run(j3d_viewer::ViewerOptions {
+            lecture: scene,
+            screenshot,
+        }),
         Command::List => {
             for l in j3d::lectures::LECTURES {
                 println!(

@@ -1368,6 +1368,11 @@ fn assert_one_line_failure(args: &[&str], mentions: &str) {
 }
 
 #[test]
+fn cli_view_of_an_unknown_scene_fails_before_opening_a_window() {
+    assert_one_line_failure(&["view", "no_such_scene"], "no_such_scene");
+}
+
+#[test]
 fn cli_unknown_scene() {
     let out = std::env::temp_dir().join("j3d_bad_input_unknown.png");
     assert_one_line_failure(

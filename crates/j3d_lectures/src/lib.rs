@@ -41,6 +41,8 @@ pub enum Topic {
     Animation,
     /// Geometry arrays and normals.
     Geometry,
+    /// Our own additions and reconstructions, not programs of the lecture.
+    Additions,
 }
 
 /// One ported example program.
@@ -226,9 +228,17 @@ pub const LECTURES: &[Lecture] = &[
         "environment_map_example",
         "EnvironmentMapExample",
         "Environment mapping (reconstruction, not a lecture program)",
-        Textures,
+        Additions,
         false,
         texture::environment_map_example
+    ),
+    lecture!(
+        "bump_map_example",
+        "BumpMapExample",
+        "Bump mapping by the lecture's formula (our addition)",
+        Additions,
+        false,
+        texture::bump_map_example
     ),
     Lecture {
         window: (1000, 700),

@@ -37,6 +37,52 @@ pub fn environment_map_example() -> Result<SimpleUniverse> {
     )
 }
 
+/// Bump mapping, **our addition** (Java 3D has none, and the lecture shows the method but no
+/// program): a shiny red sphere whose normals a height map of 16 × 8 round bumps tilts by
+/// the lecture's n' = (n + d)/|n + d|. The geometry stays a smooth sphere (look at its
+/// outline); only the shading shows the bumps.
+pub fn bump_map_example() -> Result<SimpleUniverse> {
+    let app = Appearance::new();
+    app.set_material(Material::with_colors(
+        Color3f::new(0.2, 0.0, 0.0),
+        Color3f::ZERO,
+        Color3f::new(0.8, 0.1, 0.1),
+        Color3f::ONE,
+        64.0,
+    )?)?;
+    app.set_bump_map(BumpMap::height_map(&bump_heights()?, 0.02)?)?;
+    let sphere = Sphere::with_divisions(
+        0.5,
+        Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
+        100,
+        Some(app),
+    )?;
+    let the_scene = BranchGroup::new();
+    the_scene.add_child(&tg(&Transform3D::new(), &[&sphere])?)?;
+    let bg_light = BranchGroup::new();
+    bg_light.add_child(&directional(WHITE, 0.2, -0.1, -1.0, bounds_max())?)?;
+    standard_universe(&the_scene, &bg_light)
+}
+
+/// The height map of [`bump_map_example`]: B(s, t) = ½ + ½·sin(2π·16s)·sin(2π·8t) in the
+/// red channel, 256 × 128 texels (16 bumps around the sphere, 8 from pole to pole).
+fn bump_heights() -> Result<ImageComponent2D> {
+    let (w, h) = (256u32, 128u32);
+    let tau = std::f32::consts::TAU;
+    let pixels = (0..h)
+        .rev()
+        .flat_map(|row| {
+            (0..w).map(move |col| {
+                let (s, t) = ((col as f32 + 0.5) / w as f32, (row as f32 + 0.5) / h as f32);
+                let b = 0.5 + 0.5 * (tau * 16.0 * s).sin() * (tau * 8.0 * t).sin();
+                let v = (b * 255.0).round() as u8;
+                [v, v, v, 255]
+            })
+        })
+        .collect();
+    ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, w, h, pixels)
+}
+
 /// The sphere of radius 0.5 (100 divisions) with the lecture texture scaled to 64×128,
 /// lit by one white directional light (0.2, −0.1, −1), in the standard frame.
 fn textured_sphere(mode: i32, mat: Material, generation: i32) -> Result<SimpleUniverse> {

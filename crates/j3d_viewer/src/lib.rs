@@ -1,0 +1,36 @@
+//! # j3d_viewer: the lecture examples live in an egui window
+//!
+//! A side panel lists every example by topic; the picture is the CPU renderer's, drawn on a
+//! background thread ([`worker`]) at the size of the window, so the interface never waits
+//! for it. The toolbar plays, pauses, steps and scrubs the animation (time is an input of
+//! the renderer, so any moment can be shown exactly), switches the shading model and the
+//! specular model, shows the frame time, and saves the picture as PNG.
+
+pub mod app;
+pub mod worker;
+
+pub use app::{ViewerApp, ViewerOptions};
+
+/// Opens the viewer window and runs it until it is closed.
+pub fn run(options: ViewerOptions) -> Result<(), String> {
+    // A wrong name is reported before any window opens.
+    if let Some(name) = &options.lecture {
+        app::find_lecture(name)?;
+    }
+    let native = eframe::NativeOptions {
+        viewport: eframe::egui::ViewportBuilder::default()
+            .with_title("j3d: Java 3D lecture examples")
+            .with_inner_size([1100.0, 760.0]),
+        renderer: eframe::Renderer::Glow,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "j3d",
+        native,
+        Box::new(move |cc| {
+            let app = ViewerApp::new(&cc.egui_ctx, options)?;
+            Ok(Box::new(app))
+        }),
+    )
+    .map_err(|e| format!("the viewer window could not open: {e}"))
+}

@@ -1,0 +1,142 @@
+//! Rendering off the interface thread. The viewer sends the worker a [`Job`] (which example,
+//! at what size and time, with which renderer switches) and keeps drawing its interface; the
+//! worker builds the example's universe once, renders, and sends the picture back. While
+//! it is busy, newer jobs replace older waiting ones, so the picture follows the slider
+//! instead of lagging behind it.
+
+use j3d_lectures::Lecture;
+use j3d_render::{RenderOptions, Renderer};
+use j3d_utils::universe::SimpleUniverse;
+use std::sync::mpsc::{Receiver, Sender, channel};
+use std::time::Instant;
+
+/// One picture to render.
+#[derive(Clone, Copy, Debug)]
+pub struct Job {
+    /// The example.
+    pub lecture: &'static Lecture,
+    /// Canvas width in pixels.
+    pub width: u32,
+    /// Canvas height in pixels.
+    pub height: u32,
+    /// Animation time in milliseconds.
+    pub time_ms: f64,
+    /// Renderer switches (shading override, specular model, …).
+    pub options: RenderOptions,
+}
+
+impl PartialEq for Job {
+    fn eq(&self, other: &Job) -> bool {
+        self.lecture.id == other.lecture.id
+            && (self.width, self.height) == (other.width, other.height)
+            && self.time_ms == other.time_ms
+            && self.options == other.options
+    }
+}
+
+/// A finished picture.
+pub struct Rendered {
+    /// The job it answers.
+    pub job: Job,
+    /// The picture, RGBA, top row first.
+    pub image: image::RgbaImage,
+    /// How long the renderer took, in milliseconds.
+    pub render_ms: f64,
+}
+
+/// The background renderer.
+pub struct RenderWorker {
+    jobs: Sender<Job>,
+    frames: Receiver<Result<Rendered, String>>,
+    busy: bool,
+    waiting: Option<Job>,
+}
+
+impl RenderWorker {
+    /// Starts the worker thread; `wake` is called after every picture (the viewer passes
+    /// `request_repaint`, so a finished picture shows at once).
+    pub fn spawn(wake: impl Fn() + Send + 'static) -> RenderWorker {
+        let (jobs, job_rx) = channel::<Job>();
+        let (frame_tx, frames) = channel();
+        std::thread::Builder::new()
+            .name("j3d-render".into())
+            .spawn(move || {
+                let mut scene: Option<(&'static str, SimpleUniverse)> = None;
+                let mut renderer = Renderer::default();
+                while let Ok(job) = job_rx.recv() {
+                    let result = render(&mut scene, &mut renderer, job);
+                    if frame_tx.send(result).is_err() {
+                        break;
+                    }
+                    wake();
+                }
+            })
+            .expect("the render thread starts");
+        RenderWorker {
+            jobs,
+            frames,
+            busy: false,
+            waiting: None,
+        }
+    }
+
+    /// Asks for a picture. If the worker is busy the job waits, replacing any job that was
+    /// already waiting.
+    pub fn submit(&mut self, job: Job) {
+        if self.busy {
+            self.waiting = Some(job);
+        } else {
+            self.busy = self.jobs.send(job).is_ok();
+        }
+    }
+
+    /// Whether a job is being rendered or waiting.
+    pub fn is_busy(&self) -> bool {
+        self.busy || self.waiting.is_some()
+    }
+
+    /// The newest finished picture, if one arrived, and starts the waiting job.
+    pub fn poll(&mut self) -> Option<Result<Rendered, String>> {
+        let mut newest = None;
+        while let Ok(frame) = self.frames.try_recv() {
+            self.busy = false;
+            newest = Some(frame);
+        }
+        if !self.busy
+            && let Some(job) = self.waiting.take()
+        {
+            self.submit(job);
+        }
+        newest
+    }
+}
+
+/// Renders `job`, building the example's universe when it changes.
+fn render(
+    scene: &mut Option<(&'static str, SimpleUniverse)>,
+    renderer: &mut Renderer,
+    job: Job,
+) -> Result<Rendered, String> {
+    if scene.as_ref().is_none_or(|(id, _)| *id != job.lecture.id) {
+        let universe = (job.lecture.build)()
+            .map_err(|e| format!("building {}: {e}", job.lecture.java_name))?;
+        *scene = Some((job.lecture.id, universe));
+    }
+    let (_, universe) = scene.as_ref().expect("built above");
+    renderer.options = job.options;
+    let start = Instant::now();
+    let frame = renderer
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            job.width,
+            job.height,
+            job.time_ms,
+        )
+        .map_err(|e| e.to_string())?;
+    Ok(Rendered {
+        job,
+        image: frame.image.clone(),
+        render_ms: start.elapsed().as_secs_f64() * 1e3,
+    })
+}

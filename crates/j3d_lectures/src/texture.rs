@@ -64,17 +64,18 @@ pub fn bump_map_example() -> Result<SimpleUniverse> {
     standard_universe(&the_scene, &bg_light)
 }
 
-/// The height map of [`bump_map_example`]: B(s, t) = ½ + ½·sin(2π·16s)·sin(2π·8t) in the
-/// red channel, 256 × 128 texels (16 bumps around the sphere, 8 from pole to pole).
+/// The height map of [`bump_map_example`]: B(s, t) = |sin(16πs)·sin(8πt)| in the red
+/// channel, 256 × 128 texels: 16 cushions around the sphere, 8 from pole to pole, with
+/// grooves between them.
 fn bump_heights() -> Result<ImageComponent2D> {
     let (w, h) = (256u32, 128u32);
-    let tau = std::f32::consts::TAU;
+    let pi = std::f32::consts::PI;
     let pixels = (0..h)
         .rev()
         .flat_map(|row| {
             (0..w).map(move |col| {
                 let (s, t) = ((col as f32 + 0.5) / w as f32, (row as f32 + 0.5) / h as f32);
-                let b = 0.5 + 0.5 * (tau * 16.0 * s).sin() * (tau * 8.0 * t).sin();
+                let b = ((pi * 16.0 * s).sin() * (pi * 8.0 * t).sin()).abs();
                 let v = (b * 255.0).round() as u8;
                 [v, v, v, 255]
             })

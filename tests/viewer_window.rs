@@ -31,7 +31,7 @@ fn the_viewer_window_shows_the_example() {
         out.status,
         String::from_utf8_lossy(&out.stderr)
     );
-    // "screenshot PATH: canvas at X Y size W H time T"
+    // "screenshot PATH: canvas at X Y size W H time T (rendered in R ms)"
     let line = stdout
         .lines()
         .find(|l| l.starts_with("screenshot "))
@@ -40,6 +40,9 @@ fn the_viewer_window_shows_the_example() {
         .split(": canvas at ")
         .nth(1)
         .unwrap_or_else(|| panic!("no canvas in {line:?}"))
+        .split(" (")
+        .next()
+        .unwrap_or_default()
         .split_whitespace()
         .filter_map(|w| w.parse().ok())
         .collect();

@@ -58,7 +58,8 @@ impl Shading {
 pub struct ViewerOptions {
     /// The example to show first (id or Java name); the first example when `None`.
     pub lecture: Option<String>,
-    /// Save a screenshot of the window here once the first picture shows, then close.
+    /// Save a screenshot of the window here once the first picture shows (at t = 0, paused),
+    /// then close.
     pub screenshot: Option<PathBuf>,
 }
 
@@ -109,7 +110,8 @@ impl ViewerApp {
         Ok(ViewerApp {
             lecture,
             time_ms: 0.0,
-            playing: lecture.animated,
+            // A screenshot shows the example at t = 0, paused, so that it is reproducible.
+            playing: lecture.animated && options.screenshot.is_none(),
             last_tick: None,
             shading: Shading::AsInScene,
             specular: SpecularModel::HalfVector,
@@ -370,13 +372,14 @@ impl ViewerApp {
         if let Some(result) = self.screenshot_done.lock().expect("not poisoned").take() {
             match (result, self.canvas_rect, self.shown) {
                 (Ok(()), Some(r), Some(s)) => println!(
-                    "screenshot {}: canvas at {} {} size {} {} time {}",
+                    "screenshot {}: canvas at {} {} size {} {} time {} (rendered in {:.1} ms)",
                     path.display(),
                     r.min.x.round(),
                     r.min.y.round(),
                     s.job.width,
                     s.job.height,
-                    s.job.time_ms
+                    s.job.time_ms,
+                    s.render_ms
                 ),
                 (Ok(()), _, _) => println!("screenshot {}", path.display()),
                 (Err(e), _, _) => eprintln!("j3d view: {e}"),

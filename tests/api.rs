@@ -1334,3 +1334,59 @@ fn six_argument_alpha_is_increasing_only() {
     assert!((a.value_at(1650.0 + 250.0) - 0.25).abs() < 1e-6);
     assert_eq!(a.value_at(10_000.0), 1.0);
 }
+
+#[test]
+fn each_index_array_of_a_live_geometry_needs_its_own_write_bit() {
+    let g = IndexedTriangleArray::new(
+        3,
+        GeometryArray::COORDINATES | GeometryArray::NORMALS | GeometryArray::COLOR_3,
+        3,
+    )
+    .unwrap();
+    // Only the coordinate-index bit is granted.
+    g.set_capability(GeometryArray::ALLOW_COORDINATE_INDEX_WRITE)
+        .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::with_geometry(g.clone())).unwrap();
+    let _u = universe(&root);
+    g.set_coordinate_indices(0, &[0, 1, 2]).unwrap();
+    for r in [
+        g.set_normal_indices(0, &[0, 1, 2]),
+        g.set_color_indices(0, &[0, 1, 2]),
+        g.set_texture_coordinate_indices(0, &[0, 1, 2]),
+    ] {
+        assert!(matches!(r, Err(J3dError::CapabilityNotSet(_))), "{r:?}");
+    }
+}
+
+#[test]
+fn remove_all_children_checks_every_child_before_removing_any() {
+    let detachable = || {
+        let bg = BranchGroup::new();
+        bg.set_capability(BranchGroup::ALLOW_DETACH).unwrap();
+        bg
+    };
+    let root = BranchGroup::new();
+    root.set_capability(BranchGroup::ALLOW_CHILDREN_WRITE)
+        .unwrap();
+    root.set_capability(BranchGroup::ALLOW_CHILDREN_READ)
+        .unwrap();
+    root.add_child(&detachable()).unwrap();
+    root.add_child(&Shape3D::default()).unwrap();
+    let _u = universe(&root);
+    assert!(matches!(
+        root.remove_all_children(),
+        Err(J3dError::RestrictedAccess(_))
+    ));
+    assert_eq!(root.num_children().unwrap(), 2);
+    // With only BranchGroups that may detach, all go, and the write bit is all it takes.
+    let root = BranchGroup::new();
+    root.set_capability(BranchGroup::ALLOW_CHILDREN_WRITE)
+        .unwrap();
+    let (a, b) = (detachable(), detachable());
+    root.add_child(&a).unwrap();
+    root.add_child(&b).unwrap();
+    let _u = universe(&root);
+    root.remove_all_children().unwrap();
+    assert!(!a.is_live() && !b.is_live());
+}

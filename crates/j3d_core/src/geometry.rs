@@ -392,6 +392,12 @@ impl GeometryArray {
     pub const ALLOW_TEXCOORD_WRITE: u32 = 7;
     /// `ALLOW_COORDINATE_INDEX_WRITE`.
     pub const ALLOW_COORDINATE_INDEX_WRITE: u32 = 10;
+    /// `ALLOW_COLOR_INDEX_WRITE`.
+    pub const ALLOW_COLOR_INDEX_WRITE: u32 = 12;
+    /// `ALLOW_NORMAL_INDEX_WRITE`.
+    pub const ALLOW_NORMAL_INDEX_WRITE: u32 = 14;
+    /// `ALLOW_TEXCOORD_INDEX_WRITE`.
+    pub const ALLOW_TEXCOORD_INDEX_WRITE: u32 = 16;
 
     fn create(kind: GeometryKind, vertex_count: usize, format: i32) -> Result<Self> {
         if format & Self::COORDINATES == 0 {
@@ -541,6 +547,7 @@ impl GeometryArray {
 
     fn set_indices(
         &self,
+        capability: u32,
         method: &str,
         start: usize,
         indices: &[i32],
@@ -553,40 +560,51 @@ impl GeometryArray {
             )));
         }
         let u: Vec<u32> = indices.iter().map(|&i| i as u32).collect();
-        self.set_range(
-            Self::ALLOW_COORDINATE_INDEX_WRITE,
-            method,
-            start,
-            &u,
-            |_| true,
-            field,
-        )
+        self.set_range(capability, method, start, &u, |_| true, field)
     }
 
     /// `setCoordinateIndices(int index, int[] coordinateIndices)` (indexed arrays).
     pub fn set_coordinate_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setCoordinateIndices", start, indices, |d| {
-            &mut d.coord_indices
-        })
+        self.set_indices(
+            Self::ALLOW_COORDINATE_INDEX_WRITE,
+            "setCoordinateIndices",
+            start,
+            indices,
+            |d| &mut d.coord_indices,
+        )
     }
 
     /// `setNormalIndices(int index, int[] normalIndices)` (indexed arrays).
     pub fn set_normal_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setNormalIndices", start, indices, |d| {
-            &mut d.normal_indices
-        })
+        self.set_indices(
+            Self::ALLOW_NORMAL_INDEX_WRITE,
+            "setNormalIndices",
+            start,
+            indices,
+            |d| &mut d.normal_indices,
+        )
     }
 
     /// `setColorIndices(int index, int[] colorIndices)` (indexed arrays).
     pub fn set_color_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setColorIndices", start, indices, |d| &mut d.color_indices)
+        self.set_indices(
+            Self::ALLOW_COLOR_INDEX_WRITE,
+            "setColorIndices",
+            start,
+            indices,
+            |d| &mut d.color_indices,
+        )
     }
 
     /// `setTextureCoordinateIndices(0, int index, int[] indices)` (indexed arrays).
     pub fn set_texture_coordinate_indices(&self, start: usize, indices: &[i32]) -> Result<()> {
-        self.set_indices("setTextureCoordinateIndices", start, indices, |d| {
-            &mut d.texcoord_indices
-        })
+        self.set_indices(
+            Self::ALLOW_TEXCOORD_INDEX_WRITE,
+            "setTextureCoordinateIndices",
+            start,
+            indices,
+            |d| &mut d.texcoord_indices,
+        )
     }
 
     /// The local bounding box of the coordinates.

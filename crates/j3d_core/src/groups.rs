@@ -42,10 +42,25 @@ pub trait GroupNode: AsRef<Node> {
         }
     }
 
-    /// `removeAllChildren()`.
+    /// `removeAllChildren()`: on a live or compiled group every child is checked first (a
+    /// BranchGroup with ALLOW_DETACH), so a refusal leaves all children in place.
     fn remove_all_children(&self) -> Result<()> {
-        while self.num_children()? > 0 {
-            self.remove_child(self.num_children()? - 1)?;
+        let n = self.as_ref();
+        let children = n.children_unchecked();
+        if n.is_live() || n.is_compiled() {
+            n.check_cap(caps::ALLOW_CHILDREN_WRITE, "removeAllChildren")?;
+            for child in &children {
+                if !child.is_branch_group() {
+                    return Err(J3dError::RestrictedAccess(
+                        "removeAllChildren: only BranchGroups may be removed from a live or compiled group"
+                            .into(),
+                    ));
+                }
+                child.check_cap(caps::ALLOW_DETACH, "removeAllChildren")?;
+            }
+        }
+        for index in (0..children.len()).rev() {
+            remove_child_at(n, index)?;
         }
         Ok(())
     }
@@ -87,22 +102,29 @@ pub trait GroupNode: AsRef<Node> {
 }
 
 fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &str) -> Result<()> {
-    {
+    // Read the child's state, then let go of it: formatting `child` below locks it again.
+    let (has_parent, shared) = {
         let c = child.0.state.read();
-        if c.parent.is_some() || c.locale != 0 {
-            return Err(J3dError::MultipleParent(format!(
-                "{method}: child {child:?} already has a parent"
-            )));
-        }
-        if let NodeKind::Group(GroupData {
-            role: GroupRole::Shared,
-            ..
-        }) = c.kind
-        {
-            return Err(J3dError::IllegalArgument(format!(
-                "{method}: a SharedGroup cannot be a child; reach it through a Link"
-            )));
-        }
+        (
+            c.parent.is_some() || c.locale != 0,
+            matches!(
+                c.kind,
+                NodeKind::Group(GroupData {
+                    role: GroupRole::Shared,
+                    ..
+                })
+            ),
+        )
+    };
+    if has_parent {
+        return Err(J3dError::MultipleParent(format!(
+            "{method}: child {child:?} already has a parent"
+        )));
+    }
+    if shared {
+        return Err(J3dError::IllegalArgument(format!(
+            "{method}: a SharedGroup cannot be a child; reach it through a Link"
+        )));
     }
     if group.is_descendant_of(child) {
         return Err(J3dError::SceneGraphCycle(format!(
@@ -288,9 +310,8 @@ impl BranchGroup {
                 g.children.iter().position(|c| c.ptr_eq(&self.0))
             });
             if let Some(i) = idx {
-                if parent.is_live() {
-                    parent.check_cap(caps::ALLOW_CHILDREN_WRITE, "detach")?;
-                }
+                // Checked on a live or compiled parent (check_cap knows which).
+                parent.check_cap(caps::ALLOW_CHILDREN_WRITE, "detach")?;
                 if let NodeKind::Group(data) = &mut parent.0.state.write().kind {
                     data.children.remove(i);
                 }

@@ -515,16 +515,30 @@ fn shape_snapshot(
     }
 }
 
-/// The fog that reaches a shape (the first whose region meets its bounds), in eye units.
+/// The fog that reaches a shape, in eye units: of the fogs whose regions meet its bounds,
+/// the one whose region is closest (centre to centre; the first of equals, in graph order).
 fn shape_fog(
     bounds: &BoundingBox,
     fogs: &[(j3d_core::FogValues, Transform3D, Option<Bounds>)],
     cam: &Camera,
 ) -> Option<EyeFog> {
     let shape = Bounds::from(*bounds);
+    let centre = bounds.center();
+    let distance = |r: &Bounds| {
+        let d = (r.bounding_box().center() - centre).length();
+        if d.is_finite() { d } else { 0.0 }
+    };
     let (values, m, _) = fogs
         .iter()
-        .find(|(_, _, r)| r.as_ref().is_some_and(|r| r.intersect(&shape)))?;
+        .filter_map(|f| {
+            let r = f.2.as_ref().filter(|r| r.intersect(&shape))?;
+            Some((distance(r), f))
+        })
+        .fold(None, |best: Option<(f64, _)>, (d, f)| match best {
+            Some((bd, _)) if bd <= d => best,
+            _ => Some((d, f)),
+        })?
+        .1;
     // Depths count in the fog node's own units: divide by its scale to the eye.
     let scale = Transform3D::from_matrix(cam.view.matrix() * m.matrix()).get_scale() as f32;
     Some(EyeFog {

@@ -634,3 +634,40 @@ fn a_height_map_tilts_the_normal_by_the_lectures_formula() {
         [0, 0, 0]
     );
 }
+
+#[test]
+fn of_two_overlapping_fogs_the_closest_applies() {
+    // Dense fogs (f = e^(−100·2.4) ≈ 0) show their own colour. Both regions hold the quad at
+    // the origin; the first one listed is centred 30 units away, the second on the quad.
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
+    q.set_coordinates(
+        0,
+        &[
+            Point3f::new(-0.2, -0.2, 0.0),
+            Point3f::new(0.2, -0.2, 0.0),
+            Point3f::new(0.2, 0.2, 0.0),
+            Point3f::new(-0.2, 0.2, 0.0),
+        ],
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(q), None)).unwrap();
+    let far = ExponentialFog::with_density(Color3f::new(0.0, 1.0, 0.0), 100.0).unwrap();
+    far.set_influencing_bounds(Bounds::from(BoundingSphere::new(
+        Point3d::new(30.0, 0.0, 0.0),
+        100.0,
+    )))
+    .unwrap();
+    let near = ExponentialFog::with_density(Color3f::new(1.0, 0.0, 0.0), 100.0).unwrap();
+    near.set_influencing_bounds(Bounds::from(BoundingSphere::new(Point3d::ZERO, 1.0)))
+        .unwrap();
+    root.add_child(&far).unwrap();
+    root.add_child(&near).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    assert_eq!(centre_pixel(&universe, Default::default()), [255, 0, 0]);
+}

@@ -72,13 +72,17 @@ impl TextureImage {
         }
     }
 
-    /// The texel at integer coordinates, after the boundary mode (`None`: the boundary colour).
-    fn texel(&self, i: i64, j: i64) -> Vec4 {
+    /// The texel at integer coordinates, after the boundary mode. Outside the image,
+    /// CLAMP_TO_BOUNDARY, and CLAMP under linear filtering (OpenGL's GL_CLAMP, whose filter
+    /// reaches half a texel into the border), give the boundary colour.
+    fn texel(&self, i: i64, j: i64, linear: bool) -> Vec4 {
         let fix = |k: i64, n: u32, mode: i32| -> Option<u32> {
             let n = n as i64;
+            let border =
+                mode == Texture2D::CLAMP_TO_BOUNDARY || (mode == Texture2D::CLAMP && linear);
             if mode == Texture2D::WRAP {
                 Some(k.rem_euclid(n) as u32)
-            } else if mode == Texture2D::CLAMP_TO_BOUNDARY && !(0..n).contains(&k) {
+            } else if border && !(0..n).contains(&k) {
                 None
             } else {
                 Some(k.clamp(0, n - 1) as u32)
@@ -110,14 +114,15 @@ impl TextureImage {
             self.linear_mag
         };
         if !linear {
-            return self.texel((s * w).floor() as i64, (t * h).floor() as i64);
+            return self.texel((s * w).floor() as i64, (t * h).floor() as i64, false);
         }
         let (u, v) = (s * w - 0.5, t * h - 0.5);
         let (i0, j0) = (u.floor(), v.floor());
         let (a, b) = (u - i0, v - j0);
         let (i0, j0) = (i0 as i64, j0 as i64);
-        let row0 = self.texel(i0, j0) * (1.0 - a) + self.texel(i0 + 1, j0) * a;
-        let row1 = self.texel(i0, j0 + 1) * (1.0 - a) + self.texel(i0 + 1, j0 + 1) * a;
+        let texel = |i, j| self.texel(i, j, true);
+        let row0 = texel(i0, j0) * (1.0 - a) + texel(i0 + 1, j0) * a;
+        let row1 = texel(i0, j0 + 1) * (1.0 - a) + texel(i0 + 1, j0 + 1) * a;
         row0 * (1.0 - b) + row1 * b
     }
 }
@@ -206,6 +211,27 @@ mod tests {
         assert_eq!(
             boundary.sample(Vec2::new(1.5, 0.5), false),
             Vec4::new(0.5, 0.5, 0.5, 1.0)
+        );
+    }
+
+    #[test]
+    fn linear_clamp_blends_the_boundary_colour_at_the_edge_and_clamp_to_edge_does_not() {
+        // At s = t = 0 the filter is centred on the image's corner: three of its four taps
+        // lie outside. GL_CLAMP takes the boundary colour there, CLAMP_TO_EDGE the corner
+        // texel (red).
+        let grey = Vec4::new(0.5, 0.5, 0.5, 1.0);
+        let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
+        let clamp = image(Texture2D::CLAMP, true).sample(Vec2::ZERO, false);
+        assert!(
+            (clamp - (grey * 0.75 + red * 0.25)).abs().max_element() < 1e-6,
+            "{clamp}"
+        );
+        let edge = image(Texture2D::CLAMP_TO_EDGE, true).sample(Vec2::ZERO, false);
+        assert_eq!(edge, red);
+        // Nearest filtering never reaches the border: CLAMP gives the edge texel.
+        assert_eq!(
+            image(Texture2D::CLAMP, false).sample(Vec2::new(-1.0, 0.2), false),
+            red
         );
     }
 

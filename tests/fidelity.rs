@@ -288,8 +288,28 @@ fn screen_door() {
 
 #[test]
 fn textured() {
-    // A 64×64 checker of 8×8-texel cells, white where (cx + cy) is even and blue otherwise,
-    // with a red marker in the top-left cell of the picture; REPLACE, unlit, nearest, WRAP.
+    check("Textured", &textured_box(|_| {}));
+}
+
+/// Textured with CLAMP, bilinear filters and a yellow boundary colour: GL_CLAMP blends the
+/// boundary into the edge texels of every face.
+#[test]
+fn textured_clamp_linear() {
+    let root = textured_box(|t| {
+        t.set_boundary_mode_s(Texture2D::CLAMP).unwrap();
+        t.set_boundary_mode_t(Texture2D::CLAMP).unwrap();
+        t.set_min_filter(Texture2D::BASE_LEVEL_LINEAR).unwrap();
+        t.set_mag_filter(Texture2D::BASE_LEVEL_LINEAR).unwrap();
+        t.set_boundary_color(Color4f::new(1.0, 1.0, 0.0, 1.0))
+            .unwrap();
+    });
+    check("TexturedClampLinear", &root);
+}
+
+/// A 64×64 checker of 8×8-texel cells, white where (cx + cy) is even and blue otherwise,
+/// with a red marker in the top-left cell of the picture, on a rotated box; REPLACE, unlit,
+/// and by default nearest and WRAP (`configure` changes the texture).
+fn textured_box(configure: impl Fn(&Texture2D)) -> BranchGroup {
     let pixels: Vec<[u8; 4]> = (0..64 * 64)
         .map(|k| {
             let (cx, cy) = ((k % 64) / 8, (k / 64) / 8);
@@ -303,6 +323,7 @@ fn textured() {
     let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap();
     let texture = Texture2D::new(Texture2D::BASE_LEVEL, Texture2D::RGB, 64, 64).unwrap();
     texture.set_image(0, &image).unwrap();
+    configure(&texture);
     let ap = Appearance::new();
     ap.set_texture(texture).unwrap();
     let ta = TextureAttributes::new();
@@ -327,7 +348,7 @@ fn textured() {
     .unwrap();
     let root = BranchGroup::new();
     root.add_child(&tg).unwrap();
-    check("Textured", &root);
+    root
 }
 
 /// Every lecture reference of shared/java3d-oracle/out/lectures/ this issue covers, rendered

@@ -1390,3 +1390,70 @@ fn remove_all_children_checks_every_child_before_removing_any() {
     root.remove_all_children().unwrap();
     assert!(!a.is_live() && !b.is_live());
 }
+
+#[test]
+fn set_child_move_to_and_replace_branch_graph() {
+    let detachable = || {
+        let bg = BranchGroup::new();
+        bg.set_capability(BranchGroup::ALLOW_DETACH).unwrap();
+        bg
+    };
+    // setChild on a live group: the new BranchGroup takes the old one's index.
+    let root = BranchGroup::new();
+    for bit in [
+        BranchGroup::ALLOW_CHILDREN_WRITE,
+        BranchGroup::ALLOW_CHILDREN_READ,
+        BranchGroup::ALLOW_CHILDREN_EXTEND,
+    ] {
+        root.set_capability(bit).unwrap();
+    }
+    let (a, b, c) = (detachable(), detachable(), detachable());
+    root.add_child(&a).unwrap();
+    root.add_child(&b).unwrap();
+    let u = universe(&root);
+    root.set_child(&c, 0).unwrap();
+    assert!(!a.is_live() && c.is_live());
+    assert!(root.get_child(0).unwrap().ptr_eq(c.as_ref()));
+    // A plain Group may not come in, and the refusal leaves b in place.
+    assert!(matches!(
+        root.set_child(&Group::new(), 1),
+        Err(J3dError::RestrictedAccess(_))
+    ));
+    assert!(root.get_child(1).unwrap().ptr_eq(b.as_ref()));
+    // moveTo: b leaves the root and becomes the last child of a (now live again).
+    let other = BranchGroup::new();
+    other
+        .set_capability(BranchGroup::ALLOW_CHILDREN_EXTEND)
+        .unwrap();
+    u.add_branch_graph(&other).unwrap();
+    other.move_to(&b).unwrap();
+    assert_eq!(root.num_children().unwrap(), 1);
+    assert!(b.get_parent().unwrap().ptr_eq(other.as_ref()));
+    assert!(b.is_live());
+    // replaceBranchGraph keeps the replaced graph's place in the Locale's list.
+    let locale = u.get_locale();
+    let graphs = locale.get_all_branch_graphs();
+    let at = graphs
+        .iter()
+        .position(|g| g.as_ref().ptr_eq(root.as_ref()))
+        .unwrap();
+    // The root went live without ALLOW_DETACH (and cannot get it now): it stays.
+    root.set_capability(BranchGroup::ALLOW_DETACH).unwrap_err();
+    let fresh = BranchGroup::new();
+    assert!(matches!(
+        locale.replace_branch_graph(&root, &fresh),
+        Err(J3dError::CapabilityNotSet(_))
+    ));
+    let (old, new) = (detachable(), BranchGroup::new());
+    u.add_branch_graph(&old).unwrap();
+    let at_old = locale.num_branch_graphs() - 1;
+    locale.replace_branch_graph(&old, &new).unwrap();
+    let graphs = locale.get_all_branch_graphs();
+    assert!(graphs[at_old].as_ref().ptr_eq(new.as_ref()));
+    assert!(graphs[at].as_ref().ptr_eq(root.as_ref()));
+    assert!(!old.is_live() && new.is_live());
+    assert!(matches!(
+        locale.replace_branch_graph(&new, &old.clone()),
+        Err(J3dError::CapabilityNotSet(_))
+    ));
+}

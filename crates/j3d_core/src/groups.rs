@@ -29,6 +29,36 @@ pub trait GroupNode: AsRef<Node> {
         insert_child_at(self.as_ref(), child.as_ref(), Some(index), "insertChild")
     }
 
+    /// `setChild(Node, int index)`: replaces the child at `index`. On a live or compiled
+    /// group both the old and the new child must be BranchGroups (the old one with
+    /// ALLOW_DETACH) and the group needs ALLOW_CHILDREN_WRITE. A refusal changes nothing.
+    fn set_child(&self, child: &impl AsRef<Node>, index: usize) -> Result<()> {
+        let (group, child) = (self.as_ref(), child.as_ref());
+        check_new_child(group, child, "setChild")?;
+        if (group.is_live() || group.is_compiled()) && !child.is_branch_group() {
+            return Err(J3dError::RestrictedAccess(
+                "setChild: only a BranchGroup may be added to a live or compiled group".into(),
+            ));
+        }
+        remove_child_at(group, index)?;
+        insert_child_at(group, child, Some(index), "setChild")
+    }
+
+    /// `moveTo(BranchGroup)`: detaches `branch` from where it is and adds it as this
+    /// group's last child (a live group needs ALLOW_CHILDREN_EXTEND, the branch
+    /// ALLOW_DETACH if it is live). A refusal changes nothing.
+    fn move_to(&self, branch: &BranchGroup) -> Result<()> {
+        let (group, node) = (self.as_ref(), branch.as_ref());
+        if group.is_descendant_of(node) {
+            return Err(J3dError::SceneGraphCycle(
+                "moveTo: the branch is this group or one of its ancestors".into(),
+            ));
+        }
+        group.check_cap(caps::ALLOW_CHILDREN_EXTEND, "moveTo")?;
+        branch.detach()?;
+        insert_child_at(group, node, None, "moveTo")
+    }
+
     /// `removeChild(int index)`.
     fn remove_child(&self, index: usize) -> Result<()> {
         remove_child_at(self.as_ref(), index)
@@ -102,35 +132,7 @@ pub trait GroupNode: AsRef<Node> {
 }
 
 fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &str) -> Result<()> {
-    // Read the child's state, then let go of it: formatting `child` below locks it again.
-    let (has_parent, shared) = {
-        let c = child.0.state.read();
-        (
-            c.parent.is_some() || c.locale != 0,
-            matches!(
-                c.kind,
-                NodeKind::Group(GroupData {
-                    role: GroupRole::Shared,
-                    ..
-                })
-            ),
-        )
-    };
-    if has_parent {
-        return Err(J3dError::MultipleParent(format!(
-            "{method}: child {child:?} already has a parent"
-        )));
-    }
-    if shared {
-        return Err(J3dError::IllegalArgument(format!(
-            "{method}: a SharedGroup cannot be a child; reach it through a Link"
-        )));
-    }
-    if group.is_descendant_of(child) {
-        return Err(J3dError::SceneGraphCycle(format!(
-            "{method}: {child:?} is the group itself or one of its ancestors"
-        )));
-    }
+    check_new_child(group, child, method)?;
     let child_is_bg = child.is_branch_group();
     let live = {
         let mut g = group.0.state.write();
@@ -165,6 +167,41 @@ fn insert_child_at(group: &Node, child: &Node, index: Option<usize>, method: &st
     child.0.state.write().parent = Some(Arc::downgrade(&group.0));
     if live {
         child.set_live_recursive(true);
+    }
+    Ok(())
+}
+
+/// What `child` itself must satisfy to be added to `group`: no parent, not a SharedGroup,
+/// not an ancestor. (The group's own rules are checked under its lock.)
+fn check_new_child(group: &Node, child: &Node, method: &str) -> Result<()> {
+    // Read the child's state, then let go of it: formatting `child` below locks it again.
+    let (has_parent, shared) = {
+        let c = child.0.state.read();
+        (
+            c.parent.is_some() || c.locale != 0,
+            matches!(
+                c.kind,
+                NodeKind::Group(GroupData {
+                    role: GroupRole::Shared,
+                    ..
+                })
+            ),
+        )
+    };
+    if has_parent {
+        return Err(J3dError::MultipleParent(format!(
+            "{method}: child {child:?} already has a parent"
+        )));
+    }
+    if shared {
+        return Err(J3dError::IllegalArgument(format!(
+            "{method}: a SharedGroup cannot be a child; reach it through a Link"
+        )));
+    }
+    if group.is_descendant_of(child) {
+        return Err(J3dError::SceneGraphCycle(format!(
+            "{method}: {child:?} is the group itself or one of its ancestors"
+        )));
     }
     Ok(())
 }

@@ -80,6 +80,31 @@ impl Locale {
         bg.detach()
     }
 
+    /// `replaceBranchGraph(BranchGroup old, BranchGroup new)`: `new` takes `old`'s place
+    /// in the list. `old` needs ALLOW_DETACH and must belong to this Locale; `new` must have
+    /// no parent and not be live. A refusal changes nothing.
+    pub fn replace_branch_graph(&self, old: &BranchGroup, new: &BranchGroup) -> Result<()> {
+        {
+            let s = new.0.0.state.read();
+            if s.parent.is_some() || s.locale != 0 || s.live {
+                return Err(J3dError::MultipleParent(
+                    "replaceBranchGraph: the new BranchGroup already has a parent or is live"
+                        .into(),
+                ));
+            }
+        }
+        self.remove_branch_graph(old)?;
+        self.add_branch_graph(new)?;
+        // The list is pruned lazily, so `old` still holds its slot: `new` moves into it.
+        let mut branches = self.branches.write();
+        if let Some(i) = branches.iter().position(|g| g.0.ptr_eq(&old.0))
+            && let Some(added) = branches.pop()
+        {
+            branches[i] = added;
+        }
+        Ok(())
+    }
+
     /// `getAllBranchGraphs()`, in the order they were added.
     pub fn get_all_branch_graphs(&self) -> Vec<BranchGroup> {
         let mut b = self.branches.write();

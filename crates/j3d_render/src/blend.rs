@@ -30,9 +30,15 @@ pub fn blend(src: u32, dst: u32) -> u32 {
     u32::from_le_bytes(out)
 }
 
-/// The blend factors of TransparencyAttributes (`src·Fs + dst·Fd`), the defaults being
-/// (BLEND_SRC_ALPHA, BLEND_ONE_MINUS_SRC_ALPHA).
+/// The blend factors of TransparencyAttributes (`src·Fs + dst·Fd`).
 pub type BlendFactors = (i32, i32);
+
+/// Java 3D's default blend factors (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): what [`blend`] and the
+/// SIMD span loop compute.
+pub const DEFAULT_FACTORS: BlendFactors = (
+    j3d_core::TransparencyAttributes::BLEND_SRC_ALPHA,
+    j3d_core::TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
+);
 
 /// The factor bytes of one blend function for source `s` over destination `d`.
 fn factor(f: i32, s: [u8; 4], d: [u8; 4]) -> [u32; 4] {
@@ -89,10 +95,7 @@ mod tests {
             u32::from_le_bytes([200, 100, 0, 128]),
             u32::from_le_bytes([0, 50, 250, 255]),
         );
-        assert_eq!(
-            blend_with(src, dst, (T::BLEND_SRC_ALPHA, T::BLEND_ONE_MINUS_SRC_ALPHA)),
-            blend(src, dst)
-        );
+        assert_eq!(blend_with(src, dst, DEFAULT_FACTORS), blend(src, dst));
         // Additive: ONE, ONE saturates.
         assert_eq!(
             blend_with(src, dst, (T::BLEND_ONE, T::BLEND_ONE)).to_le_bytes(),

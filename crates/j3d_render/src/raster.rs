@@ -12,7 +12,7 @@
 //!   Mesa llvmpipe does, optionally through Java 3D's screen-door stipple.
 //! * A tile skips a large triangle that lies behind everything the tile already holds.
 
-use crate::blend::{BlendFactors, blend, blend_with};
+use crate::blend::{BlendFactors, DEFAULT_FACTORS, blend, blend_with};
 use crate::framebuffer::TILE;
 use crate::lighting::{LightingOptions, illuminate};
 use crate::quantize::pack_scaled;
@@ -32,12 +32,6 @@ pub const LINE: u32 = 1 << 31;
 /// Marks a bin entry as a point (the index is then into the shape's points).
 pub const POINT: u32 = 1 << 30;
 
-/// Java 3D's default blend factors (SRC_ALPHA, ONE_MINUS_SRC_ALPHA), which the SIMD loop does.
-const DEFAULT_BLEND: BlendFactors = (
-    j3d_core::TransparencyAttributes::BLEND_SRC_ALPHA,
-    j3d_core::TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
-);
-
 /// The last stages of every fragment: fog on the colour (scaled to 0..255) at fog depth
 /// `fog_depth`, `f·C + (1 − f)·fog`, then quantisation and blending over `dst`.
 #[inline]
@@ -49,7 +43,7 @@ pub(crate) fn finish_fragment(state: &DrawState, mut c: Vec4, fog_depth: f32, ds
     let rgba = pack_scaled(c);
     match state.blend_factors {
         _ if !state.blend => rgba,
-        DEFAULT_BLEND => blend(rgba, dst),
+        DEFAULT_FACTORS => blend(rgba, dst),
         factors => blend_with(rgba, dst, factors),
     }
 }
@@ -746,7 +740,7 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
     let dcolor = planes.map_or(Vec4::ZERO, |[_, d1, d2]| (d1 * dl1 + d2 * dl2) * 255.0);
     // The common case: the SIMD loop (it computes the same values as the loop below).
     // The SIMD loop blends with the default factors only.
-    let simd_blend = !state.blend || state.blend_factors == DEFAULT_BLEND;
+    let simd_blend = !state.blend || state.blend_factors == DEFAULT_FACTORS;
     if let (Some(color), true, 16, None, true, false) = (
         planes,
         state.depth_test,

@@ -414,13 +414,9 @@ fn resolve_appearance(
         cull,
         two_sided: lit && polygon.back_face_normal_flip && cull != Cull::Back,
         transparency,
-        blend_factors: transp.map_or(
-            (
-                TransparencyAttributes::BLEND_SRC_ALPHA,
-                TransparencyAttributes::BLEND_ONE_MINUS_SRC_ALPHA,
-            ),
-            |t| (t.src_blend, t.dst_blend),
-        ),
+        blend_factors: transp.map_or(crate::blend::DEFAULT_FACTORS, |t| {
+            (t.src_blend, t.dst_blend)
+        }),
         depth_test: rendering.depth_buffer_enable,
         depth_write: rendering.depth_buffer_write_enable
             && !(transparency == Transparency::Blended && freeze_transparent),

@@ -82,21 +82,7 @@ impl DrawState {
     /// The state for `shape` with an optional override of the shade model for lit shapes.
     pub fn for_shape(shape: &ShapeSnapshot, shade_override: Option<ShadeModel>) -> DrawState {
         let a = &shape.appearance;
-        let shade = if a.lit {
-            shade_override.unwrap_or(a.shade)
-        } else {
-            a.shade
-        };
-        let shade = if a.bump.is_some() && a.lit {
-            ShadeModel::Phong
-        } else {
-            shade
-        };
-        let shade = if shade == ShadeModel::Phong && !a.lit {
-            ShadeModel::Gouraud
-        } else {
-            shade
-        };
+        let shade = a.effective_shade(shade_override);
         DrawState {
             shade,
             blend: a.transparency == Transparency::Blended,

@@ -81,6 +81,24 @@ pub struct ResolvedAppearance {
     pub bump: Option<Arc<crate::bump::Bump>>,
 }
 
+impl ResolvedAppearance {
+    /// The shade model the shape is drawn with: the renderer's override (lit shapes only) or
+    /// its own; a bump map needs per-pixel (Phong) shading, and an unlit shape has no
+    /// lighting to evaluate per pixel, so Phong falls back to Gouraud there.
+    pub fn effective_shade(&self, shade_override: Option<ShadeModel>) -> ShadeModel {
+        if !self.lit {
+            return match self.shade {
+                ShadeModel::Phong => ShadeModel::Gouraud,
+                own => own,
+            };
+        }
+        if self.bump.is_some() {
+            return ShadeModel::Phong;
+        }
+        shade_override.unwrap_or(self.shade)
+    }
+}
+
 /// One geometry of one Shape3D, ready to draw.
 #[derive(Clone)]
 pub struct ShapeSnapshot {

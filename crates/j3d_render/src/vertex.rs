@@ -178,15 +178,9 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     if mesh.triangles.is_empty() && mesh.lines.is_empty() && mesh.points.is_empty() {
         return;
     }
-    let shade = if app.lit {
-        shade_override.unwrap_or(app.shade)
-    } else {
-        app.shade
-    };
     let clip_of = *projection * shape.model_view;
     let lit = app.lit;
-    // Bump mapping works per pixel, so it implies Phong shading.
-    let per_pixel = lit && (shade == ShadeModel::Phong || app.bump.is_some());
+    let per_pixel = app.effective_shade(shade_override) == ShadeModel::Phong;
     out.verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
         let clip = clip_of * p.extend(1.0);

@@ -4,7 +4,7 @@
 //! whatever the number of groups.
 
 use crate::framebuffer::TILE;
-use crate::raster::{BinEntry, LINE, POINT, SUBPIXEL};
+use crate::raster::{BinEntry, LINE, POINT, pixel_centres_within};
 use crate::vertex::ShapeBuffers;
 use rayon::prelude::*;
 
@@ -77,7 +77,6 @@ fn bin_shape(
     width: u32,
     height: u32,
 ) {
-    let half = SUBPIXEL / 2;
     for (ti, t) in buf.tris.iter().enumerate() {
         let s = t.v.map(|i| buf.screen[i as usize]);
         let (min_x, max_x) = (
@@ -89,10 +88,10 @@ fn bin_shape(
             s[0].fy.max(s[1].fy).max(s[2].fy) as i64,
         );
         // The pixels whose centres lie in the bounding box; none means nothing to draw.
-        let x0 = (min_x - half + SUBPIXEL - 1).div_euclid(SUBPIXEL).max(0);
-        let x1 = (max_x - half).div_euclid(SUBPIXEL).min(width as i64 - 1);
-        let y0 = (min_y - half + SUBPIXEL - 1).div_euclid(SUBPIXEL).max(0);
-        let y1 = (max_y - half).div_euclid(SUBPIXEL).min(height as i64 - 1);
+        let (x0, x1) = pixel_centres_within(min_x, max_x);
+        let (y0, y1) = pixel_centres_within(min_y, max_y);
+        let (x0, x1) = (x0.max(0), x1.min(width as i64 - 1));
+        let (y0, y1) = (y0.max(0), y1.min(height as i64 - 1));
         if x0 > x1 || y0 > y1 {
             continue;
         }

@@ -138,6 +138,16 @@ fn floor_div(a: i64, b: i64) -> i64 {
     a.div_euclid(b)
 }
 
+/// The first and last pixel (inclusive) whose centre k + ½ lies in `[min, max]`, given in
+/// sub-pixel units: the binner and the rasterizer must agree on it exactly.
+pub(crate) fn pixel_centres_within(min: i64, max: i64) -> (i64, i64) {
+    let half = SUBPIXEL / 2;
+    (
+        floor_div(min - half + SUBPIXEL - 1, SUBPIXEL),
+        floor_div(max - half, SUBPIXEL),
+    )
+}
+
 /// One edge function `E(P) = A·Px + B·Py + C` (positive inside) in 1/256-pixel units.
 #[derive(Clone, Copy)]
 struct Edge {
@@ -337,13 +347,12 @@ fn setup(
     // (most tiny triangles cover no pixel centre and stop here).
     let (min_x, max_x) = (fx[0].min(fx[1]).min(fx[2]), fx[0].max(fx[1]).max(fx[2]));
     let (min_y, max_y) = (fy[0].min(fy[1]).min(fy[2]), fy[0].max(fy[1]).max(fy[2]));
-    let half = SUBPIXEL / 2;
     let tx1 = (tile.x0 as i64 + TILE as i64).min(width as i64);
     let ty1 = (tile.y0 as i64 + TILE as i64).min(height as i64);
-    let x_lo = (floor_div(min_x - half + SUBPIXEL - 1, SUBPIXEL)).max(tile.x0 as i64);
-    let x_hi = (floor_div(max_x - half, SUBPIXEL) + 1).min(tx1);
-    let y_lo = (floor_div(min_y - half + SUBPIXEL - 1, SUBPIXEL)).max(tile.y0 as i64);
-    let y_hi = (floor_div(max_y - half, SUBPIXEL) + 1).min(ty1);
+    let (px0, px1) = pixel_centres_within(min_x, max_x);
+    let (py0, py1) = pixel_centres_within(min_y, max_y);
+    let (x_lo, x_hi) = (px0.max(tile.x0 as i64), (px1 + 1).min(tx1));
+    let (y_lo, y_hi) = (py0.max(tile.y0 as i64), (py1 + 1).min(ty1));
     if x_lo >= x_hi || y_lo >= y_hi {
         return None;
     }

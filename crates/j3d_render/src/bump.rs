@@ -34,8 +34,9 @@ impl Bump {
     }
 
     /// The perturbed unit normal at texture coordinate `uv`, for the unit shading normal `n`
-    /// and the surface derivatives `ps` = ∂P/∂s and `pt` = ∂P/∂t (eye coordinates).
-    pub fn normal(&self, n: Vec3, ps: Vec3, pt: Vec3, uv: Vec2) -> Vec3 {
+    /// and the triangle's surface derivatives `d` (eye coordinates).
+    pub fn normal(&self, n: Vec3, d: &SurfaceDerivatives, uv: Vec2) -> Vec3 {
+        let (ps, pt) = (d.ps, d.pt);
         match self.kind {
             BumpKind::Height { scale } => {
                 let (w, h) = (self.image.width as f32, self.image.height as f32);
@@ -44,7 +45,7 @@ impl Bump {
                 // Central differences one texel apart, per unit of s and t.
                 let b_s = (height(1.0 / w, 0.0) - height(-1.0 / w, 0.0)) * w / 2.0;
                 let b_t = (height(0.0, 1.0 / h) - height(0.0, -1.0 / h)) * h / 2.0;
-                perturbed_normal(n * ps.cross(pt).length(), ps, pt, b_s, b_t)
+                perturbed_normal(n * d.area, ps, pt, b_s, b_t)
             }
             BumpKind::Normal => {
                 let c = self.image.sample(uv, false);
@@ -69,9 +70,20 @@ pub fn perturbed_normal(n: Vec3, ps: Vec3, pt: Vec3, b_s: f32, b_t: f32) -> Vec3
     (n + d).normalize_or(n / len)
 }
 
+/// The partial derivatives of a triangle's surface, constant over the triangle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfaceDerivatives {
+    /// ∂P/∂s.
+    pub ps: Vec3,
+    /// ∂P/∂t.
+    pub pt: Vec3,
+    /// |∂P/∂s × ∂P/∂t|: the length the lecture's n keeps.
+    pub area: f32,
+}
+
 /// ∂P/∂s and ∂P/∂t of a triangle from its corner positions and texture coordinates
 /// (`None` when the texture coordinates are degenerate).
-pub fn surface_derivatives(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3)> {
+pub fn surface_derivatives(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<SurfaceDerivatives> {
     let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
     let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
     let det = d1.x * d2.y - d2.x * d1.y;
@@ -79,7 +91,12 @@ pub fn surface_derivatives(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3)> 
         return None;
     }
     let r = 1.0 / det;
-    Some(((e1 * d2.y - e2 * d1.y) * r, (e2 * d1.x - e1 * d2.x) * r))
+    let (ps, pt) = ((e1 * d2.y - e2 * d1.y) * r, (e2 * d1.x - e1 * d2.x) * r);
+    Some(SurfaceDerivatives {
+        ps,
+        pt,
+        area: ps.cross(pt).length(),
+    })
 }
 
 #[cfg(test)]
@@ -111,10 +128,10 @@ mod tests {
             Vec3::new(0.0, 3.0, 0.0),
         ];
         let uv = [Vec2::ZERO, Vec2::new(1.0, 0.0), Vec2::new(0.0, 1.0)];
-        let (ps, pt) = surface_derivatives(p, uv).unwrap();
+        let d = surface_derivatives(p, uv).unwrap();
         assert_eq!(
-            (ps, pt),
-            (Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 3.0, 0.0))
+            (d.ps, d.pt, d.area),
+            (Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 3.0, 0.0), 6.0)
         );
         assert!(surface_derivatives(p, [Vec2::ZERO; 3]).is_none());
     }
@@ -130,7 +147,12 @@ mod tests {
         )
         .unwrap();
         let bump = Bump::new(&BumpMap::normal_map(&image));
-        let n = bump.normal(Vec3::Z, Vec3::X * 3.0, Vec3::Y, Vec2::splat(0.5));
+        let d = SurfaceDerivatives {
+            ps: Vec3::X * 3.0,
+            pt: Vec3::Y,
+            area: 3.0,
+        };
+        let n = bump.normal(Vec3::Z, &d, Vec2::splat(0.5));
         assert!(
             (n - Vec3::new(-1.0, 0.0, 1.0).normalize()).length() < 0.01,
             "{n:?}"

@@ -21,7 +21,7 @@ use crate::snapshot::{EyeFog, ShapeSnapshot, Transparency, vertex_material};
 use crate::span_simd::{Row, TriangleParams, span_rows};
 use crate::texturing::Texturing;
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec2, Vec4};
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
@@ -441,8 +441,8 @@ struct PhongShader<'a> {
     lighting: LightingOptions,
     texturing: Option<&'a Texturing>,
     minified: bool,
-    /// A bump map with the triangle's ∂P/∂s and ∂P/∂t in eye coordinates.
-    bump: Option<(&'a crate::bump::Bump, Vec3, Vec3)>,
+    /// A bump map with the triangle's surface derivatives in eye coordinates.
+    bump: Option<(&'a crate::bump::Bump, crate::bump::SurfaceDerivatives)>,
 }
 
 /// Gouraud or flat colours with a texture: the texture stage applies to the interpolated
@@ -486,8 +486,8 @@ impl Shader for PhongShader<'_> {
         let p0 = 1.0 - p1 - p2;
         let [a, b, c] = &self.v;
         let mut n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
-        if let Some((bump, ps, pt)) = self.bump {
-            n = bump.normal(n, ps, pt, a.uv * p0 + b.uv * p1 + c.uv * p2);
+        if let Some((bump, d)) = &self.bump {
+            n = bump.normal(n, d, a.uv * p0 + b.uv * p1 + c.uv * p2);
         }
         let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
         let base = a.color * p0 + b.color * p1 + c.color * p2;
@@ -601,7 +601,7 @@ fn shade_triangle(
                     .as_deref()
                     .and_then(|b| {
                         crate::bump::surface_derivatives(v.map(|x| x.eye), v.map(|x| x.uv))
-                            .map(|(ps, pt)| (b, ps, pt))
+                            .map(|d| (b, d))
                     }),
             };
             dispatch(input, state, s, &sh, tile)

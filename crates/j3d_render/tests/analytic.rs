@@ -28,11 +28,7 @@ struct Scene {
 }
 
 fn scene(material: Material) -> Scene {
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
+    let universe = nominal_universe();
     let tri = TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
     tri.set_coordinates(
         0,
@@ -57,6 +53,32 @@ fn scene(material: Material) -> Scene {
         universe,
         lights: BranchGroup::new(),
     }
+}
+
+/// A SimpleUniverse with the nominal viewing transform (eye at z = 2.414).
+fn nominal_universe() -> SimpleUniverse {
+    let universe = SimpleUniverse::new().unwrap();
+    universe
+        .get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    universe
+}
+
+/// The square [−half, half]² at depth `z`, wound counter-clockwise towards the viewer.
+fn square(half: f32, z: f32, format: i32) -> GeometryArray {
+    let q = QuadArray::new(4, format).unwrap();
+    q.set_coordinates(
+        0,
+        &[
+            Point3f::new(-half, -half, z),
+            Point3f::new(half, -half, z),
+            Point3f::new(half, half, z),
+            Point3f::new(-half, half, z),
+        ],
+    )
+    .unwrap();
+    q
 }
 
 fn everywhere() -> Bounds {
@@ -215,11 +237,7 @@ fn a_light_without_bounds_lights_nothing() {
 #[test]
 fn emissive_is_not_added_without_lighting() {
     // No normals → lighting off → the ColoringAttributes colour (white), emissive ignored.
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
+    let universe = nominal_universe();
     let tri = TriangleArray::new(3, GeometryArray::COORDINATES).unwrap();
     tri.set_coordinates(
         0,
@@ -277,22 +295,8 @@ fn background_colour_clears_with_ties_to_even() {
 
 /// An unlit white quad facing the viewer at z = `z`, under fog, over a black background.
 fn fogged_quad(z: f32, fog: Fog) -> SimpleUniverse {
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
-    q.set_coordinates(
-        0,
-        &[
-            Point3f::new(-0.2, -0.2, z),
-            Point3f::new(0.2, -0.2, z),
-            Point3f::new(0.2, 0.2, z),
-            Point3f::new(-0.2, 0.2, z),
-        ],
-    )
-    .unwrap();
+    let universe = nominal_universe();
+    let q = square(0.2, z, GeometryArray::COORDINATES);
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(q), None)).unwrap();
     fog.set_influencing_bounds(everywhere()).unwrap();
@@ -365,11 +369,7 @@ fn a_line_covers_the_pixel_centres_it_passes() {
     // World x from −0.5 to 0.5 at y = 0.1 is pixels 64.0 to 192.0 on row 115.2 of a
     // 256-pixel canvas: the centres 64.5 … 191.5, i.e. 128 pixels on row 115; neither end
     // lies inside a pixel's diamond, so nothing is added or dropped there.
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
+    let universe = nominal_universe();
     let line = LineArray::new(2, GeometryArray::COORDINATES).unwrap();
     line.set_coordinates(
         0,
@@ -399,11 +399,7 @@ fn back_facing_triangle(flip: bool, half_width: f32) -> [u8; 3] {
     // The triangle of `scene` (at half width 0.5), wound clockwise as seen from the viewer,
     // with its normal still pointing at the viewer; the light comes from behind it (travels
     // along +Z).
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
+    let universe = nominal_universe();
     let tri = TriangleArray::new(3, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
     tri.set_coordinates(
         0,
@@ -463,11 +459,7 @@ fn two_sided_lighting_flips_the_normal_of_back_faces() {
 
 #[test]
 fn points_draw_the_pixel_that_holds_them() {
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
+    let universe = nominal_universe();
     let pts = PointArray::new(2, GeometryArray::COORDINATES).unwrap();
     // World (0, 0) is pixel (128.0, 128.0): the pixel (128, 128); world (−0.5, 0.1) is
     // (64.0, 115.2): the pixel (64, 115).
@@ -518,22 +510,8 @@ fn blended_pixel_over_a_known_background_with_each_factor_pair() {
         ),
     ];
     for (src, dst, want) in cases {
-        let universe = SimpleUniverse::new().unwrap();
-        universe
-            .get_viewing_platform()
-            .set_nominal_viewing_transform()
-            .unwrap();
-        let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
-        q.set_coordinates(
-            0,
-            &[
-                Point3f::new(-0.5, -0.5, 0.0),
-                Point3f::new(0.5, -0.5, 0.0),
-                Point3f::new(0.5, 0.5, 0.0),
-                Point3f::new(-0.5, 0.5, 0.0),
-            ],
-        )
-        .unwrap();
+        let universe = nominal_universe();
+        let q = square(0.5, 0.0, GeometryArray::COORDINATES);
         let app = Appearance::new();
         app.set_coloring_attributes(
             ColoringAttributes::with_color(
@@ -570,22 +548,12 @@ fn blended_pixel_over_a_known_background_with_each_factor_pair() {
 /// A lit quad at z = 0 with s = 0.5x + 0.5 and t = 0.5y + 0.5 from TexCoordGeneration,
 /// bump mapped by a height map that rises 4/255 per texel in s, lit by one directional light.
 fn bumped_quad_centre(height_scale: Option<f32>, light_direction: Vector3f) -> [u8; 3] {
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    let q = QuadArray::new(4, GeometryArray::COORDINATES | GeometryArray::NORMALS).unwrap();
-    q.set_coordinates(
-        0,
-        &[
-            Point3f::new(-0.5, -0.5, 0.0),
-            Point3f::new(0.5, -0.5, 0.0),
-            Point3f::new(0.5, 0.5, 0.0),
-            Point3f::new(-0.5, 0.5, 0.0),
-        ],
-    )
-    .unwrap();
+    let universe = nominal_universe();
+    let q = square(
+        0.5,
+        0.0,
+        GeometryArray::COORDINATES | GeometryArray::NORMALS,
+    );
     q.set_normals(0, &[Vector3f::Z; 4]).unwrap();
     let app = Appearance::new();
     app.set_material(material([0.0; 3], [0.0; 3], [0.8; 3], [0.0; 3], 1.0))
@@ -639,22 +607,8 @@ fn a_height_map_tilts_the_normal_by_the_lectures_formula() {
 fn of_two_overlapping_fogs_the_closest_applies() {
     // Dense fogs (f = e^(−100·2.4) ≈ 0) show their own colour. Both regions hold the quad at
     // the origin; the first one listed is centred 30 units away, the second on the quad.
-    let universe = SimpleUniverse::new().unwrap();
-    universe
-        .get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    let q = QuadArray::new(4, GeometryArray::COORDINATES).unwrap();
-    q.set_coordinates(
-        0,
-        &[
-            Point3f::new(-0.2, -0.2, 0.0),
-            Point3f::new(0.2, -0.2, 0.0),
-            Point3f::new(0.2, 0.2, 0.0),
-            Point3f::new(-0.2, 0.2, 0.0),
-        ],
-    )
-    .unwrap();
+    let universe = nominal_universe();
+    let q = square(0.2, 0.0, GeometryArray::COORDINATES);
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(q), None)).unwrap();
     let far = ExponentialFog::with_density(Color3f::new(0.0, 1.0, 0.0), 100.0).unwrap();

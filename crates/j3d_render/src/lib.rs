@@ -28,6 +28,7 @@ pub mod clip;
 pub mod framebuffer;
 pub mod lighting;
 pub mod lines;
+pub mod probe;
 pub mod quantize;
 pub mod raster;
 pub mod screen_door;
@@ -171,6 +172,27 @@ impl Renderer {
             clamp_attenuation: self.options.clamp_attenuation,
             local_viewer: snap.camera.local_viewer,
         }
+    }
+
+    /// Explains pixel (x, y), counted from the top left, of the frame last drawn from `snap`
+    /// by [`Renderer::render_snapshot`] (see [`probe`]). `None` when no triangle covers the
+    /// pixel, or when the last frame was not drawn from a snapshot of this size.
+    pub fn probe(&self, snap: &Snapshot, x: u32, y: u32) -> Option<probe::PixelProbe> {
+        let n = snap.shapes.len();
+        if self.buffers.len() < n
+            || self.states.len() != n
+            || self.image.dimensions() != (snap.camera.width, snap.camera.height)
+        {
+            return None;
+        }
+        probe::probe(
+            snap,
+            &self.buffers[..n],
+            &self.states,
+            &self.lighting_options(snap),
+            &self.image,
+            (x, y),
+        )
     }
 
     /// Draws a snapshot.

@@ -173,6 +173,40 @@ impl Edge {
     }
 }
 
+/// A triangle's fragment at pixel (x, y), when the triangle covers the pixel's centre (with
+/// the same snapped coordinates and top-left rule as the rasterizer): its window depth and
+/// the perspective-correct weights of its three vertices.
+pub(crate) fn fragment_at(
+    buf: &ShapeBuffers,
+    tri: &Tri,
+    x: i64,
+    y: i64,
+) -> Option<(f32, [f32; 3])> {
+    let s = tri.v.map(|i| buf.screen[i as usize]);
+    let (fx, fy) = (s.map(|v| v.fx as i64), s.map(|v| v.fy as i64));
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    if area <= 0 {
+        return None;
+    }
+    let (px, py) = (x * SUBPIXEL + SUBPIXEL / 2, y * SUBPIXEL + SUBPIXEL / 2);
+    let e = [
+        Edge::new(fx[1], fy[1], fx[2], fy[2]).at(px, py),
+        Edge::new(fx[2], fy[2], fx[0], fy[0]).at(px, py),
+        Edge::new(fx[0], fy[0], fx[1], fy[1]).at(px, py),
+    ];
+    if e.iter().any(|&v| v < 0) {
+        return None;
+    }
+    let inv_area = 1.0 / area as f32;
+    let (l1, l2) = (e[1] as f32 * inv_area, e[2] as f32 * inv_area);
+    let l0 = 1.0 - l1 - l2;
+    let z = s[0].z + (s[1].z - s[0].z) * l1 + (s[2].z - s[0].z) * l2;
+    let w = s.map(|v| v.inv_w);
+    let q = 1.0 / (l0 * w[0] + l1 * w[1] + l2 * w[2]);
+    let (p1, p2) = (l1 * w[1] * q, l2 * w[2] * q);
+    Some((z, [1.0 - p1 - p2, p1, p2]))
+}
+
 /// The smallest k ≥ 0 with `e + step·k ≥ 0` for `step > 0`: a float estimate, corrected to
 /// the exact integer answer (an i64 division costs several times more).
 #[inline]
@@ -472,7 +506,7 @@ impl Shader for TextureShader<'_> {
 
 /// Whether a triangle shows more than one texel per pixel (then the minification filter
 /// applies), from the ratio of its areas in texels and in pixels.
-fn minified(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> bool {
+pub(crate) fn minified(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> bool {
     let [a, b, c] = tri.v.map(|i| buf.verts[i as usize].uv);
     let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
     let texels = ((b - a).perp_dot(c - a)).abs() * (t.image.width * t.image.height) as f32;

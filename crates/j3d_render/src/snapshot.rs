@@ -120,6 +120,9 @@ pub struct ShapeSnapshot {
     pub lights: Vec<EyeLight>,
     /// Index into [`Snapshot::lights`] for each of `lights`.
     pub light_ids: Vec<usize>,
+    /// For a lit shape, whether each light of [`Snapshot::lights`] reaches it, and why not
+    /// (empty for an unlit shape).
+    pub reach: Vec<LightReach>,
     /// The clamped sum of the ambient lights that reach it.
     pub ambient: Vec3,
     /// Its bounds in virtual-world coordinates.
@@ -137,6 +140,42 @@ pub struct EyeFog {
     pub kind: j3d_core::FogKind,
     /// Fog units per eye-space unit (the inverse of the fog node's scale to the eye).
     pub per_eye_unit: f32,
+}
+
+/// Whether a light reaches a shape, and if not, why.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightReach {
+    /// It lights the shape.
+    Reaches,
+    /// The light is switched off (`setEnable(false)`).
+    Disabled,
+    /// Its influencing region does not meet the shape's bounds (or it has none).
+    OutsideBounds,
+    /// It has scopes and the shape is under none of them.
+    OutOfScope,
+}
+
+impl LightReach {
+    /// Whether a light that is on, with its region and scopes, reaches a shape with bounds
+    /// `shape_bounds` below the groups `ancestors` (object ids).
+    pub fn of(light: &LightSnapshot, shape_bounds: &Bounds, ancestors: &[usize]) -> LightReach {
+        let v = &light.values;
+        if !v.enable {
+            LightReach::Disabled
+        } else if !light
+            .vworld_region
+            .as_ref()
+            .is_some_and(|r| r.intersect(shape_bounds))
+        {
+            LightReach::OutsideBounds
+        } else if !v.scopes.is_empty()
+            && !v.scopes.iter().any(|g| ancestors.contains(&g.object_id()))
+        {
+            LightReach::OutOfScope
+        } else {
+            LightReach::Reaches
+        }
+    }
 }
 
 /// A light as the snapshot found it.
@@ -490,22 +529,19 @@ fn shape_snapshot(
     let mut eye_lights = Vec::new();
     let mut light_ids = Vec::new();
     let mut ambient = Vec3::ZERO;
+    let mut reach = Vec::new();
     if appearance.lit {
+        reach.extend(
+            lights
+                .iter()
+                .map(|l| LightReach::of(l, &shape_box, &s.ancestors)),
+        );
         for (i, l) in lights.iter().enumerate() {
-            let v = &l.values;
-            let reaches = v.enable
-                && l.vworld_region
-                    .as_ref()
-                    .is_some_and(|r| r.intersect(&shape_box))
-                && (v.scopes.is_empty()
-                    || v.scopes
-                        .iter()
-                        .any(|g| s.ancestors.contains(&g.object_id())));
-            if !reaches {
+            if reach[i] != LightReach::Reaches {
                 continue;
             }
             match eye_light(l, cam) {
-                None => ambient += v.color,
+                None => ambient += l.values.color,
                 Some(e) => {
                     eye_lights.push(e);
                     light_ids.push(i);
@@ -523,6 +559,7 @@ fn shape_snapshot(
         appearance,
         lights: eye_lights,
         light_ids,
+        reach,
         ambient: ambient.min(Vec3::ONE),
         vworld_bounds,
         fog: None,

@@ -18,9 +18,9 @@ pub struct Vertex {
     pub color: Vec4,
     /// Gouraud/flat: the clamped specular colour, added per fragment (separate specular).
     pub specular: Vec3,
-    /// Eye-space normal (Phong only).
+    /// Eye-space normal (lit shapes only).
     pub normal: Vec3,
-    /// Eye-space position (Phong only).
+    /// Eye-space position (lit shapes only).
     pub eye: Vec3,
     /// Depth for the fog: eye-space depth in the fog's units (shapes with fog only).
     pub fog: f32,
@@ -138,6 +138,27 @@ fn texture_coordinate(shape: &ShapeSnapshot, i: usize, p: Vec3) -> Vec2 {
     }
 }
 
+/// The per-vertex colour of mesh vertex `i`, when the appearance uses vertex colours.
+pub fn vertex_color(shape: &ShapeSnapshot, i: usize) -> Option<Vec4> {
+    if shape.appearance.vertex_colors {
+        shape.mesh.colors.get(i).copied()
+    } else {
+        None
+    }
+}
+
+/// The eye-space normal of mesh vertex `i` (zero when the mesh has none): transformed by the
+/// normal matrix, and renormalized when the model-view scale is not uniform
+/// (GL_NORMALIZE), as OpenGL does.
+pub fn eye_normal(shape: &ShapeSnapshot, i: usize) -> Vec3 {
+    let n = shape.normal_matrix * shape.mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+    if shape.renormalize {
+        n.normalize_or_zero()
+    } else {
+        n
+    }
+}
+
 /// What the vertex stage needs besides the shape.
 #[derive(Clone, Copy, Debug)]
 pub struct VertexContext {
@@ -184,11 +205,7 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
     out.verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
         let clip = clip_of * p.extend(1.0);
-        let vc = if app.vertex_colors {
-            mesh.colors.get(i).copied()
-        } else {
-            None
-        };
+        let vc = vertex_color(shape, i);
         let mut v = Vertex {
             clip,
             ..Vertex::default()
@@ -200,16 +217,14 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
             v.uv = texture_coordinate(shape, i, p);
         }
         if lit {
-            let n = mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-            let mut n = shape.normal_matrix * n;
-            if shape.renormalize {
-                n = n.normalize_or_zero();
-            }
+            let n = eye_normal(shape, i);
             let eye = shape.model_view.transform_point3(p);
             let alpha = vc.map_or(1.0, |c| c.w) * app.alpha;
+            // Kept for every lit vertex: per-pixel lighting interpolates them, and the pixel
+            // probe shows them for the other shade models.
+            v.normal = n;
+            v.eye = eye;
             if per_pixel {
-                v.normal = n;
-                v.eye = eye;
                 v.color = vc
                     .map_or(Vec4::ONE, |c| c.truncate().extend(alpha))
                     .with_w(alpha);

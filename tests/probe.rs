@@ -152,7 +152,7 @@ fn lit_square(light: &Node, shade: i32) -> SimpleUniverse {
     app.set_coloring_attributes(ColoringAttributes::with_color(Color3f::ONE, shade).unwrap())
         .unwrap();
     let root = BranchGroup::new();
-    let shape = Shape3D::new(Some(q.into()), Some(app));
+    let shape = Shape3D::new(Some(q), Some(app));
     shape.set_name("square");
     root.add_child(&shape).unwrap();
     root.add_child(light).unwrap();

@@ -66,6 +66,15 @@ impl ViewingPlatform {
         self.transform.set_transform(&t)
     }
 
+    /// `setViewPlatformBehavior(behavior)`: installs an OrbitBehavior on this platform's
+    /// TransformGroup, starting from the transform it has now.
+    pub fn set_view_platform_behavior(
+        &self,
+        behavior: &mut crate::behaviors::vp::OrbitBehavior,
+    ) -> Result<()> {
+        behavior.attach(&self.transform)
+    }
+
     /// `getViewPlatformTransform()`: the TransformGroup above the ViewPlatform (it has
     /// ALLOW_TRANSFORM_WRITE, so navigation can move it).
     pub fn get_view_platform_transform(&self) -> &TransformGroup {

@@ -1457,3 +1457,29 @@ fn set_child_move_to_and_replace_branch_graph() {
         Err(J3dError::CapabilityNotSet(_))
     ));
 }
+
+#[test]
+fn an_unlocked_live_graph_takes_edits_through_the_setters() {
+    let root = BranchGroup::new();
+    let light = DirectionalLight::new();
+    root.add_child(&light).unwrap();
+    let app = Appearance::new();
+    app.set_material(Material::new()).unwrap();
+    root.add_child(&Shape3D::new(None, Some(app.clone())))
+        .unwrap();
+    root.compile().unwrap();
+    let u = universe(&root);
+    // Java 3D's rule: no ALLOW_COLOR_WRITE, no change on a live graph.
+    let e = light.set_color(red()).unwrap_err();
+    assert!(matches!(e, J3dError::CapabilityNotSet(_)), "{e}");
+    let m = app.values().material.unwrap();
+    assert!(m.set_shininess(10.0).is_err());
+    j3d::core::inspect::unlock_capabilities(&root);
+    light.set_color(red()).unwrap();
+    m.set_shininess(10.0).unwrap();
+    // The setters still check their ranges (shininess is clamped to [1, 128]).
+    m.set_shininess(1000.0).unwrap();
+    assert_eq!(m.values().shininess, 128.0);
+    assert_eq!(light.values().color, red());
+    drop(u);
+}

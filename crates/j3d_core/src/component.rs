@@ -40,6 +40,11 @@ impl<T> Component<T> {
         }))
     }
 
+    /// Sets every capability bit, even when live or compiled (see [`crate::inspect`]).
+    pub(crate) fn unlock(&self) {
+        self.0.caps.store(u64::MAX, Ordering::Relaxed);
+    }
+
     /// Reads the data without any capability check (the renderer's access).
     pub(crate) fn read(&self) -> RwLockReadGuard<'_, T> {
         self.0.data.read()

@@ -26,6 +26,7 @@ pub mod error;
 pub mod fog;
 pub mod geometry;
 pub mod groups;
+pub mod inspect;
 pub mod lights;
 pub mod node;
 pub mod shape;

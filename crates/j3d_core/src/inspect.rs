@@ -1,0 +1,52 @@
+//! For inspectors and teaching tools, not part of Java 3D: unlocking a live graph so that
+//! it can be edited through the API's own setters.
+//!
+//! Java 3D lets a live or compiled graph change only where the program set a capability
+//! bit beforehand, and it never lets capability bits change once the graph is live. The
+//! lecture examples set few bits, so a viewer that lets a student change a light's colour
+//! or a material's shininess while the example runs must lift that rule for the graph it
+//! shows. [`unlock_capabilities`] does that, once, for a whole graph; every edit then still
+//! goes through the setter, with its range checks.
+
+use crate::groups::NodeRef;
+use crate::node::Node;
+
+/// Sets every capability bit of every node under `root` (itself included), and of the
+/// node components its shapes use: the Appearance, its Material, ColoringAttributes,
+/// PolygonAttributes, RenderingAttributes, TransparencyAttributes and TextureAttributes.
+pub fn unlock_capabilities(root: &Node) {
+    let mut stack = vec![root.clone()];
+    let mut guard = 0;
+    while let Some(n) = stack.pop() {
+        guard += 1;
+        if guard > 1_000_000 {
+            return; // a cycle through a Link: the graph is not drawable anyway
+        }
+        n.0.state.write().caps = u64::MAX;
+        if let NodeRef::Shape3D(s) = n.as_ref_kind()
+            && let Some(app) = s.appearance_unchecked()
+        {
+            app.0.unlock();
+            let v = app.values();
+            if let Some(c) = &v.material {
+                c.0.unlock();
+            }
+            if let Some(c) = &v.coloring_attributes {
+                c.0.unlock();
+            }
+            if let Some(c) = &v.polygon_attributes {
+                c.0.unlock();
+            }
+            if let Some(c) = &v.rendering_attributes {
+                c.0.unlock();
+            }
+            if let Some(c) = &v.transparency_attributes {
+                c.0.unlock();
+            }
+            if let Some(c) = &v.texture_attributes {
+                c.0.unlock();
+            }
+        }
+        stack.extend(n.children_unchecked());
+    }
+}

@@ -25,6 +25,9 @@ enum Command {
         /// Save a screenshot of the window to this PNG once the picture shows, then close.
         #[arg(long)]
         screenshot: Option<PathBuf>,
+        /// Probe this canvas pixel X,Y (from the top left) once the picture shows.
+        #[arg(long, value_parser = parse_pixel)]
+        probe: Option<[u32; 2]>,
     },
     /// Render a lecture example to a PNG file.
     Render {
@@ -44,6 +47,18 @@ enum Command {
     List,
     /// Benchmark a standard workload (see shared/perf/RESULTS.md); prints RESULT and FRAMES lines.
     Bench(j3d::bench::BenchArgs),
+}
+
+fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("pixel '{s}' is not X,Y"))?;
+    let whole = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("'{v}' is not a whole number of pixels"))
+    };
+    Ok([whole(x)?, whole(y)?])
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -66,11 +81,17 @@ fn run(cli: Cli) -> Result<(), String> {
     let command = cli.command.unwrap_or(Command::View {
         scene: None,
         screenshot: None,
+        probe: None,
     });
     match command {
-        Command::View { scene, screenshot } => j3d_viewer::run(j3d_viewer::ViewerOptions {
+        Command::View {
+            scene,
+            screenshot,
+            probe,
+        } => j3d_viewer::run(j3d_viewer::ViewerOptions {
             lecture: scene,
             screenshot,
+            probe,
         }),
         Command::List => {
             for l in j3d::lectures::LECTURES {

@@ -2,7 +2,7 @@
 //! the projection (eye to clip space, OpenGL conventions) from the View's policies.
 
 use crate::snapshot::view_platform_transform;
-use glam::{DMat4, DVec3, Mat4};
+use glam::{DMat4, DVec3, Mat4, Vec2, Vec3};
 use j3d_core::{Frustum, Transform3D, View};
 
 /// Where the eye is and how it projects.
@@ -41,10 +41,30 @@ impl Camera {
         }
     }
 
+    /// Where eye-space point `p` lands on the canvas, in pixels from the top left; `None`
+    /// for a point at or behind the eye plane.
+    pub fn eye_to_window(&self, p: Vec3) -> Option<Vec2> {
+        let c = self.projection * p.extend(1.0);
+        (c.w > 1e-6).then(|| {
+            let inv_w = 1.0 / c.w;
+            viewport(c.x * inv_w, c.y * inv_w, self.width, self.height)
+        })
+    }
+
     /// The full transform from virtual-world to clip coordinates.
     pub fn vworld_to_clip(&self) -> DMat4 {
         self.projection.as_dmat4() * self.view.matrix()
     }
+}
+
+/// The viewport transform: normalized device coordinates (x, y ∈ [−1, 1], y up) to window
+/// pixels from the top left of a `width × height` canvas.
+#[inline]
+pub fn viewport(ndc_x: f32, ndc_y: f32, width: u32, height: u32) -> Vec2 {
+    Vec2::new(
+        (ndc_x + 1.0) * 0.5 * width as f32,
+        (1.0 - ndc_y) * 0.5 * height as f32,
+    )
 }
 
 /// The OpenGL projection for a frustum: `glFrustum` for perspective (horizontal half-extent

@@ -250,11 +250,10 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
         }
         out.verts.push(v);
     }
-    let (w, h) = (width as f32, height as f32);
     let to_screen = |v: &Vertex| {
         let inv_w = 1.0 / v.clip.w;
-        let x = (v.clip.x * inv_w + 1.0) * 0.5 * w;
-        let y = (1.0 - v.clip.y * inv_w) * 0.5 * h;
+        let Vec2 { x, y } =
+            crate::camera::viewport(v.clip.x * inv_w, v.clip.y * inv_w, width, height);
         ScreenVertex {
             x,
             y,

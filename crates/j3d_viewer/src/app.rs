@@ -1,12 +1,19 @@
-//! The viewer's window: the examples by topic on the left, the picture in the middle, and a
-//! toolbar with the animation controls, the shading switches, the frame time and Save PNG.
+//! The viewer's window: the examples by topic on the left, the picture in the middle, a
+//! toolbar with the animation controls, the shading switches, the frame time and Save PNG,
+//! and on the right the teaching tools (pixel probe, scene graph inspector, plots).
+//!
+//! On the picture: a click probes the pixel; left, right and middle drags and the wheel
+//! navigate as the examples' OrbitBehavior does.
 
+use crate::probe_view::{self, ProbeResult};
 use crate::worker::{Job, RenderWorker, Rendered};
 use eframe::egui;
-use j3d_core::ShadeModel;
+use j3d_core::{ShadeModel, Transform3D};
 use j3d_lectures::{LECTURES, Lecture, Topic};
 use j3d_render::RenderOptions;
 use j3d_render::lighting::SpecularModel;
+use j3d_utils::behaviors::vp::{MouseButton, MouseEvent, OrbitBehavior};
+use j3d_utils::universe::SimpleUniverse;
 use std::collections::VecDeque;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
@@ -30,6 +37,8 @@ pub const TOPICS: &[(Topic, &str)] = &[
 pub const STEP_MS: f64 = 100.0;
 /// The end of the time slider, in milliseconds.
 pub const MAX_TIME_MS: f64 = 20_000.0;
+/// The width of the tools panel, in points.
+const TOOLS_WIDTH: f32 = 440.0;
 /// The largest canvas edge the viewer asks for.
 const MAX_EDGE: u32 = 4096;
 
@@ -61,6 +70,8 @@ pub struct ViewerOptions {
     /// Save a screenshot of the window here once the first picture shows (at t = 0, paused),
     /// then close.
     pub screenshot: Option<PathBuf>,
+    /// Probe this canvas pixel (x, y from the top left) from the start.
+    pub probe: Option<[u32; 2]>,
 }
 
 /// The example with this id or Java name, or an error that says how to list them.
@@ -76,6 +87,53 @@ pub struct Shown {
     pub job: Job,
     /// The renderer's time for it, in milliseconds.
     pub render_ms: f64,
+}
+
+/// The example's live universe, as the interface navigates and edits it.
+pub struct Scene {
+    /// The example it belongs to.
+    pub lecture_id: &'static str,
+    /// The universe (shared with the render thread).
+    pub universe: SimpleUniverse,
+    /// The example's OrbitBehavior on the viewing platform.
+    pub orbit: OrbitBehavior,
+    /// The platform's transform as the example set it ("Reset view" goes back to it).
+    pub home: Transform3D,
+}
+
+impl Scene {
+    fn new(lecture_id: &'static str, universe: SimpleUniverse) -> Result<Scene, String> {
+        let vp = universe.get_viewing_platform();
+        let home = vp
+            .get_view_platform_transform()
+            .get_transform()
+            .map_err(|e| e.to_string())?;
+        let mut orbit = OrbitBehavior::new(0);
+        vp.set_view_platform_behavior(&mut orbit)
+            .map_err(|e| e.to_string())?;
+        Ok(Scene {
+            lecture_id,
+            universe,
+            orbit,
+            home,
+        })
+    }
+
+    fn reset_view(&mut self) -> Result<(), String> {
+        self.universe
+            .get_viewing_platform()
+            .get_view_platform_transform()
+            .set_transform(&self.home)
+            .and_then(|()| self.orbit.reset_view())
+            .map_err(|e| e.to_string())
+    }
+}
+
+/// The tools of the right-hand panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tool {
+    /// The pixel probe.
+    Probe,
 }
 
 /// The viewer application.
@@ -97,6 +155,13 @@ pub struct ViewerApp {
     screenshot_done: Arc<Mutex<Option<Result<(), String>>>>,
     screenshot_requested: bool,
     canvas_rect: Option<egui::Rect>,
+    scene: Option<Scene>,
+    revision: u64,
+    probe_at: Option<[u32; 2]>,
+    probe: Option<ProbeResult>,
+    overlay: Option<egui::TextureHandle>,
+    tool: Tool,
+    wheel: f32,
 }
 
 impl ViewerApp {
@@ -126,6 +191,13 @@ impl ViewerApp {
             screenshot_done: Arc::default(),
             screenshot_requested: false,
             canvas_rect: None,
+            scene: None,
+            revision: 0,
+            probe_at: options.probe,
+            probe: None,
+            overlay: None,
+            tool: Tool::Probe,
+            wheel: 0.0,
         })
     }
 
@@ -141,7 +213,26 @@ impl ViewerApp {
             self.time_ms = 0.0;
             self.playing = lecture.animated;
             self.last_tick = None;
+            self.scene = None;
+            self.probe_at = None;
+            self.probe = None;
+            self.overlay = None;
         }
+    }
+
+    /// The example's live universe, once its first picture arrived.
+    pub fn scene(&self) -> Option<&Scene> {
+        self.scene.as_ref()
+    }
+
+    /// The explanation of the probed pixel on screen.
+    pub fn probe(&self) -> Option<&ProbeResult> {
+        self.probe.as_ref()
+    }
+
+    /// Asks for a new picture after a change to the scene (navigation, an edit).
+    pub fn scene_changed(&mut self) {
+        self.revision += 1;
     }
 
     /// The animation time in milliseconds.
@@ -206,6 +297,17 @@ impl ViewerApp {
                     job: r.job,
                     render_ms: r.render_ms,
                 });
+                if let Some(universe) = r.universe {
+                    match Scene::new(r.job.lecture.id, universe) {
+                        Ok(scene) => self.scene = Some(scene),
+                        Err(e) => self.status = e,
+                    }
+                }
+                self.overlay = r.probe.as_ref().and_then(|p| {
+                    let img = probe_view::overlay(&p.arrows, r.image.width(), r.image.height())?;
+                    Some(ctx.load_texture("probe vectors", img, egui::TextureOptions::LINEAR))
+                });
+                self.probe = r.probe;
                 self.last_picture = Some(r.image);
             }
             Err(e) => self.status = e,
@@ -295,6 +397,17 @@ impl ViewerApp {
                     );
                 });
             ui.separator();
+            if ui
+                .add_enabled(self.scene.is_some(), egui::Button::new("Reset view"))
+                .on_hover_text("back to the example's own view (drags and the wheel move it)")
+                .clicked()
+                && let Some(scene) = &mut self.scene
+            {
+                if let Err(e) = scene.reset_view() {
+                    self.status = e;
+                }
+                self.revision += 1;
+            }
             if ui.button("Save PNG").clicked() {
                 self.save_png();
             }
@@ -349,6 +462,8 @@ impl ViewerApp {
             height: px(points.y),
             time_ms: self.time_ms,
             options: self.options(),
+            revision: self.revision,
+            probe: self.probe_at,
         };
         if self.requested != Some(job) {
             self.worker.submit(job);
@@ -356,11 +471,147 @@ impl ViewerApp {
         }
         if let Some(t) = &self.texture {
             let size = t.size_vec2() / ppp;
-            let rect = ui.add(egui::Image::new(t).fit_to_exact_size(size)).rect;
+            let response = ui.add(
+                egui::Image::new(t)
+                    .fit_to_exact_size(size)
+                    .alt_text("canvas")
+                    .sense(egui::Sense::click_and_drag()),
+            );
+            let rect = response.rect;
             self.canvas_rect = Some(rect * ppp);
+            self.mouse(ui, &response);
+            if let (Some(o), Some(p)) = (&self.overlay, &self.probe) {
+                let painter = ui.painter_at(rect);
+                let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+                painter.image(o.id(), rect, uv, egui::Color32::WHITE);
+                // Labels at the tips (an arrow seen end on, like v, gets none).
+                for a in p.arrows.iter().filter(|a| (a.to - a.from).length() > 4.0) {
+                    let at = rect.min + egui::vec2(a.to.x, a.to.y) / ppp;
+                    let [r, g, b] = a.color;
+                    painter.text(
+                        at + egui::vec2(4.0, -4.0),
+                        egui::Align2::LEFT_BOTTOM,
+                        &a.label,
+                        egui::FontId::proportional(14.0),
+                        egui::Color32::from_rgb(r, g, b),
+                    );
+                }
+            }
         } else {
             ui.centered_and_justified(|ui| ui.spinner());
         }
+    }
+
+    /// The canvas pixel under a screen position, if it is on the canvas.
+    fn pixel_at(&self, ui: &egui::Ui, rect: egui::Rect, pos: egui::Pos2) -> Option<[u32; 2]> {
+        let ppp = ui.ctx().pixels_per_point();
+        let shown = self.shown?;
+        let d = (pos - rect.min) * ppp;
+        let (x, y) = (d.x.floor(), d.y.floor());
+        (x >= 0.0 && y >= 0.0 && (x as u32) < shown.job.width && (y as u32) < shown.job.height)
+            .then_some([x as u32, y as u32])
+    }
+
+    /// A click probes; drags and the wheel go to the OrbitBehavior.
+    fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response) {
+        let rect = response.rect;
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            self.probe_at = self.pixel_at(ui, rect, pos);
+            self.tool = Tool::Probe;
+        }
+        let (press, modifiers) = ui.input(|i| (i.pointer.press_origin(), i.modifiers));
+        let mut events = Vec::new();
+        if response.drag_started()
+            && let Some([x, y]) = press.and_then(|p| self.pixel_at(ui, rect, p))
+        {
+            events.push(MouseEvent::Pressed {
+                x: x as i32,
+                y: y as i32,
+            });
+        }
+        if response.dragged()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            let ppp = ui.ctx().pixels_per_point();
+            let d = (pos - rect.min) * ppp;
+            let button = if response.dragged_by(egui::PointerButton::Secondary) {
+                MouseButton::Right
+            } else if response.dragged_by(egui::PointerButton::Middle) {
+                MouseButton::Middle
+            } else {
+                MouseButton::Left
+            };
+            events.push(MouseEvent::Dragged {
+                x: d.x.floor() as i32,
+                y: d.y.floor() as i32,
+                button,
+                alt: modifiers.alt,
+                meta: modifiers.mac_cmd,
+            });
+        }
+        if response.hovered() {
+            // Wheel notches: one line is one notch; pixel-precise wheels count 50 points.
+            let scroll: f32 = ui.input(|i| {
+                i.events
+                    .iter()
+                    .map(|e| match e {
+                        egui::Event::MouseWheel { unit, delta, .. } => match unit {
+                            egui::MouseWheelUnit::Line => delta.y,
+                            egui::MouseWheelUnit::Point => delta.y / 50.0,
+                            egui::MouseWheelUnit::Page => delta.y * 3.0,
+                        },
+                        _ => 0.0,
+                    })
+                    .sum()
+            });
+            self.wheel += scroll;
+            let notches = self.wheel.trunc();
+            if notches != 0.0 {
+                self.wheel -= notches;
+                // egui counts up (away from the user) as positive, AWT the other way.
+                events.push(MouseEvent::Wheel {
+                    rotation: -notches as i32,
+                });
+            }
+        }
+        if events.is_empty() {
+            return;
+        }
+        let Some(scene) = &mut self.scene else {
+            return;
+        };
+        for e in events {
+            if let Err(e) = scene.orbit.process_mouse_event(e) {
+                self.status = e.to_string();
+            }
+        }
+        self.revision += 1;
+    }
+
+    fn tools(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe");
+        });
+        ui.separator();
+        // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
+        egui::ScrollArea::both().show(ui, |ui| match self.tool {
+            Tool::Probe => match &self.probe {
+                Some(p) => {
+                    probe_view::panel(ui, p);
+                    if ui.button("Clear probe").clicked() {
+                        self.probe_at = None;
+                    }
+                }
+                None => {
+                    ui.label(match self.probe_at {
+                        Some([x, y]) => format!("Pixel ({x}, {y}) shows the background."),
+                        None => "Click the picture to see the illumination equation at a pixel, term by term.".into(),
+                    });
+                }
+            },
+        });
     }
 
     /// The `--screenshot` run: once the current picture shows, capture the window, save it
@@ -419,6 +670,11 @@ impl eframe::App for ViewerApp {
         egui::Panel::left("examples")
             .resizable(true)
             .show(ui, |ui| self.example_list(ui));
+        egui::Panel::right("tools")
+            .resizable(true)
+            .default_size(TOOLS_WIDTH)
+            .max_size(2.0 * TOOLS_WIDTH)
+            .show(ui, |ui| self.tools(ui));
         egui::CentralPanel::default().show(ui, |ui| self.canvas(ui));
         if self.playing {
             ctx.request_repaint();

@@ -7,6 +7,7 @@
 //! specular model, shows the frame time, and saves the picture as PNG.
 
 pub mod app;
+pub mod probe_view;
 pub mod worker;
 
 pub use app::{ViewerApp, ViewerOptions};
@@ -20,7 +21,7 @@ pub fn run(options: ViewerOptions) -> Result<(), String> {
     let native = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_title("j3d: Java 3D lecture examples")
-            .with_inner_size([1100.0, 760.0]),
+            .with_inner_size([1400.0, 820.0]),
         renderer: eframe::Renderer::Glow,
         ..Default::default()
     };

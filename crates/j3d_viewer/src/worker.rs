@@ -1,10 +1,13 @@
 //! Rendering off the interface thread. The viewer sends the worker a [`Job`] (which example,
 //! at what size and time, with which renderer switches) and keeps drawing its interface; the
-//! worker builds the example's universe once, renders, and sends the picture back. While
-//! it is busy, newer jobs replace older waiting ones, so the picture follows the slider
-//! instead of lagging behind it.
+//! worker builds the example's universe once, renders, and sends the picture back (with the
+//! universe itself the first time, so that the interface can navigate and edit it through
+//! the API). While it is busy, newer jobs replace older waiting ones, so the picture follows
+//! the slider instead of lagging behind it.
 
+use crate::probe_view::{ProbeResult, arrows};
 use j3d_lectures::Lecture;
+use j3d_render::snapshot::Snapshot;
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -23,6 +26,11 @@ pub struct Job {
     pub time_ms: f64,
     /// Renderer switches (shading override, specular model, …).
     pub options: RenderOptions,
+    /// Counts the interface's changes to the scene (navigation, edits): a new revision
+    /// asks for a new picture of the same example.
+    pub revision: u64,
+    /// The pixel to explain, if any.
+    pub probe: Option<[u32; 2]>,
 }
 
 impl PartialEq for Job {
@@ -31,6 +39,8 @@ impl PartialEq for Job {
             && (self.width, self.height) == (other.width, other.height)
             && self.time_ms == other.time_ms
             && self.options == other.options
+            && self.revision == other.revision
+            && self.probe == other.probe
     }
 }
 
@@ -42,6 +52,11 @@ pub struct Rendered {
     pub image: image::RgbaImage,
     /// How long the renderer took, in milliseconds.
     pub render_ms: f64,
+    /// The example's universe, sent with its first picture. Its capabilities are unlocked
+    /// ([`j3d_core::inspect`]) so that the interface can edit it while it is shown.
+    pub universe: Option<SimpleUniverse>,
+    /// The explanation of the probed pixel.
+    pub probe: Option<ProbeResult>,
 }
 
 /// The background renderer.
@@ -117,26 +132,41 @@ fn render(
     renderer: &mut Renderer,
     job: Job,
 ) -> Result<Rendered, String> {
+    let mut built = None;
     if scene.as_ref().is_none_or(|(id, _)| *id != job.lecture.id) {
         let universe = (job.lecture.build)()
             .map_err(|e| format!("building {}: {e}", job.lecture.java_name))?;
+        for root in universe.get_locale().roots() {
+            j3d_core::inspect::unlock_capabilities(&root);
+        }
+        built = Some(universe.clone());
         *scene = Some((job.lecture.id, universe));
     }
     let (_, universe) = scene.as_ref().expect("built above");
     renderer.options = job.options;
+    j3d_render::check_size(job.width, job.height).map_err(|e| e.to_string())?;
     let start = Instant::now();
-    let frame = renderer
-        .render(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            job.width,
-            job.height,
-            job.time_ms,
-        )
-        .map_err(|e| e.to_string())?;
+    let snap = Snapshot::take(
+        universe.get_locale(),
+        universe.get_viewer().get_view(),
+        job.width,
+        job.height,
+        job.time_ms,
+    );
+    let image = renderer.render_snapshot(&snap).image.clone();
+    let render_ms = start.elapsed().as_secs_f64() * 1e3;
+    let probe = job.probe.and_then(|[x, y]| {
+        let probe = renderer.probe(&snap, x, y)?;
+        Some(ProbeResult {
+            arrows: arrows(&probe, &snap.camera, job.options.specular),
+            probe,
+        })
+    });
     Ok(Rendered {
         job,
-        image: frame.image.clone(),
-        render_ms: start.elapsed().as_secs_f64() * 1e3,
+        image,
+        render_ms,
+        universe: built,
+        probe,
     })
 }

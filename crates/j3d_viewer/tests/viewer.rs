@@ -12,13 +12,14 @@ use std::time::{Duration, Instant};
 
 fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
     Harness::builder()
-        .with_size([1000.0, 700.0])
+        .with_size([1300.0, 800.0])
         .build_eframe(|cc| {
             ViewerApp::new(
                 &cc.egui_ctx,
                 ViewerOptions {
                     lecture: Some(lecture.into()),
                     screenshot: None,
+                    probe: None,
                 },
             )
             .unwrap()
@@ -120,9 +121,113 @@ fn an_unknown_example_is_an_error_not_a_panic() {
         ViewerOptions {
             lecture: Some("NoSuchExample".into()),
             screenshot: None,
+            probe: None,
         },
     )
     .err()
     .unwrap();
     assert!(err.contains("NoSuchExample"), "{err}");
+}
+
+/// The screen position of canvas pixel (x, y) (centre of the pixel).
+fn canvas_point(h: &Harness<'static, ViewerApp>, x: u32, y: u32) -> eframe::egui::Pos2 {
+    let rect = h.get_by_label("canvas").rect();
+    rect.min + eframe::egui::vec2(x as f32 + 0.5, y as f32 + 0.5)
+}
+
+fn click_at(h: &mut Harness<'static, ViewerApp>, pos: eframe::egui::Pos2) {
+    h.hover_at(pos);
+    h.step();
+    h.drag_at(pos);
+    h.step();
+    h.drop_at(pos);
+    h.step();
+}
+
+#[test]
+fn clicking_a_pixel_shows_its_equation_term_by_term() {
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job;
+    // A pixel on the first sphere of the example (left of the middle row).
+    let (x, y) = (job.width / 4, job.height / 2);
+    let at = canvas_point(&h, x, y);
+    click_at(&mut h, at);
+    settle(&mut h);
+    let probe = h.state().probe().expect("the click probed a pixel");
+    let p = &probe.probe;
+    assert_eq!((p.x, p.y), (x, y));
+    let drawn = h.state().picture().unwrap().get_pixel(x, y).0;
+    assert_eq!(p.rendered, drawn);
+    // The interface shows the breakdown, and its sum is the drawn pixel within rounding.
+    assert!(h.query_by_label(&format!("Pixel ({x}, {y})")).is_some());
+    let [r, g, b, _] = drawn;
+    assert!(
+        h.query_by_label(&format!("drawn: ({r}, {g}, {b})"))
+            .is_some(),
+        "the drawn colour is shown"
+    );
+    let [pr, pg, pb, _] = p.predicted_rgba8();
+    assert!(
+        h.query_by_label(&format!("the terms below add up to: ({pr}, {pg}, {pb})"))
+            .is_some()
+    );
+    for (a, b) in [(pr, r), (pg, g), (pb, b)] {
+        assert!(a.abs_diff(b) <= 1, "{:?} vs {drawn:?}", p.predicted_rgba8());
+    }
+    assert!(h.query_by_label_contains("emissive Ke").is_some());
+    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    // The vectors n and v, and l and h of the lights that reach the point, are drawn.
+    let labels: Vec<&str> = probe.arrows.iter().map(|a| a.label.as_str()).collect();
+    assert!(labels.contains(&"n") && labels.contains(&"v"), "{labels:?}");
+    assert!(labels.iter().any(|l| l.starts_with('l')), "{labels:?}");
+    assert!(labels.iter().any(|l| l.starts_with('h')), "{labels:?}");
+    // Every arrow starts at the probed pixel.
+    for a in &probe.arrows {
+        assert!((a.from - glam::Vec2::new(x as f32 + 0.5, y as f32 + 0.5)).length() < 1.0);
+    }
+}
+
+#[test]
+fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    let home = h.state().scene().unwrap().home;
+    let job = h.state().shown().unwrap().job;
+    let start = canvas_point(&h, job.width / 2, job.height / 2);
+    h.hover_at(start);
+    h.step();
+    h.drag_at(start);
+    h.step();
+    for k in 1..=10 {
+        h.hover_at(start + eframe::egui::vec2(5.0 * k as f32, 0.0));
+        h.step();
+    }
+    h.drop_at(start + eframe::egui::vec2(50.0, 0.0));
+    h.step();
+    settle(&mut h);
+    // Java 3D's factor: 0.01 rad per pixel. egui starts a drag a few pixels after the press,
+    // and the first motion counts from the press, so 50 px turn the viewer by 0.5 rad.
+    let scene = h.state().scene().unwrap();
+    let eye = scene
+        .universe
+        .get_viewing_platform()
+        .get_view_platform_transform()
+        .get_transform()
+        .unwrap()
+        .transform_point(glam::DVec3::ZERO);
+    let d = home.get_translation().length();
+    assert!(
+        (eye - glam::DVec3::new(d * 0.5f64.sin(), 0.0, d * 0.5f64.cos())).length() < 1e-6,
+        "{eye}"
+    );
+    assert!(
+        h.state().picture().unwrap() != &before,
+        "the picture follows the view"
+    );
+    h.get_by_label("Reset view").click();
+    h.step();
+    settle(&mut h);
+    assert!(h.state().picture().unwrap() == &before);
 }

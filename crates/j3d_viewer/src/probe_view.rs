@@ -1,0 +1,361 @@
+//! The pixel probe in the interface: the vectors of the lighting equation drawn over the
+//! picture (tiny-skia) and the equation's terms listed beside it.
+
+use eframe::egui;
+use glam::{Vec2, Vec3};
+use j3d_render::camera::Camera;
+use j3d_render::lighting::Illumination;
+use j3d_render::lighting::SpecularModel;
+use j3d_render::probe::{Equation, PixelProbe, ProbedVertex, Shading};
+use j3d_render::snapshot::LightReach;
+
+/// A probe with the arrows to draw for it.
+#[derive(Clone, Debug)]
+pub struct ProbeResult {
+    /// The breakdown.
+    pub probe: PixelProbe,
+    /// The vectors at the probed point, in canvas pixels.
+    pub arrows: Vec<Arrow>,
+}
+
+/// One vector of the equation drawn on the canvas.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Arrow {
+    /// Its name: `n`, `v`, `l0`, `h0`, `r0`, …
+    pub label: String,
+    /// The probed point, in canvas pixels.
+    pub from: Vec2,
+    /// The tip, in canvas pixels.
+    pub to: Vec2,
+    /// Its colour.
+    pub color: [u8; 3],
+}
+
+/// The colour of the normal.
+const NORMAL: [u8; 3] = [255, 255, 255];
+/// The colour of the vector to the viewer.
+const VIEW: [u8; 3] = [80, 220, 80];
+/// The colour of a vector to a light.
+const LIGHT: [u8; 3] = [255, 210, 40];
+/// The colour of a halfway or reflection vector.
+const SPECULAR: [u8; 3] = [230, 80, 230];
+
+/// The arrows for `probe` (from the equation at the pixel): n, v, and for every light that
+/// reaches the point, l and h (or r). Each is drawn a fifth of the distance to the eye long.
+pub fn arrows(probe: &PixelProbe, camera: &Camera, specular: SpecularModel) -> Vec<Arrow> {
+    let Some(e) = &probe.at_pixel else {
+        return Vec::new();
+    };
+    let p = e.position;
+    let length = 0.2 * p.length().max(1e-3);
+    let Some(from) = camera.eye_to_window(p) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let mut push = |label: String, dir: Vec3, color| {
+        if dir == Vec3::ZERO {
+            return;
+        }
+        if let Some(to) = camera.eye_to_window(p + dir.normalize() * length) {
+            out.push(Arrow {
+                label,
+                from,
+                to,
+                color,
+            });
+        }
+    };
+    push("n".into(), e.normal, NORMAL);
+    push("v".into(), e.view, VIEW);
+    for share in &e.lights {
+        if let Some(t) = &share.term {
+            push(format!("l{}", share.light), t.l, LIGHT);
+            let name = match specular {
+                SpecularModel::HalfVector => "h",
+                SpecularModel::Reflection => "r",
+            };
+            push(
+                format!("{name}{}", share.light),
+                t.specular_vector,
+                SPECULAR,
+            );
+        }
+    }
+    out
+}
+
+/// The arrows drawn on a transparent `width × height` picture (premultiplied RGBA, which
+/// egui's texture upload expects), each with a dark outline so that it shows on any colour.
+pub fn overlay(arrows: &[Arrow], width: u32, height: u32) -> Option<egui::ColorImage> {
+    let mut pixmap = tiny_skia::Pixmap::new(width, height)?;
+    // A ring around the probed pixel.
+    if let Some(ring) = arrows
+        .first()
+        .and_then(|a| tiny_skia::PathBuilder::from_circle(a.from.x, a.from.y, 5.0))
+    {
+        let paint = tiny_skia::Paint {
+            anti_alias: true,
+            ..Default::default()
+        };
+        let stroke = tiny_skia::Stroke {
+            width: 2.0,
+            ..Default::default()
+        };
+        pixmap.stroke_path(
+            &ring,
+            &paint,
+            &stroke,
+            tiny_skia::Transform::identity(),
+            None,
+        );
+    }
+    for a in arrows {
+        let Some(path) = arrow_path(a.from, a.to) else {
+            continue;
+        };
+        let mut paint = tiny_skia::Paint {
+            anti_alias: true,
+            ..Default::default()
+        };
+        for (width, color) in [
+            (4.0, tiny_skia::Color::from_rgba8(0, 0, 0, 200)),
+            (
+                2.0,
+                tiny_skia::Color::from_rgba8(a.color[0], a.color[1], a.color[2], 255),
+            ),
+        ] {
+            paint.set_color(color);
+            let stroke = tiny_skia::Stroke {
+                width,
+                line_cap: tiny_skia::LineCap::Round,
+                line_join: tiny_skia::LineJoin::Round,
+                ..Default::default()
+            };
+            pixmap.stroke_path(
+                &path,
+                &paint,
+                &stroke,
+                tiny_skia::Transform::identity(),
+                None,
+            );
+        }
+    }
+    Some(egui::ColorImage::from_rgba_premultiplied(
+        [width as usize, height as usize],
+        pixmap.data(),
+    ))
+}
+
+/// A shaft with a two-stroke head at `to`.
+fn arrow_path(from: Vec2, to: Vec2) -> Option<tiny_skia::Path> {
+    let d = to - from;
+    if d.length() < 1.0 || !d.is_finite() {
+        return None;
+    }
+    let back = -d.normalize() * d.length().min(12.0);
+    let side = back.perp() * 0.5;
+    let mut pb = tiny_skia::PathBuilder::new();
+    pb.move_to(from.x, from.y);
+    pb.line_to(to.x, to.y);
+    for head in [to + back + side, to + back - side] {
+        pb.move_to(to.x, to.y);
+        pb.line_to(head.x, head.y);
+    }
+    pb.finish()
+}
+
+fn rgb(c: Vec3) -> String {
+    format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z)
+}
+
+fn vector(v: Vec3) -> String {
+    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
+}
+
+/// Lists the probe's breakdown.
+pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
+    let p = &r.probe;
+    let [cr, cg, cb, _] = p.rendered;
+    let [pr, pg, pb, _] = p.predicted_rgba8();
+    ui.strong(format!("Pixel ({}, {})", p.x, p.y));
+    ui.label(format!("drawn: ({cr}, {cg}, {cb})"));
+    ui.label(format!("the terms below add up to: ({pr}, {pg}, {pb})"));
+    let name = p
+        .shape_name
+        .clone()
+        .unwrap_or_else(|| format!("#{}", p.shape));
+    ui.label(format!(
+        "Shape3D {name}, {:?} shading{}",
+        p.shade,
+        if p.back_facing { ", back face" } else { "" }
+    ));
+    if p.blended {
+        ui.label("blended over what lies behind it: the pixel mixes both");
+    }
+    ui.separator();
+    match &p.shading {
+        Shading::PerPixel => {
+            ui.strong("Per-pixel (Phong) shading: the equation at the pixel");
+            if let Some(e) = &p.at_pixel {
+                equation_table(ui, &[Column::pixel(e, "pixel")]);
+            }
+        }
+        Shading::Gouraud(v) => {
+            ui.strong("Gouraud: the equation at the three vertices, mixed by the weights");
+            let mut columns: Vec<Column> = v
+                .iter()
+                .enumerate()
+                .map(|(k, v)| Column::vertex(v, format!("vertex {k}"), p.weights[k]))
+                .collect();
+            columns.extend(p.at_pixel.as_ref().map(|e| Column::pixel(e, "per pixel")));
+            equation_table(ui, &columns);
+        }
+        Shading::Flat(v) => {
+            ui.strong("Flat: the equation at the provoking vertex, for the whole triangle");
+            let mut columns = vec![Column::vertex(v, "provoking".into(), 1.0)];
+            columns.extend(p.at_pixel.as_ref().map(|e| Column::pixel(e, "per pixel")));
+            equation_table(ui, &columns);
+        }
+        Shading::Unlit => {
+            ui.label(format!(
+                "not lit: the colour {} is interpolated",
+                rgb(p.base.truncate())
+            ));
+        }
+    }
+    if let Some(t) = &p.texture {
+        ui.separator();
+        ui.label(format!(
+            "texture at ({:.3}, {:.3}): texel {}, mode {}",
+            t.uv.x,
+            t.uv.y,
+            rgb(t.texel.truncate()),
+            texture_mode(t.stage.mode)
+        ));
+    }
+    if let Some(f) = &p.fog {
+        ui.label(format!(
+            "fog: f = {:.3}, colour {}: f·C + (1 − f)·Cfog",
+            f.factor,
+            rgb(f.color)
+        ));
+    }
+}
+
+fn texture_mode(mode: i32) -> &'static str {
+    use j3d_core::TextureAttributes as T;
+    match mode {
+        T::MODULATE => "MODULATE",
+        T::DECAL => "DECAL",
+        T::BLEND => "BLEND",
+        T::REPLACE => "REPLACE",
+        _ => "COMBINE",
+    }
+}
+
+/// One column of the equation table: an evaluation of the equation and what it gives.
+struct Column<'a> {
+    header: String,
+    equation: Option<&'a Equation>,
+    /// The colour the column contributes (both parts clamped).
+    color: Illumination,
+    /// Its weight in the pixel (vertices only).
+    weight: Option<f32>,
+}
+
+impl<'a> Column<'a> {
+    fn vertex(v: &'a ProbedVertex, header: String, weight: f32) -> Column<'a> {
+        Column {
+            header,
+            equation: v.equation.as_ref(),
+            color: v.color,
+            weight: Some(weight),
+        }
+    }
+
+    fn pixel(e: &'a Equation, header: &str) -> Column<'a> {
+        Column {
+            header: header.into(),
+            equation: Some(e),
+            color: e.sum.clamped(),
+            weight: None,
+        }
+    }
+}
+
+/// The terms of the equation, one row per term and one column per place it is evaluated
+/// (the three vertices for Gouraud, the pixel for Phong). The rows of a light list n·l, the
+/// attenuation and the spot factor, then its diffuse and specular share.
+fn equation_table(ui: &mut egui::Ui, columns: &[Column]) {
+    let lights = columns
+        .iter()
+        .find_map(|c| c.equation)
+        .map(|e| e.lights.as_slice())
+        .unwrap_or_default();
+    let row = |ui: &mut egui::Ui, name: &str, cell: &dyn Fn(&Column) -> String| {
+        ui.label(name);
+        for c in columns {
+            ui.label(cell(c));
+        }
+        ui.end_row();
+    };
+    let eq = |c: &Column, f: &dyn Fn(&Equation) -> String| {
+        c.equation
+            .map_or_else(|| "(made by the clipper)".to_string(), f)
+    };
+    egui::Grid::new("equation")
+        .striped(true)
+        .num_columns(columns.len() + 1)
+        .show(ui, |ui| {
+            row(ui, "", &|c| c.header.clone());
+            row(ui, "normal n", &|c| eq(c, &|e| vector(e.normal)));
+            row(ui, "emissive Ke", &|c| eq(c, &|e| rgb(e.emissive)));
+            row(ui, "ambient Ka·ΣIa", &|c| eq(c, &|e| rgb(e.ambient)));
+            for l in lights {
+                let title = format!("{} {}", l.kind, l.light);
+                let term = |c: &Column| {
+                    c.equation
+                        .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
+                        .and_then(|m| m.term)
+                };
+                match (l.reach, l.kind) {
+                    (LightReach::Reaches, "AmbientLight") => {
+                        row(ui, &title, &|_| "in the ambient sum".into());
+                    }
+                    (LightReach::Reaches, _) => {
+                        row(ui, &title, &|c| {
+                            term(c).map_or_else(String::new, |t| {
+                                format!(
+                                    "n·l {:.3}  att {:.3}  spot {:.3}",
+                                    t.n_dot_l, t.attenuation, t.spot
+                                )
+                            })
+                        });
+                        row(ui, "    diffuse", &|c| {
+                            term(c).map_or_else(String::new, |t| rgb(t.diffuse))
+                        });
+                        row(ui, "    specular", &|c| {
+                            term(c).map_or_else(String::new, |t| rgb(t.specular))
+                        });
+                    }
+                    (reach, _) => row(ui, &title, &|_| verdict(reach).into()),
+                }
+            }
+            row(ui, "colour (clamped)", &|c| rgb(c.color.primary));
+            row(ui, "specular (clamped)", &|c| rgb(c.color.specular));
+            if columns.iter().any(|c| c.weight.is_some()) {
+                row(ui, "weight", &|c| {
+                    c.weight.map_or_else(String::new, |w| format!("{w:.4}"))
+                });
+            }
+        });
+}
+
+fn verdict(r: LightReach) -> &'static str {
+    match r {
+        LightReach::Reaches => "reaches the shape",
+        LightReach::Disabled => "switched off",
+        LightReach::OutsideBounds => "its influencing bounds miss the shape",
+        LightReach::OutOfScope => "the shape is outside its scopes",
+    }
+}

@@ -28,6 +28,9 @@ enum Command {
         /// Probe this canvas pixel X,Y (from the top left) once the picture shows.
         #[arg(long, value_parser = parse_pixel)]
         probe: Option<[u32; 2]>,
+        /// The tool the right-hand panel shows first: probe, scene or plots.
+        #[arg(long, default_value = "probe")]
+        tool: j3d_viewer::app::Tool,
     },
     /// Render a lecture example to a PNG file.
     Render {
@@ -82,16 +85,19 @@ fn run(cli: Cli) -> Result<(), String> {
         scene: None,
         screenshot: None,
         probe: None,
+        tool: j3d_viewer::app::Tool::Probe,
     });
     match command {
         Command::View {
             scene,
             screenshot,
             probe,
+            tool,
         } => j3d_viewer::run(j3d_viewer::ViewerOptions {
             lecture: scene,
             screenshot,
             probe,
+            tool,
         }),
         Command::List => {
             for l in j3d::lectures::LECTURES {

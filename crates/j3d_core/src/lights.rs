@@ -287,6 +287,17 @@ macro_rules! light_handle {
                 l.0
             }
         }
+        /// Java's cast `(ClassName) light`: the light back when it is of another class.
+        impl TryFrom<Light> for $name {
+            type Error = Light;
+            fn try_from(l: Light) -> std::result::Result<$name, Light> {
+                if l.class_name() == stringify!($name) {
+                    Ok($name(l))
+                } else {
+                    Err(l)
+                }
+            }
+        }
     };
 }
 
@@ -551,15 +562,19 @@ impl SpotLight {
         })
     }
 
-    /// `setPosition(Point3f)`.
+    /// `setPosition(Point3f)`, inherited from PointLight.
     pub fn set_position(&self, p: Point3f) -> Result<()> {
-        let p = check_finite3(p, "light position")?;
-        self.update(Self::ALLOW_POSITION_WRITE, "setPosition", |v| {
-            if let LightKind::Spot { position, .. } = &mut v.kind {
-                *position = p;
-            }
-            Ok(())
-        })
+        self.as_point_light().set_position(p)
+    }
+
+    /// `setAttenuation(Point3f)`, inherited from PointLight.
+    pub fn set_attenuation(&self, a: Point3f) -> Result<()> {
+        self.as_point_light().set_attenuation(a)
+    }
+
+    /// The PointLight methods SpotLight inherits work on both kinds of light.
+    fn as_point_light(&self) -> PointLight {
+        PointLight(self.0.clone())
     }
 }
 

@@ -72,6 +72,8 @@ pub struct ViewerOptions {
     pub screenshot: Option<PathBuf>,
     /// Probe this canvas pixel (x, y from the top left) from the start.
     pub probe: Option<[u32; 2]>,
+    /// The tool the right-hand panel shows first.
+    pub tool: Tool,
 }
 
 /// The example with this id or Java name, or an error that says how to list them.
@@ -130,10 +132,27 @@ impl Scene {
 }
 
 /// The tools of the right-hand panel.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Tool {
     /// The pixel probe.
+    #[default]
     Probe,
+    /// The scene graph inspector.
+    Scene,
+    /// Attenuation, spot and highlight plots.
+    Plots,
+}
+
+impl std::str::FromStr for Tool {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Tool, String> {
+        match s {
+            "probe" => Ok(Tool::Probe),
+            "scene" => Ok(Tool::Scene),
+            "plots" => Ok(Tool::Plots),
+            _ => Err(format!("no tool '{s}': probe, scene or plots")),
+        }
+    }
 }
 
 /// The viewer application.
@@ -144,6 +163,7 @@ pub struct ViewerApp {
     last_tick: Option<Instant>,
     shading: Shading,
     specular: SpecularModel,
+    clamp_attenuation: bool,
     worker: RenderWorker,
     texture: Option<egui::TextureHandle>,
     last_picture: Option<image::RgbaImage>,
@@ -180,6 +200,7 @@ impl ViewerApp {
             last_tick: None,
             shading: Shading::AsInScene,
             specular: SpecularModel::HalfVector,
+            clamp_attenuation: false,
             worker: RenderWorker::spawn(move || wake.request_repaint()),
             texture: None,
             last_picture: None,
@@ -196,7 +217,7 @@ impl ViewerApp {
             probe_at: options.probe,
             probe: None,
             overlay: None,
-            tool: Tool::Probe,
+            tool: options.tool,
             wheel: 0.0,
         })
     }
@@ -267,6 +288,7 @@ impl ViewerApp {
                 Shading::Override(m) => Some(m),
             },
             specular: self.specular,
+            clamp_attenuation: self.clamp_attenuation,
             ..RenderOptions::default()
         }
     }
@@ -396,6 +418,8 @@ impl ViewerApp {
                         "reflection vector",
                     );
                 });
+            ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
+                .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
             ui.separator();
             if ui
                 .add_enabled(self.scene.is_some(), egui::Button::new("Reset view"))
@@ -593,6 +617,8 @@ impl ViewerApp {
     fn tools(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             ui.selectable_value(&mut self.tool, Tool::Probe, "Probe");
+            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph");
+            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots");
         });
         ui.separator();
         // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
@@ -609,6 +635,28 @@ impl ViewerApp {
                         Some([x, y]) => format!("Pixel ({x}, {y}) shows the background."),
                         None => "Click the picture to see the illumination equation at a pixel, term by term.".into(),
                     });
+                }
+            },
+            Tool::Scene => match &self.scene {
+                Some(scene) => {
+                    let edits = crate::inspector::show(ui, &scene.universe);
+                    if edits.changed {
+                        self.revision += 1;
+                    }
+                    if let Some(e) = edits.error {
+                        self.status = e;
+                    }
+                }
+                None => {
+                    ui.spinner();
+                }
+            },
+            Tool::Plots => match &self.scene {
+                Some(scene) => {
+                    crate::plots::show(ui, &scene.universe, self.options().clamp_attenuation)
+                }
+                None => {
+                    ui.spinner();
                 }
             },
         });

@@ -7,6 +7,8 @@
 //! specular model, shows the frame time, and saves the picture as PNG.
 
 pub mod app;
+pub mod inspector;
+pub mod plots;
 pub mod probe_view;
 pub mod worker;
 

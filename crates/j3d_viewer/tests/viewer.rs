@@ -20,6 +20,7 @@ fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
                     lecture: Some(lecture.into()),
                     screenshot: None,
                     probe: None,
+                    tool: Default::default(),
                 },
             )
             .unwrap()
@@ -122,6 +123,7 @@ fn an_unknown_example_is_an_error_not_a_panic() {
             lecture: Some("NoSuchExample".into()),
             screenshot: None,
             probe: None,
+            tool: Default::default(),
         },
     )
     .err()
@@ -230,4 +232,61 @@ fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
     h.step();
     settle(&mut h);
     assert!(h.state().picture().unwrap() == &before);
+}
+
+#[test]
+fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    h.get_by_label("Scene graph").click();
+    h.step();
+    h.step();
+    // The lights' branch graph is open; every light colour has red, green and blue sliders.
+    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    let universe = h.state().scene().unwrap().universe.clone();
+    let lights = || -> Vec<j3d_core::Light> {
+        let mut out = Vec::new();
+        let mut stack = universe.get_locale().roots();
+        while let Some(n) = stack.pop() {
+            if let j3d_core::NodeRef::Light(l) = n.as_ref_kind() {
+                out.push(l);
+            }
+            stack.extend(n.children_unchecked());
+        }
+        out
+    };
+    let reds_before: Vec<f32> = lights().iter().map(|l| l.values().color.x).collect();
+    h.query_all_by_label("red")
+        .next()
+        .expect("a colour slider")
+        .set_value_accesskit(0.0);
+    h.step();
+    settle(&mut h);
+    let reds_after: Vec<f32> = lights().iter().map(|l| l.values().color.x).collect();
+    let changed: Vec<usize> = (0..reds_before.len())
+        .filter(|&i| reds_before[i] != reds_after[i])
+        .collect();
+    assert_eq!(changed.len(), 1, "{reds_before:?} → {reds_after:?}");
+    assert_eq!(reds_after[changed[0]], 0.0);
+    // The picture on screen is the renderer's picture of the edited scene.
+    let job = h.state().shown().unwrap().job;
+    let u = &h.state().scene().unwrap().universe;
+    let mut r = Renderer::new(job.options);
+    let expected = r
+        .render(
+            u.get_locale(),
+            u.get_viewer().get_view(),
+            job.width,
+            job.height,
+            job.time_ms,
+        )
+        .unwrap()
+        .image
+        .clone();
+    assert!(h.state().picture().unwrap() == &expected);
+    assert!(
+        h.state().picture().unwrap() != &before,
+        "less red light shows"
+    );
 }

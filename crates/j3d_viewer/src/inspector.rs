@@ -1,0 +1,316 @@
+//! The scene graph inspector: the example's graph as a tree (groups, transforms, shapes with
+//! their appearances, lights with their bounds), and live editing of lights and materials
+//! through the API's own setters, so their range checks apply and a refusal shows its
+//! message.
+
+use eframe::egui;
+use glam::Vec3;
+use j3d_core::{
+    Bounds, DirectionalLight, Light, LightKind, Material, Node, NodeRef, PointLight, SpotLight,
+};
+use j3d_utils::universe::SimpleUniverse;
+
+/// What the user changed in one frame of the interface.
+#[derive(Default)]
+pub struct Edits {
+    /// Something changed: the picture must be rendered again.
+    pub changed: bool,
+    /// The message of a setter that refused a value.
+    pub error: Option<String>,
+}
+
+impl Edits {
+    fn apply(&mut self, result: j3d_core::Result<()>) {
+        match result {
+            Ok(()) => self.changed = true,
+            Err(e) => self.error = Some(e.to_string()),
+        }
+    }
+}
+
+/// Shows the graphs of `universe`'s locale; returns what was edited.
+pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse) -> Edits {
+    let mut edits = Edits::default();
+    ui.label("Every branch graph of the Locale. Light and material fields are live: changing one calls its setter.");
+    for (i, root) in universe.get_locale().roots().iter().enumerate() {
+        node(ui, root, &format!("branch graph {i}"), &mut edits, 0);
+    }
+    edits
+}
+
+const MAX_DEPTH: usize = 64;
+
+fn title(n: &Node) -> String {
+    match n.get_name() {
+        Some(name) => format!("{} \"{name}\"", n.class_name()),
+        None => n.class_name().to_string(),
+    }
+}
+
+fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usize) {
+    if depth > MAX_DEPTH {
+        ui.label("… (deeper levels not shown)");
+        return;
+    }
+    let label = if prefix.is_empty() {
+        title(n)
+    } else {
+        format!("{prefix}: {}", title(n))
+    };
+    let header = egui::CollapsingHeader::new(label)
+        .id_salt(n.object_id())
+        .default_open(depth < 2);
+    match n.as_ref_kind() {
+        NodeRef::Group(_) | NodeRef::Switch(_) | NodeRef::Link(_) => {
+            header.show(ui, |ui| children(ui, n, edits, depth));
+        }
+        NodeRef::TransformGroup(tg) => {
+            header.show(ui, |ui| {
+                let m = tg.transform_unchecked().to_row_major();
+                egui::Grid::new(("transform", n.object_id())).show(ui, |ui| {
+                    for r in 0..3 {
+                        for c in 0..4 {
+                            ui.monospace(format!("{:+.3}", m[r * 4 + c]));
+                        }
+                        ui.end_row();
+                    }
+                });
+                children(ui, n, edits, depth);
+            });
+        }
+        NodeRef::Shape3D(s) => {
+            header.show(ui, |ui| {
+                let geometries = s.geometries_unchecked();
+                let vertices: usize = geometries.iter().map(|g| g.vertex_count()).sum();
+                ui.label(format!(
+                    "{} geometr{} with {vertices} vertices",
+                    geometries.len(),
+                    if geometries.len() == 1 { "y" } else { "ies" }
+                ));
+                match s.appearance_unchecked() {
+                    None => {
+                        ui.label("no Appearance: drawn white and unlit");
+                    }
+                    Some(app) => match app.values().material {
+                        None => {
+                            ui.label("Appearance without Material: not lit");
+                        }
+                        Some(m) => material(ui, n.object_id(), &m, edits),
+                    },
+                }
+            });
+        }
+        NodeRef::Light(l) => {
+            header.show(ui, |ui| light(ui, &l, edits));
+        }
+        _ => {
+            ui.label(label_for_leaf(n));
+        }
+    }
+}
+
+fn label_for_leaf(n: &Node) -> String {
+    format!("• {}", title(n))
+}
+
+fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize) {
+    for (i, c) in n.children_unchecked().iter().enumerate() {
+        node(ui, c, &i.to_string(), edits, depth + 1);
+    }
+}
+
+/// Three sliders for a colour in [0, 1]; `Some` with the new colour when one moved.
+fn color(ui: &mut egui::Ui, name: &str, c: Vec3) -> Option<Vec3> {
+    let mut v = c;
+    let mut moved = false;
+    ui.label(name);
+    for (k, channel) in ["red", "green", "blue"].iter().enumerate() {
+        moved |= ui
+            .add(egui::Slider::new(&mut v[k], 0.0..=1.0).text(*channel))
+            .changed();
+    }
+    moved.then_some(v)
+}
+
+/// Three drag values for a vector; `Some` when one changed.
+fn vector(ui: &mut egui::Ui, name: &str, v: Vec3, speed: f64) -> Option<Vec3> {
+    let mut v = v;
+    let mut moved = false;
+    ui.horizontal(|ui| {
+        ui.label(name);
+        for k in 0..3 {
+            moved |= ui
+                .add(egui::DragValue::new(&mut v[k]).speed(speed).max_decimals(3))
+                .changed();
+        }
+    });
+    moved.then_some(v)
+}
+
+fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
+    let v = m.values();
+    egui::CollapsingHeader::new("Material")
+        .id_salt(("material", id))
+        .default_open(false)
+        .show(ui, |ui| {
+            let mut lit = v.lighting_enable;
+            if ui.checkbox(&mut lit, "lighting enabled").changed() {
+                edits.apply(m.set_lighting_enable(lit));
+            }
+            if let Some(c) = color(ui, "ambient Ka", v.ambient) {
+                edits.apply(m.set_ambient_color(c));
+            }
+            if let Some(c) = color(ui, "emissive Ke", v.emissive) {
+                edits.apply(m.set_emissive_color(c));
+            }
+            if let Some(c) = color(ui, "diffuse Kd", v.diffuse) {
+                edits.apply(m.set_diffuse_color(c));
+            }
+            if let Some(c) = color(ui, "specular Ks", v.specular) {
+                edits.apply(m.set_specular_color(c));
+            }
+            let mut s = v.shininess;
+            if ui
+                .add(egui::Slider::new(&mut s, 1.0..=128.0).text("shininess"))
+                .changed()
+            {
+                edits.apply(m.set_shininess(s));
+            }
+        });
+}
+
+fn bounds_text(b: &Option<Bounds>) -> String {
+    match b {
+        None => "no influencing bounds: it lights nothing".into(),
+        Some(Bounds::Sphere(s)) => format!(
+            "bounds: sphere at ({:.2}, {:.2}, {:.2}), radius {}",
+            s.center.x,
+            s.center.y,
+            s.center.z,
+            if s.radius >= 1e30 {
+                format!("{:.3e} (everywhere)", s.radius)
+            } else {
+                format!("{:.2}", s.radius)
+            }
+        ),
+        Some(Bounds::Box(b)) => format!(
+            "bounds: box ({:.2}, {:.2}, {:.2}) to ({:.2}, {:.2}, {:.2})",
+            b.lower.x, b.lower.y, b.lower.z, b.upper.x, b.upper.y, b.upper.z
+        ),
+        Some(Bounds::Polytope(_)) => "bounds: a polytope".into(),
+    }
+}
+
+fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
+    let v = l.values();
+    let mut on = v.enable;
+    if ui.checkbox(&mut on, "enabled").changed() {
+        edits.apply(l.set_enable(on));
+    }
+    ui.label(if v.influencing_bounding_leaf.is_some() {
+        "bounds: a BoundingLeaf".to_string()
+    } else {
+        bounds_text(&v.influencing_bounds)
+    });
+    if !v.scopes.is_empty() {
+        ui.label(format!("scoped to {} group(s)", v.scopes.len()));
+    }
+    if let Some(c) = color(ui, "colour", v.color) {
+        edits.apply(l.set_color(c));
+    }
+    match v.kind {
+        LightKind::Ambient => {}
+        LightKind::Directional { direction } => {
+            if let Some(d) = vector(ui, "direction", direction, 0.01)
+                && let Ok(dl) = DirectionalLight::try_from(l.clone())
+            {
+                edits.apply(dl.set_direction(d));
+            }
+        }
+        LightKind::Point {
+            position,
+            attenuation,
+        } => {
+            if let Ok(pl) = PointLight::try_from(l.clone()) {
+                if let Some(p) = vector(ui, "position", position, 0.01) {
+                    edits.apply(pl.set_position(p));
+                }
+                if let Some(a) = vector(ui, "attenuation (c, l, q)", attenuation, 0.01) {
+                    edits.apply(pl.set_attenuation(a));
+                }
+            }
+        }
+        LightKind::Spot {
+            position,
+            attenuation,
+            direction,
+            spread_angle,
+            concentration,
+        } => {
+            if let Ok(sl) = SpotLight::try_from(l.clone()) {
+                if let Some(p) = vector(ui, "position", position, 0.01) {
+                    edits.apply(sl.set_position(p));
+                }
+                if let Some(a) = vector(ui, "attenuation (c, l, q)", attenuation, 0.01) {
+                    edits.apply(sl.set_attenuation(a));
+                }
+                if let Some(d) = vector(ui, "direction", direction, 0.01) {
+                    edits.apply(sl.set_direction(d));
+                }
+                let mut deg = spread_angle.to_degrees();
+                if ui
+                    .add(egui::Slider::new(&mut deg, 0.0..=90.0).text("spread angle (°)"))
+                    .changed()
+                {
+                    edits.apply(sl.set_spread_angle(deg.to_radians()));
+                }
+                let mut c = concentration;
+                if ui
+                    .add(egui::Slider::new(&mut c, 0.0..=128.0).text("concentration"))
+                    .changed()
+                {
+                    edits.apply(sl.set_concentration(c));
+                }
+            }
+        }
+    }
+}
+
+/// Every node of `universe`'s graphs, parents before children.
+pub fn nodes(universe: &SimpleUniverse) -> Vec<Node> {
+    let mut out = Vec::new();
+    let mut stack = universe.get_locale().roots();
+    stack.reverse();
+    while let Some(n) = stack.pop() {
+        if out.len() > 1_000_000 {
+            break; // a cycle through a Link
+        }
+        let mut c = n.children_unchecked();
+        c.reverse();
+        stack.extend(c);
+        out.push(n);
+    }
+    out
+}
+
+/// Every light of `universe`, in graph order.
+pub fn lights(universe: &SimpleUniverse) -> Vec<Light> {
+    nodes(universe)
+        .into_iter()
+        .filter_map(|n| match n.as_ref_kind() {
+            NodeRef::Light(l) => Some(l),
+            _ => None,
+        })
+        .collect()
+}
+
+/// Every Material the shapes of `universe` use, in graph order.
+pub fn materials(universe: &SimpleUniverse) -> Vec<Material> {
+    nodes(universe)
+        .into_iter()
+        .filter_map(|n| match n.as_ref_kind() {
+            NodeRef::Shape3D(s) => s.appearance_unchecked()?.values().material,
+            _ => None,
+        })
+        .collect()
+}

@@ -31,6 +31,12 @@ enum Command {
         /// The tool the right-hand panel shows first: probe, scene or plots.
         #[arg(long, default_value = "probe")]
         tool: j3d_viewer::app::Tool,
+        /// Play for this many seconds, print the frames per second shown, then close.
+        #[arg(long, value_name = "SECONDS")]
+        measure_fps: Option<f64>,
+        /// The window's inner size WxH in points.
+        #[arg(long, value_parser = parse_size)]
+        window: Option<(u32, u32)>,
     },
     /// Render a lecture example to a PNG file.
     Render {
@@ -86,6 +92,8 @@ fn run(cli: Cli) -> Result<(), String> {
         screenshot: None,
         probe: None,
         tool: j3d_viewer::app::Tool::Probe,
+        measure_fps: None,
+        window: None,
     });
     match command {
         Command::View {
@@ -93,11 +101,15 @@ fn run(cli: Cli) -> Result<(), String> {
             screenshot,
             probe,
             tool,
+            measure_fps,
+            window,
         } => j3d_viewer::run(j3d_viewer::ViewerOptions {
             lecture: scene,
             screenshot,
             probe,
             tool,
+            measure_fps,
+            window: window.map(|(w, h)| [w as f32, h as f32]),
         }),
         Command::List => {
             for l in j3d::lectures::LECTURES {

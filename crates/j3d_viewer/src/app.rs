@@ -74,6 +74,19 @@ pub struct ViewerOptions {
     pub probe: Option<[u32; 2]>,
     /// The tool the right-hand panel shows first.
     pub tool: Tool,
+    /// Play the example for this many seconds, print the frames per second the window
+    /// showed and the median render time, then close (a measurement of the real window).
+    pub measure_fps: Option<f64>,
+    /// The window's inner size in points (1400 × 820 when `None`).
+    pub window: Option<[f32; 2]>,
+}
+
+/// Frames counted by a `--measure-fps` run.
+struct FpsMeasure {
+    seconds: f64,
+    start: Option<Instant>,
+    render_ms: Vec<f64>,
+    frames: usize,
 }
 
 /// The example with this id or Java name, or an error that says how to list them.
@@ -174,6 +187,7 @@ pub struct ViewerApp {
     screenshot: Option<PathBuf>,
     screenshot_done: Arc<Mutex<Option<Result<(), String>>>>,
     screenshot_requested: bool,
+    measure: Option<FpsMeasure>,
     canvas_rect: Option<egui::Rect>,
     scene: Option<Scene>,
     revision: u64,
@@ -211,6 +225,12 @@ impl ViewerApp {
             screenshot: options.screenshot,
             screenshot_done: Arc::default(),
             screenshot_requested: false,
+            measure: options.measure_fps.map(|seconds| FpsMeasure {
+                seconds,
+                start: None,
+                render_ms: Vec::new(),
+                frames: 0,
+            }),
             canvas_rect: None,
             scene: None,
             revision: 0,
@@ -331,6 +351,12 @@ impl ViewerApp {
                 });
                 self.probe = r.probe;
                 self.last_picture = Some(r.image);
+                if let Some(m) = &mut self.measure
+                    && m.start.is_some()
+                {
+                    m.frames += 1;
+                    m.render_ms.push(r.render_ms);
+                }
             }
             Err(e) => self.status = e,
         }
@@ -662,6 +688,41 @@ impl ViewerApp {
         });
     }
 
+    /// The `--measure-fps` run: counts the pictures shown while playing, then reports and
+    /// closes.
+    fn measure_step(&mut self, ctx: &egui::Context) {
+        let Some(m) = &mut self.measure else {
+            return;
+        };
+        let Some(start) = m.start else {
+            // Start counting once the first picture is on screen.
+            if self.texture.is_some() {
+                m.start = Some(Instant::now());
+                self.playing = true;
+            }
+            return;
+        };
+        let elapsed = start.elapsed().as_secs_f64();
+        if elapsed < m.seconds {
+            return;
+        }
+        m.render_ms.sort_by(f64::total_cmp);
+        let median = m
+            .render_ms
+            .get(m.render_ms.len() / 2)
+            .copied()
+            .unwrap_or(0.0);
+        let (w, h) = self.shown.map_or((0, 0), |s| (s.job.width, s.job.height));
+        println!(
+            "measure {}: {} pictures in {elapsed:.2} s = {:.1} fps at {w}×{h}, render median {median:.1} ms",
+            self.lecture.id,
+            m.frames,
+            m.frames as f64 / elapsed
+        );
+        self.measure = None;
+        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+    }
+
     /// The `--screenshot` run: once the current picture shows, capture the window, save it
     /// and close.
     fn screenshot_step(&mut self, ctx: &egui::Context) {
@@ -728,5 +789,6 @@ impl eframe::App for ViewerApp {
             ctx.request_repaint();
         }
         self.screenshot_step(&ctx);
+        self.measure_step(&ctx);
     }
 }

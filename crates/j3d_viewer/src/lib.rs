@@ -23,7 +23,7 @@ pub fn run(options: ViewerOptions) -> Result<(), String> {
     let native = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()
             .with_title("j3d: Java 3D lecture examples")
-            .with_inner_size([1400.0, 820.0]),
+            .with_inner_size(options.window.unwrap_or([1400.0, 820.0])),
         renderer: eframe::Renderer::Glow,
         ..Default::default()
     };

@@ -21,6 +21,8 @@ fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
                     screenshot: None,
                     probe: None,
                     tool: Default::default(),
+                    measure_fps: None,
+                    window: None,
                 },
             )
             .unwrap()
@@ -124,6 +126,8 @@ fn an_unknown_example_is_an_error_not_a_panic() {
             screenshot: None,
             probe: None,
             tool: Default::default(),
+            measure_fps: None,
+            window: None,
         },
     )
     .err()

@@ -37,6 +37,9 @@ enum Command {
         /// The window's inner size WxH in points.
         #[arg(long, value_parser = parse_size)]
         window: Option<(u32, u32)>,
+        /// Split the canvas, the right half with this shading: scene, flat, gouraud or phong.
+        #[arg(long)]
+        split: Option<j3d_viewer::app::Shading>,
     },
     /// Render a lecture example to a PNG file.
     Render {
@@ -94,6 +97,7 @@ fn run(cli: Cli) -> Result<(), String> {
         tool: j3d_viewer::app::Tool::Probe,
         measure_fps: None,
         window: None,
+        split: None,
     });
     match command {
         Command::View {
@@ -103,6 +107,7 @@ fn run(cli: Cli) -> Result<(), String> {
             tool,
             measure_fps,
             window,
+            split,
         } => j3d_viewer::run(j3d_viewer::ViewerOptions {
             lecture: scene,
             screenshot,
@@ -110,6 +115,7 @@ fn run(cli: Cli) -> Result<(), String> {
             tool,
             measure_fps,
             window: window.map(|(w, h)| [w as f32, h as f32]),
+            split,
         }),
         Command::List => {
             for l in j3d::lectures::LECTURES {

@@ -51,6 +51,19 @@ pub enum Shading {
     Override(ShadeModel),
 }
 
+impl std::str::FromStr for Shading {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Shading, String> {
+        match s {
+            "scene" => Ok(Shading::AsInScene),
+            "flat" => Ok(Shading::Override(ShadeModel::Flat)),
+            "gouraud" => Ok(Shading::Override(ShadeModel::Gouraud)),
+            "phong" => Ok(Shading::Override(ShadeModel::Phong)),
+            _ => Err(format!("no shading '{s}': scene, flat, gouraud or phong")),
+        }
+    }
+}
+
 impl Shading {
     fn label(self) -> &'static str {
         match self {
@@ -59,6 +72,94 @@ impl Shading {
             Shading::Override(ShadeModel::Gouraud) => "Gouraud",
             Shading::Override(ShadeModel::Phong) => "Phong (per pixel)",
         }
+    }
+}
+
+/// The renderer switches of one picture (or of one half of a split canvas).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// The shading switch.
+    pub shading: Shading,
+    /// Halfway or reflection vector.
+    pub specular: SpecularModel,
+    /// The lecture's attenuation clamp `min(att, 1)`.
+    pub clamp_attenuation: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Settings {
+        Settings {
+            shading: Shading::AsInScene,
+            specular: SpecularModel::HalfVector,
+            clamp_attenuation: false,
+        }
+    }
+}
+
+impl Settings {
+    /// The renderer's options for these settings.
+    pub fn options(&self) -> RenderOptions {
+        RenderOptions {
+            shade_override: match self.shading {
+                Shading::AsInScene => None,
+                Shading::Override(m) => Some(m),
+            },
+            specular: self.specular,
+            clamp_attenuation: self.clamp_attenuation,
+            ..RenderOptions::default()
+        }
+    }
+
+    /// A short description, shown over the picture.
+    pub fn label(&self) -> String {
+        format!(
+            "{} · {}{}",
+            self.shading.label(),
+            match self.specular {
+                SpecularModel::HalfVector => "halfway vector",
+                SpecularModel::Reflection => "reflection vector",
+            },
+            if self.clamp_attenuation {
+                " · min(att, 1)"
+            } else {
+                ""
+            }
+        )
+    }
+
+    /// The switches, in the toolbar (`id` tells two sets apart).
+    fn ui(&mut self, ui: &mut egui::Ui, id: &str) {
+        egui::ComboBox::new(("shading", id), "shading")
+            .selected_text(self.shading.label())
+            .show_ui(ui, |ui| {
+                for s in [
+                    Shading::AsInScene,
+                    Shading::Override(ShadeModel::Flat),
+                    Shading::Override(ShadeModel::Gouraud),
+                    Shading::Override(ShadeModel::Phong),
+                ] {
+                    ui.selectable_value(&mut self.shading, s, s.label());
+                }
+            });
+        egui::ComboBox::new(("specular", id), "specular")
+            .selected_text(match self.specular {
+                SpecularModel::HalfVector => "halfway vector",
+                SpecularModel::Reflection => "reflection vector",
+            })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(
+                    &mut self.specular,
+                    SpecularModel::HalfVector,
+                    "halfway vector",
+                );
+                ui.selectable_value(
+                    &mut self.specular,
+                    SpecularModel::Reflection,
+                    "reflection vector",
+                );
+            });
+        ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
+            .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
     }
 }
 
@@ -79,6 +180,8 @@ pub struct ViewerOptions {
     pub measure_fps: Option<f64>,
     /// The window's inner size in points (1400 × 820 when `None`).
     pub window: Option<[f32; 2]>,
+    /// Split the canvas from the start, the right half with this shading.
+    pub split: Option<Shading>,
 }
 
 /// Frames counted by a `--measure-fps` run.
@@ -174,9 +277,9 @@ pub struct ViewerApp {
     time_ms: f64,
     playing: bool,
     last_tick: Option<Instant>,
-    shading: Shading,
-    specular: SpecularModel,
-    clamp_attenuation: bool,
+    settings: Settings,
+    /// The settings of the right half when the canvas is split.
+    split: Option<Settings>,
     worker: RenderWorker,
     texture: Option<egui::TextureHandle>,
     last_picture: Option<image::RgbaImage>,
@@ -212,9 +315,11 @@ impl ViewerApp {
             // A screenshot shows the example at t = 0, paused, so that it is reproducible.
             playing: lecture.animated && options.screenshot.is_none(),
             last_tick: None,
-            shading: Shading::AsInScene,
-            specular: SpecularModel::HalfVector,
-            clamp_attenuation: false,
+            settings: Settings::default(),
+            split: options.split.map(|shading| Settings {
+                shading,
+                ..Settings::default()
+            }),
             worker: RenderWorker::spawn(move || wake.request_repaint()),
             texture: None,
             last_picture: None,
@@ -299,18 +404,6 @@ impl ViewerApp {
     /// Pictures shown per second over the last second.
     pub fn frames_per_second(&self) -> f64 {
         self.presented.len().saturating_sub(1) as f64
-    }
-
-    fn options(&self) -> RenderOptions {
-        RenderOptions {
-            shade_override: match self.shading {
-                Shading::AsInScene => None,
-                Shading::Override(m) => Some(m),
-            },
-            specular: self.specular,
-            clamp_attenuation: self.clamp_attenuation,
-            ..RenderOptions::default()
-        }
     }
 
     /// Takes in a finished picture.
@@ -415,37 +508,22 @@ impl ViewerApp {
                 }
                 ui.separator();
             }
-            egui::ComboBox::from_label("shading")
-                .selected_text(self.shading.label())
-                .show_ui(ui, |ui| {
-                    for s in [
-                        Shading::AsInScene,
-                        Shading::Override(ShadeModel::Flat),
-                        Shading::Override(ShadeModel::Gouraud),
-                        Shading::Override(ShadeModel::Phong),
-                    ] {
-                        ui.selectable_value(&mut self.shading, s, s.label());
-                    }
+            self.settings.ui(ui, "left");
+            let mut split = self.split.is_some();
+            if ui
+                .checkbox(&mut split, "split")
+                .on_hover_text("two settings of the same scene side by side")
+                .changed()
+            {
+                self.split = split.then(|| Settings {
+                    shading: Shading::Override(ShadeModel::Phong),
+                    ..self.settings
                 });
-            egui::ComboBox::from_label("specular")
-                .selected_text(match self.specular {
-                    SpecularModel::HalfVector => "halfway vector",
-                    SpecularModel::Reflection => "reflection vector",
-                })
-                .show_ui(ui, |ui| {
-                    ui.selectable_value(
-                        &mut self.specular,
-                        SpecularModel::HalfVector,
-                        "halfway vector",
-                    );
-                    ui.selectable_value(
-                        &mut self.specular,
-                        SpecularModel::Reflection,
-                        "reflection vector",
-                    );
-                });
-            ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
-                .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
+            }
+            if let Some(right) = &mut self.split {
+                ui.label("right:");
+                right.ui(ui, "right");
+            }
             ui.separator();
             if ui
                 .add_enabled(self.scene.is_some(), egui::Button::new("Reset view"))
@@ -511,7 +589,8 @@ impl ViewerApp {
             width: px(points.x),
             height: px(points.y),
             time_ms: self.time_ms,
-            options: self.options(),
+            options: self.settings.options(),
+            split: self.split.map(|s| s.options()),
             revision: self.revision,
             probe: self.probe_at,
         };
@@ -530,6 +609,31 @@ impl ViewerApp {
             let rect = response.rect;
             self.canvas_rect = Some(rect * ppp);
             self.mouse(ui, &response);
+            if let (Some(right), Some(shown)) = (&self.split, self.shown)
+                && shown.job.split.is_some()
+            {
+                // Each half says what it shows; a line parts them.
+                let painter = ui.painter_at(rect);
+                let mid = rect.min.x + (shown.job.width / 2) as f32 / ppp;
+                painter.vline(
+                    mid,
+                    rect.y_range(),
+                    egui::Stroke::new(2.0, egui::Color32::DARK_GRAY),
+                );
+                for (x, text) in [(rect.min.x, self.settings.label()), (mid, right.label())] {
+                    let area = egui::Rect::from_min_size(
+                        egui::pos2(x + 6.0, rect.min.y + 4.0),
+                        egui::vec2(mid - rect.min.x - 12.0, 24.0),
+                    );
+                    ui.scope_builder(egui::UiBuilder::new().max_rect(area), |ui| {
+                        ui.label(
+                            egui::RichText::new(text)
+                                .color(egui::Color32::WHITE)
+                                .background_color(egui::Color32::from_black_alpha(160)),
+                        );
+                    });
+                }
+            }
             if let (Some(o), Some(p)) = (&self.overlay, &self.probe) {
                 let painter = ui.painter_at(rect);
                 let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
@@ -679,7 +783,7 @@ impl ViewerApp {
             },
             Tool::Plots => match &self.scene {
                 Some(scene) => {
-                    crate::plots::show(ui, &scene.universe, self.options().clamp_attenuation)
+                    crate::plots::show(ui, &scene.universe, self.settings.clamp_attenuation)
                 }
                 None => {
                     ui.spinner();

@@ -18,6 +18,20 @@ pub struct ProbeResult {
     pub arrows: Vec<Arrow>,
 }
 
+impl ProbeResult {
+    /// The probe of a picture drawn `dx` columns right of the canvas's left edge (the right
+    /// half of a split canvas), in canvas coordinates.
+    pub fn shifted(mut self, dx: u32) -> ProbeResult {
+        self.probe.x += dx;
+        let d = Vec2::new(dx as f32, 0.0);
+        for a in &mut self.arrows {
+            a.from += d;
+            a.to += d;
+        }
+        self
+    }
+}
+
 /// One vector of the equation drawn on the canvas.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Arrow {

@@ -26,6 +26,8 @@ pub struct Job {
     pub time_ms: f64,
     /// Renderer switches (shading override, specular model, …).
     pub options: RenderOptions,
+    /// Split the canvas: the right half is drawn with these switches.
+    pub split: Option<RenderOptions>,
     /// Counts the interface's changes to the scene (navigation, edits): a new revision
     /// asks for a new picture of the same example.
     pub revision: u64,
@@ -39,6 +41,7 @@ impl PartialEq for Job {
             && (self.width, self.height) == (other.width, other.height)
             && self.time_ms == other.time_ms
             && self.options == other.options
+            && self.split == other.split
             && self.revision == other.revision
             && self.probe == other.probe
     }
@@ -143,25 +146,41 @@ fn render(
         *scene = Some((job.lecture.id, universe));
     }
     let (_, universe) = scene.as_ref().expect("built above");
-    renderer.options = job.options;
     j3d_render::check_size(job.width, job.height).map_err(|e| e.to_string())?;
+    // One half per setting: (options, first column, width).
+    let halves = match job.split {
+        None => vec![(job.options, 0, job.width)],
+        Some(right) => {
+            let left = (job.width / 2).max(1);
+            vec![
+                (job.options, 0, left),
+                (right, left, (job.width - left).max(1)),
+            ]
+        }
+    };
     let start = Instant::now();
-    let snap = Snapshot::take(
-        universe.get_locale(),
-        universe.get_viewer().get_view(),
-        job.width,
-        job.height,
-        job.time_ms,
-    );
-    let image = renderer.render_snapshot(&snap).image.clone();
+    let mut image = image::RgbaImage::new(job.width, job.height);
+    let mut probe = None;
+    for (options, x0, width) in halves {
+        renderer.options = options;
+        let snap = Snapshot::take(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            width,
+            job.height,
+            job.time_ms,
+        );
+        let half = renderer.render_snapshot(&snap).image;
+        image::imageops::replace(&mut image, half, x0 as i64, 0);
+        if let Some([x, y]) = job.probe
+            && (x0..x0 + width).contains(&x)
+            && let Some(p) = renderer.probe(&snap, x - x0, y)
+        {
+            let arrows = arrows(&p, &snap.camera, options.specular);
+            probe = Some(ProbeResult { probe: p, arrows }.shifted(x0));
+        }
+    }
     let render_ms = start.elapsed().as_secs_f64() * 1e3;
-    let probe = job.probe.and_then(|[x, y]| {
-        let probe = renderer.probe(&snap, x, y)?;
-        Some(ProbeResult {
-            arrows: arrows(&probe, &snap.camera, job.options.specular),
-            probe,
-        })
-    });
     Ok(Rendered {
         job,
         image,

@@ -23,6 +23,7 @@ fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
                     tool: Default::default(),
                     measure_fps: None,
                     window: None,
+                    split: None,
                 },
             )
             .unwrap()
@@ -128,6 +129,7 @@ fn an_unknown_example_is_an_error_not_a_panic() {
             tool: Default::default(),
             measure_fps: None,
             window: None,
+            split: None,
         },
     )
     .err()
@@ -292,5 +294,44 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     assert!(
         h.state().picture().unwrap() != &before,
         "less red light shows"
+    );
+}
+
+#[test]
+fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
+    let mut h = viewer("shading_example");
+    settle(&mut h);
+    h.get_by_label("split").click();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job;
+    let right = job.split.expect("split on");
+    assert_eq!(right.shade_override, Some(j3d_core::ShadeModel::Phong));
+    assert_eq!(job.options.shade_override, None);
+    // Each half is the renderer's own picture of the scene with its settings.
+    let u = (job.lecture.build)().unwrap();
+    let half = |options, width| {
+        Renderer::new(options)
+            .render(
+                u.get_locale(),
+                u.get_viewer().get_view(),
+                width,
+                job.height,
+                job.time_ms,
+            )
+            .unwrap()
+            .image
+            .clone()
+    };
+    let left_w = job.width / 2;
+    let (left, right_img) = (half(job.options, left_w), half(right, job.width - left_w));
+    let shown = h.state().picture().unwrap();
+    let view = |x0, w| image::imageops::crop_imm(shown, x0, 0, w, job.height).to_image();
+    assert!(view(0, left_w) == left);
+    assert!(view(left_w, job.width - left_w) == right_img);
+    assert!(left != right_img, "flat and Phong differ");
+    assert!(
+        h.query_by_label_contains("Phong (per pixel) · halfway vector")
+            .is_some()
     );
 }

@@ -515,7 +515,7 @@ impl ViewerApp {
                 .on_hover_text("two settings of the same scene side by side")
                 .changed()
             {
-                self.split = split.then(|| Settings {
+                self.split = split.then_some(Settings {
                     shading: Shading::Override(ShadeModel::Phong),
                     ..self.settings
                 });

@@ -6,10 +6,11 @@
 //! navigate as the examples' OrbitBehavior does.
 
 use crate::probe_view::{self, ProbeResult};
+use crate::source::Source;
 use crate::worker::{Job, RenderWorker, Rendered};
 use eframe::egui;
 use j3d_core::{ShadeModel, Transform3D};
-use j3d_lectures::{LECTURES, Lecture, Topic};
+use j3d_lectures::{LECTURES, Topic};
 use j3d_render::RenderOptions;
 use j3d_render::lighting::SpecularModel;
 use j3d_utils::behaviors::vp::{MouseButton, MouseEvent, OrbitBehavior};
@@ -37,6 +38,8 @@ pub const TOPICS: &[(Topic, &str)] = &[
 pub const STEP_MS: f64 = 100.0;
 /// The end of the time slider, in milliseconds.
 pub const MAX_TIME_MS: f64 = 20_000.0;
+/// How often a scene file is looked at for changes.
+const FILE_POLL: Duration = Duration::from_millis(500);
 /// The width of the tools panel, in points.
 const TOOLS_WIDTH: f32 = 440.0;
 /// The largest canvas edge the viewer asks for.
@@ -166,7 +169,8 @@ impl Settings {
 /// What the viewer opens with.
 #[derive(Clone, Debug, Default)]
 pub struct ViewerOptions {
-    /// The example to show first (id or Java name); the first example when `None`.
+    /// The example to show first (id or Java name) or a scene file (`.ron`); the first
+    /// example when `None`.
     pub lecture: Option<String>,
     /// Save a screenshot of the window here once the first picture shows (at t = 0, paused),
     /// then close.
@@ -192,14 +196,8 @@ struct FpsMeasure {
     frames: usize,
 }
 
-/// The example with this id or Java name, or an error that says how to list them.
-pub fn find_lecture(name: &str) -> Result<&'static Lecture, String> {
-    j3d_lectures::find(name)
-        .ok_or_else(|| format!("no lecture example named '{name}' (try `j3d list`)"))
-}
-
 /// What the picture on screen shows.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Shown {
     /// The job the picture answers.
     pub job: Job,
@@ -209,8 +207,8 @@ pub struct Shown {
 
 /// The example's live universe, as the interface navigates and edits it.
 pub struct Scene {
-    /// The example it belongs to.
-    pub lecture_id: &'static str,
+    /// The example or file it belongs to.
+    pub source: Source,
     /// The universe (shared with the render thread).
     pub universe: SimpleUniverse,
     /// The example's OrbitBehavior on the viewing platform.
@@ -220,7 +218,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    fn new(lecture_id: &'static str, universe: SimpleUniverse) -> Result<Scene, String> {
+    fn new(source: Source, universe: SimpleUniverse) -> Result<Scene, String> {
         let vp = universe.get_viewing_platform();
         let home = vp
             .get_view_platform_transform()
@@ -230,7 +228,7 @@ impl Scene {
         vp.set_view_platform_behavior(&mut orbit)
             .map_err(|e| e.to_string())?;
         Ok(Scene {
-            lecture_id,
+            source,
             universe,
             orbit,
             home,
@@ -273,7 +271,10 @@ impl std::str::FromStr for Tool {
 
 /// The viewer application.
 pub struct ViewerApp {
-    lecture: &'static Lecture,
+    source: Source,
+    title: String,
+    /// When the scene file was last seen to change, and when it was last looked at.
+    file_seen: Option<(Option<std::time::SystemTime>, Instant)>,
     time_ms: f64,
     playing: bool,
     last_tick: Option<Instant>,
@@ -304,16 +305,22 @@ pub struct ViewerApp {
 impl ViewerApp {
     /// A viewer drawing into `ctx`; an unknown example name is an error.
     pub fn new(ctx: &egui::Context, options: ViewerOptions) -> Result<ViewerApp, String> {
-        let lecture = match &options.lecture {
-            None => &LECTURES[0],
-            Some(name) => find_lecture(name)?,
+        let source = match &options.lecture {
+            None => Source::Lecture(&LECTURES[0]),
+            Some(name) => Source::find(name)?,
         };
         let wake = ctx.clone();
         Ok(ViewerApp {
-            lecture,
-            time_ms: 0.0,
             // A screenshot shows the example at t = 0, paused, so that it is reproducible.
-            playing: lecture.animated && options.screenshot.is_none(),
+            playing: source.animated()
+                && options.screenshot.is_none()
+                && source.lecture().is_some(),
+            title: source
+                .lecture()
+                .map_or_else(String::new, |l| l.title.to_string()),
+            file_seen: None,
+            source,
+            time_ms: 0.0,
             last_tick: None,
             settings: Settings::default(),
             split: options.split.map(|shading| Settings {
@@ -347,17 +354,26 @@ impl ViewerApp {
         })
     }
 
-    /// The example being shown.
-    pub fn lecture(&self) -> &'static Lecture {
-        self.lecture
+    /// What is being shown.
+    pub fn source(&self) -> &Source {
+        &self.source
     }
 
-    /// Shows another example from its start.
-    pub fn select(&mut self, lecture: &'static Lecture) {
-        if lecture.id != self.lecture.id {
-            self.lecture = lecture;
+    /// The status line (errors, saved files).
+    pub fn status(&self) -> &str {
+        &self.status
+    }
+
+    /// Shows another example or scene file from its start.
+    pub fn select(&mut self, source: Source) {
+        if source != self.source {
+            self.playing = source.lecture().is_some_and(|l| l.animated);
+            self.title = source
+                .lecture()
+                .map_or_else(String::new, |l| l.title.to_string());
+            self.source = source;
+            self.file_seen = None;
             self.time_ms = 0.0;
-            self.playing = lecture.animated;
             self.last_tick = None;
             self.scene = None;
             self.probe_at = None;
@@ -387,8 +403,8 @@ impl ViewerApp {
     }
 
     /// What the picture on screen shows, once one arrived.
-    pub fn shown(&self) -> Option<Shown> {
-        self.shown
+    pub fn shown(&self) -> Option<&Shown> {
+        self.shown.as_ref()
     }
 
     /// The picture on screen (RGBA, top row first).
@@ -398,7 +414,7 @@ impl ViewerApp {
 
     /// Whether the picture on screen answers the newest request (nothing left to render).
     pub fn is_current(&self) -> bool {
-        !self.worker.is_busy() && self.shown.map(|s| s.job) == self.requested
+        !self.worker.is_busy() && self.shown.as_ref().map(|s| &s.job) == self.requested.as_ref()
     }
 
     /// Pictures shown per second over the last second.
@@ -428,16 +444,50 @@ impl ViewerApp {
                 {
                     self.presented.pop_front();
                 }
+                if let Some(title) = r.title {
+                    self.title = title;
+                }
+                if let Some(universe) = r.universe {
+                    // A scene file read again keeps the view the user navigated to.
+                    let view = self
+                        .scene
+                        .as_ref()
+                        .filter(|old| {
+                            matches!(
+                                (&old.source, &r.job.source),
+                                (Source::File { path: a, .. }, Source::File { path: b, .. }) if a == b
+                            )
+                        })
+                        .and_then(|old| {
+                            old.universe
+                                .get_viewing_platform()
+                                .get_view_platform_transform()
+                                .get_transform()
+                                .ok()
+                        });
+                    match Scene::new(r.job.source.clone(), universe) {
+                        Ok(mut scene) => {
+                            if let Some(t) = view {
+                                let kept = scene
+                                    .universe
+                                    .get_viewing_platform()
+                                    .get_view_platform_transform()
+                                    .set_transform(&t)
+                                    .and_then(|()| scene.orbit.reset_view());
+                                if kept.is_ok() {
+                                    self.revision += 1;
+                                }
+                            }
+                            self.scene = Some(scene);
+                            self.status.clear();
+                        }
+                        Err(e) => self.status = e,
+                    }
+                }
                 self.shown = Some(Shown {
                     job: r.job,
                     render_ms: r.render_ms,
                 });
-                if let Some(universe) = r.universe {
-                    match Scene::new(r.job.lecture.id, universe) {
-                        Ok(scene) => self.scene = Some(scene),
-                        Err(e) => self.status = e,
-                    }
-                }
                 self.overlay = r.probe.as_ref().and_then(|p| {
                     let img = probe_view::overlay(&p.arrows, r.image.width(), r.image.height())?;
                     Some(ctx.load_texture("probe vectors", img, egui::TextureOptions::LINEAR))
@@ -475,7 +525,11 @@ impl ViewerApp {
         let Some(img) = &self.last_picture else {
             return;
         };
-        let path = PathBuf::from(format!("{}_t{}.png", self.lecture.id, self.time_ms.round()));
+        let path = PathBuf::from(format!(
+            "{}_t{}.png",
+            self.source.id(),
+            self.time_ms.round()
+        ));
         self.status = match img.save(&path) {
             Ok(()) => format!("saved {}", path.display()),
             Err(e) => format!("cannot write {}: {e}", path.display()),
@@ -484,10 +538,10 @@ impl ViewerApp {
 
     fn toolbar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
-            ui.strong(self.lecture.java_name);
-            ui.label(self.lecture.title);
+            ui.strong(self.source.name());
+            ui.label(&self.title);
             ui.separator();
-            if self.lecture.animated {
+            if self.source.animated() {
                 let label = if self.playing { "Pause" } else { "Play" };
                 if ui.button(label).clicked() {
                     self.playing = !self.playing;
@@ -539,7 +593,7 @@ impl ViewerApp {
             if ui.button("Save PNG").clicked() {
                 self.save_png();
             }
-            if let Some(s) = self.shown {
+            if let Some(s) = &self.shown {
                 ui.label(format!(
                     "{}×{} · render {:.1} ms · {:.0} fps",
                     s.job.width,
@@ -565,13 +619,13 @@ impl ViewerApp {
                     .default_open(true)
                     .show(ui, |ui| {
                         for l in in_topic {
-                            let selected = l.id == self.lecture.id;
+                            let selected = self.source.lecture().is_some_and(|s| s.id == l.id);
                             if ui
                                 .selectable_label(selected, l.java_name)
                                 .on_hover_text(l.title)
                                 .clicked()
                             {
-                                self.select(l);
+                                self.select(Source::Lecture(l));
                             }
                             ui.weak(l.title);
                         }
@@ -585,7 +639,7 @@ impl ViewerApp {
         let ppp = ui.ctx().pixels_per_point();
         let px = |v: f32| ((v * ppp).round() as u32).clamp(16, MAX_EDGE);
         let job = Job {
-            lecture: self.lecture,
+            source: self.source.clone(),
             width: px(points.x),
             height: px(points.y),
             time_ms: self.time_ms,
@@ -594,9 +648,9 @@ impl ViewerApp {
             revision: self.revision,
             probe: self.probe_at,
         };
-        if self.requested != Some(job) {
+        if self.requested.as_ref() != Some(&job) {
+            self.requested = Some(job.clone());
             self.worker.submit(job);
-            self.requested = Some(job);
         }
         if let Some(t) = &self.texture {
             let size = t.size_vec2() / ppp;
@@ -609,7 +663,7 @@ impl ViewerApp {
             let rect = response.rect;
             self.canvas_rect = Some(rect * ppp);
             self.mouse(ui, &response);
-            if let (Some(right), Some(shown)) = (&self.split, self.shown)
+            if let (Some(right), Some(shown)) = (&self.split, &self.shown)
                 && shown.job.split.is_some()
             {
                 // Each half says what it shows; a line parts them.
@@ -659,7 +713,7 @@ impl ViewerApp {
     /// The canvas pixel under a screen position, if it is on the canvas.
     fn pixel_at(&self, ui: &egui::Ui, rect: egui::Rect, pos: egui::Pos2) -> Option<[u32; 2]> {
         let ppp = ui.ctx().pixels_per_point();
-        let shown = self.shown?;
+        let shown = self.shown.as_ref()?;
         let d = (pos - rect.min) * ppp;
         let (x, y) = (d.x.floor(), d.y.floor());
         (x >= 0.0 && y >= 0.0 && (x as u32) < shown.job.width && (y as u32) < shown.job.height)
@@ -792,6 +846,29 @@ impl ViewerApp {
         });
     }
 
+    /// Looks at the scene file twice a second and reads it again when it changed.
+    fn watch_file(&mut self, ctx: &egui::Context) {
+        if self.source.lecture().is_some() {
+            return;
+        }
+        ctx.request_repaint_after(FILE_POLL);
+        let now = Instant::now();
+        if self
+            .file_seen
+            .is_some_and(|(_, last)| now.duration_since(last) < FILE_POLL)
+        {
+            return;
+        }
+        let modified = self.source.modified();
+        if let Some((before, _)) = self.file_seen
+            && before != modified
+            && let Source::File { version, .. } = &mut self.source
+        {
+            *version += 1;
+        }
+        self.file_seen = Some((modified, now));
+    }
+
     /// The `--measure-fps` run: counts the pictures shown while playing, then reports and
     /// closes.
     fn measure_step(&mut self, ctx: &egui::Context) {
@@ -816,10 +893,13 @@ impl ViewerApp {
             .get(m.render_ms.len() / 2)
             .copied()
             .unwrap_or(0.0);
-        let (w, h) = self.shown.map_or((0, 0), |s| (s.job.width, s.job.height));
+        let (w, h) = self
+            .shown
+            .as_ref()
+            .map_or((0, 0), |s| (s.job.width, s.job.height));
         println!(
             "measure {}: {} pictures in {elapsed:.2} s = {:.1} fps at {w}×{h}, render median {median:.1} ms",
-            self.lecture.id,
+            self.source.id(),
             m.frames,
             m.frames as f64 / elapsed
         );
@@ -834,7 +914,7 @@ impl ViewerApp {
             return;
         };
         if let Some(result) = self.screenshot_done.lock().expect("not poisoned").take() {
-            match (result, self.canvas_rect, self.shown) {
+            match (result, self.canvas_rect, &self.shown) {
                 (Ok(()), Some(r), Some(s)) => println!(
                     "screenshot {}: canvas at {} {} size {} {} time {} (rendered in {:.1} ms)",
                     path.display(),
@@ -879,6 +959,7 @@ impl eframe::App for ViewerApp {
             self.receive(&ctx, frame);
         }
         self.tick();
+        self.watch_file(&ctx);
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
         egui::Panel::left("examples")
             .resizable(true)

@@ -10,6 +10,7 @@ pub mod app;
 pub mod inspector;
 pub mod plots;
 pub mod probe_view;
+pub mod source;
 pub mod worker;
 
 pub use app::{ViewerApp, ViewerOptions};
@@ -18,7 +19,7 @@ pub use app::{ViewerApp, ViewerOptions};
 pub fn run(options: ViewerOptions) -> Result<(), String> {
     // A wrong name is reported before any window opens.
     if let Some(name) = &options.lecture {
-        app::find_lecture(name)?;
+        source::Source::find(name)?;
     }
     let native = eframe::NativeOptions {
         viewport: eframe::egui::ViewportBuilder::default()

@@ -6,7 +6,7 @@
 //! the slider instead of lagging behind it.
 
 use crate::probe_view::{ProbeResult, arrows};
-use j3d_lectures::Lecture;
+use crate::source::Source;
 use j3d_render::snapshot::Snapshot;
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
@@ -14,10 +14,10 @@ use std::sync::mpsc::{Receiver, Sender, channel};
 use std::time::Instant;
 
 /// One picture to render.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 pub struct Job {
-    /// The example.
-    pub lecture: &'static Lecture,
+    /// The example or scene file.
+    pub source: Source,
     /// Canvas width in pixels.
     pub width: u32,
     /// Canvas height in pixels.
@@ -37,7 +37,7 @@ pub struct Job {
 
 impl PartialEq for Job {
     fn eq(&self, other: &Job) -> bool {
-        self.lecture.id == other.lecture.id
+        self.source == other.source
             && (self.width, self.height) == (other.width, other.height)
             && self.time_ms == other.time_ms
             && self.options == other.options
@@ -55,6 +55,8 @@ pub struct Rendered {
     pub image: image::RgbaImage,
     /// How long the renderer took, in milliseconds.
     pub render_ms: f64,
+    /// The title of the example or scene, sent with its first picture.
+    pub title: Option<String>,
     /// The example's universe, sent with its first picture. Its capabilities are unlocked
     /// ([`j3d_core::inspect`]) so that the interface can edit it while it is shown.
     pub universe: Option<SimpleUniverse>,
@@ -79,7 +81,7 @@ impl RenderWorker {
         std::thread::Builder::new()
             .name("j3d-render".into())
             .spawn(move || {
-                let mut scene: Option<(&'static str, SimpleUniverse)> = None;
+                let mut scene: Option<(Source, SimpleUniverse)> = None;
                 let mut renderer = Renderer::default();
                 while let Ok(job) = job_rx.recv() {
                     let result = render(&mut scene, &mut renderer, job);
@@ -131,19 +133,21 @@ impl RenderWorker {
 
 /// Renders `job`, building the example's universe when it changes.
 fn render(
-    scene: &mut Option<(&'static str, SimpleUniverse)>,
+    scene: &mut Option<(Source, SimpleUniverse)>,
     renderer: &mut Renderer,
     job: Job,
 ) -> Result<Rendered, String> {
     let mut built = None;
-    if scene.as_ref().is_none_or(|(id, _)| *id != job.lecture.id) {
-        let universe = (job.lecture.build)()
-            .map_err(|e| format!("building {}: {e}", job.lecture.java_name))?;
+    if scene
+        .as_ref()
+        .is_none_or(|(source, _)| *source != job.source)
+    {
+        let (universe, title) = job.source.build()?;
         for root in universe.get_locale().roots() {
             j3d_core::inspect::unlock_capabilities(&root);
         }
-        built = Some(universe.clone());
-        *scene = Some((job.lecture.id, universe));
+        built = Some((universe.clone(), title));
+        *scene = Some((job.source.clone(), universe));
     }
     let (_, universe) = scene.as_ref().expect("built above");
     j3d_render::check_size(job.width, job.height).map_err(|e| e.to_string())?;
@@ -185,7 +189,8 @@ fn render(
         job,
         image,
         render_ms,
-        universe: built,
+        title: built.as_ref().map(|b| b.1.clone()),
+        universe: built.map(|b| b.0),
         probe,
     })
 }

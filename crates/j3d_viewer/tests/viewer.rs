@@ -46,8 +46,8 @@ fn settle(h: &mut Harness<'static, ViewerApp>) {
 
 /// The renderer's own picture for what the viewer shows.
 fn reference(h: &Harness<'static, ViewerApp>) -> image::RgbaImage {
-    let job = h.state().shown().unwrap().job;
-    let u = (job.lecture.build)().unwrap();
+    let job = h.state().shown().unwrap().job.clone();
+    let u = (job.source.lecture().unwrap().build)().unwrap();
     let mut r = Renderer::new(job.options);
     r.render(
         u.get_locale(),
@@ -84,9 +84,9 @@ fn choosing_an_example_shows_the_renderers_picture_of_it() {
     settle(&mut h);
     h.get_by_label("ShadingExample").click();
     settle(&mut h);
-    assert_eq!(h.state().lecture().java_name, "ShadingExample");
+    assert_eq!(h.state().source().name(), "ShadingExample");
     let shown = h.state().shown().unwrap();
-    assert_eq!(shown.job.lecture.id, "shading_example");
+    assert_eq!(shown.job.source.id(), "shading_example");
     // The canvas fills the central panel: wider than half the window, never empty.
     assert!(shown.job.width > 500 && shown.job.height > 400, "{shown:?}");
     assert!(h.state().picture().unwrap() == &reference(&h));
@@ -156,7 +156,7 @@ fn click_at(h: &mut Harness<'static, ViewerApp>, pos: eframe::egui::Pos2) {
 fn clicking_a_pixel_shows_its_equation_term_by_term() {
     let mut h = viewer("lighting_example");
     settle(&mut h);
-    let job = h.state().shown().unwrap().job;
+    let job = h.state().shown().unwrap().job.clone();
     // A pixel on the first sphere of the example (left of the middle row).
     let (x, y) = (job.width / 4, job.height / 2);
     let at = canvas_point(&h, x, y);
@@ -202,7 +202,7 @@ fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
     settle(&mut h);
     let before = h.state().picture().unwrap().clone();
     let home = h.state().scene().unwrap().home;
-    let job = h.state().shown().unwrap().job;
+    let job = h.state().shown().unwrap().job.clone();
     let start = canvas_point(&h, job.width / 2, job.height / 2);
     h.hover_at(start);
     h.step();
@@ -276,7 +276,7 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     assert_eq!(changed.len(), 1, "{reds_before:?} → {reds_after:?}");
     assert_eq!(reds_after[changed[0]], 0.0);
     // The picture on screen is the renderer's picture of the edited scene.
-    let job = h.state().shown().unwrap().job;
+    let job = h.state().shown().unwrap().job.clone();
     let u = &h.state().scene().unwrap().universe;
     let mut r = Renderer::new(job.options);
     let expected = r
@@ -304,12 +304,12 @@ fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
     h.get_by_label("split").click();
     h.step();
     settle(&mut h);
-    let job = h.state().shown().unwrap().job;
+    let job = h.state().shown().unwrap().job.clone();
     let right = job.split.expect("split on");
     assert_eq!(right.shade_override, Some(j3d_core::ShadeModel::Phong));
     assert_eq!(job.options.shade_override, None);
     // Each half is the renderer's own picture of the scene with its settings.
-    let u = (job.lecture.build)().unwrap();
+    let u = (job.source.lecture().unwrap().build)().unwrap();
     let half = |options, width| {
         Renderer::new(options)
             .render(

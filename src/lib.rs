@@ -15,6 +15,7 @@ pub mod bench;
 pub use j3d_core as core;
 pub use j3d_lectures as lectures;
 pub use j3d_render as render;
+pub use j3d_scene as scene;
 pub use j3d_utils as utils;
 
 /// Everything a ported Java 3D program needs in scope.

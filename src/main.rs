@@ -43,14 +43,16 @@ enum Command {
     },
     /// Render a lecture example to a PNG file.
     Render {
-        /// The example's id (its Java class name in snake_case) or Java class name.
+        /// The example's id (its Java class name in snake_case) or Java class name, or a
+        /// scene file (`.ron`).
         scene: String,
         /// The output PNG file.
         #[arg(short, long)]
         output: PathBuf,
-        /// Canvas size WxH (Java 3D's horizontal field of view is kept for any aspect).
-        #[arg(long, default_value = "700x700", value_parser = parse_size)]
-        size: (u32, u32),
+        /// Canvas size WxH (Java 3D's horizontal field of view is kept for any aspect); the
+        /// example's own window size by default.
+        #[arg(long, value_parser = parse_size)]
+        size: Option<(u32, u32)>,
         /// Animation time in milliseconds since the example's alphas started.
         #[arg(long, default_value_t = 0.0)]
         time: f64,
@@ -135,15 +137,23 @@ fn run(cli: Cli) -> Result<(), String> {
             size,
             time,
         } => {
-            let lecture = j3d::lectures::find(&scene)
-                .ok_or_else(|| format!("no lecture example named '{scene}' (try `j3d list`)"))?;
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
                     "--time {time} must be a non-negative number of milliseconds"
                 ));
             }
-            let universe =
-                (lecture.build)().map_err(|e| format!("building {}: {e}", lecture.java_name))?;
+            let (universe, window) = if scene.ends_with(".ron") {
+                let s = j3d::scene::load(std::path::Path::new(&scene)).map_err(|e| e.to_string())?;
+                (s.universe, s.window)
+            } else {
+                let lecture = j3d::lectures::find(&scene).ok_or_else(|| {
+                    format!("no lecture example named '{scene}' (try `j3d list`)")
+                })?;
+                let u = (lecture.build)()
+                    .map_err(|e| format!("building {}: {e}", lecture.java_name))?;
+                (u, lecture.window)
+            };
+            let size = size.unwrap_or(window);
             let mut renderer = j3d::render::Renderer::default();
             let img = j3d::render_universe(&mut renderer, &universe, size.0, size.1, time)
                 .map_err(|e| e.to_string())?;

@@ -11,9 +11,9 @@ use serde::Deserialize;
 /// `(x, y, z)`: a point, vector or colour.
 pub type Triple = (f32, f32, f32);
 
-/// The whole file.
+/// The whole file: `Scene(…)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Scene", deny_unknown_fields)]
 pub struct SceneDesc {
     /// The window title.
     #[serde(default)]
@@ -79,6 +79,7 @@ pub enum ProjectionPolicy {
 /// One step of a Transform3D. A list of steps is multiplied in order, `T = S₁·S₂·…·Sₙ`, as
 /// Java's `t1.mul(t2)` does: the **last** step acts first on the children's vertices.
 #[derive(Clone, Debug, Deserialize)]
+#[serde(rename = "Transform3D step")]
 pub enum Step {
     /// `rotX(angle)` (radians).
     RotX(f64),
@@ -109,6 +110,7 @@ pub enum Step {
 
 /// `BoundingSphere`, `BoundingBox`, or a sphere reaching everywhere.
 #[derive(Clone, Debug, Deserialize)]
+#[serde(rename = "bounds")]
 pub enum BoundsDesc {
     /// `new BoundingSphere(center, radius)`.
     BoundingSphere {
@@ -130,6 +132,7 @@ pub enum BoundsDesc {
 
 /// A node of the graph.
 #[derive(Debug, Deserialize)]
+#[serde(rename = "node")]
 pub enum NodeDesc {
     /// `BranchGroup`.
     BranchGroup(GroupDesc),
@@ -257,6 +260,7 @@ impl Default for AlphaDesc {
 
 /// An interpolator of its TransformGroup.
 #[derive(Clone, Debug, Deserialize)]
+#[serde(rename = "interpolator")]
 pub enum InterpolatorDesc {
     /// `RotationInterpolator(alpha, target, axisOfTransform, minimumAngle, maximumAngle)`:
     /// about the Y axis of `axis`.
@@ -336,6 +340,7 @@ pub struct ShapeDesc {
 /// The geometry arrays, with their per-vertex data (their format follows from which lists
 /// are given).
 #[derive(Debug, Deserialize)]
+#[serde(rename = "geometry")]
 pub enum GeometryDesc {
     /// `TriangleArray`.
     TriangleArray(VertexData),

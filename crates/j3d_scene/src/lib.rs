@@ -7,13 +7,12 @@
 //! Scene(
 //!     title: "A red sphere",
 //!     branch_graphs: [
-//!         BranchGroup((children: [
-//!             Sphere((radius: 0.5, divisions: 32, appearance: Some((
-//!                 material: Some((diffuse_color: (0.8, 0.1, 0.1), shininess: 32.0)),
-//!             )))),
-//!             DirectionalLight((direction: (-1.0, -1.0, -1.0),
-//!                               influencing_bounds: Some(Everywhere))),
-//!         ])),
+//!         BranchGroup(children: [
+//!             Sphere(radius: 0.5, divisions: 32, appearance: (
+//!                 material: (diffuse_color: (0.8, 0.1, 0.1), shininess: 32.0),
+//!             )),
+//!             DirectionalLight(direction: (-1.0, -1.0, -1.0), influencing_bounds: Everywhere),
+//!         ]),
 //!     ],
 //! )
 //! ```
@@ -77,7 +76,13 @@ pub fn parse(text: &str, file: &Path, dir: &Path) -> Result<Scene, SceneError> {
         column,
         message,
     };
-    let desc: SceneDesc = build::with_base(dir, || ron::de::from_str(text)).map_err(
+    // `Sphere(radius: 0.5)` instead of `Sphere((radius: 0.5))`, `material: (…)` instead of
+    // `material: Some((…))`.
+    let options = ron::Options::default().with_default_extension(
+        ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
+            | ron::extensions::Extensions::IMPLICIT_SOME,
+    );
+    let desc: SceneDesc = build::with_base(dir, || options.from_str(text)).map_err(
         |e: ron::error::SpannedError| at(e.span.start.line, e.span.start.col, e.code.to_string()),
     )?;
     let whole = |message: String| at(1, 1, message);

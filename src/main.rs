@@ -143,7 +143,8 @@ fn run(cli: Cli) -> Result<(), String> {
                 ));
             }
             let (universe, window) = if scene.ends_with(".ron") {
-                let s = j3d::scene::load(std::path::Path::new(&scene)).map_err(|e| e.to_string())?;
+                let s =
+                    j3d::scene::load(std::path::Path::new(&scene)).map_err(|e| e.to_string())?;
                 (s.universe, s.window)
             } else {
                 let lecture = j3d::lectures::find(&scene).ok_or_else(|| {

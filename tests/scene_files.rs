@@ -69,8 +69,7 @@ fn red_sphere_by_hand() -> SimpleUniverse {
         .unwrap(),
     )
     .unwrap();
-    let sphere =
-        Sphere::with_divisions(0.6, Primitive::GENERATE_NORMALS, 48, Some(app)).unwrap();
+    let sphere = Sphere::with_divisions(0.6, Primitive::GENERATE_NORMALS, 48, Some(app)).unwrap();
     root.add_child(&sphere).unwrap();
     let everywhere: Bounds = BoundingSphere::new(Point3d::ZERO, f64::MAX).into();
     let light =
@@ -164,6 +163,8 @@ fn mistakes_are_reported_with_line_and_column() {
 
 #[test]
 fn a_missing_file_is_an_error() {
-    let e = j3d::scene::load(Path::new("no/such/scene.ron")).err().unwrap();
+    let e = j3d::scene::load(Path::new("no/such/scene.ron"))
+        .err()
+        .unwrap();
     assert!(e.to_string().contains("no/such/scene.ron"), "{e}");
 }

@@ -335,3 +335,85 @@ fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
             .is_some()
     );
 }
+
+/// Waits (stepping the interface) until `done` holds.
+fn wait_for(h: &mut Harness<'static, ViewerApp>, what: &str, done: impl Fn(&ViewerApp) -> bool) {
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(30) {
+        h.step();
+        if done(h.state()) {
+            return;
+        }
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    panic!("timed out waiting for {what}");
+}
+
+fn write_with_new_mtime(path: &std::path::Path, text: &str, age: u64) {
+    std::fs::write(path, text).unwrap();
+    let f = std::fs::File::options().write(true).open(path).unwrap();
+    f.set_modified(std::time::SystemTime::UNIX_EPOCH + Duration::from_secs(1_000_000 + age))
+        .unwrap();
+}
+
+#[test]
+fn a_scene_file_is_shown_and_read_again_when_it_changes() {
+    let dir = std::env::temp_dir().join(format!("j3d-viewer-scene-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sphere.ron");
+    let original = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/scenes/red_sphere.ron"),
+    )
+    .unwrap();
+    write_with_new_mtime(&path, &original, 1);
+    let mut h = viewer(path.to_str().unwrap());
+    settle(&mut h);
+    let file_picture = |text_path: &std::path::Path, job: &j3d_viewer::worker::Job| {
+        let s = j3d_scene::load(text_path).unwrap();
+        Renderer::new(job.options)
+            .render(
+                s.universe.get_locale(),
+                s.universe.get_viewer().get_view(),
+                job.width,
+                job.height,
+                job.time_ms,
+            )
+            .unwrap()
+            .image
+            .clone()
+    };
+    let job = h.state().shown().unwrap().job.clone();
+    assert!(h.state().picture().unwrap() == &file_picture(&path, &job));
+    assert!(
+        h.query_by_label("A red sphere under a directional light")
+            .is_some()
+    );
+    let red = h.state().picture().unwrap().clone();
+
+    // The sphere turns green in the file: the viewer reads it again.
+    write_with_new_mtime(
+        &path,
+        &original.replace("(0.8, 0.1, 0.1)", "(0.1, 0.8, 0.1)"),
+        2,
+    );
+    wait_for(&mut h, "the edited file", |app| {
+        app.is_current() && app.picture().is_some_and(|p| p != &red)
+    });
+    let job = h.state().shown().unwrap().job.clone();
+    assert!(h.state().picture().unwrap() == &file_picture(&path, &job));
+
+    // A mistake is reported with its line and column (a value the API refuses, at the end of
+    // its node: the Sphere closes on line 20); the last good picture stays.
+    let green = h.state().picture().unwrap().clone();
+    write_with_new_mtime(&path, &original.replace("radius: 0.6", "radius: -0.6"), 3);
+    wait_for(&mut h, "the error", |app| {
+        app.status().contains("sphere.ron:20:17:")
+    });
+    assert!(
+        h.query_by_label_contains("the radius must be finite")
+            .is_some()
+    );
+    assert!(h.state().picture().unwrap() == &green);
+    std::fs::remove_dir_all(&dir).ok();
+}

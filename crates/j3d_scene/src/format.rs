@@ -446,6 +446,9 @@ pub struct ColorCubeDesc {
 fn one_f64() -> f64 {
     1.0
 }
+fn front_fog() -> f64 {
+    0.1
+}
 
 /// The Primitive flags.
 #[allow(non_camel_case_types)]
@@ -832,8 +835,10 @@ pub struct LinearFogDesc {
     #[serde(default)]
     pub color: Triple,
     /// Where the fog starts (0.1).
+    #[serde(default = "front_fog")]
     pub front_distance: f64,
     /// Where it is complete (1).
+    #[serde(default = "one_f64")]
     pub back_distance: f64,
     /// Which shapes it reaches.
     pub influencing_bounds: BoundsDesc,

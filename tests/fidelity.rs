@@ -385,6 +385,9 @@ fn lecture_references() {
         ("TesselationBWExample", "tesselation_bw_example", 0.0),
         ("TextureExample", "texture_example", 0.0),
         ("EnvironmentMapExample", "environment_map_example", 0.0),
+        ("InteractionTest", "interaction_test", 0.0),
+        // InteractionExample's first frame is InteractionTest's (both objects at rest).
+        ("InteractionTest", "interaction_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

@@ -31,6 +31,8 @@ const FRAMES: &[(&str, f64)] = &[
     ("environment_map_example", 0.0),
     ("bump_map_example", 0.0),
     ("background_example", 0.0),
+    ("interaction_test", 0.0),
+    ("interaction_example", 0.0),
     ("load3d_example", 0.0),
     ("extract3d_example", 0.0),
 ];

@@ -10,6 +10,7 @@ pub mod background;
 pub mod fog;
 pub mod frame;
 pub mod geometry;
+pub mod interaction;
 pub mod lighting;
 pub mod models;
 pub mod scene;
@@ -41,6 +42,8 @@ pub enum Topic {
     Animation,
     /// Geometry arrays and normals.
     Geometry,
+    /// Picking, collisions and other reactions to the user.
+    Interaction,
     /// Our own additions and reconstructions, not programs of the lecture.
     Additions,
 }
@@ -62,7 +65,14 @@ pub struct Lecture {
     pub window: (u32, u32),
     /// Builds the universe.
     pub build: fn() -> Result<SimpleUniverse>,
+    /// What the example's pick behaviour does with a mouse click, for the examples that
+    /// have one.
+    pub on_click: Option<ClickHandler>,
 }
+
+/// A pick behaviour: (universe, clicked pixel, canvas size, animation time in ms) → the line
+/// the Java program prints.
+pub type ClickHandler = fn(&SimpleUniverse, [u32; 2], [u32; 2], f64) -> Result<String>;
 
 macro_rules! lecture {
     ($id:literal, $java:literal, $title:literal, $topic:ident, $anim:literal, $build:path) => {
@@ -74,6 +84,7 @@ macro_rules! lecture {
             animated: $anim,
             window: (700, 700),
             build: $build,
+            on_click: None,
         }
     };
 }
@@ -249,6 +260,28 @@ pub const LECTURES: &[Lecture] = &[
             Textures,
             false,
             background::background_example
+        )
+    },
+    Lecture {
+        on_click: Some(interaction::click),
+        ..lecture!(
+            "interaction_test",
+            "InteractionTest",
+            "Which object is selected?",
+            Interaction,
+            false,
+            interaction::interaction_test
+        )
+    },
+    Lecture {
+        on_click: Some(interaction::click),
+        ..lecture!(
+            "interaction_example",
+            "InteractionExample",
+            "Click the objects with the left mouse button.",
+            Interaction,
+            true,
+            interaction::interaction_example
         )
     },
     lecture!(

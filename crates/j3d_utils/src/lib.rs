@@ -5,10 +5,12 @@
 //!   tessellated exactly as Java 3D's utility classes do.
 //! * [`image`] has the TextureLoader.
 //! * [`loaders`] has the Wavefront OBJ loader ObjectFile.
+//! * [`picking`]: PickCanvas and PickResult (bounds picking).
 //! * [`universe`]: SimpleUniverse, ViewingPlatform and Viewer.
 
 pub mod behaviors;
 pub mod geometry;
 pub mod image;
 pub mod loaders;
+pub mod picking;
 pub mod universe;

@@ -31,6 +31,7 @@ pub const TOPICS: &[(Topic, &str)] = &[
     (Topic::Textures, "Textures"),
     (Topic::Models, "Models"),
     (Topic::Animation, "Animation"),
+    (Topic::Interaction, "Interaction"),
     (Topic::Additions, "Our additions"),
 ];
 
@@ -720,6 +721,30 @@ impl ViewerApp {
             .then_some([x as u32, y as u32])
     }
 
+    /// A click on an example with a pick behaviour (InteractionTest, …): the behaviour runs
+    /// at the current time and its message shows in the status line.
+    fn pick(&mut self, [x, y]: [u32; 2]) {
+        let (Some(on_click), Some(scene), Some(shown)) = (
+            self.source.lecture().and_then(|l| l.on_click),
+            &self.scene,
+            &self.shown,
+        ) else {
+            return;
+        };
+        // On a split canvas each half is a canvas of its own.
+        let (w, h) = (shown.job.width, shown.job.height);
+        let (x, w) = match shown.job.split {
+            Some(_) if x >= w / 2 => (x - w / 2, w - w / 2),
+            Some(_) => (x, w / 2),
+            None => (x, w),
+        };
+        self.status = match on_click(&scene.universe, [x, y], [w, h], self.time_ms) {
+            Ok(message) => message,
+            Err(e) => e.to_string(),
+        };
+        self.revision += 1;
+    }
+
     /// A click probes; drags and the wheel go to the OrbitBehavior.
     fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response) {
         let rect = response.rect;
@@ -728,6 +753,9 @@ impl ViewerApp {
         {
             self.probe_at = self.pixel_at(ui, rect, pos);
             self.tool = Tool::Probe;
+            if let Some(at) = self.probe_at {
+                self.pick(at);
+            }
         }
         let (press, modifiers) = ui.input(|i| (i.pointer.press_origin(), i.modifiers));
         let mut events = Vec::new();

@@ -417,3 +417,22 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
     assert!(h.state().picture().unwrap() == &green);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_click_in_interaction_test_shows_which_object_is_selected() {
+    let mut h = viewer("interaction_test");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    // The cube sits in the middle of the canvas.
+    let at = canvas_point(&h, job.width / 2, job.height / 2);
+    click_at(&mut h, at);
+    settle(&mut h);
+    assert!(
+        h.query_by_label("The object cube has been selected.")
+            .is_some()
+    );
+    let corner = canvas_point(&h, 5, 5);
+    click_at(&mut h, corner);
+    settle(&mut h);
+    assert!(h.query_by_label("No object has been selected.").is_some());
+}

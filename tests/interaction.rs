@@ -1,0 +1,89 @@
+//! The interaction examples: picking says which object is under the mouse, and in
+//! InteractionExample a click sets the object moving at the time of the click.
+
+mod common;
+
+use common::*;
+use j3d::lectures::find;
+
+const SIZE: u32 = 700;
+/// The cube's centre and the sphere's centre on the 700 × 700 canvas (the sphere sits at
+/// (2, 0, −10.5): x_ndc = 2/(10.5 + 2.414)/tan(π/8) = 0.374, so column 350 + 0.374·350).
+const CUBE: [u32; 2] = [350, 350];
+const SPHERE: [u32; 2] = [481, 350];
+const NOTHING: [u32; 2] = [40, 40];
+
+fn click(id: &str, u: &j3d::utils::universe::SimpleUniverse, at: [u32; 2], t: f64) -> String {
+    let on_click = find(id).unwrap().on_click.expect("the example picks");
+    on_click(u, at, [SIZE, SIZE], t).unwrap()
+}
+
+#[test]
+fn interaction_test_reports_the_object_under_the_mouse() {
+    let u = (find("interaction_test").unwrap().build)().unwrap();
+    assert_eq!(
+        click("interaction_test", &u, CUBE, 0.0),
+        "The object cube has been selected."
+    );
+    assert_eq!(
+        click("interaction_test", &u, SPHERE, 0.0),
+        "The object sphere has been selected."
+    );
+    assert_eq!(
+        click("interaction_test", &u, NOTHING, 0.0),
+        "No object has been selected."
+    );
+}
+
+/// Pixels whose green channel dominates (the sphere).
+fn green_pixels(img: &image::RgbImage) -> usize {
+    img.pixels()
+        .filter(|p| p[1] > 40 && p[1] > 2 * p[0].max(p[2]))
+        .count()
+}
+
+#[test]
+fn a_click_on_the_cube_turns_it_once_from_the_time_of_the_click() {
+    let l = find("interaction_example").unwrap();
+    let u = (l.build)().unwrap();
+    let still = render(&u, SIZE, SIZE, 1000.0);
+    assert!(
+        still == render(&u, SIZE, SIZE, 0.0),
+        "dormant until clicked"
+    );
+    assert_eq!(
+        click("interaction_example", &u, CUBE, 1000.0),
+        "The object box has been selected."
+    );
+    // An eighth of the way through the 2-second turn (π/4: a cube turned by a multiple of
+    // π/2 about its axis looks the same) the cube looks different; after it, as before.
+    let turned = render(&u, SIZE, SIZE, 1250.0);
+    assert!(diff(&turned, &still).max > 100, "the cube turns");
+    let done = render(&u, SIZE, SIZE, 3500.0);
+    assert!(diff(&done, &still).max <= 1, "one full turn");
+    // Scrubbing back before the click shows the cube at rest: time is an input.
+    assert!(render(&u, SIZE, SIZE, 500.0) == still);
+}
+
+#[test]
+fn clicks_on_the_sphere_shrink_it_to_half_then_stretch_it_back() {
+    let l = find("interaction_example").unwrap();
+    let u = (l.build)().unwrap();
+    let full = green_pixels(&render(&u, SIZE, SIZE, 0.0));
+    assert!(full > 1000, "{full}");
+    assert_eq!(
+        click("interaction_example", &u, SPHERE, 0.0),
+        "The object sphere has been selected."
+    );
+    // Scale 0.5: a quarter of the area.
+    let small = green_pixels(&render(&u, SIZE, SIZE, 2500.0));
+    let ratio = small as f64 / full as f64;
+    assert!((ratio - 0.25).abs() < 0.03, "{small} of {full}");
+    // The second click (on the smaller sphere, still at its centre) stretches it back.
+    assert_eq!(
+        click("interaction_example", &u, SPHERE, 3000.0),
+        "The object sphere has been selected."
+    );
+    let back = green_pixels(&render(&u, SIZE, SIZE, 5500.0));
+    assert_eq!(back, full);
+}

@@ -87,3 +87,56 @@ fn clicks_on_the_sphere_shrink_it_to_half_then_stretch_it_back() {
     let back = green_pixels(&render(&u, SIZE, SIZE, 5500.0));
     assert_eq!(back, full);
 }
+
+#[test]
+fn sound_example_keeps_its_silent_sounds_and_its_bird_flies_nine_units() {
+    use j3d::core::*;
+    let u = (find("sound_example").unwrap().build)().unwrap();
+    let mut sounds = Vec::new();
+    let mut stack = u.get_locale().roots();
+    while let Some(n) = stack.pop() {
+        if let NodeRef::Sound(s) = n.as_ref_kind() {
+            sounds.push((n.class_name(), s.values()));
+        }
+        stack.extend(n.children_unchecked());
+    }
+    sounds.sort_by_key(|s| s.0);
+    let [(bg_class, bg), (point_class, point)] = &sounds[..] else {
+        panic!("{sounds:?}")
+    };
+    assert_eq!((*bg_class, *point_class), ("BackgroundSound", "PointSound"));
+    assert_eq!(bg.initial_gain, 0.9);
+    assert_eq!(point.initial_gain, 0.6);
+    for s in [bg, point] {
+        assert!(s.enable && s.loop_count == Sound::INFINITE_LOOPS);
+        assert!(s.scheduling_bounds.is_some());
+    }
+    assert_eq!(
+        bg.sound_data.as_ref().unwrap().get_url_string(),
+        "bgsound.wav"
+    );
+    assert_eq!(point.position, Some(Point3f::ZERO));
+    // The bird starts 4.5 left of the middle, off the canvas, and is in the middle at 5 s.
+    let dark = |img: &image::RgbImage| {
+        img.pixels()
+            .filter(|p| p[0] < 40 && p[2] < 40 && p[1] < 40)
+            .count()
+    };
+    assert_eq!(dark(&render(&u, 1000, 700, 0.0)), 0);
+    assert!(dark(&render(&u, 1000, 700, 5000.0)) > 50);
+    assert_eq!(dark(&render(&u, 1000, 700, 10_000.0)), 0);
+}
+
+#[test]
+fn sound_setters_check_their_values() {
+    use j3d::core::*;
+    let bg = BackgroundSound::new();
+    assert!(!bg.values().enable, "Java 3D sounds start disabled");
+    assert!(bg.set_initial_gain(-1.0).is_err());
+    assert!(bg.set_initial_gain(f32::NAN).is_err());
+    assert!(bg.set_loop(-2).is_err());
+    assert!(bg.set_position(Point3f::ONE).is_err(), "no position");
+    let p = PointSound::new();
+    p.set_position(Point3f::new(1.0, 2.0, 3.0)).unwrap();
+    assert_eq!(p.values().position, Some(Point3f::new(1.0, 2.0, 3.0)));
+}

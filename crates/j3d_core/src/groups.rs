@@ -595,6 +595,8 @@ pub enum NodeRef {
     ViewPlatform(Node),
     /// A LinearFog or ExponentialFog.
     Fog(crate::fog::Fog),
+    /// A BackgroundSound or PointSound.
+    Sound(crate::sound::Sound),
 }
 
 impl Node {
@@ -616,6 +618,7 @@ impl Node {
             NodeKind::Behavior(_) => NodeRef::Behavior(crate::behavior::Behavior(n)),
             NodeKind::ViewPlatform => NodeRef::ViewPlatform(n),
             NodeKind::Fog(_) => NodeRef::Fog(crate::fog::Fog(n)),
+            NodeKind::Sound(_) => NodeRef::Sound(crate::sound::Sound(n)),
         }
     }
 }

@@ -79,6 +79,7 @@ pub(crate) enum NodeKind {
     Background(BackgroundData),
     BoundingLeaf(Option<Bounds>),
     Fog(crate::fog::FogValues),
+    Sound(crate::sound::SoundValues),
     Behavior(BehaviorData),
     ViewPlatform,
 }

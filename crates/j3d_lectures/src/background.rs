@@ -34,13 +34,23 @@ pub fn background_example() -> Result<SimpleUniverse> {
     // 12.9 units from the eye: inside the 69-unit back clip distance of a 1024-pixel screen.
     let sphere = Sphere::with_appearance(0.4, Some(b_sphere_app))?;
     the_scene.add_child(&tg(&translation(0.0, 2.7, -10.5), &[&sphere])?)?;
+    the_scene.add_child(&clouds_background()?)?;
+    standard_universe(&the_scene, &clouds_lights()?)
+}
+
+/// The image Background of §3.9 (and §3.12): the clouds picture at its own size, bounds MAX.
+pub(crate) fn clouds_background() -> Result<Background> {
     let texture_load =
         TextureLoader::from_image(&image::DynamicImage::ImageRgb8(lecture_clouds()), 0);
     let bg_image = Background::with_image(&texture_load.get_image()?);
     bg_image.set_application_bounds(bounds_max())?;
-    the_scene.add_child(&bg_image)?;
+    Ok(bg_image)
+}
+
+/// The lights of §3.9 (and §3.12): a white directional light (−1, 0, −0.1) and ambient 0.5.
+pub(crate) fn clouds_lights() -> Result<BranchGroup> {
     let bg_light = BranchGroup::new();
     bg_light.add_child(&directional(WHITE, -1.0, 0.0, -0.1, bounds_max())?)?;
     bg_light.add_child(&ambient(c(0.5, 0.5, 0.5), bounds_max())?)?;
-    standard_universe(&the_scene, &bg_light)
+    Ok(bg_light)
 }

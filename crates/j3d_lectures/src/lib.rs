@@ -15,6 +15,7 @@ pub mod lighting;
 pub mod models;
 pub mod scene;
 pub mod shading;
+pub mod sound;
 pub mod texture;
 pub mod transparency;
 
@@ -282,6 +283,17 @@ pub const LECTURES: &[Lecture] = &[
             Interaction,
             true,
             interaction::interaction_example
+        )
+    },
+    Lecture {
+        window: (1000, 700),
+        ..lecture!(
+            "sound_example",
+            "SoundExample",
+            "Background and point sound",
+            Animation,
+            true,
+            sound::sound_example
         )
     },
     lecture!(

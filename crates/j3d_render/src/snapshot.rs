@@ -286,7 +286,11 @@ fn walk(node: &Node, m: &Transform3D, ancestors: &mut Vec<usize>, out: &mut Coll
             };
             out.fogs.push((values, *m, region));
         }
-        NodeRef::BoundingLeaf(_) | NodeRef::Behavior(_) | NodeRef::ViewPlatform(_) => {}
+        // Sounds are silent: there is no audio device.
+        NodeRef::BoundingLeaf(_)
+        | NodeRef::Behavior(_)
+        | NodeRef::ViewPlatform(_)
+        | NodeRef::Sound(_) => {}
     }
     ancestors.pop();
 }

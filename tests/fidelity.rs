@@ -388,6 +388,7 @@ fn lecture_references() {
         ("InteractionTest", "interaction_test", 0.0),
         // InteractionExample's first frame is InteractionTest's (both objects at rest).
         ("InteractionTest", "interaction_example", 0.0),
+        ("CollisionExample", "collision_example", 0.0),
     ];
     let mut failures = Vec::new();
     for &(reference, id, t) in cases {

@@ -34,6 +34,7 @@ const FRAMES: &[(&str, f64)] = &[
     ("interaction_test", 0.0),
     ("interaction_example", 0.0),
     ("sound_example", 5000.0),
+    ("collision_example", 0.0),
     ("load3d_example", 0.0),
     ("extract3d_example", 0.0),
 ];

@@ -14,7 +14,11 @@ const SPHERE: [u32; 2] = [481, 350];
 const NOTHING: [u32; 2] = [40, 40];
 
 fn click(id: &str, u: &j3d::utils::universe::SimpleUniverse, at: [u32; 2], t: f64) -> String {
-    let on_click = find(id).unwrap().on_click.expect("the example picks");
+    let on_click = find(id)
+        .unwrap()
+        .interaction
+        .and_then(|i| i.click)
+        .expect("the example picks");
     on_click(u, at, [SIZE, SIZE], t).unwrap()
 }
 
@@ -139,4 +143,126 @@ fn sound_setters_check_their_values() {
     let p = PointSound::new();
     p.set_position(Point3f::new(1.0, 2.0, 3.0)).unwrap();
     assert_eq!(p.values().position, Some(Point3f::new(1.0, 2.0, 3.0)));
+}
+
+mod collision {
+    use super::*;
+    use j3d::lectures::interaction::Drag;
+    use j3d::utils::universe::SimpleUniverse;
+
+    const S: u32 = 400;
+
+    fn drag_cube(u: &SimpleUniverse, from: [u32; 2], dx: i32) {
+        let f = find("collision_example")
+            .unwrap()
+            .interaction
+            .unwrap()
+            .right_drag
+            .unwrap();
+        f(u, Drag::Pressed(from), [S, S]).unwrap();
+        // Steps of 5 pixels: PickTranslateBehavior ignores jumps of 50 or more.
+        let steps = dx.abs() / 5;
+        for k in 1..=steps {
+            let x = from[0] as i32 + dx.signum() * 5 * k;
+            f(u, Drag::Moved([x as u32, from[1]]), [S, S]).unwrap();
+        }
+        f(u, Drag::Released, [S, S]).unwrap();
+    }
+
+    fn frame(u: &SimpleUniverse, t: f64) -> Option<String> {
+        let f = find("collision_example")
+            .unwrap()
+            .interaction
+            .unwrap()
+            .frame
+            .unwrap();
+        f(u, t, 0.016).unwrap()
+    }
+
+    /// Mean column of the pixels matching `pred`, and how many.
+    fn where_is(img: &image::RgbImage, pred: impl Fn(&image::Rgb<u8>) -> bool) -> (f64, usize) {
+        let (mut sum, mut n) = (0.0, 0);
+        for (x, _, p) in img.enumerate_pixels() {
+            if pred(p) {
+                sum += x as f64;
+                n += 1;
+            }
+        }
+        (sum / n.max(1) as f64, n)
+    }
+
+    fn red(p: &image::Rgb<u8>) -> bool {
+        p[0] > 60 && p[1] < 30 && p[2] < 30
+    }
+    fn golden(p: &image::Rgb<u8>) -> bool {
+        p[0] > 60 && p[1] > 25 && p[2] < 20
+    }
+
+    #[test]
+    fn touching_the_sphere_turns_it_red_until_they_part() {
+        let u = (find("collision_example").unwrap().build)().unwrap();
+        assert!(
+            !find("collision_example").unwrap().orbit,
+            "no OrbitBehavior"
+        );
+        render(&u, S, S, 0.0);
+        assert_eq!(frame(&u, 0.0), None, "nothing collides at the start");
+        assert_eq!(where_is(&render(&u, S, S, 0.0), red).1, 0);
+        // The cube is in the middle; 0.55 to the right its corner reaches the sphere at 0.7.
+        drag_cube(&u, [200, 200], 30);
+        assert_eq!(
+            frame(&u, 100.0).as_deref(),
+            Some("Collision with the sphere: it turns red.")
+        );
+        assert!(where_is(&render(&u, S, S, 100.0), red).1 > 100);
+        // 0.02 units per pixel of drag: the cube went 0.6 right, 120 pixels on this canvas.
+        drag_cube(&u, [320, 200], -30);
+        assert_eq!(
+            frame(&u, 200.0).as_deref(),
+            Some("The sphere is free again: it turns green.")
+        );
+        assert_eq!(where_is(&render(&u, S, S, 200.0), red).1, 0);
+    }
+
+    /// The cylinder's offset: the translation its PositionInterpolators wrote into tgmCyl.
+    fn cylinder_offset(u: &SimpleUniverse, t: f64) -> f64 {
+        use j3d::core::NodeRef;
+        render(u, S, S, t);
+        let mut stack = u.get_locale().roots();
+        while let Some(n) = stack.pop() {
+            if let NodeRef::Behavior(b) = n.as_ref_kind() {
+                return b.get_target().transform_unchecked().get_translation().x;
+            }
+            stack.extend(n.children_unchecked());
+        }
+        panic!("no interpolator")
+    }
+
+    #[test]
+    fn touching_the_cylinder_slides_it_right_then_back_left() {
+        let u = (find("collision_example").unwrap().build)().unwrap();
+        assert!(where_is(&render(&u, S, S, 0.0), golden).1 > 100);
+        assert_eq!(cylinder_offset(&u, 0.0), 0.0, "the intended start offset");
+        drag_cube(&u, [200, 200], -30);
+        assert_eq!(
+            frame(&u, 1000.0).as_deref(),
+            Some("Collision with the cylinder: it moves right.")
+        );
+        // 0.5 units in 2 s, from the time of the collision.
+        assert_eq!(cylinder_offset(&u, 500.0), 0.0);
+        assert!((cylinder_offset(&u, 2000.0) - 0.25).abs() < 1e-6);
+        assert!((cylinder_offset(&u, 3500.0) - 0.5).abs() < 1e-6);
+        // Part (the cylinder went right, the cube follows it), then touch again: back left.
+        assert_eq!(frame(&u, 3600.0), None, "still touching after the slide");
+        drag_cube(&u, [80, 200], 30);
+        let parted = frame(&u, 3700.0);
+        assert_eq!(parted, None, "the cylinder does not react to an exit");
+        drag_cube(&u, [200, 200], -10);
+        let touched = frame(&u, 4000.0);
+        assert_eq!(
+            touched.as_deref(),
+            Some("Collision with the cylinder: it moves left.")
+        );
+        assert!((cylinder_offset(&u, 7000.0) - 0.0).abs() < 1e-6);
+    }
 }

@@ -35,6 +35,12 @@ pub mod caps {
     pub const ALLOW_CHILDREN_EXTEND: u32 = 14;
     /// `BranchGroup.ALLOW_DETACH`.
     pub const ALLOW_DETACH: u32 = 17;
+    /// `Node.ENABLE_COLLISION_REPORTING`.
+    pub const ENABLE_COLLISION_REPORTING: u32 = 0;
+    /// `Node.ENABLE_PICK_REPORTING`: a group that shows in pick results' paths.
+    pub const ENABLE_PICK_REPORTING: u32 = 1;
+    /// `Node.ALLOW_COLLIDABLE_WRITE`.
+    pub const ALLOW_COLLIDABLE_WRITE: u32 = 8;
     /// `Node.ALLOW_PARENT_READ`.
     pub const ALLOW_PARENT_READ: u32 = 46;
 }
@@ -93,6 +99,10 @@ pub(crate) struct NodeState {
     pub(crate) compiled: bool,
     pub(crate) user_data: Option<Arc<dyn Any + Send + Sync>>,
     pub(crate) name: Option<String>,
+    /// `setCollisionBounds` (`None`: the node takes no part in collisions).
+    pub(crate) collision_bounds: Option<Bounds>,
+    /// `setCollidable` (true).
+    pub(crate) collidable: bool,
     pub(crate) kind: NodeKind,
 }
 
@@ -133,6 +143,8 @@ impl Node {
                 compiled: false,
                 user_data: None,
                 name: None,
+                collision_bounds: None,
+                collidable: true,
                 kind,
             }),
         }))
@@ -212,6 +224,36 @@ impl Node {
     /// `setName(String)`.
     pub fn set_name(&self, name: impl Into<String>) {
         self.0.state.write().name = Some(name.into());
+    }
+
+    /// `setCollisionBounds(Bounds)`: the bounds collisions are tested with, in the node's
+    /// local coordinates (j3d tests only nodes that have them).
+    pub fn set_collision_bounds(&self, b: impl Into<Option<Bounds>>) {
+        self.0.state.write().collision_bounds = b.into();
+    }
+
+    /// `getCollisionBounds()`.
+    pub fn get_collision_bounds(&self) -> Option<Bounds> {
+        self.0.state.read().collision_bounds.clone()
+    }
+
+    /// `setCollidable(boolean)`: whether the node and its subtree take part in collisions
+    /// (ALLOW_COLLIDABLE_WRITE when live or compiled).
+    pub fn set_collidable(&self, on: bool) -> Result<()> {
+        let mut s = self.0.state.write();
+        check_cap_state(
+            &s,
+            self.0.class,
+            caps::ALLOW_COLLIDABLE_WRITE,
+            "setCollidable",
+        )?;
+        s.collidable = on;
+        Ok(())
+    }
+
+    /// `getCollidable()`.
+    pub fn get_collidable(&self) -> bool {
+        self.0.state.read().collidable
     }
 
     /// `getName()`.

@@ -8,11 +8,55 @@
 
 use crate::frame::*;
 use j3d_core::*;
+use j3d_utils::behaviors::keyboard::{NavigationKey, NavigationModifiers};
 use j3d_utils::geometry::{Box, Sphere};
 use j3d_utils::picking::{PickCanvas, PickResult};
 use j3d_utils::universe::SimpleUniverse;
 use parking_lot::Mutex;
 use std::f64::consts::PI;
+
+/// A mouse button drag on the canvas, in canvas pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Drag {
+    /// The button went down at this pixel.
+    Pressed([u32; 2]),
+    /// The mouse moved to this pixel with the button held.
+    Moved([u32; 2]),
+    /// The button went up.
+    Released,
+}
+
+/// A left click at a pixel of a canvas of the given size, at animation time `now` (ms):
+/// the example's PickMouseBehavior. Returns the line the Java program prints.
+pub type ClickBehavior = fn(&SimpleUniverse, [u32; 2], [u32; 2], f64) -> Result<String>;
+/// A right-button drag on a canvas of the given size: PickTranslateBehavior.
+pub type DragBehavior = fn(&SimpleUniverse, Drag, [u32; 2]) -> Result<()>;
+/// A key went down (true) or up: KeyNavigatorBehavior.
+pub type KeyBehavior = fn(&SimpleUniverse, NavigationKey, bool, NavigationModifiers);
+/// Once per frame, before it is drawn, at animation time `now` (ms), `dt` seconds after the
+/// last frame: collision behaviours, keyboard motion. Returns what the program prints.
+pub type FrameBehavior = fn(&SimpleUniverse, f64, f64) -> Result<Option<String>>;
+
+/// An example's own behaviours, called by the viewer with the example's universe.
+#[derive(Clone, Copy, Debug)]
+pub struct Interaction {
+    /// Its pick behaviour.
+    pub click: Option<ClickBehavior>,
+    /// Its right-button drag behaviour.
+    pub right_drag: Option<DragBehavior>,
+    /// Its keyboard behaviour.
+    pub key: Option<KeyBehavior>,
+    /// Its per-frame behaviours.
+    pub frame: Option<FrameBehavior>,
+}
+
+/// The picking examples' behaviours: a click picks.
+pub const PICKING: Interaction = Interaction {
+    click: Some(click),
+    right_drag: None,
+    key: None,
+    frame: None,
+};
 
 /// The red cube of both examples: Box(0.2) with user data `name`.
 fn cube(name: &str) -> Result<Box> {

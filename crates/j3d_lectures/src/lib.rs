@@ -7,6 +7,7 @@
 
 pub mod assets;
 pub mod background;
+pub mod collision;
 pub mod fog;
 pub mod frame;
 pub mod geometry;
@@ -66,14 +67,12 @@ pub struct Lecture {
     pub window: (u32, u32),
     /// Builds the universe.
     pub build: fn() -> Result<SimpleUniverse>,
-    /// What the example's pick behaviour does with a mouse click, for the examples that
-    /// have one.
-    pub on_click: Option<ClickHandler>,
+    /// Whether the example installs Java's OrbitBehavior on its view (all but
+    /// CollisionExample).
+    pub orbit: bool,
+    /// The example's own mouse and keyboard behaviours, if it has any.
+    pub interaction: Option<interaction::Interaction>,
 }
-
-/// A pick behaviour: (universe, clicked pixel, canvas size, animation time in ms) → the line
-/// the Java program prints.
-pub type ClickHandler = fn(&SimpleUniverse, [u32; 2], [u32; 2], f64) -> Result<String>;
 
 macro_rules! lecture {
     ($id:literal, $java:literal, $title:literal, $topic:ident, $anim:literal, $build:path) => {
@@ -85,7 +84,8 @@ macro_rules! lecture {
             animated: $anim,
             window: (700, 700),
             build: $build,
-            on_click: None,
+            orbit: true,
+            interaction: None,
         }
     };
 }
@@ -264,7 +264,7 @@ pub const LECTURES: &[Lecture] = &[
         )
     },
     Lecture {
-        on_click: Some(interaction::click),
+        interaction: Some(interaction::PICKING),
         ..lecture!(
             "interaction_test",
             "InteractionTest",
@@ -275,7 +275,7 @@ pub const LECTURES: &[Lecture] = &[
         )
     },
     Lecture {
-        on_click: Some(interaction::click),
+        interaction: Some(interaction::PICKING),
         ..lecture!(
             "interaction_example",
             "InteractionExample",
@@ -283,6 +283,18 @@ pub const LECTURES: &[Lecture] = &[
             Interaction,
             true,
             interaction::interaction_example
+        )
+    },
+    Lecture {
+        orbit: false,
+        interaction: Some(collision::COLLISION),
+        ..lecture!(
+            "collision_example",
+            "CollisionExample",
+            "Move the cube with the right mouse button.",
+            Interaction,
+            true,
+            collision::collision_example
         )
     },
     Lecture {

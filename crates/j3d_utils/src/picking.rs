@@ -7,7 +7,9 @@
 //! the virtual world); [`PickCanvas::pick_closest`] returns the hit nearest to the eye.
 
 use glam::DVec3;
-use j3d_core::{Bounds, Node, NodeRef, Shape3D, Switch, Transform3D, View};
+use j3d_core::node::caps::ENABLE_PICK_REPORTING;
+use j3d_core::traverse::walk;
+use j3d_core::{Bounds, Node, NodeRef, Shape3D, Transform3D, View};
 
 /// What a pick result holds, and how to ask for one of its nodes (`PickResult.PRIMITIVE`, …).
 #[derive(Clone, Debug)]
@@ -25,12 +27,14 @@ impl PickResult {
     pub const PRIMITIVE: i32 = 0x1;
     /// `PickResult.SHAPE3D`.
     pub const SHAPE3D: i32 = 0x2;
-    /// `PickResult.TRANSFORM_GROUP`: the closest TransformGroup above the shape.
+    /// `PickResult.TRANSFORM_GROUP`: the closest pick-reporting TransformGroup above the shape.
     pub const TRANSFORM_GROUP: i32 = 0x8;
-    /// `PickResult.GROUP`: the closest Group above the shape.
+    /// `PickResult.GROUP`: the closest pick-reporting Group above the shape.
     pub const GROUP: i32 = 0x40;
 
-    /// `getNode(flag)`: the closest node of that kind on the path, from the shape up.
+    /// `getNode(flag)`: the closest node of that kind on the path, from the shape up. As in
+    /// Java 3D, groups (TRANSFORM_GROUP, GROUP) are reported only when they have
+    /// ENABLE_PICK_REPORTING.
     pub fn get_node(&self, flag: i32) -> Option<Node> {
         let primitive = |n: &Node| {
             matches!(
@@ -43,8 +47,13 @@ impl PickResult {
             let wanted = match flag {
                 Self::SHAPE3D => matches!(kind, NodeRef::Shape3D(_)),
                 Self::PRIMITIVE => primitive(n),
-                Self::TRANSFORM_GROUP => matches!(kind, NodeRef::TransformGroup(_)),
-                Self::GROUP => matches!(kind, NodeRef::Group(_)),
+                Self::TRANSFORM_GROUP => {
+                    matches!(kind, NodeRef::TransformGroup(_))
+                        && n.get_capability(ENABLE_PICK_REPORTING)
+                }
+                Self::GROUP => {
+                    matches!(kind, NodeRef::Group(_)) && n.get_capability(ENABLE_PICK_REPORTING)
+                }
                 _ => false,
             };
             wanted.then(|| n.clone())
@@ -153,23 +162,20 @@ impl PickCanvas {
     pub fn pick_all(&self) -> Vec<PickResult> {
         let (origin, dir, spread, radius) = self.ray();
         let mut hits = Vec::new();
-        let mut path = Vec::new();
-        walk(
-            &self.root,
-            &Transform3D::new(),
-            &mut path,
-            &mut |path, shape, m| {
-                let Some(local) = shape
-                    .geometries_unchecked()
-                    .iter()
-                    .map(|g| g.to_mesh().bounds())
-                    .reduce(|mut a, b| {
-                        a.combine(&b);
-                        a
-                    })
-                else {
-                    return;
-                };
+        walk(&self.root, &Transform3D::new(), &mut |path, m| {
+            let NodeRef::Shape3D(shape) = path.last().expect("the node is last").as_ref_kind()
+            else {
+                return true;
+            };
+            let local = shape
+                .geometries_unchecked()
+                .iter()
+                .map(|g| g.to_mesh().bounds())
+                .reduce(|mut a, b| {
+                    a.combine(&b);
+                    a
+                });
+            if let Some(local) = local {
                 let b = Bounds::from(local).transform(m).bounding_box();
                 if let Some(t) = enter_box(origin, dir, spread, radius, b.lower, b.upper) {
                     hits.push(PickResult {
@@ -178,47 +184,12 @@ impl PickCanvas {
                         distance: t,
                     });
                 }
-            },
-        );
+            }
+            false
+        });
         hits.sort_by(|a, b| a.distance.total_cmp(&b.distance));
         hits
     }
-}
-
-/// Visits every Shape3D under `node` with its path and local-to-vworld transform.
-fn walk(
-    node: &Node,
-    m: &Transform3D,
-    path: &mut Vec<Node>,
-    visit: &mut dyn FnMut(&[Node], &Shape3D, &Transform3D),
-) {
-    if path.len() > 4096 {
-        return;
-    }
-    path.push(node.clone());
-    match node.as_ref_kind() {
-        NodeRef::Shape3D(s) => visit(path, &s, m),
-        NodeRef::TransformGroup(tg) => {
-            let m2 = *m * tg.transform_unchecked();
-            for c in node.children_unchecked() {
-                walk(&c, &m2, path, visit);
-            }
-        }
-        NodeRef::Switch(sw) => {
-            let which = sw.get_which_child();
-            for (i, c) in node.children_unchecked().iter().enumerate() {
-                if which == Switch::CHILD_ALL || which == i as i32 {
-                    walk(c, m, path, visit);
-                }
-            }
-        }
-        _ => {
-            for c in node.children_unchecked() {
-                walk(&c, m, path, visit);
-            }
-        }
-    }
-    path.pop();
 }
 
 /// Where a cone from `o` along unit `d` (radius `r0 + spread·t` at distance t) enters the
@@ -244,4 +215,71 @@ fn enter_box(o: DVec3, d: DVec3, spread: f64, r0: f64, lo: DVec3, hi: DVec3) -> 
         }
     }
     Some(t0)
+}
+
+/// `com.sun.j3d.utils.picking.behaviors.PickTranslateBehavior`: a right-button drag moves
+/// the picked TransformGroup (one with ENABLE_PICK_REPORTING) in its parent's x-y plane,
+/// 0.02 units per pixel (MouseTranslate's factors; jumps of 50 pixels or more are
+/// ignored, as in Java).
+#[derive(Clone, Debug)]
+pub struct PickTranslateBehavior {
+    canvas: PickCanvas,
+    picked: Option<j3d_core::TransformGroup>,
+    last: (i32, i32),
+}
+
+impl PickTranslateBehavior {
+    /// Units per pixel of motion.
+    pub const FACTOR: f64 = 0.02;
+
+    /// `new PickTranslateBehavior(root, canvas, bounds)`: picks under `root` through a
+    /// `width × height` canvas showing `view`.
+    pub fn new(root: &impl AsRef<Node>, view: &View, width: u32, height: u32) -> Self {
+        PickTranslateBehavior {
+            canvas: PickCanvas::new(view, width, height, root),
+            picked: None,
+            last: (0, 0),
+        }
+    }
+
+    /// The right button went down at (x, y): picks the TransformGroup to move. Returns
+    /// whether one was picked.
+    pub fn mouse_pressed(&mut self, x: i32, y: i32) -> bool {
+        self.canvas.set_shape_location(x, y);
+        self.picked = self
+            .canvas
+            .pick_closest()
+            .and_then(|r| r.get_node(PickResult::TRANSFORM_GROUP))
+            .and_then(|n| match n.as_ref_kind() {
+                NodeRef::TransformGroup(tg) => Some(tg),
+                _ => None,
+            });
+        self.last = (x, y);
+        self.picked.is_some()
+    }
+
+    /// The mouse moved to (x, y) with the right button held: moves the picked group.
+    pub fn mouse_dragged(&mut self, x: i32, y: i32) -> j3d_core::Result<()> {
+        let (dx, dy) = (x - self.last.0, y - self.last.1);
+        self.last = (x, y);
+        let Some(tg) = &self.picked else {
+            return Ok(());
+        };
+        if dx.abs() >= 50 || dy.abs() >= 50 {
+            return Ok(());
+        }
+        let step = Transform3D::translation(DVec3::new(
+            dx as f64 * Self::FACTOR,
+            -dy as f64 * Self::FACTOR,
+            0.0,
+        ));
+        let mut t = step;
+        t.mul(&tg.get_transform()?);
+        tg.set_transform(&t)
+    }
+
+    /// The button went up.
+    pub fn mouse_released(&mut self) {
+        self.picked = None;
+    }
 }

@@ -179,3 +179,71 @@ fn bad_values_are_refused() {
         .unwrap_err();
     assert!(e.to_string().contains("not installed"), "{e}");
 }
+
+mod key_navigator {
+    use glam::{DMat3, DVec3};
+    use j3d_core::{Transform3D, TransformGroup};
+    use j3d_utils::behaviors::keyboard::{
+        KeyNavigatorBehavior, NavigationKey as Key, NavigationModifiers as Mods,
+    };
+
+    fn target() -> TransformGroup {
+        let tg = TransformGroup::new();
+        tg.set_transform(&Transform3D::translation(DVec3::new(0.0, 0.0, 1.0)))
+            .unwrap();
+        tg
+    }
+
+    fn position(tg: &TransformGroup) -> DVec3 {
+        tg.get_transform().unwrap().get_translation()
+    }
+
+    #[test]
+    fn up_accelerates_at_128_units_per_second_squared_and_drag_brakes_as_fast() {
+        let tg = target();
+        let mut nav = KeyNavigatorBehavior::new(&tg).unwrap();
+        nav.process_key_event(Key::Up, true, Mods::default());
+        // v = 128·0.1 = 12.8 units/s after 0.1 s; it moved v·dt = 1.28 along −Z.
+        nav.integrate(0.1).unwrap();
+        assert!((position(&tg) - DVec3::new(0.0, 0.0, 1.0 - 1.28)).length() < 1e-9);
+        // Let go: 0.05 s of braking leaves 6.4 units/s, 0.32 further.
+        nav.process_key_event(Key::Up, false, Mods::default());
+        nav.integrate(0.05).unwrap();
+        assert!((position(&tg).z - (1.0 - 1.28 - 0.32)).abs() < 1e-9);
+        // Another 0.05 s stops it exactly.
+        nav.integrate(0.05).unwrap();
+        let stopped = position(&tg);
+        nav.integrate(0.5).unwrap();
+        assert_eq!(position(&tg), stopped);
+        // "=" goes home.
+        nav.process_key_event(Key::Home, true, Mods::default());
+        nav.integrate(0.01).unwrap();
+        assert!((position(&tg) - DVec3::new(0.0, 0.0, 1.0)).length() < 1e-12);
+    }
+
+    #[test]
+    fn left_turns_at_two_thirds_pi_per_second_and_shift_doubles_it() {
+        let tg = target();
+        let mut nav = KeyNavigatorBehavior::new(&tg).unwrap();
+        nav.process_key_event(Key::Left, true, Mods::default());
+        nav.integrate(0.3).unwrap();
+        let angle = std::f64::consts::TAU / 3.0 * 0.3;
+        let m = tg.get_transform().unwrap().matrix();
+        let r = DMat3::from_mat4(m);
+        let want = DMat3::from_rotation_y(angle);
+        assert!((r.x_axis - want.x_axis).length() < 1e-9, "{r:?}");
+        let shift = Mods {
+            shift: true,
+            ..Mods::default()
+        };
+        nav.process_key_event(Key::Left, true, shift);
+        nav.integrate(0.1).unwrap();
+        let r = DMat3::from_mat4(tg.get_transform().unwrap().matrix());
+        let want = DMat3::from_rotation_y(angle + 2.0 * std::f64::consts::TAU / 3.0 * 0.1);
+        assert!((r.x_axis - want.x_axis).length() < 1e-9);
+        // A gap over 2 s (a paused window) moves nothing.
+        let before = tg.get_transform().unwrap();
+        nav.integrate(5.0).unwrap();
+        assert_eq!(tg.get_transform().unwrap(), before);
+    }
+}

@@ -10,9 +10,11 @@ use crate::source::Source;
 use crate::worker::{Job, RenderWorker, Rendered};
 use eframe::egui;
 use j3d_core::{ShadeModel, Transform3D};
+use j3d_lectures::interaction::{Drag, Interaction};
 use j3d_lectures::{LECTURES, Topic};
 use j3d_render::RenderOptions;
 use j3d_render::lighting::SpecularModel;
+use j3d_utils::behaviors::keyboard::{NavigationKey, NavigationModifiers};
 use j3d_utils::behaviors::vp::{MouseButton, MouseEvent, OrbitBehavior};
 use j3d_utils::universe::SimpleUniverse;
 use std::collections::VecDeque;
@@ -167,6 +169,22 @@ impl Settings {
     }
 }
 
+/// The KeyNavigatorBehavior key of an egui key.
+fn navigation_key(key: egui::Key) -> Option<NavigationKey> {
+    Some(match key {
+        egui::Key::ArrowUp => NavigationKey::Up,
+        egui::Key::ArrowDown => NavigationKey::Down,
+        egui::Key::ArrowLeft => NavigationKey::Left,
+        egui::Key::ArrowRight => NavigationKey::Right,
+        egui::Key::PageUp => NavigationKey::PageUp,
+        egui::Key::PageDown => NavigationKey::PageDown,
+        egui::Key::Equals => NavigationKey::Home,
+        egui::Key::Plus => NavigationKey::Plus,
+        egui::Key::Minus => NavigationKey::Minus,
+        _ => return None,
+    })
+}
+
 /// What the viewer opens with.
 #[derive(Clone, Debug, Default)]
 pub struct ViewerOptions {
@@ -212,8 +230,9 @@ pub struct Scene {
     pub source: Source,
     /// The universe (shared with the render thread).
     pub universe: SimpleUniverse,
-    /// The example's OrbitBehavior on the viewing platform.
-    pub orbit: OrbitBehavior,
+    /// The example's OrbitBehavior on the viewing platform (`None` for CollisionExample,
+    /// which has none).
+    pub orbit: Option<OrbitBehavior>,
     /// The platform's transform as the example set it ("Reset view" goes back to it).
     pub home: Transform3D,
 }
@@ -225,9 +244,14 @@ impl Scene {
             .get_view_platform_transform()
             .get_transform()
             .map_err(|e| e.to_string())?;
-        let mut orbit = OrbitBehavior::new(0);
-        vp.set_view_platform_behavior(&mut orbit)
-            .map_err(|e| e.to_string())?;
+        let orbit = if source.lecture().is_none_or(|l| l.orbit) {
+            let mut orbit = OrbitBehavior::new(0);
+            vp.set_view_platform_behavior(&mut orbit)
+                .map_err(|e| e.to_string())?;
+            Some(orbit)
+        } else {
+            None
+        };
         Ok(Scene {
             source,
             universe,
@@ -241,7 +265,7 @@ impl Scene {
             .get_viewing_platform()
             .get_view_platform_transform()
             .set_transform(&self.home)
-            .and_then(|()| self.orbit.reset_view())
+            .and_then(|()| self.orbit.as_mut().map_or(Ok(()), |o| o.reset_view()))
             .map_err(|e| e.to_string())
     }
 }
@@ -301,6 +325,8 @@ pub struct ViewerApp {
     overlay: Option<egui::TextureHandle>,
     tool: Tool,
     wheel: f32,
+    /// When the example's per-frame behaviours last ran.
+    last_frame: Option<Instant>,
 }
 
 impl ViewerApp {
@@ -352,6 +378,7 @@ impl ViewerApp {
             overlay: None,
             tool: options.tool,
             wheel: 0.0,
+            last_frame: None,
         })
     }
 
@@ -474,7 +501,9 @@ impl ViewerApp {
                                     .get_viewing_platform()
                                     .get_view_platform_transform()
                                     .set_transform(&t)
-                                    .and_then(|()| scene.orbit.reset_view());
+                                    .and_then(|()| {
+                                        scene.orbit.as_mut().map_or(Ok(()), |o| o.reset_view())
+                                    });
                                 if kept.is_ok() {
                                     self.revision += 1;
                                 }
@@ -725,7 +754,7 @@ impl ViewerApp {
     /// at the current time and its message shows in the status line.
     fn pick(&mut self, [x, y]: [u32; 2]) {
         let (Some(on_click), Some(scene), Some(shown)) = (
-            self.source.lecture().and_then(|l| l.on_click),
+            self.interaction().and_then(|i| i.click),
             &self.scene,
             &self.shown,
         ) else {
@@ -745,8 +774,12 @@ impl ViewerApp {
         self.revision += 1;
     }
 
-    /// A click probes; drags and the wheel go to the OrbitBehavior.
+    /// A click probes; drags and the wheel go to the OrbitBehavior, right-button drags to
+    /// the example's PickTranslateBehavior if it has one.
     fn mouse(&mut self, ui: &egui::Ui, response: &egui::Response) {
+        if self.right_drag(ui, response) {
+            return;
+        }
         let rect = response.rect;
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
@@ -815,15 +848,104 @@ impl ViewerApp {
         if events.is_empty() {
             return;
         }
-        let Some(scene) = &mut self.scene else {
+        let Some(orbit) = self.scene.as_mut().and_then(|s| s.orbit.as_mut()) else {
             return;
         };
         for e in events {
-            if let Err(e) = scene.orbit.process_mouse_event(e) {
+            if let Err(e) = orbit.process_mouse_event(e) {
                 self.status = e.to_string();
             }
         }
         self.revision += 1;
+    }
+
+    /// The example's own behaviours (see [`Interaction`]).
+    fn interaction(&self) -> Option<Interaction> {
+        self.source.lecture().and_then(|l| l.interaction)
+    }
+
+    /// A right-button drag for an example with a PickTranslateBehavior.
+    fn right_drag(&mut self, ui: &egui::Ui, response: &egui::Response) -> bool {
+        let (Some(f), Some(scene), Some(shown)) = (
+            self.interaction().and_then(|i| i.right_drag),
+            &self.scene,
+            &self.shown,
+        ) else {
+            return false;
+        };
+        let size = [shown.job.width, shown.job.height];
+        let rect = response.rect;
+        let secondary = egui::PointerButton::Secondary;
+        let press = ui.input(|i| i.pointer.press_origin());
+        let drag = if response.drag_started_by(secondary) {
+            press
+                .and_then(|p| self.pixel_at(ui, rect, p))
+                .map(Drag::Pressed)
+        } else if response.dragged_by(secondary) {
+            response
+                .interact_pointer_pos()
+                .and_then(|p| self.pixel_at(ui, rect, p))
+                .map(Drag::Moved)
+        } else if response.drag_stopped_by(secondary) {
+            Some(Drag::Released)
+        } else {
+            None
+        };
+        let Some(drag) = drag else {
+            return false;
+        };
+        if let Err(e) = f(&scene.universe, drag, size) {
+            self.status = e.to_string();
+        }
+        self.revision += 1;
+        true
+    }
+
+    /// Key presses and releases for an example with a KeyNavigatorBehavior.
+    fn keys(&mut self, ctx: &egui::Context) {
+        let (Some(f), Some(scene)) = (self.interaction().and_then(|i| i.key), &self.scene) else {
+            return;
+        };
+        let events = ctx.input(|i| i.events.clone());
+        for e in events {
+            if let egui::Event::Key {
+                key,
+                pressed,
+                repeat: false,
+                modifiers,
+                ..
+            } = e
+                && let Some(k) = navigation_key(key)
+            {
+                let m = NavigationModifiers {
+                    shift: modifiers.shift,
+                    alt: modifiers.alt,
+                    meta: modifiers.mac_cmd,
+                };
+                f(&scene.universe, k, pressed, m);
+                self.revision += 1;
+            }
+        }
+    }
+
+    /// The example's per-frame behaviours (collisions, keyboard motion), before drawing.
+    fn frame_behaviours(&mut self, ctx: &egui::Context) {
+        let (Some(f), Some(scene)) = (self.interaction().and_then(|i| i.frame), &self.scene) else {
+            return;
+        };
+        let now = Instant::now();
+        let dt = self
+            .last_frame
+            .map_or(0.0, |t| now.duration_since(t).as_secs_f64());
+        self.last_frame = Some(now);
+        match f(&scene.universe, self.time_ms, dt) {
+            Ok(Some(message)) => self.status = message,
+            Ok(None) => {}
+            Err(e) => self.status = e.to_string(),
+        }
+        // The behaviours may move things every frame.
+        self.revision += 1;
+        ctx.request_repaint();
     }
 
     fn tools(&mut self, ui: &mut egui::Ui) {
@@ -988,6 +1110,8 @@ impl eframe::App for ViewerApp {
         }
         self.tick();
         self.watch_file(&ctx);
+        self.keys(&ctx);
+        self.frame_behaviours(&ctx);
         egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
         egui::Panel::left("examples")
             .resizable(true)

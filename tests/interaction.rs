@@ -176,7 +176,13 @@ mod collision {
             .unwrap()
             .frame
             .unwrap();
-        f(u, t, 0.016).unwrap()
+        let r = f(u, t, 0.016).unwrap();
+        assert_eq!(
+            r.changed,
+            r.message.is_some(),
+            "no keys held: only collisions change things"
+        );
+        r.message
     }
 
     /// Mean column of the pixels matching `pred`, and how many.

@@ -8,7 +8,7 @@
 //! BranchGroup; the viewer drives them through [`COLLISION`].
 
 use crate::frame::*;
-use crate::interaction::{Drag, Interaction};
+use crate::interaction::{Drag, Interaction, Reaction};
 use j3d_core::collision::{Collision, WakeupOnCollision};
 use j3d_core::node::caps::ENABLE_PICK_REPORTING;
 use j3d_core::*;
@@ -80,9 +80,9 @@ fn key(u: &SimpleUniverse, k: NavigationKey, pressed: bool, m: NavigationModifie
 }
 
 /// The keyboard motion, then the two collision behaviours.
-fn frame(u: &SimpleUniverse, now_ms: f64, dt: f64) -> Result<Option<String>> {
+fn frame(u: &SimpleUniverse, now_ms: f64, dt: f64) -> Result<Reaction> {
     let b = behaviours(u)?;
-    b.navigator.lock().integrate(dt)?;
+    let moved = b.navigator.lock().integrate(dt)?;
     let roots = u.get_locale().roots();
     let mut said = None;
     match b.switch_wakeup.poll(&roots) {
@@ -106,7 +106,10 @@ fn frame(u: &SimpleUniverse, now_ms: f64, dt: f64) -> Result<Option<String>> {
         ));
         *right = !*right;
     }
-    Ok(said)
+    Ok(Reaction {
+        changed: moved || said.is_some(),
+        message: said,
+    })
 }
 
 /// §3.15 "Move the cube with the right mouse button.".

@@ -34,8 +34,17 @@ pub type DragBehavior = fn(&SimpleUniverse, Drag, [u32; 2]) -> Result<()>;
 /// A key went down (true) or up: KeyNavigatorBehavior.
 pub type KeyBehavior = fn(&SimpleUniverse, NavigationKey, bool, NavigationModifiers);
 /// Once per frame, before it is drawn, at animation time `now` (ms), `dt` seconds after the
-/// last frame: collision behaviours, keyboard motion. Returns what the program prints.
-pub type FrameBehavior = fn(&SimpleUniverse, f64, f64) -> Result<Option<String>>;
+/// last frame: collision behaviours, keyboard motion.
+pub type FrameBehavior = fn(&SimpleUniverse, f64, f64) -> Result<Reaction>;
+
+/// What an example's per-frame behaviours did.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Reaction {
+    /// They changed the scene (it must be drawn again).
+    pub changed: bool,
+    /// The line the Java program prints, if any.
+    pub message: Option<String>,
+}
 
 /// An example's own behaviours, called by the viewer with the example's universe.
 #[derive(Clone, Copy, Debug)]

@@ -204,7 +204,7 @@ mod key_navigator {
         let mut nav = KeyNavigatorBehavior::new(&tg).unwrap();
         nav.process_key_event(Key::Up, true, Mods::default());
         // v = 128·0.1 = 12.8 units/s after 0.1 s; it moved v·dt = 1.28 along −Z.
-        nav.integrate(0.1).unwrap();
+        assert!(nav.integrate(0.1).unwrap());
         assert!((position(&tg) - DVec3::new(0.0, 0.0, 1.0 - 1.28)).length() < 1e-9);
         // Let go: 0.05 s of braking leaves 6.4 units/s, 0.32 further.
         nav.process_key_event(Key::Up, false, Mods::default());
@@ -213,7 +213,7 @@ mod key_navigator {
         // Another 0.05 s stops it exactly.
         nav.integrate(0.05).unwrap();
         let stopped = position(&tg);
-        nav.integrate(0.5).unwrap();
+        assert!(!nav.integrate(0.5).unwrap(), "at rest, nothing moves");
         assert_eq!(position(&tg), stopped);
         // "=" goes home.
         nav.process_key_event(Key::Home, true, Mods::default());

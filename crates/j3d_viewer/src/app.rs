@@ -939,13 +939,18 @@ impl ViewerApp {
             .map_or(0.0, |t| now.duration_since(t).as_secs_f64());
         self.last_frame = Some(now);
         match f(&scene.universe, self.time_ms, dt) {
-            Ok(Some(message)) => self.status = message,
-            Ok(None) => {}
+            Ok(reaction) => {
+                if let Some(message) = reaction.message {
+                    self.status = message;
+                }
+                if reaction.changed {
+                    self.revision += 1;
+                }
+            }
             Err(e) => self.status = e.to_string(),
         }
-        // The behaviours may move things every frame.
-        self.revision += 1;
-        ctx.request_repaint();
+        // Keep the behaviours running (keys held, collisions) even when nothing plays.
+        ctx.request_repaint_after(Duration::from_millis(16));
     }
 
     fn tools(&mut self, ui: &mut egui::Ui) {

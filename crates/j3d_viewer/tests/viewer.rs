@@ -436,3 +436,81 @@ fn a_click_in_interaction_test_shows_which_object_is_selected() {
     settle(&mut h);
     assert!(h.query_by_label("No object has been selected.").is_some());
 }
+
+#[test]
+fn a_right_drag_moves_the_cube_in_collision_example_and_the_sphere_reports_the_collision() {
+    use eframe::egui::{Event, Modifiers, PointerButton};
+    let mut h = viewer("collision_example");
+    h.step();
+    h.get_by_label("Pause").click();
+    h.step();
+    settle(&mut h);
+    assert!(
+        h.state().scene().unwrap().orbit.is_none(),
+        "no OrbitBehavior"
+    );
+    let job = h.state().shown().unwrap().job.clone();
+    let start = canvas_point(&h, job.width / 2, job.height / 2);
+    let button = |pos, pressed| Event::PointerButton {
+        pos,
+        button: PointerButton::Secondary,
+        pressed,
+        modifiers: Modifiers::NONE,
+    };
+    h.hover_at(start);
+    h.step();
+    h.event(button(start, true));
+    h.step();
+    // 30 pixels to the right in steps of 5: 0.6 units, onto the sphere.
+    for k in 1..=6 {
+        h.hover_at(start + eframe::egui::vec2(5.0 * k as f32, 0.0));
+        h.step();
+    }
+    h.event(button(start + eframe::egui::vec2(30.0, 0.0), false));
+    h.step();
+    wait_for(&mut h, "the collision", |app| {
+        app.status() == "Collision with the sphere: it turns red."
+    });
+    assert!(
+        h.query_by_label("Collision with the sphere: it turns red.")
+            .is_some()
+    );
+}
+
+#[test]
+fn the_arrow_keys_fly_collision_examples_objects_with_the_key_navigator() {
+    use eframe::egui::Key;
+    let mut h = viewer("collision_example");
+    h.step();
+    h.get_by_label("Pause").click();
+    h.step();
+    settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    let u = h.state().scene().unwrap().universe.clone();
+    let tg_all = || {
+        let root = u.get_locale().roots()[1].clone();
+        match root.children_unchecked()[0].as_ref_kind() {
+            j3d_core::NodeRef::TransformGroup(tg) => tg,
+            _ => panic!("tgAll is the scene's first child"),
+        }
+    };
+    let z0 = tg_all().transform_unchecked().get_translation().z;
+    h.key_down(Key::ArrowUp);
+    for _ in 0..5 {
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    h.key_up(Key::ArrowUp);
+    h.step();
+    // Up moves the group along its −Z, away from the viewer.
+    let z1 = tg_all().transform_unchecked().get_translation().z;
+    assert!(z1 < z0 - 0.1, "{z0} → {z1}");
+    // It brakes to a stop; then the picture shows the group further away.
+    std::thread::sleep(Duration::from_millis(300));
+    for _ in 0..5 {
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    settle(&mut h);
+    assert!(h.state().picture().unwrap() != &before);
+}

@@ -108,10 +108,12 @@ impl KeyNavigatorBehavior {
     }
 
     /// Moves the target for `dt` seconds of the keys held (Java skips gaps over 2 s).
-    pub fn integrate(&mut self, dt: f64) -> Result<()> {
+    /// Returns whether the target moved.
+    pub fn integrate(&mut self, dt: f64) -> Result<bool> {
         let dt = if (0.0..=2.0).contains(&dt) { dt } else { 0.0 };
-        if dt == 0.0 && !self.down(NavigationKey::Home) {
-            return Ok(());
+        let idle = self.held.is_empty() && self.velocity == DVec3::ZERO;
+        if (dt == 0.0 && !self.down(NavigationKey::Home)) || idle {
+            return Ok(false);
         }
         let NavigationModifiers { shift, alt, meta } = self.modifiers;
         let (move_scale, turn_scale, size_scale) = match (shift, meta) {
@@ -177,6 +179,7 @@ impl KeyNavigatorBehavior {
             self.velocity = DVec3::ZERO;
             t = self.home;
         }
-        self.target.set_transform(&t)
+        self.target.set_transform(&t)?;
+        Ok(true)
     }
 }

@@ -236,6 +236,26 @@ impl Alpha {
         v.loop_count != -1 && (t - v.start_time as f64) > Self::stop_time(&v)
     }
 
+    /// When the alpha has shown all it does, in milliseconds from time 0: the end of its
+    /// last loop, or of its first loop when it loops for ever (`None` while its start time
+    /// lies beyond any time worth showing, as for an alpha waiting to be started).
+    pub fn timeline_ms(&self) -> Option<f64> {
+        let v = self.values();
+        if v.start_time > 1_000_000_000 {
+            return None;
+        }
+        let loops = if v.loop_count == -1 {
+            1
+        } else {
+            v.loop_count.max(0)
+        };
+        Some(
+            v.start_time as f64
+                + (v.trigger_time + v.phase_delay) as f64
+                + loops as f64 * Self::period(&v),
+        )
+    }
+
     fn period(v: &AlphaValues) -> f64 {
         let mut p = 0;
         if v.mode & Self::INCREASING_ENABLE != 0 {

@@ -368,6 +368,14 @@ impl TryFrom<NodeDesc> for BuiltNode {
                                 .and_then(|t| t.get_image()))?;
                         let bg = Background::with_image(&image);
                         api(bg.set_color(v3(b.color)))?;
+                        api(bg.set_image_scale_mode(match b.image_scale_mode {
+                            ScaleModeDesc::SCALE_NONE => Background::SCALE_NONE,
+                            ScaleModeDesc::SCALE_FIT_MIN => Background::SCALE_FIT_MIN,
+                            ScaleModeDesc::SCALE_FIT_MAX => Background::SCALE_FIT_MAX,
+                            ScaleModeDesc::SCALE_FIT_ALL => Background::SCALE_FIT_ALL,
+                            ScaleModeDesc::SCALE_REPEAT => Background::SCALE_REPEAT,
+                            ScaleModeDesc::SCALE_NONE_CENTER => Background::SCALE_NONE_CENTER,
+                        }))?;
                         bg
                     }
                 };

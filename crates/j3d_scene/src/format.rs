@@ -649,12 +649,59 @@ impl Default for RenderingDesc {
     }
 }
 
-/// A texture image file.
+/// A texture image file, and the Texture2D's modes.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TextureDesc {
     /// The PNG or JPEG file, relative to the scene file.
     pub file: String,
+    /// `setBoundaryModeS` (WRAP).
+    #[serde(default = "wrap")]
+    pub boundary_mode_s: BoundaryModeDesc,
+    /// `setBoundaryModeT` (WRAP).
+    #[serde(default = "wrap")]
+    pub boundary_mode_t: BoundaryModeDesc,
+    /// `setMinFilter` (BASE_LEVEL_POINT).
+    #[serde(default = "point")]
+    pub min_filter: FilterDesc,
+    /// `setMagFilter` (BASE_LEVEL_POINT).
+    #[serde(default = "point")]
+    pub mag_filter: FilterDesc,
+}
+
+fn wrap() -> BoundaryModeDesc {
+    BoundaryModeDesc::WRAP
+}
+fn point() -> FilterDesc {
+    FilterDesc::BASE_LEVEL_POINT
+}
+
+/// Texture boundary modes.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy, Debug, Deserialize)]
+pub enum BoundaryModeDesc {
+    /// Repeat.
+    WRAP,
+    /// OpenGL's GL_CLAMP (the boundary colour blends in under linear filtering).
+    CLAMP,
+    /// Clamp to the edge texels.
+    CLAMP_TO_EDGE,
+    /// Clamp to the boundary colour.
+    CLAMP_TO_BOUNDARY,
+}
+
+/// Texture filters.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy, Debug, Deserialize)]
+pub enum FilterDesc {
+    /// Nearest texel (Java's FASTEST picks it too).
+    FASTEST,
+    /// Bilinear (Java's NICEST picks it too).
+    NICEST,
+    /// Nearest texel of the base level.
+    BASE_LEVEL_POINT,
+    /// Bilinear on the base level.
+    BASE_LEVEL_LINEAR,
 }
 
 /// `TextureAttributes` modes.
@@ -823,8 +870,33 @@ pub struct BackgroundDesc {
     /// An image drawn over the colour.
     #[serde(default)]
     pub image: Option<String>,
+    /// `setImageScaleMode` (SCALE_NONE).
+    #[serde(default = "scale_none")]
+    pub image_scale_mode: ScaleModeDesc,
     /// Where the viewer must be for it to show.
     pub application_bounds: BoundsDesc,
+}
+
+fn scale_none() -> ScaleModeDesc {
+    ScaleModeDesc::SCALE_NONE
+}
+
+/// Background image scale modes.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy, Debug, Deserialize)]
+pub enum ScaleModeDesc {
+    /// At its own size from the top left.
+    SCALE_NONE,
+    /// Scaled to fit the smaller side.
+    SCALE_FIT_MIN,
+    /// Scaled to fill the larger side.
+    SCALE_FIT_MAX,
+    /// Stretched to the canvas.
+    SCALE_FIT_ALL,
+    /// Tiled.
+    SCALE_REPEAT,
+    /// At its own size, centred.
+    SCALE_NONE_CENTER,
 }
 
 /// `LinearFog(color, frontDistance, backDistance)`.

@@ -39,7 +39,7 @@ pub const TOPICS: &[(Topic, &str)] = &[
 
 /// How long one press of "Step" advances the animation, in milliseconds.
 pub const STEP_MS: f64 = 100.0;
-/// The end of the time slider, in milliseconds.
+/// The end of the time slider when the example has no alpha to measure it by, in ms.
 pub const MAX_TIME_MS: f64 = 20_000.0;
 /// How often a scene file is looked at for changes.
 const FILE_POLL: Duration = Duration::from_millis(500);
@@ -235,6 +235,8 @@ pub struct Scene {
     pub orbit: Option<OrbitBehavior>,
     /// The platform's transform as the example set it ("Reset view" goes back to it).
     pub home: Transform3D,
+    /// The example's Alpha timeline in milliseconds (see [`ViewerApp::timeline_ms`]).
+    pub timeline_ms: f64,
 }
 
 impl Scene {
@@ -252,11 +254,20 @@ impl Scene {
         } else {
             None
         };
+        let timeline_ms = crate::inspector::nodes(&universe)
+            .iter()
+            .filter_map(|n| match n.as_ref_kind() {
+                j3d_core::NodeRef::Behavior(b) => b.get_alpha().timeline_ms(),
+                _ => None,
+            })
+            .fold(None, |a: Option<f64>, t| Some(a.map_or(t, |a| a.max(t))))
+            .map_or(MAX_TIME_MS, |t| t.clamp(1000.0, 600_000.0));
         Ok(Scene {
             source,
             universe,
             orbit,
             home,
+            timeline_ms,
         })
     }
 
@@ -410,6 +421,15 @@ impl ViewerApp {
         }
     }
 
+    /// The end of the time slider: the example's own Alpha timeline (the longest alpha's
+    /// first loop, or its end when it stops), at least one second.
+    pub fn timeline_ms(&self) -> f64 {
+        self.scene
+            .as_ref()
+            .map(|s| s.timeline_ms)
+            .unwrap_or(MAX_TIME_MS)
+    }
+
     /// The example's live universe, once its first picture arrived.
     pub fn scene(&self) -> Option<&Scene> {
         self.scene.as_ref()
@@ -541,7 +561,7 @@ impl ViewerApp {
         if self.playing {
             if let Some(last) = self.last_tick {
                 self.time_ms += now.duration_since(last).as_secs_f64() * 1e3;
-                if self.time_ms > MAX_TIME_MS {
+                if self.time_ms > self.timeline_ms() {
                     self.time_ms = 0.0;
                 }
             }
@@ -578,10 +598,10 @@ impl ViewerApp {
                 }
                 if ui.button("Step").clicked() {
                     self.playing = false;
-                    self.time_ms = (self.time_ms + STEP_MS).min(MAX_TIME_MS);
+                    self.time_ms = (self.time_ms + STEP_MS).min(self.timeline_ms());
                 }
                 let mut t = self.time_ms;
-                let slider = egui::Slider::new(&mut t, 0.0..=MAX_TIME_MS)
+                let slider = egui::Slider::new(&mut t, 0.0..=self.timeline_ms())
                     .text("time (ms)")
                     // Shown in whole milliseconds, but never rounded: the slider must not
                     // change the time by itself.

@@ -91,12 +91,18 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                     None => {
                         ui.label("no Appearance: drawn white and unlit");
                     }
-                    Some(app) => match app.values().material {
-                        None => {
-                            ui.label("Appearance without Material: not lit");
+                    Some(app) => {
+                        let v = app.values();
+                        for line in appearance_summary(&v) {
+                            ui.label(line);
                         }
-                        Some(m) => material(ui, n.object_id(), &m, edits),
-                    },
+                        match &v.material {
+                            None => {
+                                ui.label("no Material: not lit");
+                            }
+                            Some(m) => material(ui, n.object_id(), m, edits),
+                        }
+                    }
                 }
             });
         }
@@ -107,6 +113,69 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
             ui.label(label_for_leaf(n));
         }
     }
+}
+
+/// One line per node component of an appearance other than its Material.
+fn appearance_summary(v: &j3d_core::AppearanceValues) -> Vec<String> {
+    use j3d_core::{PolygonAttributes as P, TransparencyAttributes as T};
+    let mut out = Vec::new();
+    if let Some(c) = &v.coloring_attributes {
+        let c = c.values();
+        out.push(format!(
+            "ColoringAttributes: {:?} shading, colour ({:.2}, {:.2}, {:.2})",
+            c.effective_shade_model(),
+            c.color.x,
+            c.color.y,
+            c.color.z
+        ));
+    }
+    if let Some(t) = &v.transparency_attributes {
+        let t = t.values();
+        let mode = match t.mode {
+            T::NONE => "NONE",
+            T::FASTEST => "FASTEST",
+            T::NICEST => "NICEST",
+            T::SCREEN_DOOR => "SCREEN_DOOR",
+            _ => "BLENDED",
+        };
+        out.push(format!(
+            "TransparencyAttributes: {mode}, transparency {:.2}",
+            t.transparency
+        ));
+    }
+    if let Some(p) = &v.polygon_attributes {
+        let p = p.values();
+        let mode = match p.polygon_mode {
+            P::POLYGON_POINT => "POLYGON_POINT",
+            P::POLYGON_LINE => "POLYGON_LINE",
+            _ => "POLYGON_FILL",
+        };
+        let cull = match p.cull_face {
+            P::CULL_NONE => "CULL_NONE",
+            P::CULL_FRONT => "CULL_FRONT",
+            _ => "CULL_BACK",
+        };
+        out.push(format!("PolygonAttributes: {mode}, {cull}"));
+    }
+    if v.texture.is_some() {
+        out.push(format!(
+            "Texture2D{}{}",
+            if v.texture_attributes.is_some() {
+                " with TextureAttributes"
+            } else {
+                ""
+            },
+            if v.tex_coord_generation.is_some() {
+                ", TexCoordGeneration"
+            } else {
+                ""
+            }
+        ));
+    }
+    if v.bump_map.is_some() {
+        out.push("BumpMap (per-pixel normals)".into());
+    }
+    out
 }
 
 fn label_for_leaf(n: &Node) -> String {

@@ -514,3 +514,25 @@ fn the_arrow_keys_fly_collision_examples_objects_with_the_key_navigator() {
     settle(&mut h);
     assert!(h.state().picture().unwrap() != &before);
 }
+
+#[test]
+fn the_time_slider_spans_the_examples_alpha_and_scrubs_exactly() {
+    let mut h = viewer("moving_light");
+    h.step();
+    settle_playing(&mut h);
+    // MovingLight turns its light once every 4 s: Alpha(−1, 4000).
+    assert_eq!(h.state().timeline_ms(), 4000.0);
+    h.get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "time (ms)")
+        .set_value_accesskit(1234.0);
+    h.step();
+    settle(&mut h);
+    assert_eq!(h.state().time_ms(), 1234.0);
+    assert!(h.query_by_label("Play").is_some(), "scrubbing pauses");
+    assert_eq!(h.state().shown().unwrap().job.time_ms, 1234.0);
+    assert!(h.state().picture().unwrap() == &reference(&h));
+}
+
+/// Steps until the example's universe arrived, while it plays.
+fn settle_playing(h: &mut Harness<'static, ViewerApp>) {
+    wait_for(h, "the example's universe", |app| app.scene().is_some());
+}

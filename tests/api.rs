@@ -1475,6 +1475,8 @@ fn an_unlocked_live_graph_takes_edits_through_the_setters() {
     let m = app.values().material.unwrap();
     assert!(m.set_shininess(10.0).is_err());
     j3d::core::inspect::unlock_capabilities(&root);
+    // Reporting bits change what picking reports, so unlocking leaves them alone.
+    assert!(!root.get_capability(j3d::core::node::caps::ENABLE_PICK_REPORTING));
     light.set_color(red()).unwrap();
     m.set_shininess(10.0).unwrap();
     // The setters still check their ranges (shininess is clamped to [1, 128]).

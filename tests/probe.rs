@@ -96,7 +96,7 @@ fn the_breakdown_adds_up_to_the_pixel_in_every_lecture_and_shade_model() {
                     let Some(p) = r.probe(&snap, x, y) else {
                         continue;
                     };
-                    if p.blended {
+                    if p.blended || p.line_or_point {
                         continue;
                     }
                     probed += 1;

@@ -96,6 +96,39 @@ fn a_scene_file_builds_what_the_same_api_calls_build() {
     assert!(a == b, "the file and the API calls differ");
 }
 
+#[test]
+fn texture_modes_and_background_scale_mode_reach_the_nodes() {
+    let file = j3d::scene::load(&root().join("examples/scenes/textured.ron")).unwrap();
+    let mut filters = Vec::new();
+    let mut scale_modes = Vec::new();
+    let mut stack = file.universe.get_locale().roots();
+    while let Some(n) = stack.pop() {
+        match n.as_ref_kind() {
+            NodeRef::Shape3D(s) => {
+                if let Some(t) = s.appearance_unchecked().and_then(|a| a.values().texture) {
+                    let v = t.values();
+                    filters.push((v.min_filter, v.mag_filter, v.boundary_mode_s));
+                }
+            }
+            NodeRef::Background(b) => scale_modes.push(b.values().image_scale_mode),
+            _ => {}
+        }
+        stack.extend(n.children_unchecked());
+    }
+    assert_eq!(filters.len(), 6, "the Box's six faces share the appearance");
+    for f in filters {
+        assert_eq!(
+            f,
+            (
+                Texture2D::BASE_LEVEL_LINEAR,
+                Texture2D::BASE_LEVEL_LINEAR,
+                Texture2D::WRAP
+            )
+        );
+    }
+    assert_eq!(scale_modes, vec![Background::SCALE_REPEAT]);
+}
+
 fn error_of(text: &str) -> SceneError {
     match parse(text, Path::new("test.ron"), Path::new(".")) {
         Ok(_) => panic!("accepted:\n{text}"),

@@ -10,8 +10,9 @@
 
 use crate::groups::NodeRef;
 use crate::node::Node;
+use crate::node::caps::{ENABLE_COLLISION_REPORTING, ENABLE_PICK_REPORTING};
 
-/// Sets every capability bit of every node under `root` (itself included), and of the
+/// Sets every ALLOW capability bit of every node under `root` (itself included), and of the
 /// node components its shapes use: the Appearance, its Material, ColoringAttributes,
 /// PolygonAttributes, RenderingAttributes, TransparencyAttributes and TextureAttributes.
 pub fn unlock_capabilities(root: &Node) {
@@ -22,7 +23,13 @@ pub fn unlock_capabilities(root: &Node) {
         if guard > 1_000_000 {
             return; // a cycle through a Link: the graph is not drawable anyway
         }
-        n.0.state.write().caps = u64::MAX;
+        {
+            // Every ALLOW_* bit; the two ENABLE_*_REPORTING bits change what picking and
+            // collisions report, not what may be changed, so they stay as the program set them.
+            let mut st = n.0.state.write();
+            let reporting = (1 << ENABLE_COLLISION_REPORTING) | (1 << ENABLE_PICK_REPORTING);
+            st.caps = (st.caps & reporting) | !reporting;
+        }
         if let NodeRef::Shape3D(s) = n.as_ref_kind()
             && let Some(app) = s.appearance_unchecked()
         {

@@ -53,18 +53,18 @@ node_handle!(
 impl Sound {
     /// `INFINITE_LOOPS`.
     pub const INFINITE_LOOPS: i32 = -1;
-    /// `ALLOW_ENABLE_WRITE`.
-    pub const ALLOW_ENABLE_WRITE: u32 = 19;
-    /// `ALLOW_INITIAL_GAIN_WRITE`.
-    pub const ALLOW_INITIAL_GAIN_WRITE: u32 = 21;
-    /// `ALLOW_LOOP_WRITE`.
-    pub const ALLOW_LOOP_WRITE: u32 = 23;
-    /// `ALLOW_SCHEDULING_BOUNDS_WRITE`.
-    pub const ALLOW_SCHEDULING_BOUNDS_WRITE: u32 = 31;
     /// `ALLOW_SOUND_DATA_WRITE`.
-    pub const ALLOW_SOUND_DATA_WRITE: u32 = 17;
+    pub const ALLOW_SOUND_DATA_WRITE: u32 = 13;
+    /// `ALLOW_INITIAL_GAIN_WRITE`.
+    pub const ALLOW_INITIAL_GAIN_WRITE: u32 = 15;
+    /// `ALLOW_LOOP_WRITE`.
+    pub const ALLOW_LOOP_WRITE: u32 = 17;
+    /// `ALLOW_ENABLE_WRITE`.
+    pub const ALLOW_ENABLE_WRITE: u32 = 23;
+    /// `ALLOW_SCHEDULING_BOUNDS_WRITE`.
+    pub const ALLOW_SCHEDULING_BOUNDS_WRITE: u32 = 25;
     /// PointSound's `ALLOW_POSITION_WRITE`.
-    pub const ALLOW_POSITION_WRITE: u32 = 53;
+    pub const ALLOW_POSITION_WRITE: u32 = 33;
 
     fn create(class: &'static str, position: Option<Point3f>) -> Sound {
         Sound(Node::create(
@@ -77,8 +77,8 @@ impl Sound {
                 scheduling_bounds: None,
                 position,
             }),
-            // The READ bits Java 3D sets.
-            (1 << 16) | (1 << 18) | (1 << 20) | (1 << 22) | (1 << 30),
+            // The READ bits Java 3D sets (each one below its WRITE bit).
+            (1 << 12) | (1 << 14) | (1 << 16) | (1 << 22) | (1 << 24) | (1 << 32),
         ))
     }
 

@@ -1,6 +1,7 @@
 //! Walking a scene graph as it is drawn: TransformGroups compose their transforms, a
-//! Switch shows only its chosen children, Links lead into their SharedGroup. Picking and
-//! collision detection share this walk.
+//! Switch shows only its chosen children, Links lead into their SharedGroup (unless that
+//! would close a cycle). Picking and collision detection share this walk; the renderer's
+//! snapshot walks the same way, collecting more as it goes.
 
 use crate::groups::{NodeRef, Switch};
 use crate::node::Node;
@@ -44,7 +45,11 @@ fn step(
                 }
             }
             NodeRef::Link(link) => {
-                if let Some(sg) = link.get_shared_group() {
+                // A Link to one of its own ancestors would loop for ever: skipped, as the
+                // renderer skips it (SceneGraphCycleException in Java 3D).
+                if let Some(sg) = link.get_shared_group()
+                    && !path.iter().any(|n| n.object_id() == sg.object_id())
+                {
                     step(&sg, m, path, visit);
                 }
             }

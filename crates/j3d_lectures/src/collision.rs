@@ -26,7 +26,6 @@ struct Behaviours {
     /// `PickTranslateBehavior(theScene, canvas, bounds)`, made for the canvas size of the
     /// current drag.
     translate: Mutex<Option<PickTranslateBehavior>>,
-    the_scene: BranchGroup,
     /// CollisionBehaviour1: the colour switch, woken on entry and exit.
     switch: Switch,
     switch_wakeup: WakeupOnCollision,
@@ -44,20 +43,22 @@ pub const COLLISION: Interaction = Interaction {
     frame: Some(frame),
 };
 
-fn behaviours(u: &SimpleUniverse) -> Result<std::sync::Arc<Behaviours>> {
+/// The behaviours and the scene BranchGroup that holds them. (They do not hold the
+/// BranchGroup themselves: it holds them, and a cycle would never be freed.)
+fn behaviours(u: &SimpleUniverse) -> Result<(Node, std::sync::Arc<Behaviours>)> {
     u.get_locale()
         .roots()
-        .iter()
-        .find_map(|r| r.get_user_data::<Behaviours>())
+        .into_iter()
+        .find_map(|r| r.get_user_data::<Behaviours>().map(|b| (r, b)))
         .ok_or_else(|| J3dError::IllegalState("this is not CollisionExample".into()))
 }
 
 fn right_drag(u: &SimpleUniverse, drag: Drag, [w, h]: [u32; 2]) -> Result<()> {
-    let b = behaviours(u)?;
+    let (the_scene, b) = behaviours(u)?;
     let mut translate = b.translate.lock();
     match drag {
         Drag::Pressed([x, y]) => {
-            let mut t = PickTranslateBehavior::new(&b.the_scene, u.get_viewer().get_view(), w, h);
+            let mut t = PickTranslateBehavior::new(&the_scene, u.get_viewer().get_view(), w, h);
             t.mouse_pressed(x as i32, y as i32);
             *translate = Some(t);
             Ok(())
@@ -74,14 +75,14 @@ fn right_drag(u: &SimpleUniverse, drag: Drag, [w, h]: [u32; 2]) -> Result<()> {
 }
 
 fn key(u: &SimpleUniverse, k: NavigationKey, pressed: bool, m: NavigationModifiers) {
-    if let Ok(b) = behaviours(u) {
+    if let Ok((_, b)) = behaviours(u) {
         b.navigator.lock().process_key_event(k, pressed, m);
     }
 }
 
 /// The keyboard motion, then the two collision behaviours.
 fn frame(u: &SimpleUniverse, now_ms: f64, dt: f64) -> Result<Reaction> {
-    let b = behaviours(u)?;
+    let (_, b) = behaviours(u)?;
     let moved = b.navigator.lock().integrate(dt)?;
     let roots = u.get_locale().roots();
     let mut said = None;
@@ -224,7 +225,6 @@ pub fn collision_example() -> Result<SimpleUniverse> {
     the_scene.set_user_data(Behaviours {
         navigator: Mutex::new(KeyNavigatorBehavior::new(&tg_all)?),
         translate: Mutex::new(None),
-        the_scene: the_scene.clone(),
         switch_wakeup: WakeupOnCollision::new(&switch),
         switch: switch.clone(),
         cylinder_wakeup: WakeupOnCollision::new(&cylinder),

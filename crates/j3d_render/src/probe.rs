@@ -134,8 +134,12 @@ pub struct PixelProbe {
     pub at_pixel: Option<Equation>,
     /// How the colour comes from the lighting.
     pub shading: Shading,
-    /// The interpolated vertex colour of an unlit shape, or alpha of a lit one.
+    /// The colour an unlit shape shows before texture and fog (interpolated, or the
+    /// provoking vertex's when flat shaded); its alpha is the fragment's alpha.
     pub base: Vec4,
+    /// A line or a point of some shape passes through this pixel: it may be drawn over the
+    /// surface explained here (the probe explains triangles only).
+    pub line_or_point: bool,
     /// The texture stage, if the shape is textured.
     pub texture: Option<TexelShare>,
     /// The fog stage, if a fog reaches the shape.
@@ -290,7 +294,13 @@ pub(crate) fn probe(
     let verts = tri.v.map(|i| buf.verts[i as usize]);
     let mix4 =
         |f: &dyn Fn(usize) -> Vec4| f(0) * weights[0] + f(1) * weights[1] + f(2) * weights[2];
-    let base = mix4(&|k| verts[k].color);
+    // The colour the vertices carry into the pixel: flat shading takes the provoking
+    // vertex's for the whole triangle (colour and alpha), the others interpolate.
+    let base = if state.shade == ShadeModel::Flat {
+        buf.verts[tri.provoking as usize].color
+    } else {
+        mix4(&|k| verts[k].color)
+    };
     let flip = state.two_sided && tri.back_facing;
     let sign = if flip { -1.0 } else { 1.0 };
     // The mesh vertex behind a buffer vertex (the clipper appends new ones after the mesh's).
@@ -331,7 +341,16 @@ pub(crate) fn probe(
         ) {
             n = bump.normal(n, &d, mix2(verts.map(|v| v.uv), weights));
         }
-        let vc = app.vertex_colors.then_some(base);
+        // Per-vertex colours of the mesh (Gouraud and flat vertices carry lit colours, not
+        // these; a vertex made by the clipper falls back to what it carries).
+        let vc = app.vertex_colors.then(|| match state.shade {
+            ShadeModel::Phong => mix4(&|k| verts[k].color),
+            _ => mix4(&|k| {
+                mesh_vertex(tri.v[k])
+                    .and_then(|m| vertex_color(shape, m))
+                    .unwrap_or(verts[k].color)
+            }),
+        });
         Equation::evaluate(snap, shape, vertex_material(app, vc), n, p, opts)
     });
     let shading = match (app.lit, state.shade) {
@@ -370,7 +389,31 @@ pub(crate) fn probe(
         texture,
         fog,
         blended: state.blend,
+        line_or_point: line_or_point_at(buffers, x as f32 + 0.5, y as f32 + 0.5),
         rendered: px,
+    })
+}
+
+/// Whether a line segment or a point of any shape comes within a pixel of (x, y).
+fn line_or_point_at(buffers: &[ShapeBuffers], x: f32, y: f32) -> bool {
+    let p = Vec2::new(x, y);
+    let near = |q: Vec2| (q - p).length() <= 1.0;
+    buffers.iter().any(|buf| {
+        let at = |i: u32| {
+            let s = buf.screen[i as usize];
+            Vec2::new(s.x, s.y)
+        };
+        buf.points.iter().any(|&i| near(at(i)))
+            || buf.lines.iter().any(|&[a, b]| {
+                let (a, b) = (at(a), at(b));
+                let d = b - a;
+                let t = if d.length_squared() > 0.0 {
+                    ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                near(a + d * t)
+            })
     })
 }
 

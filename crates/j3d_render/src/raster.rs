@@ -173,6 +173,23 @@ impl Edge {
     }
 }
 
+/// The edge functions of a triangle wound with positive area, opposite vertices 0, 1 and 2
+/// (so edge k's value over the area is vertex k's barycentric weight), and twice the area;
+/// `None` for a triangle with no area.
+fn edge_functions(fx: [i64; 3], fy: [i64; 3]) -> Option<([Edge; 3], i64)> {
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
+    (area > 0).then(|| {
+        (
+            [
+                Edge::new(fx[1], fy[1], fx[2], fy[2]),
+                Edge::new(fx[2], fy[2], fx[0], fy[0]),
+                Edge::new(fx[0], fy[0], fx[1], fy[1]),
+            ],
+            area,
+        )
+    })
+}
+
 /// A triangle's fragment at pixel (x, y), when the triangle covers the pixel's centre (with
 /// the same snapped coordinates and top-left rule as the rasterizer): its window depth and
 /// the perspective-correct weights of its three vertices.
@@ -184,16 +201,9 @@ pub(crate) fn fragment_at(
 ) -> Option<(f32, [f32; 3])> {
     let s = tri.v.map(|i| buf.screen[i as usize]);
     let (fx, fy) = (s.map(|v| v.fx as i64), s.map(|v| v.fy as i64));
-    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
-    if area <= 0 {
-        return None;
-    }
+    let (edges, area) = edge_functions(fx, fy)?;
     let (px, py) = (x * SUBPIXEL + SUBPIXEL / 2, y * SUBPIXEL + SUBPIXEL / 2);
-    let e = [
-        Edge::new(fx[1], fy[1], fx[2], fy[2]).at(px, py),
-        Edge::new(fx[2], fy[2], fx[0], fy[0]).at(px, py),
-        Edge::new(fx[0], fy[0], fx[1], fy[1]).at(px, py),
-    ];
+    let e = edges.map(|edge| edge.at(px, py));
     if e.iter().any(|&v| v < 0) {
         return None;
     }
@@ -390,15 +400,7 @@ fn setup(
     if x_lo >= x_hi || y_lo >= y_hi {
         return None;
     }
-    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
-    if area <= 0 {
-        return None;
-    }
-    let edges = [
-        Edge::new(fx[1], fy[1], fx[2], fy[2]),
-        Edge::new(fx[2], fy[2], fx[0], fy[0]),
-        Edge::new(fx[0], fy[0], fx[1], fy[1]),
-    ];
+    let (edges, area) = edge_functions(fx, fy)?;
     let inv_w = s.map(|v| v.inv_w);
     // When the four corner pixels are inside every edge, so is the whole rectangle (edge
     // functions are linear): then no row needs its span solved.

@@ -540,6 +540,22 @@ impl TryFrom<AppearanceDesc> for BuiltAppearance {
         if let Some(t) = d.texture {
             let tex =
                 api(TextureLoader::from_file(resolve(&t.file), 0).and_then(|l| l.get_texture()))?;
+            let boundary = |m: BoundaryModeDesc| match m {
+                BoundaryModeDesc::WRAP => Texture2D::WRAP,
+                BoundaryModeDesc::CLAMP => Texture2D::CLAMP,
+                BoundaryModeDesc::CLAMP_TO_EDGE => Texture2D::CLAMP_TO_EDGE,
+                BoundaryModeDesc::CLAMP_TO_BOUNDARY => Texture2D::CLAMP_TO_BOUNDARY,
+            };
+            let filter = |f: FilterDesc| match f {
+                FilterDesc::FASTEST => Texture2D::FASTEST,
+                FilterDesc::NICEST => Texture2D::NICEST,
+                FilterDesc::BASE_LEVEL_POINT => Texture2D::BASE_LEVEL_POINT,
+                FilterDesc::BASE_LEVEL_LINEAR => Texture2D::BASE_LEVEL_LINEAR,
+            };
+            api(tex.set_boundary_mode_s(boundary(t.boundary_mode_s)))?;
+            api(tex.set_boundary_mode_t(boundary(t.boundary_mode_t)))?;
+            api(tex.set_min_filter(filter(t.min_filter)))?;
+            api(tex.set_mag_filter(filter(t.mag_filter)))?;
             api(app.set_texture(Some(tex)))?;
         }
         if let Some(t) = d.texture_attributes {

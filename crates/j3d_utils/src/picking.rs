@@ -146,10 +146,12 @@ impl PickCanvas {
         let d = vp.transform_vector(dir);
         let len = d.length();
         let scale = vp.get_scale();
+        // Radius per unit of virtual-world distance along the ray: the eye-space radius
+        // per unit of `dir`, scaled to the virtual world, over the ray's length per unit.
         if f.parallel {
             (o, d / len, 0.0, self.tolerance * per_pixel * scale)
         } else {
-            (o, d / len, self.tolerance * per_pixel / len, 0.0)
+            (o, d / len, self.tolerance * per_pixel * scale / len, 0.0)
         }
     }
 
@@ -162,7 +164,9 @@ impl PickCanvas {
     pub fn pick_all(&self) -> Vec<PickResult> {
         let (origin, dir, spread, radius) = self.ray();
         let mut hits = Vec::new();
-        walk(&self.root, &Transform3D::new(), &mut |path, m| {
+        // The root's own place in the virtual world (identity for a branch graph's root).
+        let top = self.root.get_local_to_vworld().unwrap_or_default();
+        walk(&self.root, &top, &mut |path, m| {
             let NodeRef::Shape3D(shape) = path.last().expect("the node is last").as_ref_kind()
             else {
                 return true;

@@ -169,6 +169,17 @@ impl Settings {
     }
 }
 
+/// Where a pixel of the canvas lies on the canvas the example sees: on a split canvas each
+/// half is a canvas of its own. Returns the pixel in that canvas and its size.
+fn canvas_of(shown: &Shown, [x, y]: [u32; 2]) -> ([u32; 2], [u32; 2]) {
+    let (w, h) = (shown.job.width, shown.job.height);
+    match shown.job.split {
+        Some(_) if x >= w / 2 => ([x - w / 2, y], [w - w / 2, h]),
+        Some(_) => ([x, y], [w / 2, h]),
+        None => ([x, y], [w, h]),
+    }
+}
+
 /// The KeyNavigatorBehavior key of an egui key.
 fn navigation_key(key: egui::Key) -> Option<NavigationKey> {
     Some(match key {
@@ -338,6 +349,8 @@ pub struct ViewerApp {
     wheel: f32,
     /// When the example's per-frame behaviours last ran.
     last_frame: Option<Instant>,
+    /// Where the current right-button drag started (canvas pixels).
+    drag_start: Option<[u32; 2]>,
 }
 
 impl ViewerApp {
@@ -390,6 +403,7 @@ impl ViewerApp {
             tool: options.tool,
             wheel: 0.0,
             last_frame: None,
+            drag_start: None,
         })
     }
 
@@ -414,6 +428,9 @@ impl ViewerApp {
             self.file_seen = None;
             self.time_ms = 0.0;
             self.last_tick = None;
+            self.last_frame = None;
+            self.wheel = 0.0;
+            self.drag_start = None;
             self.scene = None;
             self.probe_at = None;
             self.probe = None;
@@ -424,10 +441,13 @@ impl ViewerApp {
     /// The end of the time slider: the example's own Alpha timeline (the longest alpha's
     /// first loop, or its end when it stops), at least one second.
     pub fn timeline_ms(&self) -> f64 {
-        self.scene
+        let timeline = self
+            .scene
             .as_ref()
             .map(|s| s.timeline_ms)
-            .unwrap_or(MAX_TIME_MS)
+            .unwrap_or(MAX_TIME_MS);
+        // An interactive example's clock runs on past it (see `tick`).
+        timeline.max(self.time_ms)
     }
 
     /// The example's live universe, once its first picture arrived.
@@ -561,7 +581,9 @@ impl ViewerApp {
         if self.playing {
             if let Some(last) = self.last_tick {
                 self.time_ms += now.duration_since(last).as_secs_f64() * 1e3;
-                if self.time_ms > self.timeline_ms() {
+                // The animation loops over its timeline, except where the user's clicks and
+                // collisions start alphas at "now": going back would undo them.
+                if self.time_ms > self.timeline_ms() && self.interaction().is_none() {
                     self.time_ms = 0.0;
                 }
             }
@@ -780,14 +802,8 @@ impl ViewerApp {
         ) else {
             return;
         };
-        // On a split canvas each half is a canvas of its own.
-        let (w, h) = (shown.job.width, shown.job.height);
-        let (x, w) = match shown.job.split {
-            Some(_) if x >= w / 2 => (x - w / 2, w - w / 2),
-            Some(_) => (x, w / 2),
-            None => (x, w),
-        };
-        self.status = match on_click(&scene.universe, [x, y], [w, h], self.time_ms) {
+        let (at, size) = canvas_of(shown, [x, y]);
+        self.status = match on_click(&scene.universe, at, size, self.time_ms) {
             Ok(message) => message,
             Err(e) => e.to_string(),
         };
@@ -893,7 +909,6 @@ impl ViewerApp {
         ) else {
             return false;
         };
-        let size = [shown.job.width, shown.job.height];
         let rect = response.rect;
         let secondary = egui::PointerButton::Secondary;
         let press = ui.input(|i| i.pointer.press_origin());
@@ -914,6 +929,21 @@ impl ViewerApp {
         let Some(drag) = drag else {
             return false;
         };
+        // The half of a split canvas the drag started in is the canvas.
+        let start = match drag {
+            Drag::Pressed(p) => p,
+            _ => self.drag_start.unwrap_or([0, 0]),
+        };
+        let (in_canvas, size) = canvas_of(shown, start);
+        let x0 = start[0] - in_canvas[0];
+        let drag = match drag {
+            Drag::Pressed(p) => Drag::Pressed([p[0] - x0, p[1]]),
+            Drag::Moved(p) => Drag::Moved([p[0].saturating_sub(x0), p[1]]),
+            Drag::Released => Drag::Released,
+        };
+        if let Drag::Pressed(_) = drag {
+            self.drag_start = Some(start);
+        }
         if let Err(e) = f(&scene.universe, drag, size) {
             self.status = e.to_string();
         }
@@ -921,11 +951,15 @@ impl ViewerApp {
         true
     }
 
-    /// Key presses and releases for an example with a KeyNavigatorBehavior.
+    /// Key presses and releases for an example with a KeyNavigatorBehavior (not while a
+    /// text field or a value being typed has the keyboard).
     fn keys(&mut self, ctx: &egui::Context) {
         let (Some(f), Some(scene)) = (self.interaction().and_then(|i| i.key), &self.scene) else {
             return;
         };
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
         let events = ctx.input(|i| i.events.clone());
         for e in events {
             if let egui::Event::Key {

@@ -206,6 +206,9 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
     if p.blended {
         ui.label("blended over what lies behind it: the pixel mixes both");
     }
+    if p.line_or_point {
+        ui.label("a line or point passes here and may be drawn over this surface");
+    }
     ui.separator();
     match &p.shading {
         Shading::PerPixel => {
@@ -232,8 +235,13 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
         }
         Shading::Unlit => {
             ui.label(format!(
-                "not lit: the colour {} is interpolated",
-                rgb(p.base.truncate())
+                "not lit: the colour {} comes from the vertices ({})",
+                rgb(p.base.truncate()),
+                if p.shade == j3d_core::ShadeModel::Flat {
+                    "the provoking vertex's, flat"
+                } else {
+                    "interpolated"
+                }
             ));
         }
     }

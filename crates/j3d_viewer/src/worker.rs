@@ -82,9 +82,20 @@ impl RenderWorker {
             .name("j3d-render".into())
             .spawn(move || {
                 let mut scene: Option<(Source, SimpleUniverse)> = None;
+                // The last source that could not be built, and why: a broken scene file is
+                // read once per version, not once per frame.
+                let mut failed: Option<(Source, String)> = None;
                 let mut renderer = Renderer::default();
                 while let Ok(job) = job_rx.recv() {
-                    let result = render(&mut scene, &mut renderer, job);
+                    let result = match &failed {
+                        Some((source, e)) if *source == job.source => Err(e.clone()),
+                        _ => render(&mut scene, &mut renderer, job.clone()),
+                    };
+                    if let Err(e) = &result
+                        && scene.as_ref().is_none_or(|(s, _)| *s != job.source)
+                    {
+                        failed = Some((job.source.clone(), e.clone()));
+                    }
                     if frame_tx.send(result).is_err() {
                         break;
                     }

@@ -536,3 +536,28 @@ fn the_time_slider_spans_the_examples_alpha_and_scrubs_exactly() {
 fn settle_playing(h: &mut Harness<'static, ViewerApp>) {
     wait_for(h, "the example's universe", |app| app.scene().is_some());
 }
+
+#[test]
+fn an_interactive_examples_clock_runs_on_instead_of_undoing_clicks() {
+    let mut h = viewer("interaction_example");
+    h.step();
+    h.get_by_label("Pause").click();
+    h.step();
+    settle(&mut h);
+    let end = h.state().timeline_ms();
+    h.get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "time (ms)")
+        .set_value_accesskit(end - 20.0);
+    h.step();
+    h.get_by_label("Play").click();
+    for _ in 0..10 {
+        h.step();
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    // Past the end of the timeline, the clock has not wrapped to 0 (a turn started by a
+    // click would start again).
+    assert!(
+        h.state().time_ms() > end,
+        "{} vs {end}",
+        h.state().time_ms()
+    );
+}

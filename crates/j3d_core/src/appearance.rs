@@ -751,6 +751,133 @@ impl TransparencyAttributes {
 // ---------------------------------------------------------------------------------------------
 // Appearance
 
+/// What a LineAttributes holds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineValues {
+    /// The width in pixels (1).
+    pub line_width: f32,
+}
+
+/// `javax.media.j3d.LineAttributes`: how wide lines are drawn (LineArrays, and the edges of
+/// POLYGON_LINE polygons). As in OpenGL without antialiasing, the width is rounded to whole
+/// pixels (at least 1) and a line is widened across its minor axis.
+#[derive(Clone)]
+pub struct LineAttributes(pub(crate) Component<LineValues>);
+component_capabilities!(LineAttributes);
+
+impl Default for LineAttributes {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl LineAttributes {
+    /// `ALLOW_WIDTH_READ`.
+    pub const ALLOW_WIDTH_READ: u32 = 0;
+    /// `ALLOW_WIDTH_WRITE`.
+    pub const ALLOW_WIDTH_WRITE: u32 = 1;
+
+    /// `new LineAttributes()`: width 1.
+    pub fn new() -> Self {
+        Self(Component::new(
+            "LineAttributes",
+            LineValues { line_width: 1.0 },
+            bits(&[Self::ALLOW_WIDTH_READ, 2, 4]),
+        ))
+    }
+
+    /// `new LineAttributes(width, PATTERN_SOLID, false)`.
+    pub fn with_width(width: f32) -> Result<Self> {
+        let l = Self::new();
+        l.set_line_width(width)?;
+        Ok(l)
+    }
+
+    /// A copy of the fields, without a capability check.
+    pub fn values(&self) -> LineValues {
+        *self.0.read()
+    }
+
+    /// `setLineWidth(float)`: a finite width > 0 (OpenGL refuses others).
+    pub fn set_line_width(&self, width: f32) -> Result<()> {
+        let width = check_pixels(width, "LineAttributes.setLineWidth")?;
+        self.0
+            .write_checked(Self::ALLOW_WIDTH_WRITE, "setLineWidth")?
+            .line_width = width;
+        Ok(())
+    }
+}
+
+/// What a PointAttributes holds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PointValues {
+    /// The size in pixels (1).
+    pub point_size: f32,
+}
+
+/// `javax.media.j3d.PointAttributes`: how big points are drawn (PointArrays, and the vertices
+/// of POLYGON_POINT polygons): squares of the size rounded to whole pixels (at least 1),
+/// centred on the vertex, as OpenGL draws points without antialiasing.
+#[derive(Clone)]
+pub struct PointAttributes(pub(crate) Component<PointValues>);
+component_capabilities!(PointAttributes);
+
+impl Default for PointAttributes {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl PointAttributes {
+    /// `ALLOW_SIZE_READ`.
+    pub const ALLOW_SIZE_READ: u32 = 0;
+    /// `ALLOW_SIZE_WRITE`.
+    pub const ALLOW_SIZE_WRITE: u32 = 1;
+
+    /// `new PointAttributes()`: size 1.
+    pub fn new() -> Self {
+        Self(Component::new(
+            "PointAttributes",
+            PointValues { point_size: 1.0 },
+            bits(&[Self::ALLOW_SIZE_READ, 2]),
+        ))
+    }
+
+    /// `new PointAttributes(size, false)`.
+    pub fn with_size(size: f32) -> Result<Self> {
+        let p = Self::new();
+        p.set_point_size(size)?;
+        Ok(p)
+    }
+
+    /// A copy of the fields, without a capability check.
+    pub fn values(&self) -> PointValues {
+        *self.0.read()
+    }
+
+    /// `setPointSize(float)`: a finite size > 0.
+    pub fn set_point_size(&self, size: f32) -> Result<()> {
+        let size = check_pixels(size, "PointAttributes.setPointSize")?;
+        self.0
+            .write_checked(Self::ALLOW_SIZE_WRITE, "setPointSize")?
+            .point_size = size;
+        Ok(())
+    }
+}
+
+/// The largest line width and point size drawn (Mesa's limit); larger values are clamped.
+pub const MAX_PIXEL_WIDTH: f32 = 255.0;
+
+fn check_pixels(v: f32, method: &str) -> Result<f32> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v.min(MAX_PIXEL_WIDTH))
+    } else {
+        Err(J3dError::IllegalArgument(format!(
+            "{method}: {v} is not a finite number of pixels > 0"
+        )))
+    }
+}
+
 /// The components of an [`Appearance`]; `None` means "that component's defaults".
 #[derive(Clone, Default)]
 pub struct AppearanceValues {
@@ -772,6 +899,10 @@ pub struct AppearanceValues {
     pub tex_coord_generation: Option<crate::texture::TexCoordGeneration>,
     /// Bump or normal map (our extension).
     pub bump_map: Option<crate::texture::BumpMap>,
+    /// Line width.
+    pub line_attributes: Option<LineAttributes>,
+    /// Point size.
+    pub point_attributes: Option<PointAttributes>,
 }
 
 /// `javax.media.j3d.Appearance`: the bundle of node components a Shape3D is drawn with.
@@ -854,6 +985,26 @@ impl Appearance {
         1,
         "setMaterial",
         "getMaterial"
+    );
+    appearance_slot!(
+        set_line_attributes,
+        get_line_attributes,
+        line_attributes,
+        LineAttributes,
+        16,
+        17,
+        "setLineAttributes",
+        "getLineAttributes"
+    );
+    appearance_slot!(
+        set_point_attributes,
+        get_point_attributes,
+        point_attributes,
+        PointAttributes,
+        18,
+        19,
+        "setPointAttributes",
+        "getPointAttributes"
     );
     appearance_slot!(
         set_coloring_attributes,
@@ -967,6 +1118,12 @@ impl Appearance {
             mark.apply(&c.0)
         }
         if let Some(c) = &v.bump_map {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.line_attributes {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.point_attributes {
             mark.apply(&c.0)
         }
     }

@@ -9,12 +9,12 @@
 //! goes through the setter, with its range checks.
 
 use crate::groups::NodeRef;
-use crate::node::Node;
 use crate::node::caps::{ENABLE_COLLISION_REPORTING, ENABLE_PICK_REPORTING};
+use crate::node::{Mark, Node};
 
-/// Sets every ALLOW capability bit of every node under `root` (itself included), and of the
-/// node components its shapes use: the Appearance, its Material, ColoringAttributes,
-/// PolygonAttributes, RenderingAttributes, TransparencyAttributes and TextureAttributes.
+/// Sets every ALLOW capability bit of every node under `root` (itself included), and every
+/// capability bit of the node components their shapes use (the Appearance and each of its
+/// components).
 pub fn unlock_capabilities(root: &Node) {
     let mut stack = vec![root.clone()];
     let mut guard = 0;
@@ -33,26 +33,7 @@ pub fn unlock_capabilities(root: &Node) {
         if let NodeRef::Shape3D(s) = n.as_ref_kind()
             && let Some(app) = s.appearance_unchecked()
         {
-            app.0.unlock();
-            let v = app.values();
-            if let Some(c) = &v.material {
-                c.0.unlock();
-            }
-            if let Some(c) = &v.coloring_attributes {
-                c.0.unlock();
-            }
-            if let Some(c) = &v.polygon_attributes {
-                c.0.unlock();
-            }
-            if let Some(c) = &v.rendering_attributes {
-                c.0.unlock();
-            }
-            if let Some(c) = &v.transparency_attributes {
-                c.0.unlock();
-            }
-            if let Some(c) = &v.texture_attributes {
-                c.0.unlock();
-            }
+            app.mark(Mark::Unlock);
         }
         stack.extend(n.children_unchecked());
     }

@@ -411,6 +411,8 @@ pub(crate) enum Mark {
     NotLive,
     /// Under a compiled branch.
     Compiled,
+    /// Every capability bit set (see [`crate::inspect`]).
+    Unlock,
 }
 
 impl Mark {
@@ -419,6 +421,7 @@ impl Mark {
             Mark::Live => c.adjust_live(1, true),
             Mark::NotLive => c.adjust_live(1, false),
             Mark::Compiled => c.set_compiled(),
+            Mark::Unlock => c.unlock(),
         }
     }
 }

@@ -4,7 +4,7 @@
 //! whatever the number of groups.
 
 use crate::framebuffer::TILE;
-use crate::raster::{BinEntry, LINE, POINT, pixel_centres_within};
+use crate::raster::{BinEntry, DrawState, LINE, POINT, pixel_centres_within};
 use crate::vertex::ShapeBuffers;
 use rayon::prelude::*;
 
@@ -20,7 +20,13 @@ pub struct Bins {
 
 impl Bins {
     /// Bins every triangle of `buffers` for a canvas of `width × height` pixels.
-    pub fn fill(&mut self, buffers: &[ShapeBuffers], width: u32, height: u32) {
+    pub fn fill(
+        &mut self,
+        buffers: &[ShapeBuffers],
+        states: &[DrawState],
+        width: u32,
+        height: u32,
+    ) {
         let tiles_x = (width as usize).div_ceil(TILE);
         let tiles = tiles_x * (height as usize).div_ceil(TILE);
         let groups = rayon::current_num_threads()
@@ -52,7 +58,7 @@ impl Bins {
                     l.clear();
                 }
                 for si in range.clone() {
-                    bin_shape(si, &buffers[si], lists, tiles_x, width, height);
+                    bin_shape(si, &buffers[si], &states[si], lists, tiles_x, width, height);
                 }
             });
     }
@@ -72,6 +78,7 @@ impl Bins {
 fn bin_shape(
     si: usize,
     buf: &ShapeBuffers,
+    state: &DrawState,
     lists: &mut [Vec<BinEntry>],
     tiles_x: usize,
     width: u32,
@@ -107,22 +114,36 @@ fn bin_shape(
     }
     for (pi, &p) in buf.points.iter().enumerate() {
         let v = buf.screen[p as usize];
-        let (x, y) = (v.x.floor(), v.y.floor());
-        if !(x >= 0.0 && y >= 0.0 && x < width as f32 && y < height as f32) {
+        if !(v.x.is_finite() && v.y.is_finite()) {
             continue;
         }
-        lists[(y as usize / TILE) * tiles_x + x as usize / TILE].push(BinEntry {
+        // The pixels of the point's square (see lines::point_span).
+        let (x0, x1) = crate::lines::point_span(v.x, state.point_size);
+        let (y0, y1) = crate::lines::point_span(v.y, state.point_size);
+        let (x0, x1) = (x0.max(0), x1.min(width as i64 - 1));
+        let (y0, y1) = (y0.max(0), y1.min(height as i64 - 1));
+        if x0 > x1 || y0 > y1 {
+            continue;
+        }
+        let entry = BinEntry {
             shape: si as u32,
             tri: POINT | pi as u32,
-        });
+        };
+        for ty in y0 as usize / TILE..=y1 as usize / TILE {
+            for tx in x0 as usize / TILE..=x1 as usize / TILE {
+                lists[ty * tiles_x + tx].push(entry);
+            }
+        }
     }
     for (li, l) in buf.lines.iter().enumerate() {
         let (a, b) = (buf.screen[l[0] as usize], buf.screen[l[1] as usize]);
-        // Every pixel the segment passes through (generous by one pixel at each end).
-        let x0 = (a.x.min(b.x).floor() as i64 - 1).max(0);
-        let x1 = (a.x.max(b.x).floor() as i64 + 1).min(width as i64 - 1);
-        let y0 = (a.y.min(b.y).floor() as i64 - 1).max(0);
-        let y1 = (a.y.max(b.y).floor() as i64 + 1).min(height as i64 - 1);
+        // Every pixel the segment passes through (generous by one pixel at each end, and by
+        // half the width across).
+        let grow = 1 + state.line_width as i64 / 2;
+        let x0 = (a.x.min(b.x).floor() as i64 - grow).max(0);
+        let x1 = (a.x.max(b.x).floor() as i64 + grow).min(width as i64 - 1);
+        let y0 = (a.y.min(b.y).floor() as i64 - grow).max(0);
+        let y1 = (a.y.max(b.y).floor() as i64 + grow).min(height as i64 - 1);
         if !(a.x.is_finite() && b.x.is_finite() && a.y.is_finite() && b.y.is_finite())
             || x0 > x1
             || y0 > y1

@@ -239,7 +239,7 @@ impl Renderer {
             stats.triangles_submitted += shape.mesh.triangles.len() as u64;
             stats.triangles_drawn += buf.tris.len() as u64;
         }
-        self.bins.fill(buffers, width, height);
+        self.bins.fill(buffers, &self.states, width, height);
         self.rows
             .resize_with(fb.tile_count(), || Vec::with_capacity(TILE));
         let clear = quantize::pack_rgba(

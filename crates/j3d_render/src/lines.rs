@@ -1,5 +1,9 @@
-//! One-pixel lines and points: LineArrays and PointArrays, and the edges or vertices of
-//! polygons drawn with POLYGON_LINE (wire frames) or POLYGON_POINT.
+//! Lines and points: LineArrays and PointArrays, and the edges or vertices of polygons drawn
+//! with POLYGON_LINE (wire frames) or POLYGON_POINT, as OpenGL draws them without
+//! antialiasing. A line `w` pixels wide (LineAttributes) is widened across its minor axis:
+//! each pixel of the one-pixel line becomes a run of `w` pixels. A point of size `s`
+//! (PointAttributes) is an `s × s` square around the pixel that holds it (odd sizes) or
+//! around the pixel corner nearest to it (even sizes).
 //!
 //! A line steps along its major axis one pixel centre at a time, over the half-open range
 //! from its first end point to its last (so lines that meet at a vertex do not draw it
@@ -80,6 +84,7 @@ pub fn draw_line(
             vb.color + vb.specular.extend(0.0),
         )
     };
+    let w = state.line_width as i64;
     let mut passed = 0;
     for i in first.max(lo)..=last.min(hi - 1) {
         let c = i as f32 + 0.5;
@@ -89,35 +94,50 @@ pub fn draw_line(
         // lower row on screen, which is the larger row index.
         let m = m0 + t * dm;
         let j = if x_major { m.floor() } else { m.ceil() - 1.0 } as i64;
-        let (x, y) = if x_major { (i, j) } else { (j, i) };
-        if x < tx0 || x >= tx1 || y < ty0 || y >= ty1 {
-            continue;
-        }
-        let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
         let z = a.z + t * (b.z - a.z);
-        if state.depth_test && z > tile.depth[k] {
-            continue;
-        }
-        if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
-            continue;
-        }
-        passed += 1;
         // Perspective-correct weight of the far end.
         let p = t * b.inv_w / ((1.0 - t) * a.inv_w + t * b.inv_w);
-        tile.color[k] = finish_fragment(
-            state,
-            (ca + (cb - ca) * p) * 255.0,
-            va.fog + (vb.fog - va.fog) * p,
-            tile.color[k],
-        );
-        if state.depth_write {
-            tile.depth[k] = z;
+        let color = (ca + (cb - ca) * p) * 255.0;
+        let fog = va.fog + (vb.fog - va.fog) * p;
+        // The run across the minor axis (one pixel for width 1).
+        let lo = j - (w - 1) / 2;
+        for jj in lo..lo + w {
+            let (x, y) = if x_major { (i, jj) } else { (jj, i) };
+            if x < tx0 || x >= tx1 || y < ty0 || y >= ty1 {
+                continue;
+            }
+            let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
+            if state.depth_test && z > tile.depth[k] {
+                continue;
+            }
+            if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
+                continue;
+            }
+            passed += 1;
+            tile.color[k] = finish_fragment(state, color, fog, tile.color[k]);
+            if state.depth_write {
+                tile.depth[k] = z;
+            }
         }
     }
     passed
 }
 
-/// Draws vertex `p` of shape `shape` as a one-pixel point (the pixel that contains it).
+/// The first and last pixel (inclusive) along one axis of a point of `size` pixels at
+/// window coordinate `c`: centred on the pixel that holds `c` for odd sizes, on the pixel
+/// corner nearest `c` for even sizes (OpenGL's non-antialiased points).
+pub(crate) fn point_span(c: f32, size: u32) -> (i64, i64) {
+    let s = size as i64;
+    if s % 2 == 1 {
+        let p = c.floor() as i64;
+        (p - (s - 1) / 2, p + (s - 1) / 2)
+    } else {
+        let corner = (c + 0.5).floor() as i64;
+        (corner - s / 2, corner + s / 2 - 1)
+    }
+}
+
+/// Draws vertex `p` of shape `shape` as a point of the shape's point size.
 pub fn draw_point(
     input: &RasterInput,
     shape: usize,
@@ -127,26 +147,30 @@ pub fn draw_point(
 ) -> u64 {
     let state = &input.states[shape];
     let (s, v) = (buf.screen[p as usize], buf.verts[p as usize]);
-    let (x, y) = (s.x.floor() as i64, s.y.floor() as i64);
     let (tx0, ty0) = (tile.x0 as i64, tile.y0 as i64);
-    if x < tx0 || y < ty0 || x >= tx0 + TILE as i64 || y >= ty0 + TILE as i64 {
-        return 0;
-    }
-    let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
-    if state.depth_test && s.z > tile.depth[k] {
-        return 0;
-    }
-    if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
-        return 0;
-    }
-    tile.color[k] = finish_fragment(
-        state,
-        (v.color + v.specular.extend(0.0)) * 255.0,
-        v.fog,
-        tile.color[k],
+    let (tx1, ty1) = (
+        (tx0 + TILE as i64).min(input.width as i64),
+        (ty0 + TILE as i64).min(input.height as i64),
     );
-    if state.depth_write {
-        tile.depth[k] = s.z;
+    let (x0, x1) = point_span(s.x, state.point_size);
+    let (y0, y1) = point_span(s.y, state.point_size);
+    let color = (v.color + v.specular.extend(0.0)) * 255.0;
+    let mut passed = 0;
+    for y in y0.max(ty0)..=y1.min(ty1 - 1) {
+        for x in x0.max(tx0)..=x1.min(tx1 - 1) {
+            let k = ((y - ty0) as usize) * TILE + (x - tx0) as usize;
+            if state.depth_test && s.z > tile.depth[k] {
+                continue;
+            }
+            if state.screen_door < 16 && !keeps(state.screen_door, x, input.height as i64 - 1 - y) {
+                continue;
+            }
+            passed += 1;
+            tile.color[k] = finish_fragment(state, color, v.fog, tile.color[k]);
+            if state.depth_write {
+                tile.depth[k] = s.z;
+            }
+        }
     }
-    1
+    passed
 }

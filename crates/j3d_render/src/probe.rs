@@ -389,21 +389,23 @@ pub(crate) fn probe(
         texture,
         fog,
         blended: state.blend,
-        line_or_point: line_or_point_at(buffers, x as f32 + 0.5, y as f32 + 0.5),
+        line_or_point: line_or_point_at(buffers, states, x as f32 + 0.5, y as f32 + 0.5),
         rendered: px,
     })
 }
 
-/// Whether a line segment or a point of any shape comes within a pixel of (x, y).
-fn line_or_point_at(buffers: &[ShapeBuffers], x: f32, y: f32) -> bool {
+/// Whether a line segment or a point of any shape comes within its half width (and a
+/// pixel) of (x, y).
+fn line_or_point_at(buffers: &[ShapeBuffers], states: &[DrawState], x: f32, y: f32) -> bool {
     let p = Vec2::new(x, y);
-    let near = |q: Vec2| (q - p).length() <= 1.0;
-    buffers.iter().any(|buf| {
+    buffers.iter().zip(states).any(|(buf, state)| {
+        let reach = |w: u32| 1.0 + w as f32 / 2.0;
+        let near = |q: Vec2, w: u32| (q - p).length() <= reach(w);
         let at = |i: u32| {
             let s = buf.screen[i as usize];
             Vec2::new(s.x, s.y)
         };
-        buf.points.iter().any(|&i| near(at(i)))
+        buf.points.iter().any(|&i| near(at(i), state.point_size))
             || buf.lines.iter().any(|&[a, b]| {
                 let (a, b) = (at(a), at(b));
                 let d = b - a;
@@ -412,7 +414,7 @@ fn line_or_point_at(buffers: &[ShapeBuffers], x: f32, y: f32) -> bool {
                 } else {
                     0.0
                 };
-                near(a + d * t)
+                near(a + d * t, state.line_width)
             })
     })
 }

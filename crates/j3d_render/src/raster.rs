@@ -76,6 +76,10 @@ pub struct DrawState {
     pub fog: Option<EyeFog>,
     /// Back faces are lit with the flipped normal (two-sided lighting).
     pub two_sided: bool,
+    /// Line width in pixels.
+    pub line_width: u32,
+    /// Point size in pixels.
+    pub point_size: u32,
 }
 
 impl DrawState {
@@ -96,6 +100,8 @@ impl DrawState {
             depth_write: a.depth_write && a.depth_test,
             fog: shape.fog,
             two_sided: a.two_sided,
+            line_width: a.line_width,
+            point_size: a.point_size,
         }
     }
 }

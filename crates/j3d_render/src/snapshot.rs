@@ -79,6 +79,15 @@ pub struct ResolvedAppearance {
     pub tex_coord_generation: Option<j3d_core::TexCoordGenerationValues>,
     /// Bump or normal mapping (lit shapes only; makes the shape Phong shaded).
     pub bump: Option<Arc<crate::bump::Bump>>,
+    /// Line width in whole pixels (LineAttributes, rounded as OpenGL does, at least 1).
+    pub line_width: u32,
+    /// Point size in whole pixels (PointAttributes, rounded, at least 1).
+    pub point_size: u32,
+}
+
+/// A width in pixels as OpenGL rasterizes it without antialiasing: rounded, at least 1.
+fn whole_pixels(w: f32) -> u32 {
+    (w.round() as u32).max(1)
 }
 
 impl ResolvedAppearance {
@@ -504,6 +513,8 @@ fn resolve_appearance(
             .as_ref()
             .filter(|_| lit)
             .map(|b| Arc::new(crate::bump::Bump::new(b))),
+        line_width: whole_pixels(v.line_attributes.map_or(1.0, |l| l.values().line_width)),
+        point_size: whole_pixels(v.point_attributes.map_or(1.0, |p| p.values().point_size)),
     }
 }
 

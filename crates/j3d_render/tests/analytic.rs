@@ -625,3 +625,99 @@ fn of_two_overlapping_fogs_the_closest_applies() {
     universe.add_branch_graph(&root).unwrap();
     assert_eq!(centre_pixel(&universe, Default::default()), [255, 0, 0]);
 }
+
+/// A white shape with `geometry` and the given line width and point size, rendered.
+fn wide(geometry: GeometryArray, line_width: f32, point_size: f32) -> (u64, image::RgbaImage) {
+    let universe = nominal_universe();
+    let app = Appearance::new();
+    app.set_line_attributes(LineAttributes::with_width(line_width).unwrap())
+        .unwrap();
+    app.set_point_attributes(PointAttributes::with_size(point_size).unwrap())
+        .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(geometry), Some(app)))
+        .unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    (f.stats.fragments, f.image.clone())
+}
+
+#[test]
+fn a_wide_line_is_widened_across_its_minor_axis() {
+    // The one-pixel line of `a_line_covers_the_pixel_centres_it_passes` (row 115, columns
+    // 64 … 191), 3 and 4 pixels wide: rows 114–116, and rows 114–117.
+    let line = || {
+        let l = LineArray::new(2, GeometryArray::COORDINATES).unwrap();
+        l.set_coordinates(
+            0,
+            &[Point3f::new(-0.5, 0.1, 0.0), Point3f::new(0.5, 0.1, 0.0)],
+        )
+        .unwrap();
+        l
+    };
+    for (width, rows) in [(1.0, 115..=115), (3.0, 114..=116), (4.0, 114..=117)] {
+        let (fragments, img) = wide(line(), width, 1.0);
+        assert_eq!(
+            fragments,
+            128 * rows.clone().count() as u64,
+            "width {width}"
+        );
+        let white = |x, y| img.get_pixel(x, y)[0] == 255;
+        for y in 110..120 {
+            assert_eq!(white(100, y), rows.contains(&y), "width {width}, row {y}");
+        }
+        assert!(!white(63, 115) && !white(192, 115));
+    }
+    // 2.4 rounds to 2 pixels, as OpenGL rounds non-antialiased widths.
+    assert_eq!(wide(line(), 2.4, 1.0).0, 256);
+}
+
+#[test]
+fn a_big_point_is_a_square_around_its_pixel() {
+    // World (0.0, −0.1) is window (128.0, 140.8): the pixel (128, 140), nearest corner
+    // (128, 141).
+    let point = || {
+        let p = PointArray::new(1, GeometryArray::COORDINATES).unwrap();
+        p.set_coordinates(0, &[Point3f::new(0.0, -0.1, 0.0)])
+            .unwrap();
+        p
+    };
+    for (size, xs, ys) in [
+        (1.0, 128..=128, 140..=140),
+        (5.0, 126..=130, 138..=142),
+        (4.0, 126..=129, 139..=142),
+    ] {
+        let (fragments, img) = wide(point(), 1.0, size);
+        assert_eq!(fragments, (xs.clone().count() * ys.clone().count()) as u64);
+        for y in 134..148 {
+            for x in 122..136 {
+                let inside = xs.contains(&x) && ys.contains(&y);
+                assert_eq!(
+                    img.get_pixel(x, y)[0] == 255,
+                    inside,
+                    "size {size} at ({x}, {y})"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn widths_and_sizes_refuse_what_opengl_refuses() {
+    for bad in [0.0, -1.0, f32::NAN, f32::INFINITY] {
+        assert!(LineAttributes::with_width(bad).is_err(), "{bad}");
+        assert!(PointAttributes::with_size(bad).is_err(), "{bad}");
+    }
+    // Beyond Mesa's limit the width is clamped.
+    let l = LineAttributes::with_width(1000.0).unwrap();
+    assert_eq!(l.values().line_width, 255.0);
+}

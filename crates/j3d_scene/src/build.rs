@@ -583,6 +583,12 @@ impl TryFrom<AppearanceDesc> for BuiltAppearance {
             api(tcg.set_plane_t(p4(g.plane_t)))?;
             api(app.set_tex_coord_generation(tcg))?;
         }
+        if let Some(l) = d.line_attributes {
+            api(app.set_line_attributes(api(LineAttributes::with_width(l.line_width))?))?;
+        }
+        if let Some(p) = d.point_attributes {
+            api(app.set_point_attributes(api(PointAttributes::with_size(p.point_size))?))?;
+        }
         Ok(BuiltAppearance(app))
     }
 }

@@ -484,6 +484,28 @@ pub struct AppearanceDesc {
     pub texture_attributes: Option<TextureAttributesDesc>,
     /// `TexCoordGeneration`.
     pub tex_coord_generation: Option<TexCoordGenerationDesc>,
+    /// `LineAttributes`.
+    pub line_attributes: Option<LineAttributesDesc>,
+    /// `PointAttributes`.
+    pub point_attributes: Option<PointAttributesDesc>,
+}
+
+/// `LineAttributes(lineWidth, …)`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineAttributesDesc {
+    /// Width in pixels (1).
+    #[serde(default = "one")]
+    pub line_width: f32,
+}
+
+/// `PointAttributes(pointSize, …)`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointAttributesDesc {
+    /// Size in pixels (1).
+    #[serde(default = "one")]
+    pub point_size: f32,
 }
 
 /// `Material`, with Java's defaults.

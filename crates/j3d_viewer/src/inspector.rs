@@ -175,6 +175,12 @@ fn appearance_summary(v: &j3d_core::AppearanceValues) -> Vec<String> {
     if v.bump_map.is_some() {
         out.push("BumpMap (per-pixel normals)".into());
     }
+    if let Some(l) = &v.line_attributes {
+        out.push(format!("LineAttributes: width {}", l.values().line_width));
+    }
+    if let Some(p) = &v.point_attributes {
+        out.push(format!("PointAttributes: size {}", p.values().point_size));
+    }
     out
 }
 

@@ -162,6 +162,10 @@ impl Texture2D {
     pub const BASE_LEVEL_POINT: i32 = 2;
     /// `BASE_LEVEL_LINEAR`: bilinear.
     pub const BASE_LEVEL_LINEAR: i32 = 3;
+    /// `MULTI_LEVEL_POINT`: the nearest texel of the nearest mipmap level (minification).
+    pub const MULTI_LEVEL_POINT: i32 = 4;
+    /// `MULTI_LEVEL_LINEAR`: bilinear in the two nearest levels, mixed (trilinear).
+    pub const MULTI_LEVEL_LINEAR: i32 = 5;
 
     /// `new Texture2D(int mipMapMode, int format, int width, int height)`.
     pub fn new(mipmap_mode: i32, format: i32, width: i32, height: i32) -> Result<Self> {
@@ -252,7 +256,7 @@ impl Texture2D {
             Ok(f)
         } else {
             Err(J3dError::IllegalArgument(format!(
-                "texture filter {f} is not in 0..5"
+                "texture filter {f} is not FASTEST, NICEST, BASE_LEVEL_POINT, BASE_LEVEL_LINEAR, MULTI_LEVEL_POINT or MULTI_LEVEL_LINEAR"
             )))
         }
     }

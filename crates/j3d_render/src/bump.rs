@@ -41,14 +41,14 @@ impl Bump {
             BumpKind::Height { scale } => {
                 let (w, h) = (self.image.width as f32, self.image.height as f32);
                 let height =
-                    |du: f32, dv: f32| self.image.sample(uv + Vec2::new(du, dv), false).x * scale;
+                    |du: f32, dv: f32| self.image.sample(uv + Vec2::new(du, dv), 0.0).x * scale;
                 // Central differences one texel apart, per unit of s and t.
                 let b_s = (height(1.0 / w, 0.0) - height(-1.0 / w, 0.0)) * w / 2.0;
                 let b_t = (height(0.0, 1.0 / h) - height(0.0, -1.0 / h)) * h / 2.0;
                 perturbed_normal(n * d.area, ps, pt, b_s, b_t)
             }
             BumpKind::Normal => {
-                let c = self.image.sample(uv, false);
+                let c = self.image.sample(uv, 0.0);
                 let m = Vec3::new(c.x, c.y, c.z) * 2.0 - Vec3::ONE;
                 // The frame (tangent, bitangent, normal), made orthonormal around n.
                 let t = (ps - n * n.dot(ps)).normalize_or_zero();

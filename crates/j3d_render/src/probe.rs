@@ -17,7 +17,7 @@
 
 use crate::lighting::{Illumination, LightTerm, LightingOptions, SurfaceMaterial, illuminate};
 use crate::quantize::pack_scaled;
-use crate::raster::{DrawState, fragment_at, minified};
+use crate::raster::{DrawState, fragment_at, level_of_detail};
 use crate::screen_door::keeps;
 use crate::snapshot::{LightReach, ShapeSnapshot, Snapshot, vertex_material};
 use crate::texturing::Texturing;
@@ -364,7 +364,7 @@ pub(crate) fn probe(
         TexelShare {
             stage: tex.clone(),
             uv,
-            texel: tex.image.sample(uv, minified(buf, &tri, tex)),
+            texel: tex.image.sample(uv, level_of_detail(buf, &tri, tex)),
         }
     });
     let fog = state.fog.map(|f| FogShare {

@@ -482,7 +482,8 @@ struct PhongShader<'a> {
     v: [Vertex; 3],
     lighting: LightingOptions,
     texturing: Option<&'a Texturing>,
-    minified: bool,
+    /// The triangle's texture level of detail.
+    lod: f32,
     /// A bump map with the triangle's surface derivatives in eye coordinates.
     bump: Option<(&'a crate::bump::Bump, crate::bump::SurfaceDerivatives)>,
 }
@@ -496,7 +497,8 @@ struct TextureShader<'a> {
     /// Texture coordinates at the three vertices.
     uv: [Vec2; 3],
     texturing: &'a Texturing,
-    minified: bool,
+    /// The triangle's texture level of detail.
+    lod: f32,
 }
 
 impl Shader for TextureShader<'_> {
@@ -507,19 +509,23 @@ impl Shader for TextureShader<'_> {
         let primary = a.color * p0 + b.color * p1 + c.color * p2;
         let specular = a.specular * p0 + b.specular * p1 + c.specular * p2;
         let uv = self.uv[0] * p0 + self.uv[1] * p1 + self.uv[2] * p2;
-        let texel = self.texturing.image.sample(uv, self.minified);
+        let texel = self.texturing.image.sample(uv, self.lod);
         self.texturing.apply(primary, specular, texel)
     }
 }
 
-/// Whether a triangle shows more than one texel per pixel (then the minification filter
-/// applies), from the ratio of its areas in texels and in pixels.
-pub(crate) fn minified(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> bool {
+/// A triangle's texture level of detail λ = log2(texels per pixel), from the ratio of its
+/// areas in texels (of the base level) and in pixels: above 0 the texture is minified.
+pub(crate) fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
     let [a, b, c] = tri.v.map(|i| buf.verts[i as usize].uv);
     let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
     let texels = ((b - a).perp_dot(c - a)).abs() * (t.image.width * t.image.height) as f32;
     let pixels = ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
-    texels > pixels
+    if pixels > 0.0 && texels > 0.0 {
+        0.5 * (texels / pixels).log2()
+    } else {
+        0.0
+    }
 }
 
 impl Shader for PhongShader<'_> {
@@ -547,7 +553,7 @@ impl Shader for PhongShader<'_> {
         match self.texturing {
             Some(t) => {
                 let uv = a.uv * p0 + b.uv * p1 + self.v[2].uv * p2;
-                let texel = t.image.sample(uv, self.minified);
+                let texel = t.image.sample(uv, self.lod);
                 t.apply(c.primary.extend(base.w), c.specular, texel)
             }
             None => c.total().extend(base.w),
@@ -614,7 +620,7 @@ fn shade_triangle(
         }
     }
     let texturing = input.shapes[shape].appearance.texturing.as_ref();
-    let minified = texturing.is_some_and(|t| minified(buf, &tri, t));
+    let lod = texturing.map_or(0.0, |t| level_of_detail(buf, &tri, t));
     if let (Some(texturing), false) = (texturing, state.shade == ShadeModel::Phong) {
         let colors = if state.shade == ShadeModel::Flat {
             [provoking; 3]
@@ -625,7 +631,7 @@ fn shade_triangle(
             colors,
             uv: v.map(|x| x.uv),
             texturing,
-            minified,
+            lod,
         };
         return dispatch(input, state, s, &sh, tile);
     }
@@ -636,7 +642,7 @@ fn shade_triangle(
                 v,
                 lighting: input.lighting,
                 texturing,
-                minified,
+                lod,
                 bump: input.shapes[shape]
                     .appearance
                     .bump

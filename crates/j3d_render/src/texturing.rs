@@ -1,6 +1,13 @@
-//! Texturing: the texel lookup (nearest or bilinear, WRAP or the clamp modes) and the
-//! texture modes of OpenGL 1.x that Java 3D uses, applied to the primary colour before the
-//! separate specular colour is added.
+//! Texturing: the texel lookup (nearest or bilinear, WRAP or the clamp modes, mipmap levels
+//! when minified) and the texture modes of OpenGL 1.x that Java 3D uses, applied to the
+//! primary colour before the separate specular colour is added.
+//!
+//! Minification is measured by the level of detail λ = log2(texels per pixel), taken per
+//! triangle from the ratio of its areas in texels and in pixels (OpenGL takes it per 2×2
+//! pixels from the derivatives; the two agree where a triangle is not foreshortened). With
+//! a mipmapped texture and a MULTI_LEVEL filter, λ picks the level: the nearest one
+//! (MULTI_LEVEL_POINT, GL_NEAREST_MIPMAP_NEAREST) or the two around it, mixed
+//! (MULTI_LEVEL_LINEAR, GL_LINEAR_MIPMAP_LINEAR).
 
 use glam::{Vec2, Vec3, Vec4};
 use j3d_core::{Texture2D, TextureAttributes};
@@ -27,6 +34,22 @@ pub struct TextureImage {
     pub linear_min: bool,
     /// The colour outside the image for CLAMP_TO_BOUNDARY.
     pub boundary: Vec4,
+    /// The smaller mipmap levels (1, 2, …) of a mipmapped texture with a MULTI_LEVEL
+    /// minification filter; empty otherwise.
+    pub levels: Vec<MipLevel>,
+    /// Mix the two nearest levels (MULTI_LEVEL_LINEAR) instead of taking the nearest one.
+    pub linear_levels: bool,
+}
+
+/// One smaller level of a mipmapped texture.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MipLevel {
+    /// Width in texels.
+    pub width: u32,
+    /// Height in texels.
+    pub height: u32,
+    /// Texels, row 0 at t = 0.
+    pub texels: Vec<Vec4>,
 }
 
 impl TextureImage {
@@ -37,12 +60,37 @@ impl TextureImage {
             return None;
         }
         let image = v.images.first()?.as_ref()?;
-        let linear = |f: i32| f == Texture2D::BASE_LEVEL_LINEAR || f == Texture2D::NICEST || f == 5;
+        let linear = |f: i32| {
+            matches!(
+                f,
+                Texture2D::BASE_LEVEL_LINEAR | Texture2D::NICEST | Texture2D::MULTI_LEVEL_LINEAR
+            )
+        };
         let mut img = Self::from_image(image, v.boundary_mode_s, linear(v.mag_filter));
         img.wrap_t = v.boundary_mode_t;
         img.linear_min = linear(v.min_filter);
         img.boundary = v.boundary_color;
         img.has_alpha &= v.format == Texture2D::RGBA;
+        let multi = matches!(
+            v.min_filter,
+            Texture2D::MULTI_LEVEL_POINT | Texture2D::MULTI_LEVEL_LINEAR
+        );
+        if v.mipmap_mode == Texture2D::MULTI_LEVEL_MIPMAP && multi {
+            // The levels given, in order, up to the first one missing.
+            img.levels = v.images[1..]
+                .iter()
+                .map_while(|l| l.as_ref())
+                .map(|l| {
+                    let t = Self::from_image(l, v.boundary_mode_s, false);
+                    MipLevel {
+                        width: t.width,
+                        height: t.height,
+                        texels: t.texels,
+                    }
+                })
+                .collect();
+            img.linear_levels = v.min_filter == Texture2D::MULTI_LEVEL_LINEAR;
+        }
         Some(Arc::new(img))
     }
 
@@ -69,13 +117,24 @@ impl TextureImage {
             linear_mag: linear,
             linear_min: linear,
             boundary: Vec4::ZERO,
+            levels: Vec::new(),
+            linear_levels: false,
+        }
+    }
+
+    /// Level `k` (0: the base) as (width, height, texels).
+    fn level(&self, k: usize) -> (u32, u32, &[Vec4]) {
+        match k.checked_sub(1).and_then(|i| self.levels.get(i)) {
+            Some(l) => (l.width, l.height, &l.texels),
+            None => (self.width, self.height, &self.texels),
         }
     }
 
     /// The texel at integer coordinates, after the boundary mode. Outside the image,
     /// CLAMP_TO_BOUNDARY, and CLAMP under linear filtering (OpenGL's GL_CLAMP, whose filter
     /// reaches half a texel into the border), give the boundary colour.
-    fn texel(&self, i: i64, j: i64, linear: bool) -> Vec4 {
+    fn texel(&self, k: usize, i: i64, j: i64, linear: bool) -> Vec4 {
+        let (width, height, texels) = self.level(k);
         let fix = |k: i64, n: u32, mode: i32| -> Option<u32> {
             let n = n as i64;
             let border =
@@ -88,18 +147,15 @@ impl TextureImage {
                 Some(k.clamp(0, n - 1) as u32)
             }
         };
-        match (
-            fix(i, self.width, self.wrap_s),
-            fix(j, self.height, self.wrap_t),
-        ) {
-            (Some(x), Some(y)) => self.texels[(y * self.width + x) as usize],
+        match (fix(i, width, self.wrap_s), fix(j, height, self.wrap_t)) {
+            (Some(x), Some(y)) => texels[(y * width + x) as usize],
             _ => self.boundary,
         }
     }
 
-    /// The filtered texel at (s, t); `minified` picks the minification filter.
-    pub fn sample(&self, uv: Vec2, minified: bool) -> Vec4 {
-        let (w, h) = (self.width as f32, self.height as f32);
+    /// The filtered texel at (s, t) for level of detail `lod` = log2(texels per pixel):
+    /// magnified (≤ 0) or minified, through the mipmap levels when the texture has them.
+    pub fn sample(&self, uv: Vec2, lod: f32) -> Vec4 {
         let clampable = |c: f32, mode: i32| {
             if mode == Texture2D::CLAMP || mode == Texture2D::CLAMP_TO_EDGE {
                 c.clamp(0.0, 1.0)
@@ -107,20 +163,49 @@ impl TextureImage {
                 c
             }
         };
-        let (s, t) = (clampable(uv.x, self.wrap_s), clampable(uv.y, self.wrap_t));
-        let linear = if minified {
-            self.linear_min
-        } else {
-            self.linear_mag
-        };
-        if !linear {
-            return self.texel((s * w).floor() as i64, (t * h).floor() as i64, false);
+        let st = Vec2::new(clampable(uv.x, self.wrap_s), clampable(uv.y, self.wrap_t));
+        // Magnified, or a λ that is not a number (a degenerate triangle): the base level.
+        if lod.is_nan() || lod <= 0.0 {
+            return self.filtered(0, st, self.linear_mag);
         }
-        let (u, v) = (s * w - 0.5, t * h - 0.5);
+        if self.levels.is_empty() {
+            return self.filtered(0, st, self.linear_min);
+        }
+        let last = self.levels.len() as f32;
+        if self.linear_levels {
+            // GL_LINEAR_MIPMAP_LINEAR: bilinear in levels ⌊λ⌋ and ⌊λ⌋ + 1, mixed by frac(λ).
+            let lod = lod.min(last);
+            let k = lod.floor();
+            let f = lod - k;
+            let a = self.filtered(k as usize, st, true);
+            if f == 0.0 {
+                return a;
+            }
+            a * (1.0 - f) + self.filtered(k as usize + 1, st, true) * f
+        } else {
+            // GL_NEAREST_MIPMAP_NEAREST: level ⌈λ + ½⌉ − 1 (0 up to λ = ½), nearest texel.
+            let k = ((lod + 0.5).ceil() - 1.0).clamp(0.0, last);
+            self.filtered(k as usize, st, false)
+        }
+    }
+
+    /// Nearest or bilinear lookup at (s, t) in level `k`.
+    fn filtered(&self, k: usize, st: Vec2, linear: bool) -> Vec4 {
+        let (w, h, _) = self.level(k);
+        let (w, h) = (w as f32, h as f32);
+        if !linear {
+            return self.texel(
+                k,
+                (st.x * w).floor() as i64,
+                (st.y * h).floor() as i64,
+                false,
+            );
+        }
+        let (u, v) = (st.x * w - 0.5, st.y * h - 0.5);
         let (i0, j0) = (u.floor(), v.floor());
         let (a, b) = (u - i0, v - j0);
         let (i0, j0) = (i0 as i64, j0 as i64);
-        let texel = |i, j| self.texel(i, j, true);
+        let texel = |i, j| self.texel(k, i, j, true);
         let row0 = texel(i0, j0) * (1.0 - a) + texel(i0 + 1, j0) * a;
         let row1 = texel(i0, j0 + 1) * (1.0 - a) + texel(i0 + 1, j0 + 1) * a;
         row0 * (1.0 - b) + row1 * b
@@ -182,6 +267,8 @@ mod tests {
             linear_mag: linear,
             linear_min: linear,
             boundary: Vec4::new(0.5, 0.5, 0.5, 1.0),
+            levels: Vec::new(),
+            linear_levels: false,
         }
     }
 
@@ -189,27 +276,27 @@ mod tests {
     fn nearest_texels_under_each_boundary_mode() {
         let wrap = image(Texture2D::WRAP, false);
         assert_eq!(
-            wrap.sample(Vec2::new(0.25, 0.25), false),
+            wrap.sample(Vec2::new(0.25, 0.25), 0.0),
             Vec4::new(1.0, 0.0, 0.0, 1.0)
         );
         assert_eq!(
-            wrap.sample(Vec2::new(0.75, 0.25), false),
+            wrap.sample(Vec2::new(0.75, 0.25), 0.0),
             Vec4::new(0.0, 1.0, 0.0, 1.0)
         );
         assert_eq!(
-            wrap.sample(Vec2::new(1.25, 1.75), false),
+            wrap.sample(Vec2::new(1.25, 1.75), 0.0),
             Vec4::new(0.0, 0.0, 1.0, 1.0),
             "WRAP uses the fraction"
         );
         let clamp = image(Texture2D::CLAMP_TO_EDGE, false);
         assert_eq!(
-            clamp.sample(Vec2::new(3.0, -2.0), false),
+            clamp.sample(Vec2::new(3.0, -2.0), 0.0),
             Vec4::new(0.0, 1.0, 0.0, 1.0),
             "edge texel"
         );
         let boundary = image(Texture2D::CLAMP_TO_BOUNDARY, false);
         assert_eq!(
-            boundary.sample(Vec2::new(1.5, 0.5), false),
+            boundary.sample(Vec2::new(1.5, 0.5), 0.0),
             Vec4::new(0.5, 0.5, 0.5, 1.0)
         );
     }
@@ -221,16 +308,16 @@ mod tests {
         // texel (red).
         let grey = Vec4::new(0.5, 0.5, 0.5, 1.0);
         let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
-        let clamp = image(Texture2D::CLAMP, true).sample(Vec2::ZERO, false);
+        let clamp = image(Texture2D::CLAMP, true).sample(Vec2::ZERO, 0.0);
         assert!(
             (clamp - (grey * 0.75 + red * 0.25)).abs().max_element() < 1e-6,
             "{clamp}"
         );
-        let edge = image(Texture2D::CLAMP_TO_EDGE, true).sample(Vec2::ZERO, false);
+        let edge = image(Texture2D::CLAMP_TO_EDGE, true).sample(Vec2::ZERO, 0.0);
         assert_eq!(edge, red);
         // Nearest filtering never reaches the border: CLAMP gives the edge texel.
         assert_eq!(
-            image(Texture2D::CLAMP, false).sample(Vec2::new(-1.0, 0.2), false),
+            image(Texture2D::CLAMP, false).sample(Vec2::new(-1.0, 0.2), 0.0),
             red
         );
     }
@@ -238,8 +325,78 @@ mod tests {
     #[test]
     fn bilinear_at_the_centre_averages_four_texels() {
         let lin = image(Texture2D::CLAMP_TO_EDGE, true);
-        let c = lin.sample(Vec2::splat(0.5), false);
+        let c = lin.sample(Vec2::splat(0.5), 0.0);
         assert!((c - Vec4::new(0.5, 0.5, 0.5, 1.0)).abs().max_element() < 1e-6);
+    }
+
+    /// A 4×4 red base with a 2×2 green level 1 and a 1×1 blue level 2.
+    fn mipmapped(linear_levels: bool) -> TextureImage {
+        let solid = |n: u32, c: Vec4| vec![c; (n * n) as usize];
+        let (red, green, blue) = (
+            Vec4::new(1.0, 0.0, 0.0, 1.0),
+            Vec4::new(0.0, 1.0, 0.0, 1.0),
+            Vec4::new(0.0, 0.0, 1.0, 1.0),
+        );
+        TextureImage {
+            width: 4,
+            height: 4,
+            texels: solid(4, red),
+            levels: vec![
+                MipLevel {
+                    width: 2,
+                    height: 2,
+                    texels: solid(2, green),
+                },
+                MipLevel {
+                    width: 1,
+                    height: 1,
+                    texels: solid(1, blue),
+                },
+            ],
+            linear_levels,
+            ..image(Texture2D::WRAP, false)
+        }
+    }
+
+    #[test]
+    fn multi_level_point_takes_the_nearest_level() {
+        let t = mipmapped(false);
+        let at = |lod| t.sample(Vec2::splat(0.3), lod);
+        // Level ⌈λ + ½⌉ − 1: 0 up to λ = ½, 1 up to 1½, then 2 (the last, for any larger λ).
+        assert_eq!(
+            at(-1.0),
+            Vec4::new(1.0, 0.0, 0.0, 1.0),
+            "magnified: the base"
+        );
+        assert_eq!(at(0.5), Vec4::new(1.0, 0.0, 0.0, 1.0));
+        assert_eq!(at(0.6), Vec4::new(0.0, 1.0, 0.0, 1.0));
+        assert_eq!(at(1.5), Vec4::new(0.0, 1.0, 0.0, 1.0));
+        assert_eq!(at(1.6), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        assert_eq!(at(9.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+    }
+
+    #[test]
+    fn multi_level_linear_mixes_the_two_levels_around_lod() {
+        let t = mipmapped(true);
+        let at = |lod| t.sample(Vec2::splat(0.3), lod);
+        assert!(
+            (at(0.5) - Vec4::new(0.5, 0.5, 0.0, 1.0))
+                .abs()
+                .max_element()
+                < 1e-6
+        );
+        assert!(
+            (at(1.25) - Vec4::new(0.0, 0.75, 0.25, 1.0))
+                .abs()
+                .max_element()
+                < 1e-6
+        );
+        assert_eq!(at(2.0), Vec4::new(0.0, 0.0, 1.0, 1.0));
+        assert_eq!(
+            at(7.0),
+            Vec4::new(0.0, 0.0, 1.0, 1.0),
+            "clamped to the last level"
+        );
     }
 
     #[test]

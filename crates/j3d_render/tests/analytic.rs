@@ -721,3 +721,106 @@ fn widths_and_sizes_refuse_what_opengl_refuses() {
     let l = LineAttributes::with_width(1000.0).unwrap();
     assert_eq!(l.values().line_width, 255.0);
 }
+
+/// A 64×64 checkerboard of single black and white texels on a quad 16 pixels wide (four
+/// texels per pixel: λ = 2), with the given minification filter; the pixel values drawn.
+fn minified_checkerboard(mipmaps: bool, min_filter: i32) -> Vec<u8> {
+    use j3d_utils::image::TextureLoader;
+    let board = image::RgbImage::from_fn(64, 64, |x, y| {
+        image::Rgb(if (x + y) % 2 == 0 { [0; 3] } else { [255; 3] })
+    });
+    let flags = if mipmaps {
+        TextureLoader::GENERATE_MIPMAP
+    } else {
+        0
+    };
+    let loader = TextureLoader::from_image(&image::DynamicImage::ImageRgb8(board), flags);
+    let texture = loader.get_texture().unwrap();
+    texture.set_min_filter(min_filter).unwrap();
+    let universe = nominal_universe();
+    let quad = square(
+        0.0625,
+        0.0,
+        GeometryArray::COORDINATES | GeometryArray::TEXTURE_COORDINATE_2,
+    );
+    quad.set_texture_coordinates(
+        0,
+        &[
+            TexCoord2f::new(0.0, 0.0),
+            TexCoord2f::new(1.0, 0.0),
+            TexCoord2f::new(1.0, 1.0),
+            TexCoord2f::new(0.0, 1.0),
+        ],
+    )
+    .unwrap();
+    let app = Appearance::new();
+    app.set_texture(Some(texture)).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(quad), Some(app)))
+        .unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    // The quad covers pixels 120 … 135 on both axes.
+    let mut out = Vec::new();
+    for y in 120..136 {
+        for x in 120..136 {
+            out.push(f.image.get_pixel(x, y)[0]);
+        }
+    }
+    out
+}
+
+#[test]
+fn mipmaps_average_a_minified_checkerboard_to_grey() {
+    // Without mipmaps every pixel takes one texel: here every pixel centre falls on a black
+    // texel (4 texels per pixel, an even step), so the board turns black: aliasing.
+    let base = minified_checkerboard(false, Texture2D::BASE_LEVEL_POINT);
+    assert!(base.iter().all(|&v| v == 0), "{base:?}");
+    // With GENERATE_MIPMAP every level below the base is the 2×2 average, 128 (255/2
+    // rounded up): both MULTI_LEVEL filters give exactly that grey at λ = 2.
+    for filter in [Texture2D::MULTI_LEVEL_LINEAR, Texture2D::MULTI_LEVEL_POINT] {
+        let mip = minified_checkerboard(true, filter);
+        assert!(mip.iter().all(|&v| v == 128), "{filter}: {mip:?}");
+    }
+    // A mipmapped texture with a BASE_LEVEL filter still uses only the base.
+    assert_eq!(
+        minified_checkerboard(true, Texture2D::BASE_LEVEL_POINT),
+        base
+    );
+}
+
+#[test]
+fn generate_mipmap_makes_every_level_down_to_one_texel() {
+    use j3d_utils::image::TextureLoader;
+    let img = image::RgbImage::from_fn(8, 2, |x, _| image::Rgb([x as u8 * 30, 0, 0]));
+    let t = TextureLoader::from_image(
+        &image::DynamicImage::ImageRgb8(img),
+        TextureLoader::GENERATE_MIPMAP,
+    )
+    .get_texture()
+    .unwrap();
+    let v = t.values();
+    assert_eq!(v.mipmap_mode, Texture2D::MULTI_LEVEL_MIPMAP);
+    let sizes: Vec<(u32, u32)> = v
+        .images
+        .iter()
+        .map(|l| {
+            let d = l.as_ref().unwrap().data();
+            (d.width, d.height)
+        })
+        .collect();
+    assert_eq!(sizes, [(8, 2), (4, 1), (2, 1), (1, 1)]);
+    // Level 1 averages columns in pairs: (0 + 30)/2 = 15, (60 + 90)/2 = 75, …
+    let l1 = v.images[1].as_ref().unwrap().data();
+    let reds: Vec<u8> = l1.pixels.iter().map(|p| p[0]).collect();
+    assert_eq!(reds, [15, 75, 135, 195]);
+}

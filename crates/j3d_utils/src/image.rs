@@ -18,7 +18,8 @@ pub struct TextureLoader {
 }
 
 impl TextureLoader {
-    /// `GENERATE_MIPMAP` (accepted; only the base level is used by the renderer so far).
+    /// `GENERATE_MIPMAP`: `get_texture` makes a MULTI_LEVEL_MIPMAP texture with every level
+    /// down to 1×1, each the 2×2 average of the one above.
     pub const GENERATE_MIPMAP: i32 = 0x01;
     /// `BY_REFERENCE` (accepted and ignored: images are always copied).
     pub const BY_REFERENCE: i32 = 0x02;
@@ -101,13 +102,27 @@ impl TextureLoader {
         } else {
             Texture2D::RGB
         };
+        let mipmap = self.flags & Self::GENERATE_MIPMAP != 0;
         let t = Texture2D::new(
-            Texture2D::BASE_LEVEL,
+            if mipmap {
+                Texture2D::MULTI_LEVEL_MIPMAP
+            } else {
+                Texture2D::BASE_LEVEL
+            },
             format,
             self.width as i32,
             self.height as i32,
         )?;
         t.set_image(0, &self.get_image()?)?;
+        if mipmap {
+            let (mut w, mut h, mut px) = (self.width, self.height, self.pixels.clone());
+            let mut level = 0;
+            while w > 1 || h > 1 {
+                (w, h, px) = half_size(w, h, &px);
+                level += 1;
+                t.set_image(level, &self.component(w, h, px.clone())?)?;
+            }
+        }
         Ok(t)
     }
 
@@ -115,6 +130,31 @@ impl TextureLoader {
     pub fn size(&self) -> (u32, u32) {
         (self.width, self.height)
     }
+}
+
+/// The next mipmap level of a `w × h` image (rows top first): half the size (at least 1),
+/// each texel the rounded average of the 2×2 texels above it (of the 1×2 or 2×1 when one
+/// side is already 1).
+fn half_size(w: u32, h: u32, px: &[[u8; 4]]) -> (u32, u32, Vec<[u8; 4]>) {
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let mut out = Vec::with_capacity((nw * nh) as usize);
+    for y in 0..nh {
+        for x in 0..nw {
+            let xs = [2 * x, (2 * x + 1).min(w - 1)];
+            let ys = [2 * y, (2 * y + 1).min(h - 1)];
+            let mut sum = [0u32; 4];
+            for &yy in &ys {
+                for &xx in &xs {
+                    let p = px[(yy * w + xx) as usize];
+                    for c in 0..4 {
+                        sum[c] += p[c] as u32;
+                    }
+                }
+            }
+            out.push(sum.map(|v| ((v + 2) / 4) as u8));
+        }
+    }
+    (nw, nh, out)
 }
 
 #[cfg(test)]

@@ -63,6 +63,8 @@ pub struct FogValues {
     pub influencing_bounds: Option<Bounds>,
     /// Influencing bounding leaf (overrides the bounds).
     pub influencing_bounding_leaf: Option<BoundingLeaf>,
+    /// Scoped groups; empty means every shape in the bounds.
+    pub scopes: Vec<Node>,
 }
 
 node_handle!(
@@ -75,6 +77,8 @@ impl Fog {
     pub const ALLOW_INFLUENCING_BOUNDS_WRITE: u32 = 13;
     /// `ALLOW_COLOR_WRITE`.
     pub const ALLOW_COLOR_WRITE: u32 = 15;
+    /// `ALLOW_SCOPE_WRITE`.
+    pub const ALLOW_SCOPE_WRITE: u32 = 17;
 
     fn create(class: &'static str, color: Color3f, kind: FogKind) -> Result<Fog> {
         let color = check_color(color, "fog colour")?;
@@ -85,6 +89,7 @@ impl Fog {
                 kind,
                 influencing_bounds: None,
                 influencing_bounding_leaf: None,
+                scopes: Vec::new(),
             }),
             (1 << 12) | (1 << 14) | (1 << 16) | (1 << 18),
         )))
@@ -131,6 +136,25 @@ impl Fog {
     pub fn set_color(&self, c: Color3f) -> Result<()> {
         let c = check_color(c, "fog colour")?;
         self.update(Self::ALLOW_COLOR_WRITE, "setColor", |v| v.color = c)
+    }
+
+    /// `addScope(Group)`: limits the fog to shapes under the scoped groups (and in its
+    /// bounds).
+    pub fn add_scope(&self, g: &impl AsRef<Node>) -> Result<()> {
+        let g = g.as_ref().clone();
+        self.update(Self::ALLOW_SCOPE_WRITE, "addScope", |v| v.scopes.push(g))
+    }
+
+    /// `removeAllScopes()`.
+    pub fn remove_all_scopes(&self) -> Result<()> {
+        self.update(Self::ALLOW_SCOPE_WRITE, "removeAllScopes", |v| {
+            v.scopes.clear()
+        })
+    }
+
+    /// `numScopes()`.
+    pub fn num_scopes(&self) -> usize {
+        self.values().scopes.len()
     }
 }
 

@@ -177,14 +177,18 @@ impl LightReach {
             .is_some_and(|r| r.intersect(shape_bounds))
         {
             LightReach::OutsideBounds
-        } else if !v.scopes.is_empty()
-            && !v.scopes.iter().any(|g| ancestors.contains(&g.object_id()))
-        {
+        } else if !in_scope(&v.scopes, ancestors) {
             LightReach::OutOfScope
         } else {
             LightReach::Reaches
         }
     }
+}
+
+/// Whether a shape below the groups `ancestors` (object ids) is in the scope of a light or
+/// fog with these scoped groups (no scopes: every shape is).
+pub fn in_scope(scopes: &[Node], ancestors: &[usize]) -> bool {
+    scopes.is_empty() || scopes.iter().any(|g| ancestors.contains(&g.object_id()))
 }
 
 /// A light as the snapshot found it.
@@ -353,7 +357,7 @@ impl Snapshot {
                     &camera,
                     view_values.depth_buffer_freeze_transparent,
                 );
-                snap.fog = shape_fog(&snap.vworld_bounds, &c.fogs, &camera);
+                snap.fog = shape_fog(&snap.vworld_bounds, &s.ancestors, &c.fogs, &camera);
                 if snap.appearance.transparency == Transparency::Blended {
                     blended.push(snap);
                 } else {
@@ -581,10 +585,12 @@ fn shape_snapshot(
     }
 }
 
-/// The fog that reaches a shape, in eye units: of the fogs whose regions meet its bounds,
+/// The fog that reaches a shape, in eye units: of the fogs whose regions meet its bounds
+/// and whose scopes (if any) hold it,
 /// the one whose region is closest (centre to centre; the first of equals, in graph order).
 fn shape_fog(
     bounds: &BoundingBox,
+    ancestors: &[usize],
     fogs: &[(j3d_core::FogValues, Transform3D, Option<Bounds>)],
     cam: &Camera,
 ) -> Option<EyeFog> {
@@ -597,7 +603,9 @@ fn shape_fog(
     let (values, m, _) = fogs
         .iter()
         .filter_map(|f| {
-            let r = f.2.as_ref().filter(|r| r.intersect(&shape))?;
+            let r =
+                f.2.as_ref()
+                    .filter(|r| r.intersect(&shape) && in_scope(&f.0.scopes, ancestors))?;
             Some((distance(r), f))
         })
         .fold(None, |best: Option<(f64, _)>, (d, f)| match best {

@@ -824,3 +824,46 @@ fn generate_mipmap_makes_every_level_down_to_one_texel() {
     let reds: Vec<u8> = l1.pixels.iter().map(|p| p[0]).collect();
     assert_eq!(reds, [15, 75, 135, 195]);
 }
+
+#[test]
+fn a_scoped_fog_reaches_only_the_shapes_under_its_scopes() {
+    // Two white quads at z = 1 (left and right of the middle), each under its own group;
+    // a linear fog (as in `linear_fog_at_a_known_depth`, 212) scoped to the left group.
+    let universe = nominal_universe();
+    let root = BranchGroup::new();
+    let group = |x: f32| {
+        let g = TransformGroup::with_transform(&Transform3D::translation([x as f64, 0.0, 0.0]))
+            .unwrap();
+        g.add_child(&Shape3D::new(
+            Some(square(0.2, 1.0, GeometryArray::COORDINATES)),
+            None,
+        ))
+        .unwrap();
+        root.add_child(&g).unwrap();
+        g
+    };
+    let (left, _right) = (group(-0.3), group(0.3));
+    let fog = LinearFog::with_distances(Color3f::splat(0.5), 0.1, 4.0).unwrap();
+    fog.set_influencing_bounds(everywhere()).unwrap();
+    fog.add_scope(&left).unwrap();
+    assert_eq!(fog.num_scopes(), 1);
+    root.add_child(&fog).unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    // x = ∓0.3 at z = 1 is 0.3·(128/1.414) ≈ 27 pixels from the middle.
+    let (l, rr) = (
+        f.image.get_pixel(128 - 27, 128),
+        f.image.get_pixel(128 + 27, 128),
+    );
+    assert_eq!([l[0], l[1], l[2]], [212; 3], "fogged");
+    assert_eq!([rr[0], rr[1], rr[2]], [255; 3], "out of the fog's scope");
+}

@@ -71,9 +71,11 @@ impl TextureImage {
         img.linear_min = linear(v.min_filter);
         img.boundary = v.boundary_color;
         img.has_alpha &= v.format == Texture2D::RGBA;
+        // NICEST minifies as MULTI_LEVEL_LINEAR (linear-mipmap-linear) when there are
+        // levels, as Java 3D's pipeline sets it.
         let multi = matches!(
             v.min_filter,
-            Texture2D::MULTI_LEVEL_POINT | Texture2D::MULTI_LEVEL_LINEAR
+            Texture2D::MULTI_LEVEL_POINT | Texture2D::MULTI_LEVEL_LINEAR | Texture2D::NICEST
         );
         if v.mipmap_mode == Texture2D::MULTI_LEVEL_MIPMAP && multi {
             // The levels given, in order, up to the first one missing.
@@ -89,7 +91,7 @@ impl TextureImage {
                     }
                 })
                 .collect();
-            img.linear_levels = v.min_filter == Texture2D::MULTI_LEVEL_LINEAR;
+            img.linear_levels = v.min_filter != Texture2D::MULTI_LEVEL_POINT;
         }
         Some(Arc::new(img))
     }

@@ -787,7 +787,11 @@ fn mipmaps_average_a_minified_checkerboard_to_grey() {
     assert!(base.iter().all(|&v| v == 0), "{base:?}");
     // With GENERATE_MIPMAP every level below the base is the 2×2 average, 128 (255/2
     // rounded up): both MULTI_LEVEL filters give exactly that grey at λ = 2.
-    for filter in [Texture2D::MULTI_LEVEL_LINEAR, Texture2D::MULTI_LEVEL_POINT] {
+    for filter in [
+        Texture2D::MULTI_LEVEL_LINEAR,
+        Texture2D::MULTI_LEVEL_POINT,
+        Texture2D::NICEST,
+    ] {
         let mip = minified_checkerboard(true, filter);
         assert!(mip.iter().all(|&v| v == 128), "{filter}: {mip:?}");
     }
@@ -866,4 +870,33 @@ fn a_scoped_fog_reaches_only_the_shapes_under_its_scopes() {
     );
     assert_eq!([l[0], l[1], l[2]], [212; 3], "fogged");
     assert_eq!([rr[0], rr[1], rr[2]], [255; 3], "out of the fog's scope");
+}
+
+#[test]
+fn get_texture_resamples_to_the_nearest_power_of_two_unless_allowed() {
+    use j3d_utils::image::TextureLoader;
+    let size = |w: u32, h: u32, flags: i32| {
+        let img = image::DynamicImage::ImageRgb8(image::RgbImage::new(w, h));
+        let v = TextureLoader::from_image(&img, flags)
+            .get_texture()
+            .unwrap()
+            .values();
+        let d = v.images[0].as_ref().unwrap().data();
+        assert_eq!((d.width, d.height), (v.width, v.height));
+        (v.width, v.height)
+    };
+    // 96 is halfway between 64 and 128: up. 40 is nearer 32. 1 and powers stay.
+    assert_eq!(size(96, 40, 0), (128, 32));
+    assert_eq!(size(100, 150, 0), (128, 128));
+    assert_eq!(size(1, 64, 0), (1, 64));
+    assert_eq!(
+        size(96, 40, TextureLoader::ALLOW_NON_POWER_OF_TWO),
+        (96, 40)
+    );
+    // With mipmaps the chain starts from the resampled size: 128×32 … 1×1, 8 levels.
+    let img = image::DynamicImage::ImageRgb8(image::RgbImage::new(96, 40));
+    let t = TextureLoader::from_image(&img, TextureLoader::GENERATE_MIPMAP)
+        .get_texture()
+        .unwrap();
+    assert_eq!(t.values().images.len(), 8);
 }

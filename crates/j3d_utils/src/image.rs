@@ -25,6 +25,10 @@ impl TextureLoader {
     pub const BY_REFERENCE: i32 = 0x02;
     /// `Y_UP`: the image's row 0 is its bottom row.
     pub const Y_UP: i32 = 0x04;
+    /// `ALLOW_NON_POWER_OF_TWO`: `get_texture` keeps the image's size. Without it, each side
+    /// is resampled to the nearest power of two (a tie rounds up: 96 → 128), as Java 3D's
+    /// TextureLoader does.
+    pub const ALLOW_NON_POWER_OF_TWO: i32 = 0x08;
 
     /// `new TextureLoader(String fname, Component observer)` with `flags`.
     pub fn from_file(path: impl AsRef<Path>, flags: i32) -> Result<Self> {
@@ -103,6 +107,14 @@ impl TextureLoader {
             Texture2D::RGB
         };
         let mipmap = self.flags & Self::GENERATE_MIPMAP != 0;
+        let (w, h) = if self.flags & Self::ALLOW_NON_POWER_OF_TWO != 0 {
+            (self.width, self.height)
+        } else {
+            (
+                nearest_power_of_two(self.width),
+                nearest_power_of_two(self.height),
+            )
+        };
         let t = Texture2D::new(
             if mipmap {
                 Texture2D::MULTI_LEVEL_MIPMAP
@@ -110,12 +122,18 @@ impl TextureLoader {
                 Texture2D::BASE_LEVEL
             },
             format,
-            self.width as i32,
-            self.height as i32,
+            w as i32,
+            h as i32,
         )?;
-        t.set_image(0, &self.get_image()?)?;
+        let base = if (w, h) == (self.width, self.height) {
+            self.get_image()?
+        } else {
+            self.get_scaled_image(w, h)?
+        };
+        let base_pixels = base.data().pixels;
+        t.set_image(0, &base)?;
         if mipmap {
-            let (mut w, mut h, mut px) = (self.width, self.height, self.pixels.clone());
+            let (mut w, mut h, mut px) = (w, h, base_pixels);
             let mut level = 0;
             while w > 1 || h > 1 {
                 (w, h, px) = half_size(w, h, &px);
@@ -130,6 +148,17 @@ impl TextureLoader {
     pub fn size(&self) -> (u32, u32) {
         (self.width, self.height)
     }
+}
+
+/// The power of two nearest to `n` (≥ 1); halfway between two, the larger.
+fn nearest_power_of_two(n: u32) -> u32 {
+    let n = n.max(1);
+    if n.is_power_of_two() {
+        return n;
+    }
+    let upper = n.next_power_of_two();
+    let lower = upper / 2;
+    if n - lower < upper - n { lower } else { upper }
 }
 
 /// The next mipmap level of a `w × h` image (rows top first): half the size (at least 1),

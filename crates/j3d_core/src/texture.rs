@@ -144,6 +144,14 @@ impl Texture2D {
     pub const MULTI_LEVEL_MIPMAP: i32 = 2;
     /// `RGB`.
     pub const RGB: i32 = 5;
+    /// `INTENSITY`: one channel I (the image's red), used as (I, I, I, I).
+    pub const INTENSITY: i32 = 1;
+    /// `LUMINANCE`: one channel L (the image's red), used as (L, L, L) with no alpha.
+    pub const LUMINANCE: i32 = 2;
+    /// `ALPHA`: the image's alpha only; the colour is left as it is.
+    pub const ALPHA: i32 = 3;
+    /// `LUMINANCE_ALPHA`: L (the image's red) and the image's alpha.
+    pub const LUMINANCE_ALPHA: i32 = 4;
     /// `RGBA`.
     pub const RGBA: i32 = 6;
     /// `CLAMP`.

@@ -22,8 +22,9 @@ pub struct TextureImage {
     pub height: u32,
     /// Texels as RGBA in [0, 1], row 0 at t = 0 (the **bottom** of a top-down picture).
     pub texels: Vec<Vec4>,
-    /// The image has an alpha channel (RGBA format).
-    pub has_alpha: bool,
+    /// The texture format (RGB, RGBA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY, ALPHA):
+    /// which channels the texel has, and so what each texture mode does with it.
+    pub format: i32,
     /// Boundary mode along s.
     pub wrap_s: i32,
     /// Boundary mode along t.
@@ -70,7 +71,7 @@ impl TextureImage {
         img.wrap_t = v.boundary_mode_t;
         img.linear_min = linear(v.min_filter);
         img.boundary = v.boundary_color;
-        img.has_alpha &= v.format == Texture2D::RGBA;
+        img.set_format(v.format);
         // NICEST minifies as MULTI_LEVEL_LINEAR (linear-mipmap-linear) when there are
         // levels, as Java 3D's pipeline sets it.
         let multi = matches!(
@@ -83,7 +84,8 @@ impl TextureImage {
                 .iter()
                 .map_while(|l| l.as_ref())
                 .map(|l| {
-                    let t = Self::from_image(l, v.boundary_mode_s, false);
+                    let mut t = Self::from_image(l, v.boundary_mode_s, false);
+                    t.set_format(v.format);
                     MipLevel {
                         width: t.width,
                         height: t.height,
@@ -113,7 +115,11 @@ impl TextureImage {
             width: w,
             height: h,
             texels,
-            has_alpha: img.format == j3d_core::ImageComponent2D::FORMAT_RGBA,
+            format: if img.format == j3d_core::ImageComponent2D::FORMAT_RGBA {
+                Texture2D::RGBA
+            } else {
+                Texture2D::RGB
+            },
             wrap_s: wrap,
             wrap_t: wrap,
             linear_mag: linear,
@@ -122,6 +128,28 @@ impl TextureImage {
             levels: Vec::new(),
             linear_levels: false,
         }
+    }
+
+    /// Uses the texels as a texture of `format`: one channel (the red) for LUMINANCE and
+    /// INTENSITY, the alpha for ALPHA, as OpenGL converts an RGBA image to those formats.
+    fn set_format(&mut self, format: i32) {
+        let convert = |t: Vec4| match format {
+            Texture2D::LUMINANCE => Vec4::new(t.x, t.x, t.x, 1.0),
+            Texture2D::INTENSITY => Vec4::splat(t.x),
+            Texture2D::LUMINANCE_ALPHA => Vec4::new(t.x, t.x, t.x, t.w),
+            Texture2D::ALPHA => Vec4::new(0.0, 0.0, 0.0, t.w),
+            Texture2D::RGB => t.with_w(1.0),
+            _ => t,
+        };
+        // An RGBA texture from an image without alpha has alpha 1 everywhere.
+        let format = match (format, self.format) {
+            (Texture2D::RGBA, Texture2D::RGB) => Texture2D::RGB,
+            (f, _) => f,
+        };
+        for t in self.texels.iter_mut() {
+            *t = convert(*t);
+        }
+        self.format = format;
     }
 
     /// Level `k` (0: the base) as (width, height, texels).
@@ -229,18 +257,38 @@ impl Texturing {
     /// The fragment colour: the texture stage on the primary colour, then the separate
     /// specular colour added, clamped.
     pub fn apply(&self, primary: Vec4, specular: Vec3, texel: Vec4) -> Vec4 {
-        let alpha_tex = self.image.has_alpha;
+        let f = self.image.format;
+        // Which parts of the fragment the texel has (OpenGL's texture environment table).
+        let colour = f != Texture2D::ALPHA;
+        let alpha = f != Texture2D::RGB && f != Texture2D::LUMINANCE;
         let (c, a) = (primary.truncate(), primary.w);
-        let (t, ta) = (texel.truncate(), if alpha_tex { texel.w } else { 1.0 });
+        let (t, ta) = (texel.truncate(), texel.w);
         let (rgb, alpha) = match self.mode {
-            TextureAttributes::MODULATE => (c * t, a * ta),
-            TextureAttributes::DECAL => (c * (1.0 - ta) + t * ta, a),
+            TextureAttributes::MODULATE => (
+                if colour { c * t } else { c },
+                if alpha { a * ta } else { a },
+            ),
+            // DECAL is defined for RGB and RGBA only; other formats leave the colour.
+            TextureAttributes::DECAL => match f {
+                Texture2D::RGB => (t, a),
+                Texture2D::RGBA => (c * (1.0 - ta) + t * ta, a),
+                _ => (c, a),
+            },
             TextureAttributes::BLEND => (
-                c * (Vec3::ONE - t) + self.blend_color.truncate() * t,
-                a * ta,
+                if colour {
+                    c * (Vec3::ONE - t) + self.blend_color.truncate() * t
+                } else {
+                    c
+                },
+                match f {
+                    // INTENSITY blends alpha like the colour.
+                    Texture2D::INTENSITY => a * (1.0 - ta) + self.blend_color.w * ta,
+                    _ if alpha => a * ta,
+                    _ => a,
+                },
             ),
             // REPLACE, the default.
-            _ => (t, if alpha_tex { ta } else { a }),
+            _ => (if colour { t } else { c }, if alpha { ta } else { a }),
         };
         (rgb + specular)
             .clamp(Vec3::ZERO, Vec3::ONE)
@@ -263,7 +311,7 @@ mod tests {
                 Vec4::new(0.0, 0.0, 1.0, 1.0),
                 Vec4::ONE,
             ],
-            has_alpha: false,
+            format: Texture2D::RGB,
             wrap_s: wrap,
             wrap_t: wrap,
             linear_mag: linear,
@@ -399,6 +447,90 @@ mod tests {
             Vec4::new(0.0, 0.0, 1.0, 1.0),
             "clamped to the last level"
         );
+    }
+
+    /// The texture stage of a one-texel texture of `format` made from the RGBA texel
+    /// (0.8, 0.4, 0.2, 0.5), on the fragment (0.5, 0.5, 0.5, 0.6).
+    fn stage(format: i32, mode: i32) -> Vec4 {
+        let mut img = TextureImage {
+            width: 1,
+            height: 1,
+            texels: vec![Vec4::new(0.8, 0.4, 0.2, 0.5)],
+            format: Texture2D::RGBA,
+            ..image(Texture2D::WRAP, false)
+        };
+        img.set_format(format);
+        let texel = img.sample(Vec2::splat(0.5), 0.0);
+        let t = Texturing {
+            image: Arc::new(img),
+            mode,
+            blend_color: Vec4::new(1.0, 1.0, 1.0, 1.0),
+        };
+        t.apply(Vec4::new(0.5, 0.5, 0.5, 0.6), Vec3::ZERO, texel)
+    }
+
+    fn close(a: Vec4, b: Vec4) -> bool {
+        (a - b).abs().max_element() < 1e-6
+    }
+
+    #[test]
+    fn each_texture_format_uses_its_own_channels() {
+        use TextureAttributes as T;
+        // LUMINANCE: L = red, no alpha: MODULATE scales the colour by L, keeps alpha.
+        assert!(close(
+            stage(Texture2D::LUMINANCE, T::MODULATE),
+            Vec4::new(0.4, 0.4, 0.4, 0.6)
+        ));
+        assert!(close(
+            stage(Texture2D::LUMINANCE, T::REPLACE),
+            Vec4::new(0.8, 0.8, 0.8, 0.6)
+        ));
+        // LUMINANCE_ALPHA: L and the alpha.
+        assert!(close(
+            stage(Texture2D::LUMINANCE_ALPHA, T::MODULATE),
+            Vec4::new(0.4, 0.4, 0.4, 0.3)
+        ));
+        // INTENSITY: I = red everywhere, alpha included.
+        assert!(close(
+            stage(Texture2D::INTENSITY, T::REPLACE),
+            Vec4::splat(0.8)
+        ));
+        assert!(close(
+            stage(Texture2D::INTENSITY, T::MODULATE),
+            Vec4::new(0.4, 0.4, 0.4, 0.48)
+        ));
+        // BLEND towards white by I, alpha too: 0.5·0.2 + 0.8 = 0.9; 0.6·0.2 + 0.8 = 0.92.
+        assert!(close(
+            stage(Texture2D::INTENSITY, T::BLEND),
+            Vec4::new(0.9, 0.9, 0.9, 0.92)
+        ));
+        // ALPHA: the colour stays, the alpha comes from the texel.
+        assert!(close(
+            stage(Texture2D::ALPHA, T::REPLACE),
+            Vec4::new(0.5, 0.5, 0.5, 0.5)
+        ));
+        assert!(close(
+            stage(Texture2D::ALPHA, T::MODULATE),
+            Vec4::new(0.5, 0.5, 0.5, 0.3)
+        ));
+        // RGB drops the image's alpha; RGBA keeps it.
+        assert!(close(
+            stage(Texture2D::RGB, T::REPLACE),
+            Vec4::new(0.8, 0.4, 0.2, 0.6)
+        ));
+        assert!(close(
+            stage(Texture2D::RGBA, T::REPLACE),
+            Vec4::new(0.8, 0.4, 0.2, 0.5)
+        ));
+        // DECAL is defined for RGB and RGBA only: the others leave the fragment alone.
+        assert!(close(
+            stage(Texture2D::LUMINANCE, T::DECAL),
+            Vec4::new(0.5, 0.5, 0.5, 0.6)
+        ));
+        assert!(close(
+            stage(Texture2D::RGBA, T::DECAL),
+            Vec4::new(0.65, 0.45, 0.35, 0.6)
+        ));
     }
 
     #[test]

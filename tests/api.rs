@@ -1485,3 +1485,28 @@ fn an_unlocked_live_graph_takes_edits_through_the_setters() {
     assert_eq!(light.values().color, red());
     drop(u);
 }
+
+#[test]
+fn combine_settings_are_checked_as_java_3d_checks_them() {
+    let ta = TextureAttributes::new();
+    ta.set_texture_mode(TextureAttributes::COMBINE).unwrap();
+    assert!(ta.set_texture_mode(7).is_err());
+    ta.set_combine_rgb_mode(TextureAttributes::COMBINE_DOT3)
+        .unwrap();
+    assert!(ta.set_combine_rgb_mode(7).is_err());
+    ta.set_combine_rgb_source(2, TextureAttributes::COMBINE_OBJECT_COLOR)
+        .unwrap();
+    assert!(ta.set_combine_rgb_source(3, 0).is_err(), "three arguments");
+    assert!(ta.set_combine_rgb_source(0, 4).is_err());
+    assert!(
+        ta.set_combine_alpha_function(0, TextureAttributes::COMBINE_SRC_COLOR)
+            .is_err(),
+        "alpha arguments are alphas"
+    );
+    ta.set_combine_alpha_scale(4).unwrap();
+    assert!(ta.set_combine_rgb_scale(3).is_err());
+    let c = ta.values().combine;
+    assert_eq!(c.rgb_mode, TextureAttributes::COMBINE_DOT3);
+    assert_eq!(c.rgb_source[2], TextureAttributes::COMBINE_OBJECT_COLOR);
+    assert_eq!(c.alpha_scale, 4);
+}

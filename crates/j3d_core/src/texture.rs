@@ -322,10 +322,56 @@ impl Texture2D {
 /// The fields of a [`TextureAttributes`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TextureAttributesValues {
-    /// MODULATE, DECAL, BLEND or REPLACE (default).
+    /// MODULATE, DECAL, BLEND, REPLACE (default) or COMBINE.
     pub mode: i32,
-    /// The colour BLEND mixes towards.
+    /// The colour BLEND mixes towards (and COMBINE's constant colour).
     pub blend_color: Color4f,
+    /// What COMBINE computes.
+    pub combine: Combine,
+}
+
+/// The COMBINE settings of a TextureAttributes: for the colour and for the alpha, an
+/// operation on up to three arguments, each a source (fragment, texel, constant colour)
+/// through a function (its colour or alpha, or one minus either), then a scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Combine {
+    /// COMBINE_REPLACE … COMBINE_DOT3 for the colour (COMBINE_MODULATE).
+    pub rgb_mode: i32,
+    /// The same for the alpha (COMBINE_MODULATE).
+    pub alpha_mode: i32,
+    /// The sources of arguments 0, 1, 2 of the colour (texture, previous, constant).
+    pub rgb_source: [i32; 3],
+    /// The sources of the alpha's arguments.
+    pub alpha_source: [i32; 3],
+    /// The functions of the colour's arguments (COMBINE_SRC_COLOR).
+    pub rgb_function: [i32; 3],
+    /// The functions of the alpha's arguments (COMBINE_SRC_ALPHA).
+    pub alpha_function: [i32; 3],
+    /// 1, 2 or 4.
+    pub rgb_scale: i32,
+    /// 1, 2 or 4.
+    pub alpha_scale: i32,
+}
+
+impl Default for Combine {
+    fn default() -> Combine {
+        use TextureAttributes as T;
+        let sources = [
+            T::COMBINE_TEXTURE_COLOR,
+            T::COMBINE_PREVIOUS_TEXTURE_UNIT_STATE,
+            T::COMBINE_CONSTANT_COLOR,
+        ];
+        Combine {
+            rgb_mode: T::COMBINE_MODULATE,
+            alpha_mode: T::COMBINE_MODULATE,
+            rgb_source: sources,
+            alpha_source: sources,
+            rgb_function: [T::COMBINE_SRC_COLOR; 3],
+            alpha_function: [T::COMBINE_SRC_ALPHA; 3],
+            rgb_scale: 1,
+            alpha_scale: 1,
+        }
+    }
 }
 
 /// `javax.media.j3d.TextureAttributes`: how the texel combines with the lit colour.
@@ -348,8 +394,45 @@ impl TextureAttributes {
     pub const BLEND: i32 = 4;
     /// `REPLACE` (the default): T.
     pub const REPLACE: i32 = 5;
+    /// `COMBINE`: the operations set with the `set_combine_*` methods.
+    pub const COMBINE: i32 = 6;
+    /// `COMBINE_REPLACE`: A0.
+    pub const COMBINE_REPLACE: i32 = 0;
+    /// `COMBINE_MODULATE`: A0·A1.
+    pub const COMBINE_MODULATE: i32 = 1;
+    /// `COMBINE_ADD`: A0 + A1.
+    pub const COMBINE_ADD: i32 = 2;
+    /// `COMBINE_ADD_SIGNED`: A0 + A1 − ½.
+    pub const COMBINE_ADD_SIGNED: i32 = 3;
+    /// `COMBINE_SUBTRACT`: A0 − A1.
+    pub const COMBINE_SUBTRACT: i32 = 4;
+    /// `COMBINE_INTERPOLATE`: A0·A2 + A1·(1 − A2).
+    pub const COMBINE_INTERPOLATE: i32 = 5;
+    /// `COMBINE_DOT3`: 4·((A0 − ½)·(A1 − ½)), the dot product of two encoded vectors, in
+    /// every channel (the lecture's per-pixel bump mapping in one texture stage).
+    pub const COMBINE_DOT3: i32 = 6;
+    /// `COMBINE_OBJECT_COLOR`: the fragment's colour.
+    pub const COMBINE_OBJECT_COLOR: i32 = 0;
+    /// `COMBINE_TEXTURE_COLOR`: the texel.
+    pub const COMBINE_TEXTURE_COLOR: i32 = 1;
+    /// `COMBINE_CONSTANT_COLOR`: the texture blend colour.
+    pub const COMBINE_CONSTANT_COLOR: i32 = 2;
+    /// `COMBINE_PREVIOUS_TEXTURE_UNIT_STATE`: with one texture unit, the fragment's colour.
+    pub const COMBINE_PREVIOUS_TEXTURE_UNIT_STATE: i32 = 3;
+    /// `COMBINE_SRC_COLOR`.
+    pub const COMBINE_SRC_COLOR: i32 = 0;
+    /// `COMBINE_ONE_MINUS_SRC_COLOR`.
+    pub const COMBINE_ONE_MINUS_SRC_COLOR: i32 = 1;
+    /// `COMBINE_SRC_ALPHA`.
+    pub const COMBINE_SRC_ALPHA: i32 = 2;
+    /// `COMBINE_ONE_MINUS_SRC_ALPHA`.
+    pub const COMBINE_ONE_MINUS_SRC_ALPHA: i32 = 3;
     /// `ALLOW_MODE_WRITE`.
     pub const ALLOW_MODE_WRITE: u32 = 1;
+    /// `ALLOW_COMBINE_READ`.
+    pub const ALLOW_COMBINE_READ: u32 = 8;
+    /// `ALLOW_COMBINE_WRITE`.
+    pub const ALLOW_COMBINE_WRITE: u32 = 9;
 
     /// `new TextureAttributes()`: REPLACE.
     pub fn new() -> Self {
@@ -358,16 +441,17 @@ impl TextureAttributes {
             TextureAttributesValues {
                 mode: Self::REPLACE,
                 blend_color: Color4f::ZERO,
+                combine: Combine::default(),
             },
-            bits(&[0, 2, 4]),
+            bits(&[0, 2, 4, 6, Self::ALLOW_COMBINE_READ]),
         ))
     }
 
-    /// `setTextureMode(int)`: MODULATE, DECAL, BLEND or REPLACE.
+    /// `setTextureMode(int)`: MODULATE, DECAL, BLEND, REPLACE or COMBINE.
     pub fn set_texture_mode(&self, mode: i32) -> Result<()> {
-        if !(2..=5).contains(&mode) {
+        if !(2..=6).contains(&mode) {
             return Err(J3dError::IllegalArgument(format!(
-                "texture mode {mode} is not MODULATE, DECAL, BLEND or REPLACE"
+                "texture mode {mode} is not MODULATE, DECAL, BLEND, REPLACE or COMBINE"
             )));
         }
         self.0
@@ -390,6 +474,108 @@ impl TextureAttributes {
     /// The fields, without a capability check.
     pub fn values(&self) -> TextureAttributesValues {
         *self.0.read()
+    }
+
+    fn combine(&self, method: &str, f: impl FnOnce(&mut Combine)) -> Result<()> {
+        f(&mut self
+            .0
+            .write_checked(Self::ALLOW_COMBINE_WRITE, method)?
+            .combine);
+        Ok(())
+    }
+
+    /// `setCombineRgbMode(int)`: COMBINE_REPLACE … COMBINE_DOT3.
+    pub fn set_combine_rgb_mode(&self, mode: i32) -> Result<()> {
+        let mode = check_range(mode, 0..=6, "setCombineRgbMode", "a COMBINE_ mode")?;
+        self.combine("setCombineRgbMode", |c| c.rgb_mode = mode)
+    }
+
+    /// `setCombineAlphaMode(int)`.
+    pub fn set_combine_alpha_mode(&self, mode: i32) -> Result<()> {
+        let mode = check_range(mode, 0..=6, "setCombineAlphaMode", "a COMBINE_ mode")?;
+        self.combine("setCombineAlphaMode", |c| c.alpha_mode = mode)
+    }
+
+    /// `setCombineRgbSource(int index, int src)`: argument 0, 1 or 2 from a COMBINE_ source.
+    pub fn set_combine_rgb_source(&self, index: usize, src: i32) -> Result<()> {
+        let (i, src) = check_argument(index, src, "setCombineRgbSource", "a COMBINE_ source")?;
+        self.combine("setCombineRgbSource", |c| c.rgb_source[i] = src)
+    }
+
+    /// `setCombineAlphaSource(int index, int src)`.
+    pub fn set_combine_alpha_source(&self, index: usize, src: i32) -> Result<()> {
+        let (i, src) = check_argument(index, src, "setCombineAlphaSource", "a COMBINE_ source")?;
+        self.combine("setCombineAlphaSource", |c| c.alpha_source[i] = src)
+    }
+
+    /// `setCombineRgbFunction(int index, int function)`: COMBINE_SRC_COLOR … ONE_MINUS_SRC_ALPHA.
+    pub fn set_combine_rgb_function(&self, index: usize, function: i32) -> Result<()> {
+        let (i, f) = check_argument(
+            index,
+            function,
+            "setCombineRgbFunction",
+            "a COMBINE_ function",
+        )?;
+        self.combine("setCombineRgbFunction", |c| c.rgb_function[i] = f)
+    }
+
+    /// `setCombineAlphaFunction(int index, int function)`: COMBINE_SRC_ALPHA or
+    /// COMBINE_ONE_MINUS_SRC_ALPHA.
+    pub fn set_combine_alpha_function(&self, index: usize, function: i32) -> Result<()> {
+        if function != Self::COMBINE_SRC_ALPHA && function != Self::COMBINE_ONE_MINUS_SRC_ALPHA {
+            return Err(J3dError::IllegalArgument(format!(
+                "setCombineAlphaFunction: {function} is not COMBINE_SRC_ALPHA or COMBINE_ONE_MINUS_SRC_ALPHA"
+            )));
+        }
+        let (i, f) = check_argument(index, function, "setCombineAlphaFunction", "a function")?;
+        self.combine("setCombineAlphaFunction", |c| c.alpha_function[i] = f)
+    }
+
+    /// `setCombineRgbScale(int)`: 1, 2 or 4.
+    pub fn set_combine_rgb_scale(&self, scale: i32) -> Result<()> {
+        let scale = check_scale(scale, "setCombineRgbScale")?;
+        self.combine("setCombineRgbScale", |c| c.rgb_scale = scale)
+    }
+
+    /// `setCombineAlphaScale(int)`: 1, 2 or 4.
+    pub fn set_combine_alpha_scale(&self, scale: i32) -> Result<()> {
+        let scale = check_scale(scale, "setCombineAlphaScale")?;
+        self.combine("setCombineAlphaScale", |c| c.alpha_scale = scale)
+    }
+}
+
+fn check_range(
+    v: i32,
+    range: std::ops::RangeInclusive<i32>,
+    method: &str,
+    what: &str,
+) -> Result<i32> {
+    if range.contains(&v) {
+        Ok(v)
+    } else {
+        Err(J3dError::IllegalArgument(format!(
+            "TextureAttributes.{method}: {v} is not {what}"
+        )))
+    }
+}
+
+/// An argument index (0, 1, 2) and a source or function (0 … 3).
+fn check_argument(index: usize, v: i32, method: &str, what: &str) -> Result<(usize, i32)> {
+    if index > 2 {
+        return Err(J3dError::IllegalArgument(format!(
+            "TextureAttributes.{method}: argument {index} is not 0, 1 or 2"
+        )));
+    }
+    Ok((index, check_range(v, 0..=3, method, what)?))
+}
+
+fn check_scale(scale: i32, method: &str) -> Result<i32> {
+    if matches!(scale, 1 | 2 | 4) {
+        Ok(scale)
+    } else {
+        Err(J3dError::IllegalArgument(format!(
+            "TextureAttributes.{method}: {scale} is not 1, 2 or 4"
+        )))
     }
 }
 

@@ -505,6 +505,7 @@ fn resolve_appearance(
                     image,
                     mode: ta.map_or(j3d_core::TextureAttributes::REPLACE, |t| t.mode),
                     blend_color: ta.map_or(Vec4::ZERO, |t| t.blend_color),
+                    combine: ta.map(|t| t.combine).unwrap_or_default(),
                 }
             }),
         tex_coord_generation: v

@@ -10,7 +10,7 @@
 //! (MULTI_LEVEL_LINEAR, GL_LINEAR_MIPMAP_LINEAR).
 
 use glam::{Vec2, Vec3, Vec4};
-use j3d_core::{Texture2D, TextureAttributes};
+use j3d_core::{Combine, Texture2D, TextureAttributes};
 use std::sync::Arc;
 
 /// A texture's base level, ready for lookups.
@@ -249,8 +249,10 @@ pub struct Texturing {
     pub image: Arc<TextureImage>,
     /// MODULATE, DECAL, BLEND or REPLACE.
     pub mode: i32,
-    /// The colour BLEND mixes towards.
+    /// The colour BLEND mixes towards (COMBINE's constant colour).
     pub blend_color: Vec4,
+    /// What COMBINE computes.
+    pub combine: Combine,
 }
 
 impl Texturing {
@@ -287,12 +289,70 @@ impl Texturing {
                     _ => a,
                 },
             ),
+            TextureAttributes::COMBINE => self.combined(primary, texel),
             // REPLACE, the default.
             _ => (if colour { t } else { c }, if alpha { ta } else { a }),
         };
         (rgb + specular)
             .clamp(Vec3::ZERO, Vec3::ONE)
             .extend(alpha.clamp(0.0, 1.0))
+    }
+
+    /// COMBINE (OpenGL's GL_COMBINE with one texture unit): the colour and the alpha each
+    /// from their operation on three arguments, scaled and clamped.
+    fn combined(&self, fragment: Vec4, texel: Vec4) -> (Vec3, f32) {
+        use TextureAttributes as T;
+        let k = &self.combine;
+        let source = |s: i32| match s {
+            T::COMBINE_TEXTURE_COLOR => texel,
+            T::COMBINE_CONSTANT_COLOR => self.blend_color,
+            // The fragment itself, and with one unit the "previous" stage is the fragment.
+            _ => fragment,
+        };
+        let rgb_arg = |i: usize| {
+            let s = source(k.rgb_source[i]);
+            match k.rgb_function[i] {
+                T::COMBINE_ONE_MINUS_SRC_COLOR => Vec3::ONE - s.truncate(),
+                T::COMBINE_SRC_ALPHA => Vec3::splat(s.w),
+                T::COMBINE_ONE_MINUS_SRC_ALPHA => Vec3::splat(1.0 - s.w),
+                _ => s.truncate(),
+            }
+        };
+        let alpha_arg = |i: usize| {
+            let s = source(k.alpha_source[i]);
+            match k.alpha_function[i] {
+                T::COMBINE_ONE_MINUS_SRC_ALPHA => 1.0 - s.w,
+                _ => s.w,
+            }
+        };
+        let dot3 = |a: Vec3, b: Vec3| 4.0 * (a - Vec3::splat(0.5)).dot(b - Vec3::splat(0.5));
+        let rgb = match k.rgb_mode {
+            T::COMBINE_REPLACE => rgb_arg(0),
+            T::COMBINE_ADD => rgb_arg(0) + rgb_arg(1),
+            T::COMBINE_ADD_SIGNED => rgb_arg(0) + rgb_arg(1) - Vec3::splat(0.5),
+            T::COMBINE_SUBTRACT => rgb_arg(0) - rgb_arg(1),
+            T::COMBINE_INTERPOLATE => {
+                rgb_arg(0) * rgb_arg(2) + rgb_arg(1) * (Vec3::ONE - rgb_arg(2))
+            }
+            T::COMBINE_DOT3 => Vec3::splat(dot3(rgb_arg(0), rgb_arg(1))),
+            _ => rgb_arg(0) * rgb_arg(1),
+        };
+        let alpha = match k.alpha_mode {
+            T::COMBINE_REPLACE => alpha_arg(0),
+            T::COMBINE_ADD => alpha_arg(0) + alpha_arg(1),
+            T::COMBINE_ADD_SIGNED => alpha_arg(0) + alpha_arg(1) - 0.5,
+            T::COMBINE_SUBTRACT => alpha_arg(0) - alpha_arg(1),
+            T::COMBINE_INTERPOLATE => {
+                alpha_arg(0) * alpha_arg(2) + alpha_arg(1) * (1.0 - alpha_arg(2))
+            }
+            // DOT3 of the alpha is DOT3_RGBA: the colour's dot product.
+            T::COMBINE_DOT3 => dot3(rgb_arg(0), rgb_arg(1)),
+            _ => alpha_arg(0) * alpha_arg(1),
+        };
+        (
+            (rgb * k.rgb_scale as f32).clamp(Vec3::ZERO, Vec3::ONE),
+            (alpha * k.alpha_scale as f32).clamp(0.0, 1.0),
+        )
     }
 }
 
@@ -465,6 +525,7 @@ mod tests {
             image: Arc::new(img),
             mode,
             blend_color: Vec4::new(1.0, 1.0, 1.0, 1.0),
+            combine: Combine::default(),
         };
         t.apply(Vec4::new(0.5, 0.5, 0.5, 0.6), Vec3::ZERO, texel)
     }
@@ -533,12 +594,83 @@ mod tests {
         ));
     }
 
+    fn combine(setup: impl Fn(&mut Combine)) -> Vec4 {
+        let mut combine = Combine::default();
+        setup(&mut combine);
+        let t = Texturing {
+            image: Arc::new(TextureImage {
+                format: Texture2D::RGBA,
+                ..image(Texture2D::WRAP, false)
+            }),
+            mode: TextureAttributes::COMBINE,
+            blend_color: Vec4::new(0.0, 0.0, 1.0, 0.25),
+            combine,
+        };
+        // Fragment (0.5, 0.5, 0.5, 0.8), texel (1, 0.5, 0, 0.5), constant (0, 0, 1, 0.25).
+        t.apply(
+            Vec4::new(0.5, 0.5, 0.5, 0.8),
+            Vec3::ZERO,
+            Vec4::new(1.0, 0.5, 0.0, 0.5),
+        )
+    }
+
+    #[test]
+    fn combine_computes_each_operation_on_its_arguments() {
+        use TextureAttributes as T;
+        // The default: texel × previous (the fragment), for colour and alpha.
+        assert!(close(combine(|_| {}), Vec4::new(0.5, 0.25, 0.0, 0.4)));
+        // ADD, clamped: texel + fragment.
+        assert!(close(
+            combine(|c| c.rgb_mode = T::COMBINE_ADD),
+            Vec4::new(1.0, 1.0, 0.5, 0.4)
+        ));
+        // SUBTRACT with a scale of 2: 2·(texel − fragment), clamped.
+        assert!(close(
+            combine(|c| {
+                c.rgb_mode = T::COMBINE_SUBTRACT;
+                c.rgb_scale = 2;
+            }),
+            Vec4::new(1.0, 0.0, 0.0, 0.4)
+        ));
+        // INTERPOLATE texel and fragment by the constant's alpha (0.25).
+        assert!(close(
+            combine(|c| {
+                c.rgb_mode = T::COMBINE_INTERPOLATE;
+                c.rgb_function[2] = T::COMBINE_SRC_ALPHA;
+            }),
+            Vec4::new(0.625, 0.5, 0.375, 0.4)
+        ));
+        // ONE_MINUS_SRC_COLOR of the texel, REPLACE: 1 − texel; alpha from the constant.
+        assert!(close(
+            combine(|c| {
+                c.rgb_mode = T::COMBINE_REPLACE;
+                c.rgb_function[0] = T::COMBINE_ONE_MINUS_SRC_COLOR;
+                c.alpha_mode = T::COMBINE_REPLACE;
+                c.alpha_source[0] = T::COMBINE_CONSTANT_COLOR;
+            }),
+            Vec4::new(0.0, 0.5, 1.0, 0.25)
+        ));
+        // DOT3 of the texel and the constant as encoded vectors: 4·(0.5·(−0.5) + 0·0 +
+        // (−0.5)·0.5) = −2, clamped to 0; with the fragment: 4·(0 + 0 + 0) = 0; with
+        // itself: 4·(0.25 + 0 + 0.25) = 2 → 1.
+        let dot = |second| {
+            combine(move |c| {
+                c.rgb_mode = T::COMBINE_DOT3;
+                c.rgb_source[1] = second;
+            })
+        };
+        assert_eq!(dot(T::COMBINE_CONSTANT_COLOR).x, 0.0);
+        assert_eq!(dot(T::COMBINE_OBJECT_COLOR).x, 0.0);
+        assert_eq!(dot(T::COMBINE_TEXTURE_COLOR), Vec4::new(1.0, 1.0, 1.0, 0.4));
+    }
+
     #[test]
     fn modulate_and_replace() {
         let t = Texturing {
             image: Arc::new(image(Texture2D::WRAP, false)),
             mode: TextureAttributes::MODULATE,
             blend_color: Vec4::ZERO,
+            combine: Combine::default(),
         };
         let c = t.apply(
             Vec4::new(0.5, 0.5, 0.5, 1.0),

@@ -406,3 +406,30 @@ fn inconsistent_data_is_refused() -> Result<()> {
     assert!(gi.set_coordinate_indices(&[0, -2, 1]).is_err());
     Ok(())
 }
+
+#[test]
+fn a_concave_polygon_array_is_triangulated_inside_its_outline() {
+    use j3d_core::Point3f;
+    use j3d_utils::geometry::GeometryInfo;
+    let mut gi = GeometryInfo::new(GeometryInfo::POLYGON_ARRAY).unwrap();
+    gi.set_coordinates(&[
+        Point3f::new(0.0, 0.0, 0.0),
+        Point3f::new(2.0, 0.0, 0.0),
+        Point3f::new(2.0, 1.0, 0.0),
+        Point3f::new(1.0, 1.0, 0.0),
+        Point3f::new(1.0, 2.0, 0.0),
+        Point3f::new(0.0, 2.0, 0.0),
+    ]);
+    gi.set_strip_counts(&[6]).unwrap();
+    let mesh = gi.get_geometry_array().unwrap().to_mesh();
+    assert_eq!(mesh.triangles.len(), 4);
+    let area: f32 = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let p = t.map(|i| mesh.positions[i as usize]);
+            (p[1] - p[0]).cross(p[2] - p[0]).z * 0.5
+        })
+        .sum();
+    assert!((area - 3.0).abs() < 1e-5, "{area}");
+}

@@ -96,3 +96,30 @@ fn a_malformed_file_is_an_error_not_a_panic() {
         .err();
     assert!(e.is_some(), "a NaN vertex is refused");
 }
+
+#[test]
+fn a_concave_face_is_split_into_triangles_inside_it() {
+    // An L-shaped hexagon, one face: a fan from its first corner would cover the notch.
+    let obj = "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\nf 1 2 3 4 5 6\n";
+    let scene = ObjectFile::new(0).load_str(obj, "", "l.obj").unwrap();
+    let mesh = scene
+        .named_object("default")
+        .unwrap()
+        .get_geometry()
+        .unwrap()
+        .unwrap()
+        .to_mesh();
+    assert_eq!(mesh.triangles.len(), 4);
+    let area: f32 = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let p = t.map(|i| mesh.positions[i as usize]);
+            (p[1] - p[0]).cross(p[2] - p[0]).z * 0.5
+        })
+        .sum();
+    assert!(
+        (area - 3.0).abs() < 1e-5,
+        "every triangle inside, none twice: {area}"
+    );
+}

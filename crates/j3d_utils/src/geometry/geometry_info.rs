@@ -118,9 +118,10 @@ pub(super) struct OldPrimitive {
 /// `com.sun.j3d.utils.geometry.GeometryInfo`.
 ///
 /// Differences from Java 3D: one texture-coordinate set of 2D coordinates only; no
-/// USE_COORD_INDEX_ONLY format; `POLYGON_ARRAY` contours are triangulated as fans from
-/// their first vertex (right for convex polygons; Java 3D's `Triangulator` also handles
-/// concave polygons and holes, and orders its triangles differently); and
+/// USE_COORD_INDEX_ONLY format; `POLYGON_ARRAY` contours are triangulated by ear clipping
+/// (concave polygons work; convex ones give the fan from their first vertex; holes, which
+/// Java 3D's `Triangulator` also handles, do not, and Java orders its triangles
+/// differently); and
 /// [`GeometryInfo::get_indexed_geometry_array`] turns fans into indexed triangles.
 #[derive(Clone, Debug)]
 pub struct GeometryInfo {
@@ -173,7 +174,25 @@ fn expand_quads(indices: &[usize]) -> Vec<usize> {
         .collect()
 }
 
-/// Fans → triangles (first, i+1, i+2). Also the triangulation of polygon contours.
+/// Polygon contours → triangles by ear clipping (see [`super::triangulate`]): the
+/// positions in the index lists of each triangle's corners.
+fn polygon_corners(counts: &[usize], coords: &Channel<Point3f>) -> Vec<usize> {
+    let (Some(data), Some(indices)) = (&coords.data, &coords.indices) else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    let mut base = 0;
+    for &n in counts {
+        let corners: Vec<Point3f> = indices[base..base + n].iter().map(|&i| data[i]).collect();
+        for t in super::triangulate::triangulate(&corners) {
+            out.extend(t.map(|k| base + k));
+        }
+        base += n;
+    }
+    out
+}
+
+/// Fans → triangles (first, i+1, i+2).
 fn expand_fans(counts: &[usize], indices: &[usize]) -> Vec<usize> {
     let mut out = Vec::new();
     let mut base = 0;
@@ -521,14 +540,17 @@ impl GeometryInfo {
     }
 
     /// `convertToIndexedTriangles()`: indexifies, then expands quads (0,1,2)+(0,2,3), fans,
-    /// strips (every other triangle reversed) and polygons (fans) into TRIANGLE_ARRAY.
+    /// strips (every other triangle reversed) and polygons (ear clipping) into
+    /// TRIANGLE_ARRAY.
     pub fn convert_to_indexed_triangles(&mut self) -> Result<()> {
         self.indexify()?;
         let counts = self.strip_counts.take().unwrap_or_default();
         match self.primitive {
             Self::QUAD_ARRAY => self.map_index_lists(expand_quads),
-            Self::TRIANGLE_FAN_ARRAY | Self::POLYGON_ARRAY => {
-                self.map_index_lists(|l| expand_fans(&counts, l))
+            Self::TRIANGLE_FAN_ARRAY => self.map_index_lists(|l| expand_fans(&counts, l)),
+            Self::POLYGON_ARRAY => {
+                let corners = polygon_corners(&counts, &self.coords);
+                self.map_index_lists(|l| corners.iter().map(|&c| l[c]).collect())
             }
             Self::TRIANGLE_STRIP_ARRAY => self.map_index_lists(|l| expand_strips(&counts, l)),
             _ => {}

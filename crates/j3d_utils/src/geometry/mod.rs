@@ -30,6 +30,7 @@ mod normal_generator;
 mod primitive;
 mod quadrics;
 mod sphere;
+pub mod triangulate;
 
 pub use box_shape::{Box, BoxShape};
 pub use color_cube::ColorCube;

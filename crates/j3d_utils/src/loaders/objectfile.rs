@@ -5,7 +5,7 @@
 //! under its group name. Normals come from the file when it has them; otherwise the
 //! NormalGenerator runs per group with Java 3D's real default crease angle of **1 radian**
 //! (ObjectFile passes −1 to NormalGenerator, which compares against cos(−1)); pass an explicit
-//! angle for another. Faces are fan-split; RESIZE centres the model and scales it into
+//! angle for another. Faces are split by ear clipping; RESIZE centres the model and scales it into
 //! [−1, 1]³. A missing or malformed file is `Err(J3dError::FileLoad)` naming it.
 
 use super::Scene;
@@ -15,10 +15,10 @@ use j3d_core::{
 };
 use std::path::Path;
 
-/// Faces fan-split into triangles, one index per vertex.
+/// One index per vertex; faces as they are (split by ear clipping below).
 const OPTIONS: tobj::LoadOptions = tobj::LoadOptions {
     single_index: true,
-    triangulate: true,
+    triangulate: false,
     ignore_points: true,
     ignore_lines: true,
 };
@@ -39,7 +39,8 @@ impl Default for ObjectFile {
 impl ObjectFile {
     /// `RESIZE`: centre the model on the origin and scale it into [−1, 1]³.
     pub const RESIZE: i32 = 64;
-    /// `TRIANGULATE`: accepted; faces are always fan-split (convex faces only).
+    /// `TRIANGULATE`: accepted; faces are always split into triangles, by ear clipping (so
+    /// concave faces come out right).
     pub const TRIANGULATE: i32 = 128;
     /// `REVERSE`: flip the winding of every face.
     pub const REVERSE: i32 = 256;
@@ -132,7 +133,10 @@ impl ObjectFile {
             .chunks_exact(3)
             .map(|p| (Point3f::new(p[0], p[1], p[2]) - centre) * scale)
             .collect();
-        let mut indices: Vec<i32> = mesh.indices.iter().map(|&i| i as i32).collect();
+        let mut indices: Vec<i32> = face_triangles(mesh, &coords)
+            .into_iter()
+            .map(|i| i as i32)
+            .collect();
         if self.flags & Self::REVERSE != 0 {
             for t in indices.chunks_exact_mut(3) {
                 t.swap(1, 2);
@@ -156,6 +160,32 @@ impl ObjectFile {
         ap.set_material(material(mesh.material_id.and_then(|i| materials.get(i)))?)?;
         Ok(Shape3D::new(Some(gi.get_geometry_array()?), Some(ap)))
     }
+}
+
+/// The mesh's faces as triangles (indices into its vertices), each face split by ear
+/// clipping; without face sizes (tobj omits them when every face is a triangle) the indices
+/// already are triangles.
+fn face_triangles(mesh: &tobj::Mesh, coords: &[Point3f]) -> Vec<u32> {
+    if mesh.face_arities.is_empty() {
+        return mesh.indices.clone();
+    }
+    let mut out = Vec::with_capacity(mesh.indices.len() * 3 / 2);
+    let mut base = 0;
+    for &n in &mesh.face_arities {
+        let n = n as usize;
+        let Some(face) = mesh.indices.get(base..base + n) else {
+            break;
+        };
+        let corners: Vec<Point3f> = face
+            .iter()
+            .map(|&i| coords.get(i as usize).copied().unwrap_or(Point3f::NAN))
+            .collect();
+        for t in crate::geometry::triangulate::triangulate(&corners) {
+            out.extend(t.map(|k| face[k]));
+        }
+        base += n;
+    }
+    out
 }
 
 /// Java 3D's "default" material (Ka 0.4, Kd 0.7102 0.7020 0.6531, Ks 0.3, Ns 128), or the

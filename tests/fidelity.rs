@@ -306,6 +306,53 @@ fn textured_clamp_linear() {
     check("TexturedClampLinear", &root);
 }
 
+/// A small box with a 64×64 checkerboard of single texels, mipmapped by TextureLoader's
+/// GENERATE_MIPMAP and minified through MULTI_LEVEL_LINEAR. Java 3D makes each level by
+/// nearest-neighbour scaling, so every level of this board is white: the box is white
+/// (reference rendered with the oracle harness; source in oracle-additions/).
+#[test]
+fn textured_mipmap() {
+    use j3d::utils::image::TextureLoader;
+    let board = image::RgbImage::from_fn(64, 64, |x, y| {
+        image::Rgb(if (x + y) % 2 == 0 { [255; 3] } else { [0; 3] })
+    });
+    let texture = TextureLoader::from_image(
+        &image::DynamicImage::ImageRgb8(board),
+        TextureLoader::GENERATE_MIPMAP,
+    )
+    .get_texture()
+    .unwrap();
+    texture
+        .set_min_filter(Texture2D::MULTI_LEVEL_LINEAR)
+        .unwrap();
+    texture.set_mag_filter(Texture2D::BASE_LEVEL_POINT).unwrap();
+    let ap = Appearance::new();
+    ap.set_texture(texture).unwrap();
+    let ta = TextureAttributes::new();
+    ta.set_texture_mode(TextureAttributes::REPLACE).unwrap();
+    ap.set_texture_attributes(ta).unwrap();
+    let mut t = Transform3D::new();
+    t.rot_y(40f64.to_radians());
+    let mut rx = Transform3D::new();
+    rx.rot_x(30f64.to_radians());
+    t.mul(&rx);
+    let tg = TransformGroup::with_transform(&t).unwrap();
+    tg.add_child(
+        &Box::with_flags(
+            0.1,
+            0.1,
+            0.1,
+            Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
+            Some(ap),
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&tg).unwrap();
+    check("TexturedMipmap", &root);
+}
+
 /// A 64×64 checker of 8×8-texel cells, white where (cx + cy) is even and blue otherwise,
 /// with a red marker in the top-left cell of the picture, on a rotated box; REPLACE, unlit,
 /// and by default nearest and WRAP (`configure` changes the texture).

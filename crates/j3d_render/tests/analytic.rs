@@ -724,18 +724,37 @@ fn widths_and_sizes_refuse_what_opengl_refuses() {
 
 /// A 64×64 checkerboard of single black and white texels on a quad 16 pixels wide (four
 /// texels per pixel: λ = 2), with the given minification filter; the pixel values drawn.
-fn minified_checkerboard(mipmaps: bool, min_filter: i32) -> Vec<u8> {
+/// `levels` gives the texture its mipmap levels: `None` none, `Some(true)` the 2×2
+/// averages (grey), `Some(false)` TextureLoader's GENERATE_MIPMAP (Java's nearest scaling).
+fn minified_checkerboard(levels: Option<bool>, min_filter: i32) -> Vec<u8> {
     use j3d_utils::image::TextureLoader;
     let board = image::RgbImage::from_fn(64, 64, |x, y| {
         image::Rgb(if (x + y) % 2 == 0 { [0; 3] } else { [255; 3] })
     });
-    let flags = if mipmaps {
+    let flags = if levels == Some(false) {
         TextureLoader::GENERATE_MIPMAP
     } else {
         0
     };
     let loader = TextureLoader::from_image(&image::DynamicImage::ImageRgb8(board), flags);
-    let texture = loader.get_texture().unwrap();
+    let texture = match levels {
+        Some(true) => {
+            // Every level below the base is the 2×2 average of a single-texel board: 128.
+            let t = Texture2D::new(Texture2D::MULTI_LEVEL_MIPMAP, Texture2D::RGB, 64, 64).unwrap();
+            t.set_image(0, &loader.get_image().unwrap()).unwrap();
+            let mut n = 32;
+            let mut level = 1;
+            while n >= 1 {
+                let grey = vec![[128, 128, 128, 255]; (n * n) as usize];
+                let img = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, n, n, grey).unwrap();
+                t.set_image(level, &img).unwrap();
+                n /= 2;
+                level += 1;
+            }
+            t
+        }
+        _ => loader.get_texture().unwrap(),
+    };
     texture.set_min_filter(min_filter).unwrap();
     let universe = nominal_universe();
     let quad = square(
@@ -780,26 +799,31 @@ fn minified_checkerboard(mipmaps: bool, min_filter: i32) -> Vec<u8> {
 }
 
 #[test]
-fn mipmaps_average_a_minified_checkerboard_to_grey() {
+fn mipmap_levels_decide_what_a_minified_checkerboard_shows() {
     // Without mipmaps every pixel takes one texel: here every pixel centre falls on a black
     // texel (4 texels per pixel, an even step), so the board turns black: aliasing.
-    let base = minified_checkerboard(false, Texture2D::BASE_LEVEL_POINT);
+    let base = minified_checkerboard(None, Texture2D::BASE_LEVEL_POINT);
     assert!(base.iter().all(|&v| v == 0), "{base:?}");
-    // With GENERATE_MIPMAP every level below the base is the 2×2 average, 128 (255/2
-    // rounded up): both MULTI_LEVEL filters give exactly that grey at λ = 2.
+    // Averaged levels: both MULTI_LEVEL filters (and NICEST) give exactly that grey at λ = 2.
     for filter in [
         Texture2D::MULTI_LEVEL_LINEAR,
         Texture2D::MULTI_LEVEL_POINT,
         Texture2D::NICEST,
     ] {
-        let mip = minified_checkerboard(true, filter);
+        let mip = minified_checkerboard(Some(true), filter);
         assert!(mip.iter().all(|&v| v == 128), "{filter}: {mip:?}");
     }
     // A mipmapped texture with a BASE_LEVEL filter still uses only the base.
     assert_eq!(
-        minified_checkerboard(true, Texture2D::BASE_LEVEL_POINT),
+        minified_checkerboard(Some(true), Texture2D::BASE_LEVEL_POINT),
         base
     );
+    // Java 3D's GENERATE_MIPMAP scales each level by nearest neighbour, keeping the texels
+    // at odd (x, y), which are black on this board: every level is black, and so is the
+    // minified board, mipmaps or not (the TexturedMipmap reference of real Java 3D shows
+    // the same on the opposite board: white).
+    let java = minified_checkerboard(Some(false), Texture2D::MULTI_LEVEL_LINEAR);
+    assert!(java.iter().all(|&v| v == 0), "{java:?}");
 }
 
 #[test]
@@ -823,10 +847,11 @@ fn generate_mipmap_makes_every_level_down_to_one_texel() {
         })
         .collect();
     assert_eq!(sizes, [(8, 2), (4, 1), (2, 1), (1, 1)]);
-    // Level 1 averages columns in pairs: (0 + 30)/2 = 15, (60 + 90)/2 = 75, …
+    // Level 1 takes every second column by nearest neighbour (Java2D's scaling picks the
+    // texel under each new texel's centre): columns 1, 3, 5, 7.
     let l1 = v.images[1].as_ref().unwrap().data();
     let reds: Vec<u8> = l1.pixels.iter().map(|p| p[0]).collect();
-    assert_eq!(reds, [15, 75, 135, 195]);
+    assert_eq!(reds, [30, 90, 150, 210]);
 }
 
 #[test]

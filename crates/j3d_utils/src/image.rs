@@ -19,7 +19,7 @@ pub struct TextureLoader {
 
 impl TextureLoader {
     /// `GENERATE_MIPMAP`: `get_texture` makes a MULTI_LEVEL_MIPMAP texture with every level
-    /// down to 1×1, each the 2×2 average of the one above.
+    /// down to 1×1, each the one above scaled to half by nearest neighbour (as Java 3D).
     pub const GENERATE_MIPMAP: i32 = 0x01;
     /// `BY_REFERENCE` (accepted and ignored: images are always copied).
     pub const BY_REFERENCE: i32 = 0x02;
@@ -87,15 +87,7 @@ impl TextureLoader {
                 "getScaledImage: size {width}x{height} is not allowed"
             )));
         }
-        let (w, h) = (self.width as u64, self.height as u64);
-        let mut out = Vec::with_capacity((width * height) as usize);
-        for j in 0..height as u64 {
-            let sy = ((2 * j + 1) * h / (2 * height as u64)).min(h - 1);
-            for i in 0..width as u64 {
-                let sx = ((2 * i + 1) * w / (2 * width as u64)).min(w - 1);
-                out.push(self.pixels[(sy * w + sx) as usize]);
-            }
-        }
+        let out = scale_nearest(self.width, self.height, &self.pixels, width, height);
         self.component(width, height, out)
     }
 
@@ -133,10 +125,15 @@ impl TextureLoader {
         let base_pixels = base.data().pixels;
         t.set_image(0, &base)?;
         if mipmap {
+            // Each level is the one before scaled to half its size, the way Java 3D's
+            // TextureLoader scales (nearest texel, as getScaledImage), not averaged: a
+            // checkerboard of single texels stays one colour (TexturedMipmap reference).
             let (mut w, mut h, mut px) = (w, h, base_pixels);
             let mut level = 0;
             while w > 1 || h > 1 {
-                (w, h, px) = half_size(w, h, &px);
+                let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+                px = scale_nearest(w, h, &px, nw, nh);
+                (w, h) = (nw, nh);
                 level += 1;
                 t.set_image(level, &self.component(w, h, px.clone())?)?;
             }
@@ -161,29 +158,19 @@ fn nearest_power_of_two(n: u32) -> u32 {
     if n - lower < upper - n { lower } else { upper }
 }
 
-/// The next mipmap level of a `w × h` image (rows top first): half the size (at least 1),
-/// each texel the rounded average of the 2×2 texels above it (of the 1×2 or 2×1 when one
-/// side is already 1).
-fn half_size(w: u32, h: u32, px: &[[u8; 4]]) -> (u32, u32, Vec<[u8; 4]>) {
-    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+/// A `w × h` picture (rows top first) scaled to `nw × nh` by Java2D's nearest neighbour:
+/// each new pixel takes the source pixel under its centre.
+fn scale_nearest(w: u32, h: u32, px: &[[u8; 4]], nw: u32, nh: u32) -> Vec<[u8; 4]> {
+    let (w, h) = (w as u64, h as u64);
     let mut out = Vec::with_capacity((nw * nh) as usize);
-    for y in 0..nh {
-        for x in 0..nw {
-            let xs = [2 * x, (2 * x + 1).min(w - 1)];
-            let ys = [2 * y, (2 * y + 1).min(h - 1)];
-            let mut sum = [0u32; 4];
-            for &yy in &ys {
-                for &xx in &xs {
-                    let p = px[(yy * w + xx) as usize];
-                    for c in 0..4 {
-                        sum[c] += p[c] as u32;
-                    }
-                }
-            }
-            out.push(sum.map(|v| ((v + 2) / 4) as u8));
+    for j in 0..nh as u64 {
+        let sy = ((2 * j + 1) * h / (2 * nh as u64)).min(h - 1);
+        for i in 0..nw as u64 {
+            let sx = ((2 * i + 1) * w / (2 * nw as u64)).min(w - 1);
+            out.push(px[(sy * w + sx) as usize]);
         }
     }
-    (nw, nh, out)
+    out
 }
 
 #[cfg(test)]

@@ -306,6 +306,41 @@ fn textured_clamp_linear() {
     check("TexturedClampLinear", &root);
 }
 
+/// Unlit white lines of widths 1 to 4 (and a slanted one of width 3) and points of sizes 1,
+/// 2, 4 and 5 (reference rendered with the oracle harness; source in oracle-additions/).
+#[test]
+fn wide_lines_and_points() {
+    let root = BranchGroup::new();
+    let line = |x0: f32, y0: f32, x1: f32, y1: f32, w: f32| {
+        let la = LineArray::new(2, GeometryArray::COORDINATES).unwrap();
+        la.set_coordinates(0, &[Point3f::new(x0, y0, 0.0), Point3f::new(x1, y1, 0.0)])
+            .unwrap();
+        let ap = Appearance::new();
+        ap.set_line_attributes(LineAttributes::with_width(w).unwrap())
+            .unwrap();
+        Shape3D::new(Some(la), Some(ap))
+    };
+    let point = |x: f32, y: f32, s: f32| {
+        let pa = PointArray::new(1, GeometryArray::COORDINATES).unwrap();
+        pa.set_coordinates(0, &[Point3f::new(x, y, 0.0)]).unwrap();
+        let ap = Appearance::new();
+        ap.set_point_attributes(PointAttributes::with_size(s).unwrap())
+            .unwrap();
+        Shape3D::new(Some(pa), Some(ap))
+    };
+    for (i, y) in [0.6f32, 0.3, 0.0, -0.3].into_iter().enumerate() {
+        root.add_child(&line(-0.8, y, 0.3, y, (i + 1) as f32))
+            .unwrap();
+    }
+    root.add_child(&line(-0.8, -0.6, 0.3, -0.45, 3.0)).unwrap();
+    for (i, s) in [1.0f32, 2.0, 4.0, 5.0].into_iter().enumerate() {
+        let x = 0.5 + 0.1 * i as f32;
+        root.add_child(&point(x, 0.2, s)).unwrap();
+        root.add_child(&point(x + 0.013, -0.55 + 0.007, s)).unwrap();
+    }
+    check("WideLinesPoints", &root);
+}
+
 /// A small box with a 64×64 checkerboard of single texels, mipmapped by TextureLoader's
 /// GENERATE_MIPMAP and minified through MULTI_LEVEL_LINEAR. Java 3D makes each level by
 /// nearest-neighbour scaling, so every level of this board is white: the box is white

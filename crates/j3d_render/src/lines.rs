@@ -1,7 +1,8 @@
 //! Lines and points: LineArrays and PointArrays, and the edges or vertices of polygons drawn
 //! with POLYGON_LINE (wire frames) or POLYGON_POINT, as OpenGL draws them without
 //! antialiasing. A line `w` pixels wide (LineAttributes) is widened across its minor axis:
-//! each pixel of the one-pixel line becomes a run of `w` pixels. A point of size `s`
+//! at each step along the major axis it covers the `w` pixels whose centres lie within half
+//! the width of it (WideLinesPoints reference of real Java 3D: exact). A point of size `s`
 //! (PointAttributes) is an `s × s` square around the pixel that holds it (odd sizes) or
 //! around the pixel corner nearest to it (even sizes).
 //!
@@ -99,9 +100,23 @@ pub fn draw_line(
         let p = t * b.inv_w / ((1.0 - t) * a.inv_w + t * b.inv_w);
         let color = (ca + (cb - ca) * p) * 255.0;
         let fog = va.fog + (vb.fog - va.fog) * p;
-        // The run across the minor axis (one pixel for width 1).
-        let lo = j - (w - 1) / 2;
-        for jj in lo..lo + w {
+        // The run across the minor axis: the pixels whose centres lie within half the
+        // width of the line, [m − w/2, m + w/2) in OpenGL's y-up window coordinates (for
+        // width 1, the pixel `j`). In y-down rows the half-open end flips.
+        let half = w as f32 / 2.0;
+        let (lo, hi) = if x_major {
+            (
+                (m - half - 0.5).floor() as i64 + 1,
+                (m + half - 0.5).floor() as i64,
+            )
+        } else {
+            (
+                (m - half - 0.5).ceil() as i64,
+                (m + half - 0.5).ceil() as i64 - 1,
+            )
+        };
+        debug_assert!(w > 1 || (lo == j && hi == j));
+        for jj in lo..=hi {
             let (x, y) = if x_major { (i, jj) } else { (jj, i) };
             if x < tx0 || x >= tx1 || y < ty0 || y >= ty1 {
                 continue;

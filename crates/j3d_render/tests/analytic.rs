@@ -653,8 +653,10 @@ fn wide(geometry: GeometryArray, line_width: f32, point_size: f32) -> (u64, imag
 
 #[test]
 fn a_wide_line_is_widened_across_its_minor_axis() {
-    // The one-pixel line of `a_line_covers_the_pixel_centres_it_passes` (row 115, columns
-    // 64 … 191), 3 and 4 pixels wide: rows 114–116, and rows 114–117.
+    // The one-pixel line of `a_line_covers_the_pixel_centres_it_passes` (row 115.2, so row
+    // 115, columns 64 … 191), 3 and 4 pixels wide: the rows whose centres lie within half
+    // the width, in OpenGL's y-up window coordinates: 114–116, and 113–116 (as in the
+    // WideLinesPoints reference of real Java 3D).
     let line = || {
         let l = LineArray::new(2, GeometryArray::COORDINATES).unwrap();
         l.set_coordinates(
@@ -664,7 +666,7 @@ fn a_wide_line_is_widened_across_its_minor_axis() {
         .unwrap();
         l
     };
-    for (width, rows) in [(1.0, 115..=115), (3.0, 114..=116), (4.0, 114..=117)] {
+    for (width, rows) in [(1.0, 115..=115), (3.0, 114..=116), (4.0, 113..=116)] {
         let (fragments, img) = wide(line(), width, 1.0);
         assert_eq!(
             fragments,

@@ -306,6 +306,88 @@ fn textured_clamp_linear() {
     check("TexturedClampLinear", &root);
 }
 
+/// The Textured checker as a LUMINANCE texture (left, REPLACE: L is the image's red) and as
+/// RGB with COMBINE_ADD of texture and object colour (right), on unlit boxes coloured
+/// (0.2, 0.3, 0.1) (reference rendered with the oracle harness; source in oracle-additions/).
+#[test]
+fn textured_luminance_and_combine() {
+    let checker = || {
+        let pixels: Vec<[u8; 4]> = (0..64 * 64)
+            .map(|k| {
+                let (cx, cy) = ((k % 64) / 8, (k / 64) / 8);
+                match (cx, cy) {
+                    (0, 0) => [230, 30, 30, 255],
+                    _ if (cx + cy) % 2 == 0 => [255, 255, 255, 255],
+                    _ => [40, 80, 200, 255],
+                }
+            })
+            .collect();
+        ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap()
+    };
+    let boxed = |x: f64, format: i32, ta: TextureAttributes| {
+        let tex = Texture2D::new(Texture2D::BASE_LEVEL, format, 64, 64).unwrap();
+        tex.set_image(0, &checker()).unwrap();
+        let ap = Appearance::new();
+        ap.set_coloring_attributes(
+            ColoringAttributes::with_color(
+                Color3f::new(0.2, 0.3, 0.1),
+                ColoringAttributes::SHADE_GOURAUD,
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        ap.set_texture(tex).unwrap();
+        ap.set_texture_attributes(ta).unwrap();
+        let mut t = Transform3D::new();
+        t.set_translation(Vector3f::new(x as f32, 0.0, 0.0));
+        let mut ry = Transform3D::new();
+        ry.rot_y(40f64.to_radians());
+        let mut rx = Transform3D::new();
+        rx.rot_x(30f64.to_radians());
+        t.mul(&ry);
+        t.mul(&rx);
+        let tg = TransformGroup::with_transform(&t).unwrap();
+        tg.add_child(
+            &Box::with_flags(
+                0.25,
+                0.25,
+                0.25,
+                Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
+                Some(ap),
+            )
+            .unwrap(),
+        )
+        .unwrap();
+        tg
+    };
+    let root = BranchGroup::new();
+    let replace = TextureAttributes::new();
+    replace
+        .set_texture_mode(TextureAttributes::REPLACE)
+        .unwrap();
+    root.add_child(&boxed(-0.45, Texture2D::LUMINANCE, replace))
+        .unwrap();
+    let combine = TextureAttributes::new();
+    combine
+        .set_texture_mode(TextureAttributes::COMBINE)
+        .unwrap();
+    combine
+        .set_combine_rgb_mode(TextureAttributes::COMBINE_ADD)
+        .unwrap();
+    combine
+        .set_combine_rgb_source(0, TextureAttributes::COMBINE_TEXTURE_COLOR)
+        .unwrap();
+    combine
+        .set_combine_rgb_source(1, TextureAttributes::COMBINE_OBJECT_COLOR)
+        .unwrap();
+    combine
+        .set_combine_alpha_mode(TextureAttributes::COMBINE_REPLACE)
+        .unwrap();
+    root.add_child(&boxed(0.45, Texture2D::RGB, combine))
+        .unwrap();
+    check("TexturedLuminanceCombine", &root);
+}
+
 /// Unlit white lines of widths 1 to 4 (and a slanted one of width 3) and points of sizes 1,
 /// 2, 4 and 5 (reference rendered with the oracle harness; source in oracle-additions/).
 #[test]

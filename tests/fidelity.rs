@@ -311,20 +311,7 @@ fn textured_clamp_linear() {
 /// (0.2, 0.3, 0.1) (reference rendered with the oracle harness; source in oracle-additions/).
 #[test]
 fn textured_luminance_and_combine() {
-    let checker = || {
-        let pixels: Vec<[u8; 4]> = (0..64 * 64)
-            .map(|k| {
-                let (cx, cy) = ((k % 64) / 8, (k / 64) / 8);
-                match (cx, cy) {
-                    (0, 0) => [230, 30, 30, 255],
-                    _ if (cx + cy) % 2 == 0 => [255, 255, 255, 255],
-                    _ => [40, 80, 200, 255],
-                }
-            })
-            .collect();
-        ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap()
-    };
-    let boxed = |x: f64, format: i32, ta: TextureAttributes| {
+    let boxed = |x: f32, format: i32, ta: TextureAttributes| {
         let tex = Texture2D::new(Texture2D::BASE_LEVEL, format, 64, 64).unwrap();
         tex.set_image(0, &checker()).unwrap();
         let ap = Appearance::new();
@@ -338,27 +325,7 @@ fn textured_luminance_and_combine() {
         .unwrap();
         ap.set_texture(tex).unwrap();
         ap.set_texture_attributes(ta).unwrap();
-        let mut t = Transform3D::new();
-        t.set_translation(Vector3f::new(x as f32, 0.0, 0.0));
-        let mut ry = Transform3D::new();
-        ry.rot_y(40f64.to_radians());
-        let mut rx = Transform3D::new();
-        rx.rot_x(30f64.to_radians());
-        t.mul(&ry);
-        t.mul(&rx);
-        let tg = TransformGroup::with_transform(&t).unwrap();
-        tg.add_child(
-            &Box::with_flags(
-                0.25,
-                0.25,
-                0.25,
-                Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
-                Some(ap),
-            )
-            .unwrap(),
-        )
-        .unwrap();
-        tg
+        rotated_box(x, 0.25, ap)
     };
     let root = BranchGroup::new();
     let replace = TextureAttributes::new();
@@ -445,35 +412,15 @@ fn textured_mipmap() {
     texture.set_mag_filter(Texture2D::BASE_LEVEL_POINT).unwrap();
     let ap = Appearance::new();
     ap.set_texture(texture).unwrap();
-    let ta = TextureAttributes::new();
-    ta.set_texture_mode(TextureAttributes::REPLACE).unwrap();
-    ap.set_texture_attributes(ta).unwrap();
-    let mut t = Transform3D::new();
-    t.rot_y(40f64.to_radians());
-    let mut rx = Transform3D::new();
-    rx.rot_x(30f64.to_radians());
-    t.mul(&rx);
-    let tg = TransformGroup::with_transform(&t).unwrap();
-    tg.add_child(
-        &Box::with_flags(
-            0.1,
-            0.1,
-            0.1,
-            Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
-            Some(ap),
-        )
-        .unwrap(),
-    )
-    .unwrap();
+    ap.set_texture_attributes(replace()).unwrap();
     let root = BranchGroup::new();
-    root.add_child(&tg).unwrap();
+    root.add_child(&rotated_box(0.0, 0.1, ap)).unwrap();
     check("TexturedMipmap", &root);
 }
 
-/// A 64×64 checker of 8×8-texel cells, white where (cx + cy) is even and blue otherwise,
-/// with a red marker in the top-left cell of the picture, on a rotated box; REPLACE, unlit,
-/// and by default nearest and WRAP (`configure` changes the texture).
-fn textured_box(configure: impl Fn(&Texture2D)) -> BranchGroup {
+/// The oracle's checker: 64×64 texels in 8×8-texel cells, white where (cx + cy) is even and
+/// blue otherwise, with a red marker in the top-left cell of the picture.
+fn checker() -> ImageComponent2D {
     let pixels: Vec<[u8; 4]> = (0..64 * 64)
         .map(|k| {
             let (cx, cy) = ((k % 64) / 8, (k / 64) / 8);
@@ -484,34 +431,53 @@ fn textured_box(configure: impl Fn(&Texture2D)) -> BranchGroup {
             }
         })
         .collect();
-    let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap();
-    let texture = Texture2D::new(Texture2D::BASE_LEVEL, Texture2D::RGB, 64, 64).unwrap();
-    texture.set_image(0, &image).unwrap();
-    configure(&texture);
-    let ap = Appearance::new();
-    ap.set_texture(texture).unwrap();
+    ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 64, 64, pixels).unwrap()
+}
+
+/// TextureAttributes with REPLACE.
+fn replace() -> TextureAttributes {
     let ta = TextureAttributes::new();
     ta.set_texture_mode(TextureAttributes::REPLACE).unwrap();
-    ap.set_texture_attributes(ta).unwrap();
+    ta
+}
+
+/// A textured Box of half-extent `half` (normals and texture coordinates generated) under
+/// T(x, 0, 0)·rotY(40°)·rotX(30°), as the oracle's textured scenes place it.
+fn rotated_box(x: f32, half: f32, ap: Appearance) -> TransformGroup {
     let mut t = Transform3D::new();
-    t.rot_y(40f64.to_radians());
+    t.set_translation(Vector3f::new(x, 0.0, 0.0));
+    let mut ry = Transform3D::new();
+    ry.rot_y(40f64.to_radians());
     let mut rx = Transform3D::new();
     rx.rot_x(30f64.to_radians());
+    t.mul(&ry);
     t.mul(&rx);
     let tg = TransformGroup::with_transform(&t).unwrap();
     tg.add_child(
         &Box::with_flags(
-            0.4,
-            0.4,
-            0.4,
+            half,
+            half,
+            half,
             Primitive::GENERATE_NORMALS | Primitive::GENERATE_TEXTURE_COORDS,
             Some(ap),
         )
         .unwrap(),
     )
     .unwrap();
+    tg
+}
+
+/// The checker on a rotated box; REPLACE, unlit, and by default nearest and WRAP
+/// (`configure` changes the texture).
+fn textured_box(configure: impl Fn(&Texture2D)) -> BranchGroup {
+    let texture = Texture2D::new(Texture2D::BASE_LEVEL, Texture2D::RGB, 64, 64).unwrap();
+    texture.set_image(0, &checker()).unwrap();
+    configure(&texture);
+    let ap = Appearance::new();
+    ap.set_texture(texture).unwrap();
+    ap.set_texture_attributes(replace()).unwrap();
     let root = BranchGroup::new();
-    root.add_child(&tg).unwrap();
+    root.add_child(&rotated_box(0.0, 0.4, ap)).unwrap();
     root
 }
 

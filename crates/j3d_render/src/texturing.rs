@@ -163,8 +163,8 @@ impl TextureImage {
     /// The texel at integer coordinates, after the boundary mode. Outside the image,
     /// CLAMP_TO_BOUNDARY, and CLAMP under linear filtering (OpenGL's GL_CLAMP, whose filter
     /// reaches half a texel into the border), give the boundary colour.
-    fn texel(&self, k: usize, i: i64, j: i64, linear: bool) -> Vec4 {
-        let (width, height, texels) = self.level(k);
+    fn texel(&self, level: (u32, u32, &[Vec4]), i: i64, j: i64, linear: bool) -> Vec4 {
+        let (width, height, texels) = level;
         let fix = |k: i64, n: u32, mode: i32| -> Option<u32> {
             let n = n as i64;
             let border =
@@ -221,11 +221,12 @@ impl TextureImage {
 
     /// Nearest or bilinear lookup at (s, t) in level `k`.
     fn filtered(&self, k: usize, st: Vec2, linear: bool) -> Vec4 {
-        let (w, h, _) = self.level(k);
-        let (w, h) = (w as f32, h as f32);
+        // The level is looked up once per sample, not once per tap.
+        let level = self.level(k);
+        let (w, h) = (level.0 as f32, level.1 as f32);
         if !linear {
             return self.texel(
-                k,
+                level,
                 (st.x * w).floor() as i64,
                 (st.y * h).floor() as i64,
                 false,
@@ -235,7 +236,7 @@ impl TextureImage {
         let (i0, j0) = (u.floor(), v.floor());
         let (a, b) = (u - i0, v - j0);
         let (i0, j0) = (i0 as i64, j0 as i64);
-        let texel = |i, j| self.texel(k, i, j, true);
+        let texel = |i, j| self.texel(level, i, j, true);
         let row0 = texel(i0, j0) * (1.0 - a) + texel(i0 + 1, j0) * a;
         let row1 = texel(i0, j0 + 1) * (1.0 - a) + texel(i0 + 1, j0 + 1) * a;
         row0 * (1.0 - b) + row1 * b

@@ -626,6 +626,21 @@ fn of_two_overlapping_fogs_the_closest_applies() {
     assert_eq!(centre_pixel(&universe, Default::default()), [255, 0, 0]);
 }
 
+/// Renders `universe` on the SIZE × SIZE canvas at t = 0: the fragment count and the picture.
+fn frame(universe: &SimpleUniverse) -> (u64, image::RgbaImage) {
+    let mut r = Renderer::default();
+    let f = r
+        .render(
+            universe.get_locale(),
+            universe.get_viewer().get_view(),
+            SIZE,
+            SIZE,
+            0.0,
+        )
+        .unwrap();
+    (f.stats.fragments, f.image.clone())
+}
+
 /// A white shape with `geometry` and the given line width and point size, rendered.
 fn wide(geometry: GeometryArray, line_width: f32, point_size: f32) -> (u64, image::RgbaImage) {
     let universe = nominal_universe();
@@ -638,17 +653,7 @@ fn wide(geometry: GeometryArray, line_width: f32, point_size: f32) -> (u64, imag
     root.add_child(&Shape3D::new(Some(geometry), Some(app)))
         .unwrap();
     universe.add_branch_graph(&root).unwrap();
-    let mut r = Renderer::default();
-    let f = r
-        .render(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            SIZE,
-            SIZE,
-            0.0,
-        )
-        .unwrap();
-    (f.stats.fragments, f.image.clone())
+    frame(&universe)
 }
 
 #[test]
@@ -780,21 +785,12 @@ fn minified_checkerboard(levels: Option<bool>, min_filter: i32) -> Vec<u8> {
     root.add_child(&Shape3D::new(Some(quad), Some(app)))
         .unwrap();
     universe.add_branch_graph(&root).unwrap();
-    let mut r = Renderer::default();
-    let f = r
-        .render(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            SIZE,
-            SIZE,
-            0.0,
-        )
-        .unwrap();
+    let (_, image) = frame(&universe);
     // The quad covers pixels 120 … 135 on both axes.
     let mut out = Vec::new();
     for y in 120..136 {
         for x in 120..136 {
-            out.push(f.image.get_pixel(x, y)[0]);
+            out.push(image.get_pixel(x, y)[0]);
         }
     }
     out
@@ -880,20 +876,11 @@ fn a_scoped_fog_reaches_only_the_shapes_under_its_scopes() {
     assert_eq!(fog.num_scopes(), 1);
     root.add_child(&fog).unwrap();
     universe.add_branch_graph(&root).unwrap();
-    let mut r = Renderer::default();
-    let f = r
-        .render(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            SIZE,
-            SIZE,
-            0.0,
-        )
-        .unwrap();
+    let (_, image) = frame(&universe);
     // x = ∓0.3 at z = 1 is 0.3·(128/1.414) ≈ 27 pixels from the middle.
     let (l, rr) = (
-        f.image.get_pixel(128 - 27, 128),
-        f.image.get_pixel(128 + 27, 128),
+        image.get_pixel(128 - 27, 128),
+        image.get_pixel(128 + 27, 128),
     );
     assert_eq!([l[0], l[1], l[2]], [212; 3], "fogged");
     assert_eq!([rr[0], rr[1], rr[2]], [255; 3], "out of the fog's scope");

@@ -121,10 +121,7 @@ impl Settings {
         format!(
             "{} · {}{}",
             self.shading.label(),
-            match self.specular {
-                SpecularModel::HalfVector => "halfway vector",
-                SpecularModel::Reflection => "reflection vector",
-            },
+            specular_label(self.specular),
             if self.clamp_attenuation {
                 " · min(att, 1)"
             } else {
@@ -148,24 +145,22 @@ impl Settings {
                 }
             });
         egui::ComboBox::new(("specular", id), "specular")
-            .selected_text(match self.specular {
-                SpecularModel::HalfVector => "halfway vector",
-                SpecularModel::Reflection => "reflection vector",
-            })
+            .selected_text(specular_label(self.specular))
             .show_ui(ui, |ui| {
-                ui.selectable_value(
-                    &mut self.specular,
-                    SpecularModel::HalfVector,
-                    "halfway vector",
-                );
-                ui.selectable_value(
-                    &mut self.specular,
-                    SpecularModel::Reflection,
-                    "reflection vector",
-                );
+                for m in [SpecularModel::HalfVector, SpecularModel::Reflection] {
+                    ui.selectable_value(&mut self.specular, m, specular_label(m));
+                }
             });
         ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
             .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
+    }
+}
+
+/// The name of a specular model in the interface.
+fn specular_label(m: SpecularModel) -> &'static str {
+    match m {
+        SpecularModel::HalfVector => "halfway vector",
+        SpecularModel::Reflection => "reflection vector",
     }
 }
 

@@ -5,8 +5,10 @@
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use j3d_lectures::LECTURES;
-use j3d_render::Renderer;
+use j3d_render::{RenderOptions, Renderer};
+use j3d_utils::universe::SimpleUniverse;
 use j3d_viewer::app::STEP_MS;
+use j3d_viewer::worker::Job;
 use j3d_viewer::{ViewerApp, ViewerOptions};
 use std::time::{Duration, Instant};
 
@@ -44,21 +46,27 @@ fn settle(h: &mut Harness<'static, ViewerApp>) {
     panic!("the viewer never showed its picture");
 }
 
+/// The renderer's picture of `u` with `options` on a `width ×` job-height canvas at the
+/// job's time.
+fn draw(u: &SimpleUniverse, options: RenderOptions, width: u32, job: &Job) -> image::RgbaImage {
+    Renderer::new(options)
+        .render(
+            u.get_locale(),
+            u.get_viewer().get_view(),
+            width,
+            job.height,
+            job.time_ms,
+        )
+        .unwrap()
+        .image
+        .clone()
+}
+
 /// The renderer's own picture for what the viewer shows.
 fn reference(h: &Harness<'static, ViewerApp>) -> image::RgbaImage {
     let job = h.state().shown().unwrap().job.clone();
     let u = (job.source.lecture().unwrap().build)().unwrap();
-    let mut r = Renderer::new(job.options);
-    r.render(
-        u.get_locale(),
-        u.get_viewer().get_view(),
-        job.width,
-        job.height,
-        job.time_ms,
-    )
-    .unwrap()
-    .image
-    .clone()
+    draw(&u, job.options, job.width, &job)
 }
 
 #[test]
@@ -278,18 +286,7 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     // The picture on screen is the renderer's picture of the edited scene.
     let job = h.state().shown().unwrap().job.clone();
     let u = &h.state().scene().unwrap().universe;
-    let mut r = Renderer::new(job.options);
-    let expected = r
-        .render(
-            u.get_locale(),
-            u.get_viewer().get_view(),
-            job.width,
-            job.height,
-            job.time_ms,
-        )
-        .unwrap()
-        .image
-        .clone();
+    let expected = draw(u, job.options, job.width, &job);
     assert!(h.state().picture().unwrap() == &expected);
     assert!(
         h.state().picture().unwrap() != &before,
@@ -310,19 +307,7 @@ fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
     assert_eq!(job.options.shade_override, None);
     // Each half is the renderer's own picture of the scene with its settings.
     let u = (job.source.lecture().unwrap().build)().unwrap();
-    let half = |options, width| {
-        Renderer::new(options)
-            .render(
-                u.get_locale(),
-                u.get_viewer().get_view(),
-                width,
-                job.height,
-                job.time_ms,
-            )
-            .unwrap()
-            .image
-            .clone()
-    };
+    let half = |options, width| draw(&u, options, width, &job);
     let left_w = job.width / 2;
     let (left, right_img) = (half(job.options, left_w), half(right, job.width - left_w));
     let shown = h.state().picture().unwrap();
@@ -369,19 +354,13 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
     write_with_new_mtime(&path, &original, 1);
     let mut h = viewer(path.to_str().unwrap());
     settle(&mut h);
-    let file_picture = |text_path: &std::path::Path, job: &j3d_viewer::worker::Job| {
-        let s = j3d_scene::load(text_path).unwrap();
-        Renderer::new(job.options)
-            .render(
-                s.universe.get_locale(),
-                s.universe.get_viewer().get_view(),
-                job.width,
-                job.height,
-                job.time_ms,
-            )
-            .unwrap()
-            .image
-            .clone()
+    let file_picture = |text_path: &std::path::Path, job: &Job| {
+        draw(
+            &j3d_scene::load(text_path).unwrap().universe,
+            job.options,
+            job.width,
+            job,
+        )
     };
     let job = h.state().shown().unwrap().job.clone();
     assert!(h.state().picture().unwrap() == &file_picture(&path, &job));

@@ -892,11 +892,11 @@ pub struct AppearanceValues {
     /// Transparency mode and value.
     pub transparency_attributes: Option<TransparencyAttributes>,
     /// The texture.
-    pub texture: Option<crate::texture::Texture2D>,
+    pub texture: Option<crate::texture::Texture>,
     /// How the texture combines with the colour (REPLACE when `None`).
     pub texture_attributes: Option<crate::texture::TextureAttributes>,
     /// Texture coordinates computed from positions.
-    pub tex_coord_generation: Option<crate::texture::TexCoordGeneration>,
+    pub tex_coord_generation: Option<crate::tex_coord_generation::TexCoordGeneration>,
     /// Bump or normal map (our extension).
     pub bump_map: Option<crate::texture::BumpMap>,
     /// Line width.
@@ -1051,7 +1051,7 @@ impl Appearance {
         set_texture,
         get_texture,
         texture,
-        crate::texture::Texture2D,
+        crate::texture::Texture,
         2,
         3,
         "setTexture",
@@ -1071,7 +1071,7 @@ impl Appearance {
         set_tex_coord_generation,
         get_tex_coord_generation,
         tex_coord_generation,
-        crate::texture::TexCoordGeneration,
+        crate::tex_coord_generation::TexCoordGeneration,
         4,
         5,
         "setTexCoordGeneration",

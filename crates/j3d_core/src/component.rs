@@ -131,6 +131,11 @@ impl<T> Component<T> {
         Arc::ptr_eq(&self.0, &other.0)
     }
 
+    /// The Java class name given at construction.
+    pub(crate) fn class_name(&self) -> &'static str {
+        self.0.class
+    }
+
     pub(crate) fn id(&self) -> usize {
         Arc::as_ptr(&self.0) as *const () as usize
     }

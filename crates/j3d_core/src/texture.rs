@@ -1,4 +1,6 @@
-//! Textures: `ImageComponent2D`, `Texture2D`, `TextureAttributes` and `TexCoordGeneration`.
+//! Textures: `ImageComponent2D`, `Texture` and `Texture2D`, `TextureAttributes`, and our
+//! `BumpMap`. (`TextureCubeMap` is in [`crate::cube_map`], `TexCoordGeneration` in
+//! [`crate::tex_coord_generation`].)
 //!
 //! A texel is looked up at (s, t) ∈ [0, 1]², with t = 0 at the **bottom** row of the image
 //! (Java 3D's default `yUp = false` flips the rows of a top-down picture). The default
@@ -8,7 +10,8 @@
 
 use crate::component::{Component, bits, component_capabilities};
 use crate::error::{J3dError, Result};
-use crate::vecmath::{Color4f, Vector4f};
+use crate::transform3d::Transform3D;
+use crate::vecmath::Color4f;
 
 // ---------------------------------------------------------------------------------------------
 // ImageComponent2D
@@ -103,11 +106,23 @@ impl ImageComponent2D {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Texture2D
+// Texture, Texture2D
 
-/// The fields of a [`Texture2D`].
+/// Which kind of texture a [`Texture`] is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TextureKind {
+    /// A [`Texture2D`]: one image per level, looked up at (s, t).
+    Texture2D,
+    /// A [`TextureCubeMap`](crate::TextureCubeMap): six square images per level, looked up
+    /// by a direction (s, t, r).
+    CubeMap,
+}
+
+/// The fields of a [`Texture`].
 #[derive(Clone)]
 pub struct TextureValues {
+    /// A 2D texture or a cube map.
+    pub kind: TextureKind,
     /// Whether texturing is on (default true).
     pub enable: bool,
     /// BASE_LEVEL or MULTI_LEVEL_MIPMAP.
@@ -128,63 +143,83 @@ pub struct TextureValues {
     pub mag_filter: i32,
     /// The boundary colour for CLAMP_TO_BOUNDARY (default transparent black).
     pub boundary_color: Color4f,
-    /// The image of each level (level 0 first).
-    pub images: Vec<Option<ImageComponent2D>>,
+    /// The images, `images[face][level]`: one face for a Texture2D, six for a cube map
+    /// (in the order POSITIVE_X, NEGATIVE_X, POSITIVE_Y, NEGATIVE_Y, POSITIVE_Z,
+    /// NEGATIVE_Z), level 0 first.
+    pub images: Vec<Vec<Option<ImageComponent2D>>>,
 }
 
-/// `javax.media.j3d.Texture2D`.
+/// The constants every texture class has (Java's `Texture` fields, inherited by its
+/// subclasses).
+macro_rules! texture_constants {
+    () => {
+        /// `BASE_LEVEL`: one image.
+        pub const BASE_LEVEL: i32 = 1;
+        /// `MULTI_LEVEL_MIPMAP`.
+        pub const MULTI_LEVEL_MIPMAP: i32 = 2;
+        /// `RGB`.
+        pub const RGB: i32 = 5;
+        /// `INTENSITY`: one channel I (the image's red), used as (I, I, I, I).
+        pub const INTENSITY: i32 = 1;
+        /// `LUMINANCE`: one channel L (the image's red), used as (L, L, L) with no alpha.
+        pub const LUMINANCE: i32 = 2;
+        /// `ALPHA`: the image's alpha only; the colour is left as it is.
+        pub const ALPHA: i32 = 3;
+        /// `LUMINANCE_ALPHA`: L (the image's red) and the image's alpha.
+        pub const LUMINANCE_ALPHA: i32 = 4;
+        /// `RGBA`.
+        pub const RGBA: i32 = 6;
+        /// `CLAMP`.
+        pub const CLAMP: i32 = 2;
+        /// `WRAP` (the default).
+        pub const WRAP: i32 = 3;
+        /// `CLAMP_TO_EDGE`.
+        pub const CLAMP_TO_EDGE: i32 = 4;
+        /// `CLAMP_TO_BOUNDARY`.
+        pub const CLAMP_TO_BOUNDARY: i32 = 5;
+        /// `FASTEST` filter (nearest).
+        pub const FASTEST: i32 = 0;
+        /// `NICEST` filter (linear).
+        pub const NICEST: i32 = 1;
+        /// `BASE_LEVEL_POINT`: nearest texel (the default).
+        pub const BASE_LEVEL_POINT: i32 = 2;
+        /// `BASE_LEVEL_LINEAR`: bilinear.
+        pub const BASE_LEVEL_LINEAR: i32 = 3;
+        /// `MULTI_LEVEL_POINT`: the nearest texel of the nearest mipmap level (minification).
+        pub const MULTI_LEVEL_POINT: i32 = 4;
+        /// `MULTI_LEVEL_LINEAR`: bilinear in the two nearest levels, mixed (trilinear).
+        pub const MULTI_LEVEL_LINEAR: i32 = 5;
+    };
+}
+pub(crate) use texture_constants;
+
+/// `javax.media.j3d.Texture`: what every texture has (its modes, filters and images).
+/// [`Texture2D`] and [`TextureCubeMap`](crate::TextureCubeMap) are its two kinds, and each
+/// turns into a `Texture` for `Appearance::set_texture`; both give access to these methods.
 #[derive(Clone)]
-pub struct Texture2D(pub(crate) Component<TextureValues>);
-component_capabilities!(Texture2D);
+pub struct Texture(pub(crate) Component<TextureValues>);
+component_capabilities!(Texture);
 
-impl Texture2D {
-    /// `BASE_LEVEL`: one image.
-    pub const BASE_LEVEL: i32 = 1;
-    /// `MULTI_LEVEL_MIPMAP`.
-    pub const MULTI_LEVEL_MIPMAP: i32 = 2;
-    /// `RGB`.
-    pub const RGB: i32 = 5;
-    /// `INTENSITY`: one channel I (the image's red), used as (I, I, I, I).
-    pub const INTENSITY: i32 = 1;
-    /// `LUMINANCE`: one channel L (the image's red), used as (L, L, L) with no alpha.
-    pub const LUMINANCE: i32 = 2;
-    /// `ALPHA`: the image's alpha only; the colour is left as it is.
-    pub const ALPHA: i32 = 3;
-    /// `LUMINANCE_ALPHA`: L (the image's red) and the image's alpha.
-    pub const LUMINANCE_ALPHA: i32 = 4;
-    /// `RGBA`.
-    pub const RGBA: i32 = 6;
-    /// `CLAMP`.
-    pub const CLAMP: i32 = 2;
-    /// `WRAP` (the default).
-    pub const WRAP: i32 = 3;
-    /// `CLAMP_TO_EDGE`.
-    pub const CLAMP_TO_EDGE: i32 = 4;
-    /// `CLAMP_TO_BOUNDARY`.
-    pub const CLAMP_TO_BOUNDARY: i32 = 5;
-    /// `FASTEST` filter (nearest).
-    pub const FASTEST: i32 = 0;
-    /// `NICEST` filter (linear).
-    pub const NICEST: i32 = 1;
-    /// `BASE_LEVEL_POINT`: nearest texel (the default).
-    pub const BASE_LEVEL_POINT: i32 = 2;
-    /// `BASE_LEVEL_LINEAR`: bilinear.
-    pub const BASE_LEVEL_LINEAR: i32 = 3;
-    /// `MULTI_LEVEL_POINT`: the nearest texel of the nearest mipmap level (minification).
-    pub const MULTI_LEVEL_POINT: i32 = 4;
-    /// `MULTI_LEVEL_LINEAR`: bilinear in the two nearest levels, mixed (trilinear).
-    pub const MULTI_LEVEL_LINEAR: i32 = 5;
+impl Texture {
+    texture_constants!();
 
-    /// `new Texture2D(int mipMapMode, int format, int width, int height)`.
-    pub fn new(mipmap_mode: i32, format: i32, width: i32, height: i32) -> Result<Self> {
+    /// A texture of `kind` with `faces` faces of `width × height` texels, after Java's
+    /// constructor checks (`class` names the Java class in the messages).
+    pub(crate) fn with_kind(
+        kind: TextureKind,
+        class: &'static str,
+        mipmap_mode: i32,
+        format: i32,
+        (width, height): (i32, i32),
+    ) -> Result<Self> {
         if !(1..=2).contains(&mipmap_mode) {
             return Err(J3dError::IllegalArgument(format!(
-                "Texture2D mipmap mode {mipmap_mode} is not BASE_LEVEL or MULTI_LEVEL_MIPMAP"
+                "{class} mipmap mode {mipmap_mode} is not BASE_LEVEL or MULTI_LEVEL_MIPMAP"
             )));
         }
         if !(1..=6).contains(&format) {
             return Err(J3dError::IllegalArgument(format!(
-                "Texture2D format {format} is not in 1..6"
+                "{class} format {format} is not in 1..6"
             )));
         }
         if width < 1
@@ -193,13 +228,18 @@ impl Texture2D {
             || height as u32 > ImageComponent2D::MAX_EDGE
         {
             return Err(J3dError::IllegalArgument(format!(
-                "Texture2D size {width}x{height} is not in 1..={}",
+                "{class} size {width}x{height} is not in 1..={}",
                 ImageComponent2D::MAX_EDGE
             )));
         }
+        let faces = match kind {
+            TextureKind::Texture2D => 1,
+            TextureKind::CubeMap => 6,
+        };
         Ok(Self(Component::new(
-            "Texture2D",
+            class,
             TextureValues {
+                kind,
                 enable: true,
                 mipmap_mode,
                 format,
@@ -210,28 +250,35 @@ impl Texture2D {
                 min_filter: Self::BASE_LEVEL_POINT,
                 mag_filter: Self::BASE_LEVEL_POINT,
                 boundary_color: Color4f::ZERO,
-                images: vec![None],
+                images: vec![vec![None]; faces],
             },
             bits(&[0, 2, 4, 6, 8, 10, 12]),
         )))
     }
 
-    /// `setImage(int level, ImageComponent2D image)`: the image must measure exactly
+    /// `setImage` of face `face` (0 for a Texture2D): the image must measure exactly
     /// `(width >> level) × (height >> level)` (at least 1).
-    pub fn set_image(&self, level: usize, image: &ImageComponent2D) -> Result<()> {
+    pub(crate) fn set_face_image(
+        &self,
+        level: usize,
+        face: usize,
+        image: &ImageComponent2D,
+    ) -> Result<()> {
+        let class = self.0.class_name();
         let mut v = self.0.write_checked(1, "setImage")?;
         let (w, h) = ((v.width >> level).max(1), (v.height >> level).max(1));
         let d = image.0.read();
         if d.width != w || d.height != h {
             return Err(J3dError::IllegalArgument(format!(
-                "Texture2D.setImage: level {level} needs a {w}x{h} image, got {}x{}",
+                "{class}.setImage: level {level} needs a {w}x{h} image, got {}x{}",
                 d.width, d.height
             )));
         }
-        if v.images.len() <= level {
-            v.images.resize(level + 1, None);
+        let levels = &mut v.images[face];
+        if levels.len() <= level {
+            levels.resize(level + 1, None);
         }
-        v.images[level] = Some(image.clone());
+        levels[level] = Some(image.clone());
         Ok(())
     }
 
@@ -310,9 +357,60 @@ impl Texture2D {
         self.0.read().height
     }
 
+    /// A 2D texture or a cube map.
+    pub fn kind(&self) -> TextureKind {
+        self.0.read().kind
+    }
+
     /// The fields, without a capability check (for renderers).
     pub fn values(&self) -> TextureValues {
         self.0.read().clone()
+    }
+}
+
+/// `javax.media.j3d.Texture2D`: an image (per mipmap level) looked up at (s, t). The
+/// methods every texture has are [`Texture`]'s.
+#[derive(Clone)]
+pub struct Texture2D(Texture);
+
+impl std::ops::Deref for Texture2D {
+    type Target = Texture;
+    fn deref(&self) -> &Texture {
+        &self.0
+    }
+}
+
+impl From<Texture2D> for Texture {
+    fn from(t: Texture2D) -> Texture {
+        t.0
+    }
+}
+
+impl From<Texture2D> for Option<Texture> {
+    fn from(t: Texture2D) -> Option<Texture> {
+        Some(t.0)
+    }
+}
+
+impl Texture2D {
+    texture_constants!();
+
+    /// `new Texture2D(int mipMapMode, int format, int width, int height)`.
+    pub fn new(mipmap_mode: i32, format: i32, width: i32, height: i32) -> Result<Self> {
+        Texture::with_kind(
+            TextureKind::Texture2D,
+            "Texture2D",
+            mipmap_mode,
+            format,
+            (width, height),
+        )
+        .map(Self)
+    }
+
+    /// `setImage(int level, ImageComponent2D image)`: the image must measure exactly
+    /// `(width >> level) × (height >> level)` (at least 1).
+    pub fn set_image(&self, level: usize, image: &ImageComponent2D) -> Result<()> {
+        self.0.set_face_image(level, 0, image)
     }
 }
 
@@ -328,6 +426,8 @@ pub struct TextureAttributesValues {
     pub blend_color: Color4f,
     /// What COMBINE computes.
     pub combine: Combine,
+    /// The texture transform, applied to (s, t, r, q) before the lookup (default identity).
+    pub transform: Transform3D,
 }
 
 /// The COMBINE settings of a TextureAttributes: for the colour and for the alpha, an
@@ -431,6 +531,10 @@ impl TextureAttributes {
     pub const ALLOW_MODE_WRITE: u32 = 1;
     /// `ALLOW_COMBINE_READ`.
     pub const ALLOW_COMBINE_READ: u32 = 8;
+    /// `ALLOW_TRANSFORM_READ`.
+    pub const ALLOW_TRANSFORM_READ: u32 = 4;
+    /// `ALLOW_TRANSFORM_WRITE`.
+    pub const ALLOW_TRANSFORM_WRITE: u32 = 5;
     /// `ALLOW_COMBINE_WRITE`.
     pub const ALLOW_COMBINE_WRITE: u32 = 9;
 
@@ -442,6 +546,7 @@ impl TextureAttributes {
                 mode: Self::REPLACE,
                 blend_color: Color4f::ZERO,
                 combine: Combine::default(),
+                transform: Transform3D::new(),
             },
             bits(&[0, 2, 4, 6, Self::ALLOW_COMBINE_READ]),
         ))
@@ -469,6 +574,31 @@ impl TextureAttributes {
         }
         self.0.write_checked(3, "setTextureBlendColor")?.blend_color = c;
         Ok(())
+    }
+
+    /// `setTextureTransform(Transform3D)`: the matrix applied to the texture coordinates
+    /// (s, t, r, q) before the lookup. With a cube map and REFLECTION_MAP it can turn the
+    /// eye-space reflection vector back into the virtual world, so that the environment
+    /// stays put when the viewer moves.
+    pub fn set_texture_transform(&self, t: &Transform3D) -> Result<()> {
+        if !t.is_finite() {
+            return Err(J3dError::IllegalArgument(
+                "TextureAttributes.setTextureTransform: the matrix has a NaN or infinite entry"
+                    .into(),
+            ));
+        }
+        self.0
+            .write_checked(Self::ALLOW_TRANSFORM_WRITE, "setTextureTransform")?
+            .transform = *t;
+        Ok(())
+    }
+
+    /// `getTextureTransform(Transform3D)`.
+    pub fn get_texture_transform(&self) -> Result<Transform3D> {
+        Ok(self
+            .0
+            .read_checked(Self::ALLOW_TRANSFORM_READ, "getTextureTransform")?
+            .transform)
     }
 
     /// The fields, without a capability check.
@@ -576,101 +706,6 @@ fn check_scale(scale: i32, method: &str) -> Result<i32> {
         Err(J3dError::IllegalArgument(format!(
             "TextureAttributes.{method}: {scale} is not 1, 2 or 4"
         )))
-    }
-}
-
-// ---------------------------------------------------------------------------------------------
-// TexCoordGeneration
-
-/// The fields of a [`TexCoordGeneration`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TexCoordGenerationValues {
-    /// Whether generation is on (default true).
-    pub enable: bool,
-    /// OBJECT_LINEAR (default), EYE_LINEAR or SPHERE_MAP.
-    pub mode: i32,
-    /// The s plane (default (1, 0, 0, 0)).
-    pub plane_s: Vector4f,
-    /// The t plane (default (0, 1, 0, 0)).
-    pub plane_t: Vector4f,
-}
-
-/// `javax.media.j3d.TexCoordGeneration`: texture coordinates computed from positions.
-#[derive(Clone)]
-pub struct TexCoordGeneration(pub(crate) Component<TexCoordGenerationValues>);
-component_capabilities!(TexCoordGeneration);
-
-impl Default for TexCoordGeneration {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl TexCoordGeneration {
-    /// `OBJECT_LINEAR`: s = plane_s · (x, y, z, 1) in object coordinates.
-    pub const OBJECT_LINEAR: i32 = 0;
-    /// `EYE_LINEAR`: the same with planes fixed in virtual-world coordinates (as Java 3D's
-    /// pipeline loads them).
-    pub const EYE_LINEAR: i32 = 1;
-    /// `SPHERE_MAP`: environment mapping from the reflection vector.
-    pub const SPHERE_MAP: i32 = 2;
-    /// `TEXTURE_COORDINATE_2`.
-    pub const TEXTURE_COORDINATE_2: i32 = 0;
-
-    /// `new TexCoordGeneration()`: OBJECT_LINEAR, s = x, t = y.
-    pub fn new() -> Self {
-        Self::with_mode(Self::OBJECT_LINEAR, Self::TEXTURE_COORDINATE_2).expect("valid defaults")
-    }
-
-    /// `new TexCoordGeneration(int genMode, int format)`.
-    pub fn with_mode(mode: i32, format: i32) -> Result<Self> {
-        if !(0..=2).contains(&mode) {
-            return Err(J3dError::IllegalArgument(format!(
-                "TexCoordGeneration mode {mode} is not OBJECT_LINEAR, EYE_LINEAR or SPHERE_MAP"
-            )));
-        }
-        if format != Self::TEXTURE_COORDINATE_2 {
-            return Err(J3dError::IllegalArgument(format!(
-                "TexCoordGeneration format {format}: only TEXTURE_COORDINATE_2 is supported"
-            )));
-        }
-        Ok(Self(Component::new(
-            "TexCoordGeneration",
-            TexCoordGenerationValues {
-                enable: true,
-                mode,
-                plane_s: Vector4f::new(1.0, 0.0, 0.0, 0.0),
-                plane_t: Vector4f::new(0.0, 1.0, 0.0, 0.0),
-            },
-            bits(&[0, 2, 4]),
-        )))
-    }
-
-    /// `setPlaneS(Vector4f)`.
-    pub fn set_plane_s(&self, p: Vector4f) -> Result<()> {
-        if !p.is_finite() {
-            return Err(J3dError::IllegalArgument(format!(
-                "plane must be finite, got {p:?}"
-            )));
-        }
-        self.0.write_checked(5, "setPlaneS")?.plane_s = p;
-        Ok(())
-    }
-
-    /// `setPlaneT(Vector4f)`.
-    pub fn set_plane_t(&self, p: Vector4f) -> Result<()> {
-        if !p.is_finite() {
-            return Err(J3dError::IllegalArgument(format!(
-                "plane must be finite, got {p:?}"
-            )));
-        }
-        self.0.write_checked(5, "setPlaneT")?.plane_t = p;
-        Ok(())
-    }
-
-    /// The fields, without a capability check.
-    pub fn values(&self) -> TexCoordGenerationValues {
-        *self.0.read()
     }
 }
 

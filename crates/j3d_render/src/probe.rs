@@ -22,7 +22,7 @@ use crate::screen_door::keeps;
 use crate::snapshot::{LightReach, ShapeSnapshot, Snapshot, vertex_material};
 use crate::texturing::Texturing;
 use crate::vertex::{ShapeBuffers, vertex_color};
-use glam::{Vec2, Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4, Vec4Swizzles};
 use j3d_core::ShadeModel;
 use j3d_core::lights::LightKind;
 
@@ -94,8 +94,10 @@ pub enum Shading {
 pub struct TexelShare {
     /// The texture stage (mode, blend colour, image).
     pub stage: Texturing,
-    /// The texture coordinates.
-    pub uv: Vec2,
+    /// The texture coordinates (s, t, r, q).
+    pub tex_coord: Vec4,
+    /// For a cube map: the face the direction (s, t, r) hits and the point on it.
+    pub cube_face: Option<j3d_core::CubeFacePoint>,
     /// The filtered texel.
     pub texel: Vec4,
 }
@@ -337,9 +339,9 @@ pub(crate) fn probe(
         if let (ShadeModel::Phong, Some(bump), Some(d)) = (
             state.shade,
             app.bump.as_deref(),
-            crate::bump::surface_derivatives(verts.map(|v| v.eye), verts.map(|v| v.uv)),
+            crate::bump::surface_derivatives(verts.map(|v| v.eye), verts.map(|v| v.tex_coord.xy())),
         ) {
-            n = bump.normal(n, &d, mix2(verts.map(|v| v.uv), weights));
+            n = bump.normal(n, &d, mix4(&|k| verts[k].tex_coord).xy());
         }
         // Per-vertex colours of the mesh (Gouraud and flat vertices carry lit colours, not
         // these; a vertex made by the clipper falls back to what it carries).
@@ -360,11 +362,17 @@ pub(crate) fn probe(
         (true, ShadeModel::Flat) => Shading::Flat(Box::new(vertex(tri.provoking))),
     };
     let texture = app.texturing.as_ref().map(|tex| {
-        let uv = mix2(verts.map(|v| v.uv), weights);
+        let tex_coord = mix4(&|k| verts[k].tex_coord);
         TexelShare {
             stage: tex.clone(),
-            uv,
-            texel: tex.image.sample(uv, level_of_detail(buf, &tri, tex)),
+            tex_coord,
+            cube_face: match &*tex.texels {
+                crate::texturing::Texels::CubeMap(_) => {
+                    j3d_core::TextureCubeMap::face_of(tex_coord.xyz())
+                }
+                crate::texturing::Texels::Image(_) => None,
+            },
+            texel: tex.sample(tex_coord, level_of_detail(buf, &tri, tex)),
         }
     });
     let fog = state.fog.map(|f| FogShare {
@@ -417,8 +425,4 @@ fn line_or_point_at(buffers: &[ShapeBuffers], states: &[DrawState], x: f32, y: f
                 near(a + d * t, state.line_width)
             })
     })
-}
-
-fn mix2(v: [Vec2; 3], w: [f32; 3]) -> Vec2 {
-    v[0] * w[0] + v[1] * w[1] + v[2] * w[2]
 }

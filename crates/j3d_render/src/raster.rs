@@ -21,7 +21,7 @@ use crate::snapshot::{EyeFog, ShapeSnapshot, Transparency, vertex_material};
 use crate::span_simd::{Row, TriangleParams, span_rows};
 use crate::texturing::Texturing;
 use crate::vertex::{ShapeBuffers, Tri, Vertex};
-use glam::{Vec2, Vec4};
+use glam::{Vec4, Vec4Swizzles};
 use j3d_core::ShadeModel;
 
 /// Sub-pixel precision: vertices are snapped to 1/256 of a pixel.
@@ -495,7 +495,7 @@ struct TextureShader<'a> {
     /// flat shaded).
     colors: [Vertex; 3],
     /// Texture coordinates at the three vertices.
-    uv: [Vec2; 3],
+    tex_coord: [Vec4; 3],
     texturing: &'a Texturing,
     /// The triangle's texture level of detail.
     lod: f32,
@@ -508,8 +508,8 @@ impl Shader for TextureShader<'_> {
         let [a, b, c] = &self.colors;
         let primary = a.color * p0 + b.color * p1 + c.color * p2;
         let specular = a.specular * p0 + b.specular * p1 + c.specular * p2;
-        let uv = self.uv[0] * p0 + self.uv[1] * p1 + self.uv[2] * p2;
-        let texel = self.texturing.image.sample(uv, self.lod);
+        let tc = self.tex_coord[0] * p0 + self.tex_coord[1] * p1 + self.tex_coord[2] * p2;
+        let texel = self.texturing.sample(tc, self.lod);
         self.texturing.apply(primary, specular, texel)
     }
 }
@@ -517,9 +517,10 @@ impl Shader for TextureShader<'_> {
 /// A triangle's texture level of detail λ = log2(texels per pixel), from the ratio of its
 /// areas in texels (of the base level) and in pixels: above 0 the texture is minified.
 pub(crate) fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
-    let [a, b, c] = tri.v.map(|i| buf.verts[i as usize].uv);
+    let texels = t
+        .texels
+        .texel_area(tri.v.map(|i| buf.verts[i as usize].tex_coord));
     let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
-    let texels = ((b - a).perp_dot(c - a)).abs() * (t.image.width * t.image.height) as f32;
     let pixels = ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
     if pixels > 0.0 && texels > 0.0 {
         0.5 * (texels / pixels).log2()
@@ -535,7 +536,11 @@ impl Shader for PhongShader<'_> {
         let [a, b, c] = &self.v;
         let mut n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
         if let Some((bump, d)) = &self.bump {
-            n = bump.normal(n, d, a.uv * p0 + b.uv * p1 + c.uv * p2);
+            n = bump.normal(
+                n,
+                d,
+                (a.tex_coord * p0 + b.tex_coord * p1 + c.tex_coord * p2).xy(),
+            );
         }
         let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
         let base = a.color * p0 + b.color * p1 + c.color * p2;
@@ -552,8 +557,8 @@ impl Shader for PhongShader<'_> {
         );
         match self.texturing {
             Some(t) => {
-                let uv = a.uv * p0 + b.uv * p1 + self.v[2].uv * p2;
-                let texel = t.image.sample(uv, self.lod);
+                let tc = a.tex_coord * p0 + b.tex_coord * p1 + self.v[2].tex_coord * p2;
+                let texel = t.sample(tc, self.lod);
                 t.apply(c.primary.extend(base.w), c.specular, texel)
             }
             None => c.total().extend(base.w),
@@ -629,7 +634,7 @@ fn shade_triangle(
         };
         let sh = TextureShader {
             colors,
-            uv: v.map(|x| x.uv),
+            tex_coord: v.map(|x| x.tex_coord),
             texturing,
             lod,
         };
@@ -648,8 +653,11 @@ fn shade_triangle(
                     .bump
                     .as_deref()
                     .and_then(|b| {
-                        crate::bump::surface_derivatives(v.map(|x| x.eye), v.map(|x| x.uv))
-                            .map(|d| (b, d))
+                        crate::bump::surface_derivatives(
+                            v.map(|x| x.eye),
+                            v.map(|x| x.tex_coord.xy()),
+                        )
+                        .map(|d| (b, d))
                     }),
             };
             dispatch(input, state, s, &sh, tile)

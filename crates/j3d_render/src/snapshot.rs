@@ -498,11 +498,15 @@ fn resolve_appearance(
         texturing: v
             .texture
             .as_ref()
-            .and_then(crate::texturing::TextureImage::from_texture)
-            .map(|image| {
+            .and_then(crate::texturing::Texels::from_texture)
+            .map(|texels| {
                 let ta = v.texture_attributes.as_ref().map(|t| t.values());
+                let transform = ta
+                    .map(|t| t.transform.matrix().as_mat4())
+                    .filter(|m| *m != glam::Mat4::IDENTITY);
                 crate::texturing::Texturing {
-                    image,
+                    texels,
+                    transform,
                     mode: ta.map_or(j3d_core::TextureAttributes::REPLACE, |t| t.mode),
                     blend_color: ta.map_or(Vec4::ZERO, |t| t.blend_color),
                     combine: ta.map(|t| t.combine).unwrap_or_default(),

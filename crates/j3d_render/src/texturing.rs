@@ -8,9 +8,17 @@
 //! a mipmapped texture and a MULTI_LEVEL filter, λ picks the level: the nearest one
 //! (MULTI_LEVEL_POINT, GL_NEAREST_MIPMAP_NEAREST) or the two around it, mixed
 //! (MULTI_LEVEL_LINEAR, GL_LINEAR_MIPMAP_LINEAR).
+//!
+//! A cube map is looked up by a direction (s, t, r): the face it hits and the point on that
+//! face come from OpenGL's table ([`TextureCubeMap::face_of`]), and the face is then
+//! sampled like a 2D image. Its λ is measured on the face the triangle's centre direction
+//! hits.
 
-use glam::{Vec2, Vec3, Vec4};
-use j3d_core::{Combine, Texture2D, TextureAttributes};
+use glam::{Mat4, Vec2, Vec3, Vec4, Vec4Swizzles};
+use j3d_core::{
+    Combine, ImageComponent2D, Texture, TextureAttributes, TextureCubeMap, TextureKind,
+    TextureValues,
+};
 use std::sync::Arc;
 
 /// A texture's base level, ready for lookups.
@@ -54,17 +62,14 @@ pub struct MipLevel {
 }
 
 impl TextureImage {
-    /// The base level of an enabled texture that has one, flipped so that row 0 is t = 0.
-    pub fn from_texture(t: &Texture2D) -> Option<Arc<TextureImage>> {
-        let v = t.values();
-        if !v.enable {
-            return None;
-        }
-        let image = v.images.first()?.as_ref()?;
+    /// One face of a texture (the image of a Texture2D) with its mipmap levels, flipped so
+    /// that row 0 is t = 0; `None` when the face has no base image.
+    fn from_face(v: &TextureValues, images: &[Option<ImageComponent2D>]) -> Option<TextureImage> {
+        let image = images.first()?.as_ref()?;
         let linear = |f: i32| {
             matches!(
                 f,
-                Texture2D::BASE_LEVEL_LINEAR | Texture2D::NICEST | Texture2D::MULTI_LEVEL_LINEAR
+                Texture::BASE_LEVEL_LINEAR | Texture::NICEST | Texture::MULTI_LEVEL_LINEAR
             )
         };
         let mut img = Self::from_image(image, v.boundary_mode_s, linear(v.mag_filter));
@@ -76,11 +81,11 @@ impl TextureImage {
         // levels, as Java 3D's pipeline sets it.
         let multi = matches!(
             v.min_filter,
-            Texture2D::MULTI_LEVEL_POINT | Texture2D::MULTI_LEVEL_LINEAR | Texture2D::NICEST
+            Texture::MULTI_LEVEL_POINT | Texture::MULTI_LEVEL_LINEAR | Texture::NICEST
         );
-        if v.mipmap_mode == Texture2D::MULTI_LEVEL_MIPMAP && multi {
+        if v.mipmap_mode == Texture::MULTI_LEVEL_MIPMAP && multi {
             // The levels given, in order, up to the first one missing.
-            img.levels = v.images[1..]
+            img.levels = images[1..]
                 .iter()
                 .map_while(|l| l.as_ref())
                 .map(|l| {
@@ -93,13 +98,13 @@ impl TextureImage {
                     }
                 })
                 .collect();
-            img.linear_levels = v.min_filter != Texture2D::MULTI_LEVEL_POINT;
+            img.linear_levels = v.min_filter != Texture::MULTI_LEVEL_POINT;
         }
-        Some(Arc::new(img))
+        Some(img)
     }
 
     /// An image as a texture with boundary mode `wrap` on both axes and one filter.
-    pub fn from_image(image: &j3d_core::ImageComponent2D, wrap: i32, linear: bool) -> TextureImage {
+    pub fn from_image(image: &ImageComponent2D, wrap: i32, linear: bool) -> TextureImage {
         let img = image.data();
         let (w, h) = (img.width, img.height);
         let mut texels = Vec::with_capacity((w * h) as usize);
@@ -115,10 +120,10 @@ impl TextureImage {
             width: w,
             height: h,
             texels,
-            format: if img.format == j3d_core::ImageComponent2D::FORMAT_RGBA {
-                Texture2D::RGBA
+            format: if img.format == ImageComponent2D::FORMAT_RGBA {
+                Texture::RGBA
             } else {
-                Texture2D::RGB
+                Texture::RGB
             },
             wrap_s: wrap,
             wrap_t: wrap,
@@ -134,16 +139,16 @@ impl TextureImage {
     /// INTENSITY, the alpha for ALPHA, as OpenGL converts an RGBA image to those formats.
     fn set_format(&mut self, format: i32) {
         let convert = |t: Vec4| match format {
-            Texture2D::LUMINANCE => Vec4::new(t.x, t.x, t.x, 1.0),
-            Texture2D::INTENSITY => Vec4::splat(t.x),
-            Texture2D::LUMINANCE_ALPHA => Vec4::new(t.x, t.x, t.x, t.w),
-            Texture2D::ALPHA => Vec4::new(0.0, 0.0, 0.0, t.w),
-            Texture2D::RGB => t.with_w(1.0),
+            Texture::LUMINANCE => Vec4::new(t.x, t.x, t.x, 1.0),
+            Texture::INTENSITY => Vec4::splat(t.x),
+            Texture::LUMINANCE_ALPHA => Vec4::new(t.x, t.x, t.x, t.w),
+            Texture::ALPHA => Vec4::new(0.0, 0.0, 0.0, t.w),
+            Texture::RGB => t.with_w(1.0),
             _ => t,
         };
         // An RGBA texture from an image without alpha has alpha 1 everywhere.
         let format = match (format, self.format) {
-            (Texture2D::RGBA, Texture2D::RGB) => Texture2D::RGB,
+            (Texture::RGBA, Texture::RGB) => Texture::RGB,
             (f, _) => f,
         };
         for t in self.texels.iter_mut() {
@@ -167,9 +172,8 @@ impl TextureImage {
         let (width, height, texels) = level;
         let fix = |k: i64, n: u32, mode: i32| -> Option<u32> {
             let n = n as i64;
-            let border =
-                mode == Texture2D::CLAMP_TO_BOUNDARY || (mode == Texture2D::CLAMP && linear);
-            if mode == Texture2D::WRAP {
+            let border = mode == Texture::CLAMP_TO_BOUNDARY || (mode == Texture::CLAMP && linear);
+            if mode == Texture::WRAP {
                 Some(k.rem_euclid(n) as u32)
             } else if border && !(0..n).contains(&k) {
                 None
@@ -187,7 +191,7 @@ impl TextureImage {
     /// magnified (≤ 0) or minified, through the mipmap levels when the texture has them.
     pub fn sample(&self, uv: Vec2, lod: f32) -> Vec4 {
         let clampable = |c: f32, mode: i32| {
-            if mode == Texture2D::CLAMP || mode == Texture2D::CLAMP_TO_EDGE {
+            if mode == Texture::CLAMP || mode == Texture::CLAMP_TO_EDGE {
                 c.clamp(0.0, 1.0)
             } else {
                 c
@@ -243,11 +247,101 @@ impl TextureImage {
     }
 }
 
+/// What a texture stage looks up: one image, or the six faces of a cube map.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Texels {
+    /// A Texture2D, looked up at (s/q, t/q).
+    Image(TextureImage),
+    /// A TextureCubeMap, looked up by the direction (s, t, r): faces in the order
+    /// POSITIVE_X, NEGATIVE_X, POSITIVE_Y, NEGATIVE_Y, POSITIVE_Z, NEGATIVE_Z.
+    CubeMap(Box<[TextureImage; 6]>),
+}
+
+impl Texels {
+    /// The texels of an enabled texture. A Texture2D needs its base image, a cube map all
+    /// six (OpenGL turns an incomplete cube map off).
+    pub fn from_texture(t: &Texture) -> Option<Arc<Texels>> {
+        let v = t.values();
+        if !v.enable {
+            return None;
+        }
+        let texels = match v.kind {
+            TextureKind::Texture2D => Texels::Image(TextureImage::from_face(&v, &v.images[0])?),
+            TextureKind::CubeMap => {
+                let faces: Option<Vec<TextureImage>> = v
+                    .images
+                    .iter()
+                    .map(|face| TextureImage::from_face(&v, face))
+                    .collect();
+                Texels::CubeMap(Box::new(faces?.try_into().ok()?))
+            }
+        };
+        Some(Arc::new(texels))
+    }
+
+    /// The texture format (of every face).
+    pub fn format(&self) -> i32 {
+        self.base().format
+    }
+
+    /// The image, or the first face of a cube map (they all have the same size and format).
+    pub fn base(&self) -> &TextureImage {
+        match self {
+            Texels::Image(image) => image,
+            Texels::CubeMap(faces) => &faces[0],
+        }
+    }
+
+    /// The filtered texel for texture coordinates (s, t, r, q) at level of detail `lod`.
+    pub fn sample(&self, coord: Vec4, lod: f32) -> Vec4 {
+        match self {
+            Texels::Image(image) => image.sample(project(coord), lod),
+            Texels::CubeMap(faces) => match TextureCubeMap::face_of(coord.xyz()) {
+                Some(p) => faces[p.face].sample(Vec2::new(p.s, p.t), lod),
+                // No direction (a zero normal): the centre of the first face.
+                None => faces[0].sample(Vec2::splat(0.5), lod),
+            },
+        }
+    }
+
+    /// How many texels (of the base level) a triangle with texture coordinates `c` covers:
+    /// its area in (s, t) times the texel count. A cube map measures it on the face its
+    /// centre direction hits (0 when a corner points away from that face).
+    pub fn texel_area(&self, c: [Vec4; 3]) -> f32 {
+        let base = self.base();
+        let per_unit = (base.width * base.height) as f32;
+        let st = match self {
+            Texels::Image(_) => c.map(project),
+            Texels::CubeMap(_) => {
+                let Some(centre) = TextureCubeMap::face_of(c[0].xyz() + c[1].xyz() + c[2].xyz())
+                else {
+                    return 0.0;
+                };
+                let on_face = |d: Vec4| {
+                    TextureCubeMap::face_point(centre.face, d.xyz()).map(|p| Vec2::new(p.s, p.t))
+                };
+                match (on_face(c[0]), on_face(c[1]), on_face(c[2])) {
+                    (Some(a), Some(b), Some(c)) => [a, b, c],
+                    _ => return 0.0,
+                }
+            }
+        };
+        ((st[1] - st[0]).perp_dot(st[2] - st[0])).abs() * per_unit
+    }
+}
+
+/// (s/q, t/q): the point a 2D texture is looked up at (q is 1 unless generated).
+fn project(c: Vec4) -> Vec2 {
+    if c.w == 1.0 { c.xy() } else { c.xy() / c.w }
+}
+
 /// A shape's texturing state.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texturing {
-    /// The base level.
-    pub image: Arc<TextureImage>,
+    /// The image or the cube map.
+    pub texels: Arc<Texels>,
+    /// The texture transform (TextureAttributes), `None` when it is the identity.
+    pub transform: Option<Mat4>,
     /// MODULATE, DECAL, BLEND or REPLACE.
     pub mode: i32,
     /// The colour BLEND mixes towards (COMBINE's constant colour).
@@ -257,13 +351,20 @@ pub struct Texturing {
 }
 
 impl Texturing {
+    /// The filtered texel for interpolated texture coordinates (s, t, r, q) at level of
+    /// detail `lod` (the texture transform is already applied per vertex).
+    #[inline]
+    pub fn sample(&self, coord: Vec4, lod: f32) -> Vec4 {
+        self.texels.sample(coord, lod)
+    }
+
     /// The fragment colour: the texture stage on the primary colour, then the separate
     /// specular colour added, clamped.
     pub fn apply(&self, primary: Vec4, specular: Vec3, texel: Vec4) -> Vec4 {
-        let f = self.image.format;
+        let f = self.texels.format();
         // Which parts of the fragment the texel has (OpenGL's texture environment table).
-        let colour = f != Texture2D::ALPHA;
-        let alpha = f != Texture2D::RGB && f != Texture2D::LUMINANCE;
+        let colour = f != Texture::ALPHA;
+        let alpha = f != Texture::RGB && f != Texture::LUMINANCE;
         let (c, a) = (primary.truncate(), primary.w);
         let (t, ta) = (texel.truncate(), texel.w);
         let (rgb, alpha) = match self.mode {
@@ -273,8 +374,8 @@ impl Texturing {
             ),
             // DECAL is defined for RGB and RGBA only; other formats leave the colour.
             TextureAttributes::DECAL => match f {
-                Texture2D::RGB => (t, a),
-                Texture2D::RGBA => (c * (1.0 - ta) + t * ta, a),
+                Texture::RGB => (t, a),
+                Texture::RGBA => (c * (1.0 - ta) + t * ta, a),
                 _ => (c, a),
             },
             TextureAttributes::BLEND => (
@@ -285,7 +386,7 @@ impl Texturing {
                 },
                 match f {
                     // INTENSITY blends alpha like the colour.
-                    Texture2D::INTENSITY => a * (1.0 - ta) + self.blend_color.w * ta,
+                    Texture::INTENSITY => a * (1.0 - ta) + self.blend_color.w * ta,
                     _ if alpha => a * ta,
                     _ => a,
                 },
@@ -372,7 +473,7 @@ mod tests {
                 Vec4::new(0.0, 0.0, 1.0, 1.0),
                 Vec4::ONE,
             ],
-            format: Texture2D::RGB,
+            format: Texture::RGB,
             wrap_s: wrap,
             wrap_t: wrap,
             linear_mag: linear,
@@ -385,7 +486,7 @@ mod tests {
 
     #[test]
     fn nearest_texels_under_each_boundary_mode() {
-        let wrap = image(Texture2D::WRAP, false);
+        let wrap = image(Texture::WRAP, false);
         assert_eq!(
             wrap.sample(Vec2::new(0.25, 0.25), 0.0),
             Vec4::new(1.0, 0.0, 0.0, 1.0)
@@ -399,13 +500,13 @@ mod tests {
             Vec4::new(0.0, 0.0, 1.0, 1.0),
             "WRAP uses the fraction"
         );
-        let clamp = image(Texture2D::CLAMP_TO_EDGE, false);
+        let clamp = image(Texture::CLAMP_TO_EDGE, false);
         assert_eq!(
             clamp.sample(Vec2::new(3.0, -2.0), 0.0),
             Vec4::new(0.0, 1.0, 0.0, 1.0),
             "edge texel"
         );
-        let boundary = image(Texture2D::CLAMP_TO_BOUNDARY, false);
+        let boundary = image(Texture::CLAMP_TO_BOUNDARY, false);
         assert_eq!(
             boundary.sample(Vec2::new(1.5, 0.5), 0.0),
             Vec4::new(0.5, 0.5, 0.5, 1.0)
@@ -419,23 +520,23 @@ mod tests {
         // texel (red).
         let grey = Vec4::new(0.5, 0.5, 0.5, 1.0);
         let red = Vec4::new(1.0, 0.0, 0.0, 1.0);
-        let clamp = image(Texture2D::CLAMP, true).sample(Vec2::ZERO, 0.0);
+        let clamp = image(Texture::CLAMP, true).sample(Vec2::ZERO, 0.0);
         assert!(
             (clamp - (grey * 0.75 + red * 0.25)).abs().max_element() < 1e-6,
             "{clamp}"
         );
-        let edge = image(Texture2D::CLAMP_TO_EDGE, true).sample(Vec2::ZERO, 0.0);
+        let edge = image(Texture::CLAMP_TO_EDGE, true).sample(Vec2::ZERO, 0.0);
         assert_eq!(edge, red);
         // Nearest filtering never reaches the border: CLAMP gives the edge texel.
         assert_eq!(
-            image(Texture2D::CLAMP, false).sample(Vec2::new(-1.0, 0.2), 0.0),
+            image(Texture::CLAMP, false).sample(Vec2::new(-1.0, 0.2), 0.0),
             red
         );
     }
 
     #[test]
     fn bilinear_at_the_centre_averages_four_texels() {
-        let lin = image(Texture2D::CLAMP_TO_EDGE, true);
+        let lin = image(Texture::CLAMP_TO_EDGE, true);
         let c = lin.sample(Vec2::splat(0.5), 0.0);
         assert!((c - Vec4::new(0.5, 0.5, 0.5, 1.0)).abs().max_element() < 1e-6);
     }
@@ -465,7 +566,7 @@ mod tests {
                 },
             ],
             linear_levels,
-            ..image(Texture2D::WRAP, false)
+            ..image(Texture::WRAP, false)
         }
     }
 
@@ -517,13 +618,14 @@ mod tests {
             width: 1,
             height: 1,
             texels: vec![Vec4::new(0.8, 0.4, 0.2, 0.5)],
-            format: Texture2D::RGBA,
-            ..image(Texture2D::WRAP, false)
+            format: Texture::RGBA,
+            ..image(Texture::WRAP, false)
         };
         img.set_format(format);
         let texel = img.sample(Vec2::splat(0.5), 0.0);
         let t = Texturing {
-            image: Arc::new(img),
+            texels: Arc::new(Texels::Image(img)),
+            transform: None,
             mode,
             blend_color: Vec4::new(1.0, 1.0, 1.0, 1.0),
             combine: Combine::default(),
@@ -540,57 +642,57 @@ mod tests {
         use TextureAttributes as T;
         // LUMINANCE: L = red, no alpha: MODULATE scales the colour by L, keeps alpha.
         assert!(close(
-            stage(Texture2D::LUMINANCE, T::MODULATE),
+            stage(Texture::LUMINANCE, T::MODULATE),
             Vec4::new(0.4, 0.4, 0.4, 0.6)
         ));
         assert!(close(
-            stage(Texture2D::LUMINANCE, T::REPLACE),
+            stage(Texture::LUMINANCE, T::REPLACE),
             Vec4::new(0.8, 0.8, 0.8, 0.6)
         ));
         // LUMINANCE_ALPHA: L and the alpha.
         assert!(close(
-            stage(Texture2D::LUMINANCE_ALPHA, T::MODULATE),
+            stage(Texture::LUMINANCE_ALPHA, T::MODULATE),
             Vec4::new(0.4, 0.4, 0.4, 0.3)
         ));
         // INTENSITY: I = red everywhere, alpha included.
         assert!(close(
-            stage(Texture2D::INTENSITY, T::REPLACE),
+            stage(Texture::INTENSITY, T::REPLACE),
             Vec4::splat(0.8)
         ));
         assert!(close(
-            stage(Texture2D::INTENSITY, T::MODULATE),
+            stage(Texture::INTENSITY, T::MODULATE),
             Vec4::new(0.4, 0.4, 0.4, 0.48)
         ));
         // BLEND towards white by I, alpha too: 0.5·0.2 + 0.8 = 0.9; 0.6·0.2 + 0.8 = 0.92.
         assert!(close(
-            stage(Texture2D::INTENSITY, T::BLEND),
+            stage(Texture::INTENSITY, T::BLEND),
             Vec4::new(0.9, 0.9, 0.9, 0.92)
         ));
         // ALPHA: the colour stays, the alpha comes from the texel.
         assert!(close(
-            stage(Texture2D::ALPHA, T::REPLACE),
+            stage(Texture::ALPHA, T::REPLACE),
             Vec4::new(0.5, 0.5, 0.5, 0.5)
         ));
         assert!(close(
-            stage(Texture2D::ALPHA, T::MODULATE),
+            stage(Texture::ALPHA, T::MODULATE),
             Vec4::new(0.5, 0.5, 0.5, 0.3)
         ));
         // RGB drops the image's alpha; RGBA keeps it.
         assert!(close(
-            stage(Texture2D::RGB, T::REPLACE),
+            stage(Texture::RGB, T::REPLACE),
             Vec4::new(0.8, 0.4, 0.2, 0.6)
         ));
         assert!(close(
-            stage(Texture2D::RGBA, T::REPLACE),
+            stage(Texture::RGBA, T::REPLACE),
             Vec4::new(0.8, 0.4, 0.2, 0.5)
         ));
         // DECAL is defined for RGB and RGBA only: the others leave the fragment alone.
         assert!(close(
-            stage(Texture2D::LUMINANCE, T::DECAL),
+            stage(Texture::LUMINANCE, T::DECAL),
             Vec4::new(0.5, 0.5, 0.5, 0.6)
         ));
         assert!(close(
-            stage(Texture2D::RGBA, T::DECAL),
+            stage(Texture::RGBA, T::DECAL),
             Vec4::new(0.65, 0.45, 0.35, 0.6)
         ));
     }
@@ -599,10 +701,11 @@ mod tests {
         let mut combine = Combine::default();
         setup(&mut combine);
         let t = Texturing {
-            image: Arc::new(TextureImage {
-                format: Texture2D::RGBA,
-                ..image(Texture2D::WRAP, false)
-            }),
+            texels: Arc::new(Texels::Image(TextureImage {
+                format: Texture::RGBA,
+                ..image(Texture::WRAP, false)
+            })),
+            transform: None,
             mode: TextureAttributes::COMBINE,
             blend_color: Vec4::new(0.0, 0.0, 1.0, 0.25),
             combine,
@@ -668,7 +771,8 @@ mod tests {
     #[test]
     fn modulate_and_replace() {
         let t = Texturing {
-            image: Arc::new(image(Texture2D::WRAP, false)),
+            texels: Arc::new(Texels::Image(image(Texture::WRAP, false))),
+            transform: None,
             mode: TextureAttributes::MODULATE,
             blend_color: Vec4::ZERO,
             combine: Combine::default(),

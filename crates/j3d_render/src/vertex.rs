@@ -5,7 +5,7 @@
 use crate::clip::{ClipScratch, PolyVertex, clip_segment, clip_triangle, outcode};
 use crate::lighting::{LightingOptions, illuminate};
 use crate::snapshot::{Cull, ShapeSnapshot, vertex_material};
-use glam::{Mat4, Vec2, Vec3, Vec4};
+use glam::{Mat4, Vec2, Vec3, Vec4, Vec4Swizzles};
 use j3d_core::ShadeModel;
 
 /// A vertex after the vertex stage.
@@ -24,8 +24,10 @@ pub struct Vertex {
     pub eye: Vec3,
     /// Depth for the fog: eye-space depth in the fog's units (shapes with fog only).
     pub fog: f32,
-    /// Texture coordinates (textured shapes only).
-    pub uv: Vec2,
+    /// Texture coordinates (s, t, r, q), after the texture transform (textured and
+    /// bump-mapped shapes only). A 2D texture is looked up at (s/q, t/q), a cube map in the
+    /// direction (s, t, r).
+    pub tex_coord: Vec4,
     /// Two-sided Gouraud/flat lighting: the primary colour lit with the flipped normal,
     /// shown when the triangle faces away. Kept in the vertex so that the clipper
     /// interpolates it like the front colour.
@@ -44,7 +46,7 @@ impl Vertex {
             normal: self.normal.lerp(other.normal, t),
             eye: self.eye.lerp(other.eye, t),
             fog: self.fog + (other.fog - self.fog) * t,
-            uv: self.uv.lerp(other.uv, t),
+            tex_coord: self.tex_coord.lerp(other.tex_coord, t),
             back_color: self.back_color.lerp(other.back_color, t),
             back_specular: self.back_specular.lerp(other.back_specular, t),
         }
@@ -106,35 +108,86 @@ pub struct ShapeBuffers {
     clip: ClipScratch,
 }
 
-/// The texture coordinates of mesh vertex `i` at local position `p`: generated
-/// (TexCoordGeneration) or from the geometry (zero when it has none).
-fn texture_coordinate(shape: &ShapeSnapshot, i: usize, p: Vec3) -> Vec2 {
-    let Some(tcg) = &shape.appearance.tex_coord_generation else {
-        return shape.mesh.texcoords.get(i).copied().unwrap_or(Vec2::ZERO);
+/// The texture coordinates (s, t, r, q) of mesh vertex `i` at local position `p`:
+/// generated (TexCoordGeneration) or from the geometry ((s, t, 0, 1), zero when it has
+/// none), then through the texture transform.
+fn texture_coordinate(shape: &ShapeSnapshot, i: usize, p: Vec3) -> Vec4 {
+    let from_geometry = || {
+        shape
+            .mesh
+            .texcoords
+            .get(i)
+            .map_or(Vec4::new(0.0, 0.0, 0.0, 1.0), |t| t.extend(0.0).extend(1.0))
     };
-    let plane = |q: Vec4| Vec2::new(tcg.plane_s.dot(q), tcg.plane_t.dot(q));
-    match tcg.mode {
+    let c = match &shape.appearance.tex_coord_generation {
+        Some(tcg) => generated_coordinate(shape, tcg, i, p, from_geometry()),
+        None => from_geometry(),
+    };
+    match shape
+        .appearance
+        .texturing
+        .as_ref()
+        .and_then(|t| t.transform)
+    {
+        Some(m) => m * c,
+        None => c,
+    }
+}
+
+/// TexCoordGeneration for mesh vertex `i` at local position `p`: the coordinates the
+/// format asks for (s, t; s, t, r; or all four), the others kept from `given`.
+fn generated_coordinate(
+    shape: &ShapeSnapshot,
+    tcg: &j3d_core::TexCoordGenerationValues,
+    i: usize,
+    p: Vec3,
+    given: Vec4,
+) -> Vec4 {
+    use j3d_core::TexCoordGeneration as G;
+    let planes = |q: Vec4| {
+        Vec4::new(
+            tcg.plane_s.dot(q),
+            tcg.plane_t.dot(q),
+            tcg.plane_r.dot(q),
+            tcg.plane_q.dot(q),
+        )
+    };
+    // The unit eye-space normal and the unit vector from the eye to the vertex.
+    let normal = || {
+        (shape.normal_matrix * shape.mesh.normals.get(i).copied().unwrap_or(Vec3::Z))
+            .normalize_or_zero()
+    };
+    let reflected = || {
+        let n = normal();
+        let u = shape.model_view.transform_point3(p).normalize_or_zero();
+        u - 2.0 * n.dot(u) * n
+    };
+    let g = match tcg.mode {
         // The planes are fixed in virtual-world coordinates (how Java 3D loads them).
-        j3d_core::TexCoordGeneration::EYE_LINEAR => plane(
+        G::EYE_LINEAR => planes(
             shape
                 .local_to_vworld
                 .as_mat4()
                 .transform_point3(p)
                 .extend(1.0),
         ),
-        j3d_core::TexCoordGeneration::SPHERE_MAP => {
-            let n = shape.mesh.normals.get(i).copied().unwrap_or(Vec3::Z);
-            let n = (shape.normal_matrix * n).normalize_or_zero();
-            let u = shape.model_view.transform_point3(p).normalize_or_zero();
-            let r = u - 2.0 * n.dot(u) * n;
+        G::SPHERE_MAP => {
+            let r = reflected();
             let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
             if m > 0.0 {
-                Vec2::new(r.x / m + 0.5, r.y / m + 0.5)
+                Vec4::new(r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0)
             } else {
-                Vec2::splat(0.5)
+                Vec4::new(0.5, 0.5, 0.0, 1.0)
             }
         }
-        _ => plane(p.extend(1.0)),
+        G::NORMAL_MAP => normal().extend(1.0),
+        G::REFLECTION_MAP => reflected().extend(1.0),
+        _ => planes(p.extend(1.0)),
+    };
+    match tcg.components() {
+        2 => Vec4::new(g.x, g.y, given.z, given.w),
+        3 => g.xyz().extend(given.w),
+        _ => g,
     }
 }
 
@@ -214,7 +267,7 @@ pub fn process_shape(shape: &ShapeSnapshot, ctx: &VertexContext, out: &mut Shape
             v.fog = -shape.model_view.transform_point3(p).z * fog.per_eye_unit * fog_unit;
         }
         if app.texturing.is_some() || app.bump.is_some() {
-            v.uv = texture_coordinate(shape, i, p);
+            v.tex_coord = texture_coordinate(shape, i, p);
         }
         if lit {
             let n = eye_normal(shape, i);

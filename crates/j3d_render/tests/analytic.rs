@@ -780,7 +780,7 @@ fn minified_checkerboard(levels: Option<bool>, min_filter: i32) -> Vec<u8> {
     )
     .unwrap();
     let app = Appearance::new();
-    app.set_texture(Some(texture)).unwrap();
+    app.set_texture(texture).unwrap();
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(quad), Some(app)))
         .unwrap();
@@ -836,8 +836,7 @@ fn generate_mipmap_makes_every_level_down_to_one_texel() {
     .unwrap();
     let v = t.values();
     assert_eq!(v.mipmap_mode, Texture2D::MULTI_LEVEL_MIPMAP);
-    let sizes: Vec<(u32, u32)> = v
-        .images
+    let sizes: Vec<(u32, u32)> = v.images[0]
         .iter()
         .map(|l| {
             let d = l.as_ref().unwrap().data();
@@ -847,7 +846,7 @@ fn generate_mipmap_makes_every_level_down_to_one_texel() {
     assert_eq!(sizes, [(8, 2), (4, 1), (2, 1), (1, 1)]);
     // Level 1 takes every second column by nearest neighbour (Java2D's scaling picks the
     // texel under each new texel's centre): columns 1, 3, 5, 7.
-    let l1 = v.images[1].as_ref().unwrap().data();
+    let l1 = v.images[0][1].as_ref().unwrap().data();
     let reds: Vec<u8> = l1.pixels.iter().map(|p| p[0]).collect();
     assert_eq!(reds, [30, 90, 150, 210]);
 }
@@ -895,7 +894,7 @@ fn get_texture_resamples_to_the_nearest_power_of_two_unless_allowed() {
             .get_texture()
             .unwrap()
             .values();
-        let d = v.images[0].as_ref().unwrap().data();
+        let d = v.images[0][0].as_ref().unwrap().data();
         assert_eq!((d.width, d.height), (v.width, v.height));
         (v.width, v.height)
     };
@@ -912,5 +911,5 @@ fn get_texture_resamples_to_the_nearest_power_of_two_unless_allowed() {
     let t = TextureLoader::from_image(&img, TextureLoader::GENERATE_MIPMAP)
         .get_texture()
         .unwrap();
-    assert_eq!(t.values().images.len(), 8);
+    assert_eq!(t.values().images[0].len(), 8);
 }

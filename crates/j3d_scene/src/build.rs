@@ -556,7 +556,7 @@ impl TryFrom<AppearanceDesc> for BuiltAppearance {
             api(tex.set_boundary_mode_t(boundary(t.boundary_mode_t)))?;
             api(tex.set_min_filter(filter(t.min_filter)))?;
             api(tex.set_mag_filter(filter(t.mag_filter)))?;
-            api(app.set_texture(Some(tex)))?;
+            api(app.set_texture(tex))?;
         }
         if let Some(t) = d.texture_attributes {
             let ta = TextureAttributes::new();

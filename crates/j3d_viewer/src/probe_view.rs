@@ -247,10 +247,15 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
     }
     if let Some(t) = &p.texture {
         ui.separator();
+        let at = match &t.cube_face {
+            Some(f) => format!(
+                "cube map, direction ({:.3}, {:.3}, {:.3}) hits face {} at ({:.3}, {:.3})",
+                t.tex_coord.x, t.tex_coord.y, t.tex_coord.z, CUBE_FACES[f.face], f.s, f.t
+            ),
+            None => format!("texture at ({:.3}, {:.3})", t.tex_coord.x, t.tex_coord.y),
+        };
         ui.label(format!(
-            "texture at ({:.3}, {:.3}): texel {}, mode {}",
-            t.uv.x,
-            t.uv.y,
+            "{at}: texel {}, mode {}",
             rgb(t.texel.truncate()),
             texture_mode(t.stage.mode)
         ));
@@ -263,6 +268,16 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
         ));
     }
 }
+
+/// The Java names of the cube faces, in TextureCubeMap's order.
+const CUBE_FACES: [&str; 6] = [
+    "POSITIVE_X",
+    "NEGATIVE_X",
+    "POSITIVE_Y",
+    "NEGATIVE_Y",
+    "POSITIVE_Z",
+    "NEGATIVE_Z",
+];
 
 fn texture_mode(mode: i32) -> &'static str {
     use j3d_core::TextureAttributes as T;

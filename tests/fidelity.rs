@@ -573,3 +573,119 @@ fn lecture_clouds_asset_is_the_formula_image() {
         0
     );
 }
+
+/// The oracle's cube map: six 32×32 faces of 8×8-texel cells, each face in its own colour
+/// (full and halved in a checkerboard) with the top-left cell of the picture white, so that
+/// a face turned or flipped shows.
+fn cube_map() -> TextureCubeMap {
+    const BASE: [[u8; 3]; 6] = [
+        [220, 60, 60],
+        [60, 200, 200],
+        [60, 200, 60],
+        [200, 60, 200],
+        [60, 60, 220],
+        [220, 200, 60],
+    ];
+    let map = TextureCubeMap::new(Texture::BASE_LEVEL, Texture::RGB, 32).unwrap();
+    for (face, b) in BASE.into_iter().enumerate() {
+        let pixels: Vec<[u8; 4]> = (0..32 * 32)
+            .map(|k| {
+                let (x, y) = (k % 32, k / 32);
+                let [r, g, b] = match (x < 8 && y < 8, (x / 8 + y / 8) % 2 == 0) {
+                    (true, _) => [255; 3],
+                    (false, true) => b,
+                    (false, false) => b.map(|c| c / 2),
+                };
+                [r, g, b, 255]
+            })
+            .collect();
+        let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 32, 32, pixels).unwrap();
+        map.set_image(0, face, &image).unwrap();
+    }
+    map
+}
+
+/// A TextureCubeMap on a REFLECTION_MAP sphere, a NORMAL_MAP sphere and a box whose
+/// (s, t, r) are its object coordinates turned by a texture transform (reference rendered
+/// with the oracle harness; source in oracle-additions/). The reflecting sphere shows the
+/// +Z face in its middle (the view bounces straight back) and the faces behind the viewer
+/// around it.
+#[test]
+fn cube_map_reflection() {
+    let map = cube_map();
+    let appearance = |mode: i32, planes: Option<[Vector4f; 3]>, turn: Option<Transform3D>| {
+        let ap = Appearance::new();
+        ap.set_texture(map.clone()).unwrap();
+        let ta = replace();
+        if let Some(t) = turn {
+            ta.set_texture_transform(&t).unwrap();
+        }
+        ap.set_texture_attributes(ta).unwrap();
+        let format = TexCoordGeneration::TEXTURE_COORDINATE_3;
+        let g = match planes {
+            Some([s, t, r]) => {
+                TexCoordGeneration::with_planes(mode, format, [s, t, r, Vector4f::ZERO]).unwrap()
+            }
+            None => TexCoordGeneration::with_mode(mode, format).unwrap(),
+        };
+        ap.set_tex_coord_generation(g).unwrap();
+        ap
+    };
+    let at = |x: f32, y: f32, rot: Option<Transform3D>, child: &Node| {
+        let mut t = Transform3D::new();
+        t.set_translation(Vector3f::new(x, y, 0.0));
+        if let Some(r) = rot {
+            t.mul(&r);
+        }
+        let tg = TransformGroup::with_transform(&t).unwrap();
+        tg.add_child(child).unwrap();
+        tg
+    };
+    let ball = |mode| {
+        Sphere::with_divisions(
+            0.35,
+            Primitive::GENERATE_NORMALS,
+            48,
+            Some(appearance(mode, None, None)),
+        )
+        .unwrap()
+    };
+    let root = BranchGroup::new();
+    root.add_child(&at(
+        -0.42,
+        0.3,
+        None,
+        ball(TexCoordGeneration::REFLECTION_MAP).as_ref(),
+    ))
+    .unwrap();
+    root.add_child(&at(
+        0.42,
+        0.3,
+        None,
+        ball(TexCoordGeneration::NORMAL_MAP).as_ref(),
+    ))
+    .unwrap();
+    let mut turn = Transform3D::new();
+    turn.rot_y(45f64.to_radians());
+    let mut rot = Transform3D::new();
+    rot.rot_y(30f64.to_radians());
+    let mut rx = Transform3D::new();
+    rx.rot_x(20f64.to_radians());
+    rot.mul(&rx);
+    let planes = [Vector4f::X, Vector4f::Y, Vector4f::Z];
+    let cube = Box::with_flags(
+        0.25,
+        0.25,
+        0.25,
+        Primitive::GENERATE_NORMALS,
+        Some(appearance(
+            TexCoordGeneration::OBJECT_LINEAR,
+            Some(planes),
+            Some(turn),
+        )),
+    )
+    .unwrap();
+    root.add_child(&at(0.0, -0.45, Some(rot), cube.as_ref()))
+        .unwrap();
+    check("CubeMapReflection", &root);
+}

@@ -521,7 +521,7 @@ pub(crate) fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f
         .texels
         .texel_area(tri.v.map(|i| buf.verts[i as usize].tex_coord));
     let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
-    let pixels = ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
+    let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
     if pixels > 0.0 && texels > 0.0 {
         0.5 * (texels / pixels).log2()
     } else {

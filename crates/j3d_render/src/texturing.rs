@@ -326,7 +326,7 @@ impl Texels {
                 }
             }
         };
-        ((st[1] - st[0]).perp_dot(st[2] - st[0])).abs() * per_unit
+        0.5 * ((st[1] - st[0]).perp_dot(st[2] - st[0])).abs() * per_unit
     }
 }
 
@@ -795,6 +795,41 @@ mod tests {
                 Vec4::new(0.5, 0.5, 0.0, 1.0)
             ),
             Vec4::new(0.75, 0.75, 0.25, 0.7)
+        );
+    }
+
+    #[test]
+    fn a_cube_map_is_looked_up_by_direction() {
+        // Face f is one colour, f/5 in red, so the face a lookup lands on shows.
+        let face = |f: usize| TextureImage {
+            texels: vec![Vec4::new(f as f32 / 5.0, 0.0, 0.0, 1.0); 4],
+            ..image(Texture::WRAP, false)
+        };
+        let cube = Texels::CubeMap(Box::new(std::array::from_fn(face)));
+        let red = |d: Vec3| cube.sample(d.extend(1.0), 0.0).x * 5.0;
+        assert_eq!(red(Vec3::new(2.0, 0.5, -1.0)), 0.0, "+X");
+        assert_eq!(red(Vec3::new(-2.0, 0.5, -1.0)), 1.0, "-X");
+        assert_eq!(red(Vec3::new(0.1, 0.9, 0.3)), 2.0, "+Y");
+        assert_eq!(red(Vec3::new(0.1, -0.9, 0.3)), 3.0, "-Y");
+        assert_eq!(red(Vec3::new(0.1, 0.2, 0.3)), 4.0, "+Z");
+        assert_eq!(red(Vec3::new(0.1, 0.2, -0.3)), 5.0, "-Z");
+        // A triangle of directions around +Z that spans half the face's width and height.
+        let c = [
+            Vec3::new(-0.5, -0.5, 1.0),
+            Vec3::new(0.5, -0.5, 1.0),
+            Vec3::new(0.0, 0.5, 1.0),
+        ];
+        // On the face: s and t each span 0.5, so the area is 0.125 of 2×2 texels: half a texel.
+        assert_eq!(cube.texel_area(c.map(|d| d.extend(1.0))), 0.5);
+    }
+
+    #[test]
+    fn a_2d_texture_divides_by_q() {
+        let img = Texels::Image(image(Texture::WRAP, false));
+        // (1.5, 0.5, 0, 2) is looked up at (0.75, 0.25): the green texel.
+        assert_eq!(
+            img.sample(Vec4::new(1.5, 0.5, 0.0, 2.0), 0.0),
+            Vec4::new(0.0, 1.0, 0.0, 1.0)
         );
     }
 }

@@ -29,6 +29,7 @@ const FRAMES: &[(&str, f64)] = &[
     ("tesselation_bw_example", 0.0),
     ("texture_example", 0.0),
     ("environment_map_example", 0.0),
+    ("cube_map_example", 0.0),
     ("bump_map_example", 0.0),
     ("background_example", 0.0),
     ("interaction_test", 0.0),

@@ -14,6 +14,9 @@ pub(crate) struct ComponentCell<T> {
     /// live while the count is above zero, as in Java 3D.
     live: AtomicUsize,
     compiled: AtomicBool,
+    /// How many times the data was opened for writing: renderers compare it to tell whether
+    /// what they derived from the component (a converted texture) is still good.
+    changes: AtomicU64,
     class: &'static str,
     data: RwLock<T>,
 }
@@ -35,6 +38,7 @@ impl<T> Component<T> {
             caps: AtomicU64::new(default_caps),
             live: AtomicUsize::new(0),
             compiled: AtomicBool::new(false),
+            changes: AtomicU64::new(0),
             class,
             data: RwLock::new(data),
         }))
@@ -52,6 +56,7 @@ impl<T> Component<T> {
 
     /// Writes the data without a capability check (constructors and internal caches).
     pub(crate) fn write_unchecked(&self) -> RwLockWriteGuard<'_, T> {
+        self.0.changes.fetch_add(1, Ordering::Relaxed);
         self.0.data.write()
     }
 
@@ -59,7 +64,7 @@ impl<T> Component<T> {
     /// compiled; `method` names the Java method in the error message.
     pub(crate) fn write_checked(&self, bit: u32, method: &str) -> Result<RwLockWriteGuard<'_, T>> {
         self.check(bit, method)?;
-        Ok(self.0.data.write())
+        Ok(self.write_unchecked())
     }
 
     /// Reads the data after checking capability `bit` when the component is live or compiled.
@@ -131,6 +136,11 @@ impl<T> Component<T> {
         Arc::ptr_eq(&self.0, &other.0)
     }
 
+    /// How many times the data was opened for writing.
+    pub(crate) fn change_count(&self) -> u64 {
+        self.0.changes.load(Ordering::Relaxed)
+    }
+
     /// The Java class name given at construction.
     pub(crate) fn class_name(&self) -> &'static str {
         self.0.class
@@ -169,6 +179,12 @@ macro_rules! component_capabilities {
             /// A number that identifies this object while it exists (its address).
             pub fn object_id(&self) -> usize {
                 self.0.id()
+            }
+            /// How many times the component's fields were opened for writing (by a setter):
+            /// equal counts mean nothing changed in between, so a renderer can keep what
+            /// it derived from them.
+            pub fn change_count(&self) -> u64 {
+                self.0.change_count()
             }
         }
     };

@@ -8,6 +8,7 @@
 pub mod assets;
 pub mod background;
 pub mod collision;
+pub mod environment;
 pub mod fog;
 pub mod frame;
 pub mod geometry;
@@ -244,6 +245,17 @@ pub const LECTURES: &[Lecture] = &[
         false,
         texture::environment_map_example
     ),
+    Lecture {
+        interaction: Some(environment::CUBE_MAP),
+        ..lecture!(
+            "cube_map_example",
+            "CubeMapExample",
+            "Environment mapping with a cube map (our addition)",
+            Additions,
+            false,
+            environment::cube_map_example
+        )
+    },
     lecture!(
         "bump_map_example",
         "BumpMapExample",

@@ -5,7 +5,7 @@
 use criterion::{Criterion, criterion_group, criterion_main};
 use j3d_core::*;
 use j3d_render::{Renderer, snapshot::Snapshot};
-use j3d_utils::geometry::{Primitive, Sphere};
+use j3d_utils::geometry::{Box, Primitive, Sphere};
 use j3d_utils::universe::SimpleUniverse;
 use std::hint::black_box;
 
@@ -70,6 +70,38 @@ fn layers(n: usize) -> SimpleUniverse {
     universe(&root)
 }
 
+/// A full-screen box seen from inside, textured with a bilinear 6 × 256² cube map by its own
+/// coordinates (a sky box): one cube-map lookup per pixel.
+fn sky_box() -> SimpleUniverse {
+    let cube = TextureCubeMap::new(Texture::BASE_LEVEL, Texture::RGB, 256).unwrap();
+    cube.set_mag_filter(Texture::BASE_LEVEL_LINEAR).unwrap();
+    for face in 0..6 {
+        let pixels = (0..256 * 256)
+            .map(|k| [(k % 256) as u8, (k / 256) as u8, 40 * face as u8, 255])
+            .collect();
+        let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 256, 256, pixels).unwrap();
+        cube.set_image(0, face, &image).unwrap();
+    }
+    let ap = Appearance::new();
+    ap.set_texture(cube).unwrap();
+    ap.set_tex_coord_generation(
+        TexCoordGeneration::with_planes(
+            TexCoordGeneration::OBJECT_LINEAR,
+            TexCoordGeneration::TEXTURE_COORDINATE_3,
+            [Vector4f::X, Vector4f::Y, Vector4f::Z, Vector4f::ZERO],
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    let inside = PolygonAttributes::new();
+    inside.set_cull_face(PolygonAttributes::CULL_FRONT).unwrap();
+    ap.set_polygon_attributes(inside).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Box::with_flags(8.0, 8.0, 8.0, 0, Some(ap)).unwrap())
+        .unwrap();
+    universe(&root)
+}
+
 fn frame(c: &mut Criterion, name: &str, u: &SimpleUniverse, w: u32, h: u32) {
     let mut r = Renderer::default();
     c.bench_function(name, |b| {
@@ -121,6 +153,17 @@ fn stages(c: &mut Criterion) {
         1280,
         720,
     );
+    let sky = sky_box();
+    c.bench_function("snapshot 6 x 256^2 cube map, converted afresh", |b| {
+        b.iter(|| {
+            black_box(
+                Snapshot::take(sky.get_locale(), sky.get_viewer().get_view(), 700, 700, 0.0)
+                    .shapes
+                    .len(),
+            )
+        })
+    });
+    frame(c, "frame cube-mapped sky box 700x700", &sky, 700, 700);
     frame(
         c,
         "frame 100-division sphere 700x700",

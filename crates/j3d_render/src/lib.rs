@@ -34,6 +34,7 @@ pub mod raster;
 pub mod screen_door;
 pub mod snapshot;
 pub mod span_simd;
+pub mod texture_cache;
 pub mod texturing;
 pub mod vertex;
 
@@ -125,6 +126,7 @@ pub struct Renderer {
     rows: Vec<Vec<span_simd::Row>>,
     framebuffer: Framebuffer,
     image: RgbaImage,
+    textures: texture_cache::TextureCache,
 }
 
 /// Checks a canvas size.
@@ -161,8 +163,20 @@ impl Renderer {
         time_ms: f64,
     ) -> Result<Frame<'_>, RenderError> {
         check_size(width, height)?;
-        let snap = Snapshot::take(locale, view, width, height, time_ms);
+        let snap = self.snapshot(locale, view, width, height, time_ms);
         Ok(self.render_snapshot(&snap))
+    }
+
+    /// [`Snapshot::take`], with the textures converted for earlier frames kept.
+    pub fn snapshot(
+        &mut self,
+        locale: &Locale,
+        view: &View,
+        width: u32,
+        height: u32,
+        time_ms: f64,
+    ) -> Snapshot {
+        Snapshot::take_with(locale, view, (width, height), time_ms, &mut self.textures)
     }
 
     /// The lighting switches the options and the camera give.

@@ -6,6 +6,7 @@
 use crate::background_image::BackgroundImage;
 use crate::camera::Camera;
 use crate::lighting::{EyeLight, EyeLightKind, SpotCone, SurfaceMaterial};
+use crate::texture_cache::TextureCache;
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
 use j3d_core::lights::{LightKind, LightValues};
 use j3d_core::{
@@ -327,8 +328,27 @@ pub fn activation_sphere(view: &View) -> Bounds {
 
 impl Snapshot {
     /// Runs the behaviours at `time_ms`, then walks `locale`'s live graphs as seen through
-    /// `view` on a `width × height` canvas.
+    /// `view` on a `width × height` canvas. (Textures are converted afresh; a renderer keeps
+    /// them between frames with [`Snapshot::take_with`], as [`crate::Renderer::snapshot`]
+    /// does.)
     pub fn take(locale: &Locale, view: &View, width: u32, height: u32, time_ms: f64) -> Snapshot {
+        Self::take_with(
+            locale,
+            view,
+            (width, height),
+            time_ms,
+            &mut TextureCache::default(),
+        )
+    }
+
+    /// [`Snapshot::take`] with the converted textures kept in `textures`.
+    pub fn take_with(
+        locale: &Locale,
+        view: &View,
+        (width, height): (u32, u32),
+        time_ms: f64,
+        textures: &mut TextureCache,
+    ) -> Snapshot {
         let roots = locale.roots();
         let activation = activation_sphere(view);
         let mut warnings: Vec<String> = j3d_core::update_behaviors(&roots, time_ms, &activation)
@@ -355,7 +375,7 @@ impl Snapshot {
                     mesh,
                     &c.lights,
                     &camera,
-                    view_values.depth_buffer_freeze_transparent,
+                    (view_values.depth_buffer_freeze_transparent, textures),
                 );
                 snap.fog = shape_fog(&snap.vworld_bounds, &s.ancestors, &c.fogs, &camera);
                 if snap.appearance.transparency == Transparency::Blended {
@@ -372,6 +392,7 @@ impl Snapshot {
             blended.sort_by(|a, b| dist(b).total_cmp(&dist(a)));
         }
         opaque.append(&mut blended);
+        textures.sweep();
         Snapshot {
             camera,
             clear_color,
@@ -434,6 +455,7 @@ fn resolve_appearance(
     app: Option<&Appearance>,
     mesh: &TriangleMesh,
     freeze_transparent: bool,
+    textures: &mut TextureCache,
 ) -> ResolvedAppearance {
     let v = app.map(|a| a.values()).unwrap_or_default();
     let mat = v.material.as_ref().map(Material::values);
@@ -498,7 +520,7 @@ fn resolve_appearance(
         texturing: v
             .texture
             .as_ref()
-            .and_then(crate::texturing::Texels::from_texture)
+            .and_then(|t| textures.texels(t))
             .map(|texels| {
                 let ta = v.texture_attributes.as_ref().map(|t| t.values());
                 let transform = ta
@@ -532,9 +554,14 @@ fn shape_snapshot(
     mesh: Arc<TriangleMesh>,
     lights: &[LightSnapshot],
     cam: &Camera,
-    freeze: bool,
+    (freeze, textures): (bool, &mut TextureCache),
 ) -> ShapeSnapshot {
-    let appearance = resolve_appearance(s.node.appearance_unchecked().as_ref(), &mesh, freeze);
+    let appearance = resolve_appearance(
+        s.node.appearance_unchecked().as_ref(),
+        &mesh,
+        freeze,
+        textures,
+    );
     let l2w = s.local_to_vworld;
     let vworld_bounds = match Bounds::from(mesh.bounds()).transform(&l2w) {
         Bounds::Box(b) => b,

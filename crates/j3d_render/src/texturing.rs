@@ -165,23 +165,22 @@ impl TextureImage {
         }
     }
 
-    /// The texel at integer coordinates, after the boundary mode. Outside the image,
-    /// CLAMP_TO_BOUNDARY, and CLAMP under linear filtering (OpenGL's GL_CLAMP, whose filter
-    /// reaches half a texel into the border), give the boundary colour.
+    /// The texel at integer coordinates, after the boundary mode (see [`boundary_index`]).
+    #[inline(always)]
     fn texel(&self, level: (u32, u32, &[Vec4]), i: i64, j: i64, linear: bool) -> Vec4 {
         let (width, height, texels) = level;
-        let fix = |k: i64, n: u32, mode: i32| -> Option<u32> {
-            let n = n as i64;
-            let border = mode == Texture::CLAMP_TO_BOUNDARY || (mode == Texture::CLAMP && linear);
-            if mode == Texture::WRAP {
-                Some(k.rem_euclid(n) as u32)
-            } else if border && !(0..n).contains(&k) {
-                None
-            } else {
-                Some(k.clamp(0, n - 1) as u32)
-            }
-        };
-        match (fix(i, width, self.wrap_s), fix(j, height, self.wrap_t)) {
+        self.fetch(
+            texels,
+            width,
+            boundary_index(i, width, self.wrap_s, linear),
+            boundary_index(j, height, self.wrap_t, linear),
+        )
+    }
+
+    /// The texel at column `x` and row `y`, or the boundary colour where either is `None`.
+    #[inline(always)]
+    fn fetch(&self, texels: &[Vec4], width: u32, x: Option<u32>, y: Option<u32>) -> Vec4 {
+        match (x, y) {
             (Some(x), Some(y)) => texels[(y * width + x) as usize],
             _ => self.boundary,
         }
@@ -229,21 +228,49 @@ impl TextureImage {
         let level = self.level(k);
         let (w, h) = (level.0 as f32, level.1 as f32);
         if !linear {
-            return self.texel(
-                level,
-                (st.x * w).floor() as i64,
-                (st.y * h).floor() as i64,
-                false,
-            );
+            return self.texel(level, floor(st.x * w), floor(st.y * h), false);
         }
         let (u, v) = (st.x * w - 0.5, st.y * h - 0.5);
-        let (i0, j0) = (u.floor(), v.floor());
-        let (a, b) = (u - i0, v - j0);
-        let (i0, j0) = (i0 as i64, j0 as i64);
-        let texel = |i, j| self.texel(level, i, j, true);
-        let row0 = texel(i0, j0) * (1.0 - a) + texel(i0 + 1, j0) * a;
-        let row1 = texel(i0, j0 + 1) * (1.0 - a) + texel(i0 + 1, j0 + 1) * a;
+        let (i0, j0) = (floor(u), floor(v));
+        let (a, b) = (u - i0 as f32, v - j0 as f32);
+        // The four taps share two columns and two rows: each goes through the boundary
+        // mode once.
+        let (width, height, texels) = level;
+        let x0 = boundary_index(i0, width, self.wrap_s, true);
+        let x1 = boundary_index(i0.saturating_add(1), width, self.wrap_s, true);
+        let y0 = boundary_index(j0, height, self.wrap_t, true);
+        let y1 = boundary_index(j0.saturating_add(1), height, self.wrap_t, true);
+        let tap = |x, y| self.fetch(texels, width, x, y);
+        let row0 = tap(x0, y0) * (1.0 - a) + tap(x1, y0) * a;
+        let row1 = tap(x0, y1) * (1.0 - a) + tap(x1, y1) * a;
         row0 * (1.0 - b) + row1 * b
+    }
+}
+
+/// ⌊x⌋ as an integer, without a libm call (the same value as `x.floor() as i64`; not a
+/// number gives 0).
+#[inline(always)]
+fn floor(x: f32) -> i64 {
+    let i = x as i64;
+    i.saturating_sub((x < i as f32) as i64)
+}
+
+/// Where texel index `k` on an axis of `n` texels lands under boundary `mode`: an index in
+/// 0..n, or `None` for the boundary colour. WRAP repeats; outside the image,
+/// CLAMP_TO_BOUNDARY, and CLAMP under linear filtering (OpenGL's GL_CLAMP, whose filter
+/// reaches half a texel into the border), give the boundary colour; the other clamps take
+/// the edge texel.
+#[inline(always)]
+fn boundary_index(k: i64, n: u32, mode: i32, linear: bool) -> Option<u32> {
+    let n = n as i64;
+    if (0..n).contains(&k) {
+        Some(k as u32)
+    } else if mode == Texture::WRAP {
+        Some(k.rem_euclid(n) as u32)
+    } else if mode == Texture::CLAMP_TO_BOUNDARY || (mode == Texture::CLAMP && linear) {
+        None
+    } else {
+        Some(k.clamp(0, n - 1) as u32)
     }
 }
 

@@ -7,7 +7,6 @@
 
 use crate::probe_view::{ProbeResult, arrows};
 use crate::source::Source;
-use j3d_render::snapshot::Snapshot;
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -178,7 +177,7 @@ fn render(
     let mut probe = None;
     for (options, x0, width) in halves {
         renderer.options = options;
-        let snap = Snapshot::take(
+        let snap = renderer.snapshot(
             universe.get_locale(),
             universe.get_viewer().get_view(),
             width,

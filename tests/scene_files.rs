@@ -195,6 +195,86 @@ fn mistakes_are_reported_with_line_and_column() {
 }
 
 #[test]
+fn texture_mistakes_are_reported() {
+    let e = error_of(&with_node(
+        "Sphere(appearance: (texture: (cube_faces: [\"a.png\", \"b.png\"]))),",
+    ));
+    assert!(e.message.contains("six files"), "{e}");
+    let e = error_of(&with_node(
+        "Sphere(appearance: (texture: (boundary_mode_s: WRAP))),",
+    ));
+    assert!(e.message.contains("either `file` or `cube_faces`"), "{e}");
+    let e = error_of(&with_node(
+        "Sphere(appearance: (texture_attributes: (texture_mode: COMBINE, combine: (rgb_source: [COMBINE_TEXTURE_COLOR])))),",
+    ));
+    assert!(
+        e.message.contains("rgb_source needs three entries, got 1"),
+        "{e}"
+    );
+    let e = error_of(&with_node(
+        "Sphere(appearance: (texture_attributes: (texture_mode: COMBINE, combine: (rgb_scale: 3)))),",
+    ));
+    assert!(e.message.contains("3 is not 1, 2 or 4"), "{e}");
+}
+
+/// mirror_ball.ron: the cube map, the generation modes, COMBINE and the faces' modes arrive
+/// at the nodes as the file says.
+#[test]
+fn cube_maps_generation_modes_and_combine_reach_the_nodes() {
+    let file = j3d::scene::load(&root().join("examples/scenes/mirror_ball.ron")).unwrap();
+    let mut seen = Vec::new();
+    let mut stack = file.universe.get_locale().roots();
+    while let Some(n) = stack.pop() {
+        if let NodeRef::Shape3D(s) = n.as_ref_kind()
+            && let Some(a) = s.appearance_unchecked().map(|a| a.values())
+        {
+            let t = a.texture.unwrap().values();
+            assert_eq!(t.kind, TextureKind::CubeMap);
+            assert_eq!((t.width, t.height), (64, 64));
+            assert!(t.images.iter().all(|face| face[0].is_some()), "six faces");
+            assert_eq!(t.boundary_mode_s, Texture::CLAMP_TO_EDGE);
+            let g = a.tex_coord_generation.unwrap().values();
+            assert_eq!(g.format, TexCoordGeneration::TEXTURE_COORDINATE_3);
+            let ta = a.texture_attributes.unwrap().values();
+            seen.push((g.mode, ta.mode, ta.combine.rgb_source));
+        }
+        stack.extend(n.children_unchecked());
+    }
+    seen.sort();
+    seen.dedup();
+    use TextureAttributes as T;
+    let default_sources = [
+        T::COMBINE_TEXTURE_COLOR,
+        T::COMBINE_PREVIOUS_TEXTURE_UNIT_STATE,
+        T::COMBINE_CONSTANT_COLOR,
+    ];
+    assert_eq!(
+        seen,
+        vec![
+            (
+                TexCoordGeneration::OBJECT_LINEAR,
+                T::REPLACE,
+                default_sources
+            ),
+            (
+                TexCoordGeneration::NORMAL_MAP,
+                T::COMBINE,
+                [
+                    T::COMBINE_TEXTURE_COLOR,
+                    T::COMBINE_CONSTANT_COLOR,
+                    T::COMBINE_CONSTANT_COLOR
+                ]
+            ),
+            (
+                TexCoordGeneration::REFLECTION_MAP,
+                T::REPLACE,
+                default_sources
+            ),
+        ]
+    );
+}
+
+#[test]
 fn a_missing_file_is_an_error() {
     let e = j3d::scene::load(Path::new("no/such/scene.ron"))
         .err()

@@ -77,6 +77,156 @@ fn d3(t: (f64, f64, f64)) -> DVec3 {
     DVec3::new(t.0, t.1, t.2)
 }
 
+fn v4(t: (f32, f32, f32, f32)) -> Vec4 {
+    Vec4::new(t.0, t.1, t.2, t.3)
+}
+
+/// A TextureLoader for `file`, with the format string and flags of `t`.
+fn loader(file: &str, t: &TextureDesc, mipmap: bool) -> Built<TextureLoader> {
+    let flags = if mipmap {
+        TextureLoader::GENERATE_MIPMAP
+    } else {
+        0
+    } | if t.y_up { TextureLoader::Y_UP } else { 0 };
+    api(match &t.format {
+        Some(f) => TextureLoader::from_file_with_format(resolve(file), f, flags),
+        None => TextureLoader::from_file(resolve(file), flags),
+    })
+}
+
+/// The Texture2D or TextureCubeMap of a texture entry, with its modes.
+fn texture(t: &TextureDesc) -> Built<Texture> {
+    let tex: Texture = match (&t.file, &t.cube_faces) {
+        (Some(file), None) => api(loader(file, t, t.generate_mipmap)?.get_texture())?.into(),
+        (None, Some(faces)) => {
+            if faces.len() != 6 {
+                return Err(format!(
+                    "cube_faces needs six files (POSITIVE_X … NEGATIVE_Z), got {}",
+                    faces.len()
+                ));
+            }
+            if t.generate_mipmap {
+                return Err("generate_mipmap works for a single file (TextureLoader.getTexture), not for cube_faces".into());
+            }
+            let images = faces
+                .iter()
+                .map(|f| api(loader(f, t, false)?.get_image()))
+                .collect::<Built<Vec<_>>>()?;
+            let size = images[0].get_width();
+            let alpha = images
+                .iter()
+                .any(|i| i.data().format == ImageComponent2D::FORMAT_RGBA);
+            let format = match t.format.as_deref() {
+                Some(f) => api(TextureLoader::texture_format(f))?,
+                None if alpha => Texture::RGBA,
+                None => Texture::RGB,
+            };
+            let cube = api(TextureCubeMap::new(
+                Texture::BASE_LEVEL,
+                format,
+                size as i32,
+            ))?;
+            for (face, image) in images.iter().enumerate() {
+                api(cube.set_image(0, face, image)).map_err(|e| format!("{}: {e}", faces[face]))?;
+            }
+            cube.into()
+        }
+        _ => return Err("a texture needs either `file` or `cube_faces`".into()),
+    };
+    let boundary = |m: BoundaryModeDesc| match m {
+        BoundaryModeDesc::WRAP => Texture::WRAP,
+        BoundaryModeDesc::CLAMP => Texture::CLAMP,
+        BoundaryModeDesc::CLAMP_TO_EDGE => Texture::CLAMP_TO_EDGE,
+        BoundaryModeDesc::CLAMP_TO_BOUNDARY => Texture::CLAMP_TO_BOUNDARY,
+    };
+    let filter = |f: FilterDesc| match f {
+        FilterDesc::FASTEST => Texture::FASTEST,
+        FilterDesc::NICEST => Texture::NICEST,
+        FilterDesc::BASE_LEVEL_POINT => Texture::BASE_LEVEL_POINT,
+        FilterDesc::BASE_LEVEL_LINEAR => Texture::BASE_LEVEL_LINEAR,
+        FilterDesc::MULTI_LEVEL_POINT => Texture::MULTI_LEVEL_POINT,
+        FilterDesc::MULTI_LEVEL_LINEAR => Texture::MULTI_LEVEL_LINEAR,
+    };
+    api(tex.set_boundary_mode_s(boundary(t.boundary_mode_s)))?;
+    api(tex.set_boundary_mode_t(boundary(t.boundary_mode_t)))?;
+    if let Some(c) = t.boundary_color {
+        api(tex.set_boundary_color(v4(c)))?;
+    }
+    if let Some(f) = t.min_filter {
+        api(tex.set_min_filter(filter(f)))?;
+    }
+    if let Some(f) = t.mag_filter {
+        api(tex.set_mag_filter(filter(f)))?;
+    }
+    Ok(tex)
+}
+
+/// The TextureAttributes of an entry: mode, blend colour, transform and COMBINE.
+fn texture_attributes(t: &TextureAttributesDesc) -> Built<TextureAttributes> {
+    let ta = TextureAttributes::new();
+    api(ta.set_texture_mode(match t.texture_mode {
+        TextureModeDesc::MODULATE => TextureAttributes::MODULATE,
+        TextureModeDesc::DECAL => TextureAttributes::DECAL,
+        TextureModeDesc::BLEND => TextureAttributes::BLEND,
+        TextureModeDesc::REPLACE => TextureAttributes::REPLACE,
+        TextureModeDesc::COMBINE => TextureAttributes::COMBINE,
+    }))?;
+    if let Some(c) = t.blend_color {
+        api(ta.set_texture_blend_color(v4(c)))?;
+    }
+    if !t.transform.is_empty() {
+        api(ta.set_texture_transform(&transform(&t.transform)?))?;
+    }
+    if let Some(c) = &t.combine {
+        use TextureAttributes as T;
+        let mode = |m: CombineModeDesc| match m {
+            CombineModeDesc::COMBINE_REPLACE => T::COMBINE_REPLACE,
+            CombineModeDesc::COMBINE_MODULATE => T::COMBINE_MODULATE,
+            CombineModeDesc::COMBINE_ADD => T::COMBINE_ADD,
+            CombineModeDesc::COMBINE_ADD_SIGNED => T::COMBINE_ADD_SIGNED,
+            CombineModeDesc::COMBINE_SUBTRACT => T::COMBINE_SUBTRACT,
+            CombineModeDesc::COMBINE_INTERPOLATE => T::COMBINE_INTERPOLATE,
+            CombineModeDesc::COMBINE_DOT3 => T::COMBINE_DOT3,
+        };
+        let source = |s: CombineSourceDesc| match s {
+            CombineSourceDesc::COMBINE_OBJECT_COLOR => T::COMBINE_OBJECT_COLOR,
+            CombineSourceDesc::COMBINE_TEXTURE_COLOR => T::COMBINE_TEXTURE_COLOR,
+            CombineSourceDesc::COMBINE_CONSTANT_COLOR => T::COMBINE_CONSTANT_COLOR,
+            CombineSourceDesc::COMBINE_PREVIOUS_TEXTURE_UNIT_STATE => {
+                T::COMBINE_PREVIOUS_TEXTURE_UNIT_STATE
+            }
+        };
+        let function = |f: CombineFunctionDesc| match f {
+            CombineFunctionDesc::COMBINE_SRC_COLOR => T::COMBINE_SRC_COLOR,
+            CombineFunctionDesc::COMBINE_ONE_MINUS_SRC_COLOR => T::COMBINE_ONE_MINUS_SRC_COLOR,
+            CombineFunctionDesc::COMBINE_SRC_ALPHA => T::COMBINE_SRC_ALPHA,
+            CombineFunctionDesc::COMBINE_ONE_MINUS_SRC_ALPHA => T::COMBINE_ONE_MINUS_SRC_ALPHA,
+        };
+        let three = |what: &str, n: usize| {
+            if n == 3 {
+                Ok(())
+            } else {
+                Err(format!("combine {what} needs three entries, got {n}"))
+            }
+        };
+        three("rgb_source", c.rgb_source.len())?;
+        three("alpha_source", c.alpha_source.len())?;
+        three("rgb_function", c.rgb_function.len())?;
+        three("alpha_function", c.alpha_function.len())?;
+        api(ta.set_combine_rgb_mode(mode(c.rgb_mode)))?;
+        api(ta.set_combine_alpha_mode(mode(c.alpha_mode)))?;
+        for i in 0..3 {
+            api(ta.set_combine_rgb_source(i, source(c.rgb_source[i])))?;
+            api(ta.set_combine_alpha_source(i, source(c.alpha_source[i])))?;
+            api(ta.set_combine_rgb_function(i, function(c.rgb_function[i])))?;
+            api(ta.set_combine_alpha_function(i, function(c.alpha_function[i])))?;
+        }
+        api(ta.set_combine_rgb_scale(c.rgb_scale))?;
+        api(ta.set_combine_alpha_scale(c.alpha_scale))?;
+    }
+    Ok(ta)
+}
+
 /// The Transform3D of a list of steps, `S₁·S₂·…·Sₙ`.
 pub fn transform(steps: &[Step]) -> Built<Transform3D> {
     let mut m = DMat4::IDENTITY;
@@ -538,49 +688,29 @@ impl TryFrom<AppearanceDesc> for BuiltAppearance {
             api(app.set_rendering_attributes(ra))?;
         }
         if let Some(t) = d.texture {
-            let tex =
-                api(TextureLoader::from_file(resolve(&t.file), 0).and_then(|l| l.get_texture()))?;
-            let boundary = |m: BoundaryModeDesc| match m {
-                BoundaryModeDesc::WRAP => Texture2D::WRAP,
-                BoundaryModeDesc::CLAMP => Texture2D::CLAMP,
-                BoundaryModeDesc::CLAMP_TO_EDGE => Texture2D::CLAMP_TO_EDGE,
-                BoundaryModeDesc::CLAMP_TO_BOUNDARY => Texture2D::CLAMP_TO_BOUNDARY,
-            };
-            let filter = |f: FilterDesc| match f {
-                FilterDesc::FASTEST => Texture2D::FASTEST,
-                FilterDesc::NICEST => Texture2D::NICEST,
-                FilterDesc::BASE_LEVEL_POINT => Texture2D::BASE_LEVEL_POINT,
-                FilterDesc::BASE_LEVEL_LINEAR => Texture2D::BASE_LEVEL_LINEAR,
-            };
-            api(tex.set_boundary_mode_s(boundary(t.boundary_mode_s)))?;
-            api(tex.set_boundary_mode_t(boundary(t.boundary_mode_t)))?;
-            api(tex.set_min_filter(filter(t.min_filter)))?;
-            api(tex.set_mag_filter(filter(t.mag_filter)))?;
-            api(app.set_texture(tex))?;
+            api(app.set_texture(texture(&t)?))?;
         }
         if let Some(t) = d.texture_attributes {
-            let ta = TextureAttributes::new();
-            api(ta.set_texture_mode(match t.texture_mode {
-                TextureModeDesc::MODULATE => TextureAttributes::MODULATE,
-                TextureModeDesc::DECAL => TextureAttributes::DECAL,
-                TextureModeDesc::BLEND => TextureAttributes::BLEND,
-                TextureModeDesc::REPLACE => TextureAttributes::REPLACE,
-            }))?;
-            api(app.set_texture_attributes(ta))?;
+            api(app.set_texture_attributes(texture_attributes(&t)?))?;
         }
         if let Some(g) = d.tex_coord_generation {
             let mode = match g.gen_mode {
                 GenModeDesc::OBJECT_LINEAR => TexCoordGeneration::OBJECT_LINEAR,
                 GenModeDesc::EYE_LINEAR => TexCoordGeneration::EYE_LINEAR,
                 GenModeDesc::SPHERE_MAP => TexCoordGeneration::SPHERE_MAP,
+                GenModeDesc::NORMAL_MAP => TexCoordGeneration::NORMAL_MAP,
+                GenModeDesc::REFLECTION_MAP => TexCoordGeneration::REFLECTION_MAP,
             };
-            let tcg = api(TexCoordGeneration::with_mode(
+            let format = match g.format {
+                CoordinatesDesc::TEXTURE_COORDINATE_2 => TexCoordGeneration::TEXTURE_COORDINATE_2,
+                CoordinatesDesc::TEXTURE_COORDINATE_3 => TexCoordGeneration::TEXTURE_COORDINATE_3,
+                CoordinatesDesc::TEXTURE_COORDINATE_4 => TexCoordGeneration::TEXTURE_COORDINATE_4,
+            };
+            let tcg = api(TexCoordGeneration::with_planes(
                 mode,
-                TexCoordGeneration::TEXTURE_COORDINATE_2,
+                format,
+                [g.plane_s, g.plane_t, g.plane_r, g.plane_q].map(v4),
             ))?;
-            let p4 = |p: (f32, f32, f32, f32)| Vec4::new(p.0, p.1, p.2, p.3);
-            api(tcg.set_plane_s(p4(g.plane_s)))?;
-            api(tcg.set_plane_t(p4(g.plane_t)))?;
             api(app.set_tex_coord_generation(tcg))?;
         }
         if let Some(l) = d.line_attributes {

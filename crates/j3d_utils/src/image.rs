@@ -15,6 +15,8 @@ pub struct TextureLoader {
     pixels: Vec<[u8; 4]>,
     has_alpha: bool,
     flags: i32,
+    /// The texture format a format string asked for (else it follows the image).
+    texture_format: Option<i32>,
 }
 
 impl TextureLoader {
@@ -43,6 +45,18 @@ impl TextureLoader {
         Self::from_dynamic(img, flags)
     }
 
+    /// `new TextureLoader(String fname, String format, int flags, Component observer)`: the
+    /// format string picks the texture's format, as in Java 3D: "RGBA", "RGBA4", "RGB5_A1"
+    /// give RGBA; "RGB", "RGB4", "RGB5", "R3_G3_B2" give RGB; "LUM8_ALPHA8",
+    /// "LUM4_ALPHA4" give LUMINANCE_ALPHA; "LUMINANCE" and "ALPHA" give those. (The texels
+    /// keep 8 bits per channel whatever the string.) Any other string is refused.
+    pub fn from_file_with_format(path: impl AsRef<Path>, format: &str, flags: i32) -> Result<Self> {
+        let texture_format = Self::texture_format(format)?;
+        let mut loader = Self::from_file(path, flags)?;
+        loader.texture_format = Some(texture_format);
+        Ok(loader)
+    }
+
     fn from_dynamic(img: &image::DynamicImage, flags: i32) -> Self {
         let has_alpha = img.color().has_alpha();
         let rgba = img.to_rgba8();
@@ -52,6 +66,7 @@ impl TextureLoader {
             pixels: rgba.pixels().map(|p| p.0).collect(),
             has_alpha,
             flags,
+            texture_format: None,
         }
     }
 
@@ -91,13 +106,16 @@ impl TextureLoader {
         self.component(width, height, out)
     }
 
-    /// `getTexture()`: a BASE_LEVEL Texture2D of the image at its own size.
+    /// `getTexture()`: a Texture2D of the image, resampled to powers of two unless
+    /// ALLOW_NON_POWER_OF_TWO, mipmapped with GENERATE_MIPMAP, and with both filters
+    /// BASE_LEVEL_LINEAR as Java 3D sets them (the extra mipmap levels stay unused until
+    /// the min filter is changed).
     pub fn get_texture(&self) -> Result<Texture2D> {
-        let format = if self.has_alpha {
+        let format = self.texture_format.unwrap_or(if self.has_alpha {
             Texture2D::RGBA
         } else {
             Texture2D::RGB
-        };
+        });
         let mipmap = self.flags & Self::GENERATE_MIPMAP != 0;
         let (w, h) = if self.flags & Self::ALLOW_NON_POWER_OF_TWO != 0 {
             (self.width, self.height)
@@ -124,6 +142,8 @@ impl TextureLoader {
         };
         let base_pixels = base.data().pixels;
         t.set_image(0, &base)?;
+        t.set_min_filter(Texture2D::BASE_LEVEL_LINEAR)?;
+        t.set_mag_filter(Texture2D::BASE_LEVEL_LINEAR)?;
         if mipmap {
             // Each level is the one before scaled to half its size, the way Java 3D's
             // TextureLoader scales (nearest texel, as getScaledImage), not averaged: a
@@ -173,6 +193,25 @@ fn scale_nearest(w: u32, h: u32, px: &[[u8; 4]], nw: u32, nh: u32) -> Vec<[u8; 4
     out
 }
 
+impl TextureLoader {
+    /// The texture format a TextureLoader format string stands for (JAVA3D-REFERENCE
+    /// §4.10), or an error naming the strings Java 3D knows.
+    pub fn texture_format(format: &str) -> Result<i32> {
+        Ok(match format {
+            "RGBA" | "RGBA4" | "RGB5_A1" => Texture2D::RGBA,
+            "RGB" | "RGB4" | "RGB5" | "R3_G3_B2" => Texture2D::RGB,
+            "LUM8_ALPHA8" | "LUM4_ALPHA4" => Texture2D::LUMINANCE_ALPHA,
+            "LUMINANCE" => Texture2D::LUMINANCE,
+            "ALPHA" => Texture2D::ALPHA,
+            other => {
+                return Err(J3dError::IllegalArgument(format!(
+                    "TextureLoader: format \"{other}\" is not one of RGBA, RGBA4, RGB5_A1, RGB, RGB4, RGB5, R3_G3_B2, LUM8_ALPHA8, LUM4_ALPHA4, LUMINANCE, ALPHA"
+                )));
+            }
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -193,6 +232,45 @@ mod tests {
         std::fs::write(&p, b"\\x89PNG not really").unwrap();
         let err = TextureLoader::from_file(&p, 0).err().unwrap();
         assert!(err.to_string().contains("broken.png"), "{err}");
+    }
+
+    #[test]
+    fn format_strings_pick_the_texture_format_and_get_texture_filters_linearly() {
+        let dir = std::env::temp_dir().join(format!("j3d-format-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("grey.png");
+        image::RgbImage::from_pixel(4, 4, image::Rgb([90, 90, 90]))
+            .save(&p)
+            .unwrap();
+        let t = TextureLoader::from_file_with_format(&p, "LUMINANCE", 0)
+            .unwrap()
+            .get_texture()
+            .unwrap();
+        let v = t.values();
+        assert_eq!(v.format, Texture2D::LUMINANCE);
+        assert_eq!(
+            (v.min_filter, v.mag_filter),
+            (Texture2D::BASE_LEVEL_LINEAR, Texture2D::BASE_LEVEL_LINEAR),
+            "getTexture sets both filters to BASE_LEVEL_LINEAR"
+        );
+        let plain = TextureLoader::from_file(&p, 0)
+            .unwrap()
+            .get_texture()
+            .unwrap();
+        assert_eq!(plain.values().format, Texture2D::RGB, "by the image");
+        assert_eq!(
+            TextureLoader::texture_format("LUM4_ALPHA4").unwrap(),
+            Texture2D::LUMINANCE_ALPHA
+        );
+        assert_eq!(
+            TextureLoader::texture_format("RGB5_A1").unwrap(),
+            Texture2D::RGBA
+        );
+        let e = TextureLoader::from_file_with_format(&p, "CMYK", 0)
+            .err()
+            .unwrap()
+            .to_string();
+        assert!(e.contains("\"CMYK\""), "{e}");
     }
 
     #[test]

@@ -433,3 +433,87 @@ fn a_concave_polygon_array_is_triangulated_inside_its_outline() {
         .sum();
     assert!((area - 3.0).abs() < 1e-5, "{area}");
 }
+
+/// Two polygons: a square ring (outline and a square hole, set by the contour counts) and a
+/// plain triangle. The ring's triangles cover its area, 16 − 4 = 12, and leave the hole open;
+/// NormalGenerator gives every vertex the polygon's normal +z.
+#[test]
+fn contour_counts_cut_holes_in_polygons() {
+    use j3d_core::Point3f;
+    use j3d_utils::geometry::{GeometryInfo, NormalGenerator};
+    let square =
+        |h: f32, z: f32| [(-h, -h), (h, -h), (h, h), (-h, h)].map(|(x, y)| Point3f::new(x, y, z));
+    let mut hole = square(1.0, 0.0);
+    hole.reverse();
+    let mut coords: Vec<Point3f> = square(2.0, 0.0).into_iter().chain(hole).collect();
+    coords.extend([
+        Point3f::new(3.0, 0.0, 0.0),
+        Point3f::new(4.0, 0.0, 0.0),
+        Point3f::new(3.0, 1.0, 0.0),
+    ]);
+    let mut gi = GeometryInfo::new(GeometryInfo::POLYGON_ARRAY).unwrap();
+    gi.set_coordinates(&coords);
+    gi.set_strip_counts(&[4, 4, 3]).unwrap();
+    gi.set_contour_counts(&[2, 1]).unwrap();
+    assert_eq!(gi.get_contour_counts(), Some(&[2, 1][..]));
+    NormalGenerator::new().generate_normals(&mut gi).unwrap();
+    let mesh = gi.get_geometry_array().unwrap().to_mesh();
+    let area = |t: &[u32; 3]| {
+        let p = t.map(|i| mesh.positions[i as usize]);
+        (p[1] - p[0]).cross(p[2] - p[0]).z * 0.5
+    };
+    let (ring, triangle): (Vec<_>, Vec<_>) = mesh
+        .triangles
+        .iter()
+        .partition(|t| t.iter().all(|&i| mesh.positions[i as usize].x <= 2.0));
+    assert_eq!(triangle.len(), 1);
+    assert!((triangle.iter().map(|t| area(t)).sum::<f32>() - 0.5).abs() < 1e-6);
+    assert!(
+        (ring.iter().map(|t| area(t)).sum::<f32>() - 12.0).abs() < 1e-5,
+        "{ring:?}"
+    );
+    assert!(
+        ring.iter().all(|t| area(t) > 0.0),
+        "every triangle keeps the outline's winding"
+    );
+    let covers_centre = |t: &[u32; 3]| {
+        let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+        let s = |p: Point3f, q: Point3f| (q - p).cross(-p).z;
+        s(a, b) > 0.0 && s(b, c) > 0.0 && s(c, a) > 0.0
+    };
+    assert!(
+        !ring.iter().any(|t| covers_centre(t)),
+        "the hole stays open"
+    );
+    assert!(
+        mesh.normals
+            .iter()
+            .all(|n| (*n - glam::Vec3::Z).length() < 1e-6)
+    );
+}
+
+#[test]
+fn contour_counts_are_checked() {
+    use j3d_core::Point3f;
+    use j3d_utils::geometry::GeometryInfo;
+    let mut gi = GeometryInfo::new(GeometryInfo::POLYGON_ARRAY).unwrap();
+    assert!(
+        gi.set_contour_counts(&[0]).is_err(),
+        "a polygon needs its outline"
+    );
+    assert!(gi.set_contour_counts(&[-1]).is_err());
+    gi.set_coordinates(&[Point3f::ZERO, Point3f::X, Point3f::Y]);
+    gi.set_strip_counts(&[3]).unwrap();
+    gi.set_contour_counts(&[2]).unwrap();
+    let e = gi.get_geometry_array().err().unwrap().to_string();
+    assert!(
+        e.contains("contour counts add up to 2 but there are 1 strips"),
+        "{e}"
+    );
+    let mut fans = GeometryInfo::new(GeometryInfo::TRIANGLE_FAN_ARRAY).unwrap();
+    fans.set_coordinates(&[Point3f::ZERO, Point3f::X, Point3f::Y]);
+    fans.set_strip_counts(&[3]).unwrap();
+    fans.set_contour_counts(&[1]).unwrap();
+    let e = fans.get_geometry_array().err().unwrap().to_string();
+    assert!(e.contains("POLYGON_ARRAY only"), "{e}");
+}

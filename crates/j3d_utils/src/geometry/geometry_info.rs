@@ -118,10 +118,9 @@ pub(super) struct OldPrimitive {
 /// `com.sun.j3d.utils.geometry.GeometryInfo`.
 ///
 /// Differences from Java 3D: one texture-coordinate set of 2D coordinates only; no
-/// USE_COORD_INDEX_ONLY format; `POLYGON_ARRAY` contours are triangulated by ear clipping
-/// (concave polygons work; convex ones give the fan from their first vertex; holes, which
-/// Java 3D's `Triangulator` also handles, do not, and Java orders its triangles
-/// differently); and
+/// USE_COORD_INDEX_ONLY format; `POLYGON_ARRAY` polygons (with holes, by contour counts)
+/// are triangulated by the `earcut` crate, which cuts them differently from Java 3D's
+/// `Triangulator` (the same area, other diagonals); and
 /// [`GeometryInfo::get_indexed_geometry_array`] turns fans into indexed triangles.
 #[derive(Clone, Debug)]
 pub struct GeometryInfo {
@@ -132,6 +131,8 @@ pub struct GeometryInfo {
     pub(super) normals: Channel<Vector3f>,
     pub(super) texcoords: Channel<TexCoord2f>,
     pub(super) strip_counts: Option<Vec<usize>>,
+    /// How many contours (strips) each polygon has: its outline, then its holes.
+    pub(super) contour_counts: Option<Vec<usize>>,
     pub(super) old: Option<OldPrimitive>,
 }
 
@@ -174,20 +175,39 @@ fn expand_quads(indices: &[usize]) -> Vec<usize> {
         .collect()
 }
 
-/// Polygon contours → triangles by ear clipping (see [`super::triangulate`]): the
-/// positions in the index lists of each triangle's corners.
-fn polygon_corners(counts: &[usize], coords: &Channel<Point3f>) -> Vec<usize> {
+/// Polygons → triangles (see [`super::triangulate`]): the positions in the index lists of
+/// each triangle's corners. `strips` gives each contour's length and `contours` how many
+/// contours make each polygon (one each when `None`): the first is the outline, the others
+/// are holes.
+fn polygon_corners(
+    strips: &[usize],
+    contours: Option<&[usize]>,
+    coords: &Channel<Point3f>,
+) -> Vec<usize> {
     let (Some(data), Some(indices)) = (&coords.data, &coords.indices) else {
         return Vec::new();
     };
+    let ones = vec![1; strips.len()];
     let mut out = Vec::new();
-    let mut base = 0;
-    for &n in counts {
-        let corners: Vec<Point3f> = indices[base..base + n].iter().map(|&i| data[i]).collect();
-        for t in super::triangulate::triangulate(&corners) {
-            out.extend(t.map(|k| base + k));
+    let (mut strip, mut base) = (0, 0);
+    for &k in contours.unwrap_or(&ones) {
+        let rings: Vec<Vec<Point3f>> = strips[strip..strip + k]
+            .iter()
+            .scan(base, |start, &n| {
+                let ring = indices[*start..*start + n]
+                    .iter()
+                    .map(|&i| data[i])
+                    .collect();
+                *start += n;
+                Some(ring)
+            })
+            .collect();
+        let ring_refs: Vec<&[Point3f]> = rings.iter().map(Vec::as_slice).collect();
+        for t in super::triangulate::triangulate(&ring_refs) {
+            out.extend(t.map(|c| base + c));
         }
-        base += n;
+        base += rings.iter().map(Vec::len).sum::<usize>();
+        strip += k;
     }
     out
 }
@@ -249,6 +269,7 @@ impl GeometryInfo {
             normals: Channel::default(),
             texcoords: Channel::default(),
             strip_counts: None,
+            contour_counts: None,
             old: None,
         })
     }
@@ -362,6 +383,27 @@ impl GeometryInfo {
         self.strip_counts.as_deref()
     }
 
+    /// `setContourCounts(int[])`: for POLYGON_ARRAY, how many strips make each polygon: its
+    /// outline first, then the holes cut out of it (by default every strip is a polygon of
+    /// its own). The counts must add up to the number of strips (checked when the geometry
+    /// is used). IllegalArgument for a count below 1.
+    pub fn set_contour_counts(&mut self, counts: &[i32]) -> Result<()> {
+        let counts = to_usize_list("contour count", counts)?;
+        if counts.contains(&0) {
+            return illegal(
+                "GeometryInfo.setContourCounts: a polygon needs at least one contour (its outline)"
+                    .into(),
+            );
+        }
+        self.contour_counts = Some(counts);
+        Ok(())
+    }
+
+    /// `getContourCounts()`.
+    pub fn get_contour_counts(&self) -> Option<&[usize]> {
+        self.contour_counts.as_deref()
+    }
+
     /// Applies `f` to every index list that is set.
     pub(super) fn map_index_lists(&mut self, f: impl Fn(&[usize]) -> Vec<usize>) {
         let lists = [
@@ -462,10 +504,22 @@ impl GeometryInfo {
             (Some(_), false) => {
                 return illegal("GeometryInfo: strip counts given for triangles or quads".into());
             }
+            _ if self.contour_counts.is_some() && self.primitive != Self::POLYGON_ARRAY => {
+                return illegal("GeometryInfo: contour counts are for POLYGON_ARRAY only".into());
+            }
             (Some(sc), true) => {
                 if sc.iter().sum::<usize>() != count {
                     return illegal(format!(
                         "GeometryInfo: the strip counts do not add up to {count}"
+                    ));
+                }
+                if let Some(cc) = &self.contour_counts
+                    && cc.iter().sum::<usize>() != sc.len()
+                {
+                    return illegal(format!(
+                        "GeometryInfo: the contour counts add up to {} but there are {} strips",
+                        cc.iter().sum::<usize>(),
+                        sc.len()
                     ));
                 }
                 if self.primitive != Self::POLYGON_ARRAY && sc.iter().any(|&c| c < 3) {
@@ -527,8 +581,22 @@ impl GeometryInfo {
     }
 
     /// `reverse()`: reverses the index lists and strip counts, which flips the winding.
+    /// Polygons are reversed ring by ring, so that each keeps its outline before its holes.
     pub fn reverse(&mut self) -> Result<()> {
         self.indexify()?;
+        if self.primitive == Self::POLYGON_ARRAY {
+            let strips = self.strip_counts.clone().unwrap_or_default();
+            self.map_index_lists(|l| {
+                let mut out = Vec::with_capacity(l.len());
+                let mut base = 0;
+                for &n in &strips {
+                    out.extend(l[base..base + n].iter().rev());
+                    base += n;
+                }
+                out
+            });
+            return Ok(());
+        }
         self.map_index_lists(|l| l.iter().rev().copied().collect());
         if let Some(c) = &mut self.strip_counts {
             c.reverse();
@@ -540,16 +608,17 @@ impl GeometryInfo {
     }
 
     /// `convertToIndexedTriangles()`: indexifies, then expands quads (0,1,2)+(0,2,3), fans,
-    /// strips (every other triangle reversed) and polygons (ear clipping) into
-    /// TRIANGLE_ARRAY.
+    /// strips (every other triangle reversed) and polygons (with their holes, through
+    /// earcut) into TRIANGLE_ARRAY.
     pub fn convert_to_indexed_triangles(&mut self) -> Result<()> {
         self.indexify()?;
         let counts = self.strip_counts.take().unwrap_or_default();
+        let contours = self.contour_counts.take();
         match self.primitive {
             Self::QUAD_ARRAY => self.map_index_lists(expand_quads),
             Self::TRIANGLE_FAN_ARRAY => self.map_index_lists(|l| expand_fans(&counts, l)),
             Self::POLYGON_ARRAY => {
-                let corners = polygon_corners(&counts, &self.coords);
+                let corners = polygon_corners(&counts, contours.as_deref(), &self.coords);
                 self.map_index_lists(|l| corners.iter().map(|&c| l[c]).collect())
             }
             Self::TRIANGLE_STRIP_ARRAY => self.map_index_lists(|l| expand_strips(&counts, l)),

@@ -180,7 +180,7 @@ fn face_triangles(mesh: &tobj::Mesh, coords: &[Point3f]) -> Vec<u32> {
             .iter()
             .map(|&i| coords.get(i as usize).copied().unwrap_or(Point3f::NAN))
             .collect();
-        for t in crate::geometry::triangulate::triangulate(&corners) {
+        for t in crate::geometry::triangulate::triangulate(&[&corners]) {
             out.extend(t.map(|k| face[k]));
         }
         base += n;

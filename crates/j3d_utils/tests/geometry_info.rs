@@ -465,11 +465,12 @@ fn contour_counts_cut_holes_in_polygons() {
     let (ring, triangle): (Vec<_>, Vec<_>) = mesh
         .triangles
         .iter()
+        .copied()
         .partition(|t| t.iter().all(|&i| mesh.positions[i as usize].x <= 2.0));
     assert_eq!(triangle.len(), 1);
-    assert!((triangle.iter().map(|t| area(t)).sum::<f32>() - 0.5).abs() < 1e-6);
+    assert!((triangle.iter().map(&area).sum::<f32>() - 0.5).abs() < 1e-6);
     assert!(
-        (ring.iter().map(|t| area(t)).sum::<f32>() - 12.0).abs() < 1e-5,
+        (ring.iter().map(&area).sum::<f32>() - 12.0).abs() < 1e-5,
         "{ring:?}"
     );
     assert!(
@@ -481,10 +482,7 @@ fn contour_counts_cut_holes_in_polygons() {
         let s = |p: Point3f, q: Point3f| (q - p).cross(-p).z;
         s(a, b) > 0.0 && s(b, c) > 0.0 && s(c, a) > 0.0
     };
-    assert!(
-        !ring.iter().any(|t| covers_centre(t)),
-        "the hole stays open"
-    );
+    assert!(!ring.iter().any(covers_centre), "the hole stays open");
     assert!(
         mesh.normals
             .iter()

@@ -1500,3 +1500,30 @@ fn bump_maps_reject_bad_scales_and_ignore_degenerate_texture_coordinates() {
     assert_eq!(rgb(&bumped, 32, 40), rgb(&plain, 32, 40));
     assert!(!all_black(&bumped));
 }
+
+#[test]
+fn image_formats_outside_java3ds_ten_and_cube_faces_outside_six_are_refused() {
+    for format in [0, 11, -1] {
+        let e = ImageComponent2D::new(format, 1, 1, vec![[0; 4]]);
+        assert!(is_illegal(&e), "format {format}");
+    }
+    for format in 1..=10 {
+        assert!(
+            ImageComponent2D::new(format, 1, 1, vec![[0; 4]]).is_ok(),
+            "format {format}"
+        );
+    }
+    let cube = TextureCubeMap::new(Texture::BASE_LEVEL, Texture::RGB, 1).unwrap();
+    let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 1, 1, vec![[0; 4]]).unwrap();
+    assert!(is_illegal(&cube.set_image(0, 6, &image)));
+    assert!(is_illegal(&TextureCubeMap::new(
+        Texture::BASE_LEVEL,
+        Texture::RGB,
+        0
+    )));
+    assert!(is_illegal(&TexCoordGeneration::with_mode(7, 0)));
+    let ta = TextureAttributes::new();
+    let mut nan = Transform3D::new();
+    nan.set_translation(Vector3f::new(f32::NAN, 0.0, 0.0));
+    assert!(is_illegal(&ta.set_texture_transform(&nan)));
+}

@@ -25,7 +25,7 @@ pub struct ImageData {
     pub height: u32,
     /// `width · height` RGBA pixels, row 0 at the top of the picture.
     pub pixels: Vec<[u8; 4]>,
-    /// FORMAT_RGB (alpha ignored) or FORMAT_RGBA.
+    /// One of the FORMAT_ constants (FORMAT_RGB: alpha ignored).
     pub format: i32,
     /// Whether row 0 is the bottom of the picture (`yUp`; default false).
     pub y_up: bool,
@@ -44,20 +44,65 @@ impl std::fmt::Debug for ImageComponent2D {
 }
 
 impl ImageComponent2D {
-    /// `FORMAT_RGB`.
+    /// `FORMAT_RGB`: red, green, blue.
     pub const FORMAT_RGB: i32 = 1;
-    /// `FORMAT_RGBA`.
+    /// `FORMAT_RGBA`: red, green, blue, alpha.
     pub const FORMAT_RGBA: i32 = 2;
+    /// `FORMAT_RGB5` (stored with 8 bits per channel here, as the texture's own format
+    /// decides the precision in Java 3D's pipeline).
+    pub const FORMAT_RGB5: i32 = 3;
+    /// `FORMAT_RGB5_A1` (with alpha; 8 bits per channel here).
+    pub const FORMAT_RGB5_A1: i32 = 4;
+    /// `FORMAT_RGB4` (8 bits per channel here).
+    pub const FORMAT_RGB4: i32 = 5;
+    /// `FORMAT_RGBA4` (with alpha; 8 bits per channel here).
+    pub const FORMAT_RGBA4: i32 = 6;
+    /// `FORMAT_LUM4_ALPHA4`: luminance (the red) and alpha (8 bits each here).
+    pub const FORMAT_LUM4_ALPHA4: i32 = 7;
+    /// `FORMAT_LUM8_ALPHA8`: luminance (the red) and alpha.
+    pub const FORMAT_LUM8_ALPHA8: i32 = 8;
+    /// `FORMAT_R3_G3_B2` (8 bits per channel here).
+    pub const FORMAT_R3_G3_B2: i32 = 9;
+    /// `FORMAT_CHANNEL8`: one 8-bit channel (kept as the red, and as the alpha), for
+    /// LUMINANCE, INTENSITY or ALPHA textures.
+    pub const FORMAT_CHANNEL8: i32 = 10;
+
+    /// Whether images of `format` carry an alpha channel (CHANNEL8's one channel can serve
+    /// as alpha).
+    pub fn format_has_alpha(format: i32) -> bool {
+        matches!(
+            format,
+            Self::FORMAT_RGBA
+                | Self::FORMAT_RGB5_A1
+                | Self::FORMAT_RGBA4
+                | Self::FORMAT_LUM4_ALPHA4
+                | Self::FORMAT_LUM8_ALPHA8
+                | Self::FORMAT_CHANNEL8
+        )
+    }
     /// The largest image edge accepted.
     pub const MAX_EDGE: u32 = 16_384;
 
     /// An image of `width × height` RGBA pixels given top row first (what a decoded PNG
-    /// holds), in FORMAT_RGB or FORMAT_RGBA, with `yUp = false`.
+    /// holds), in one of the ten FORMAT_ constants, with `yUp = false`. The pixels keep all
+    /// four channels; the format says which of them the image has: a format without alpha
+    /// makes alpha 1, a luminance format uses the red as L, and CHANNEL8 its red channel as
+    /// its one channel (for an ALPHA texture too).
     pub fn new(format: i32, width: u32, height: u32, pixels: Vec<[u8; 4]>) -> Result<Self> {
-        if format != Self::FORMAT_RGB && format != Self::FORMAT_RGBA {
+        if !(Self::FORMAT_RGB..=Self::FORMAT_CHANNEL8).contains(&format) {
             return Err(J3dError::IllegalArgument(format!(
-                "ImageComponent2D format {format} is not FORMAT_RGB or FORMAT_RGBA"
+                "ImageComponent2D format {format} is not one of FORMAT_RGB (1) … FORMAT_CHANNEL8 (10)"
             )));
+        }
+        let mut pixels = pixels;
+        match format {
+            // One channel: it is both the red (for L and I) and the alpha (for ALPHA).
+            Self::FORMAT_CHANNEL8 => pixels.iter_mut().for_each(|p| *p = [p[0]; 4]),
+            // Luminance and alpha: L is the red.
+            Self::FORMAT_LUM4_ALPHA4 | Self::FORMAT_LUM8_ALPHA8 => pixels
+                .iter_mut()
+                .for_each(|p| *p = [p[0], p[0], p[0], p[3]]),
+            _ => {}
         }
         if width == 0 || height == 0 || width > Self::MAX_EDGE || height > Self::MAX_EDGE {
             return Err(J3dError::IllegalArgument(format!(

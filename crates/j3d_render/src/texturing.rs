@@ -107,20 +107,23 @@ impl TextureImage {
     pub fn from_image(image: &ImageComponent2D, wrap: i32, linear: bool) -> TextureImage {
         let img = image.data();
         let (w, h) = (img.width, img.height);
+        let has_alpha = ImageComponent2D::format_has_alpha(img.format);
         let mut texels = Vec::with_capacity((w * h) as usize);
         for row in 0..h {
             // yUp = false: the picture's top row is t = 1, so texel row 0 is its last row.
             let src = if img.y_up { row } else { h - 1 - row };
             for x in 0..w {
                 let p = img.pixels[(src * w + x) as usize];
-                texels.push(Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, p[3] as f32) / 255.0);
+                // An image without alpha (FORMAT_RGB …) is opaque, whatever its bytes hold.
+                let a = if has_alpha { p[3] } else { 255 };
+                texels.push(Vec4::new(p[0] as f32, p[1] as f32, p[2] as f32, a as f32) / 255.0);
             }
         }
         TextureImage {
             width: w,
             height: h,
             texels,
-            format: if img.format == ImageComponent2D::FORMAT_RGBA {
+            format: if has_alpha {
                 Texture::RGBA
             } else {
                 Texture::RGB
@@ -145,11 +148,6 @@ impl TextureImage {
             Texture::ALPHA => Vec4::new(0.0, 0.0, 0.0, t.w),
             Texture::RGB => t.with_w(1.0),
             _ => t,
-        };
-        // An RGBA texture from an image without alpha has alpha 1 everywhere.
-        let format = match (format, self.format) {
-            (Texture::RGBA, Texture::RGB) => Texture::RGB,
-            (f, _) => f,
         };
         for t in self.texels.iter_mut() {
             *t = convert(*t);
@@ -857,6 +855,46 @@ mod tests {
         assert_eq!(
             img.sample(Vec4::new(1.5, 0.5, 0.0, 2.0), 0.0),
             Vec4::new(0.0, 1.0, 0.0, 1.0)
+        );
+    }
+
+    #[test]
+    fn one_channel_and_luminance_alpha_images_feed_their_texture_formats() {
+        let texel = |image_format: i32, texture_format: i32, pixel: [u8; 4]| {
+            let image = ImageComponent2D::new(image_format, 1, 1, vec![pixel]).unwrap();
+            let t = j3d_core::Texture2D::new(Texture::BASE_LEVEL, texture_format, 1, 1).unwrap();
+            t.set_image(0, &image).unwrap();
+            Texels::from_texture(&t)
+                .unwrap()
+                .sample(Vec4::new(0.5, 0.5, 0.0, 1.0), 0.0)
+                * 255.0
+        };
+        // CHANNEL8: the one channel (given as the red) is the ALPHA texture's alpha.
+        assert_eq!(
+            texel(
+                ImageComponent2D::FORMAT_CHANNEL8,
+                Texture::ALPHA,
+                [51, 0, 0, 255]
+            ),
+            Vec4::new(0.0, 0.0, 0.0, 51.0)
+        );
+        // LUM8_ALPHA8: L from the red, and the alpha.
+        assert_eq!(
+            texel(
+                ImageComponent2D::FORMAT_LUM8_ALPHA8,
+                Texture::LUMINANCE_ALPHA,
+                [102, 7, 9, 204]
+            ),
+            Vec4::new(102.0, 102.0, 102.0, 204.0)
+        );
+        // RGB4 has no alpha: an RGBA texture of it is opaque.
+        assert_eq!(
+            texel(
+                ImageComponent2D::FORMAT_RGB4,
+                Texture::RGBA,
+                [10, 20, 30, 0]
+            ),
+            Vec4::new(10.0, 20.0, 30.0, 255.0)
         );
     }
 }

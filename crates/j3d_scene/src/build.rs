@@ -115,7 +115,7 @@ fn texture(t: &TextureDesc) -> Built<Texture> {
             let size = images[0].get_width();
             let alpha = images
                 .iter()
-                .any(|i| i.data().format == ImageComponent2D::FORMAT_RGBA);
+                .any(|i| ImageComponent2D::format_has_alpha(i.data().format));
             let format = match t.format.as_deref() {
                 Some(f) => api(TextureLoader::texture_format(f))?,
                 None if alpha => Texture::RGBA,

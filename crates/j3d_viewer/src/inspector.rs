@@ -157,19 +157,32 @@ fn appearance_summary(v: &j3d_core::AppearanceValues) -> Vec<String> {
         };
         out.push(format!("PolygonAttributes: {mode}, {cull}"));
     }
-    if v.texture.is_some() {
+    if let Some(t) = &v.texture {
+        let t = t.values();
+        let kind = match t.kind {
+            j3d_core::TextureKind::Texture2D => "Texture2D",
+            j3d_core::TextureKind::CubeMap => "TextureCubeMap",
+        };
+        let generation = v.tex_coord_generation.as_ref().map(|g| {
+            use j3d_core::TexCoordGeneration as G;
+            match g.values().mode {
+                G::EYE_LINEAR => ", TexCoordGeneration EYE_LINEAR",
+                G::SPHERE_MAP => ", TexCoordGeneration SPHERE_MAP",
+                G::NORMAL_MAP => ", TexCoordGeneration NORMAL_MAP",
+                G::REFLECTION_MAP => ", TexCoordGeneration REFLECTION_MAP",
+                _ => ", TexCoordGeneration OBJECT_LINEAR",
+            }
+        });
         out.push(format!(
-            "Texture2D{}{}",
+            "{kind} {}×{}{}{}",
+            t.width,
+            t.height,
             if v.texture_attributes.is_some() {
                 " with TextureAttributes"
             } else {
                 ""
             },
-            if v.tex_coord_generation.is_some() {
-                ", TexCoordGeneration"
-            } else {
-                ""
-            }
+            generation.unwrap_or("")
         ));
     }
     if v.bump_map.is_some() {

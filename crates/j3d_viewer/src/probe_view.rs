@@ -249,7 +249,7 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
         ui.separator();
         let at = match &t.cube_face {
             Some(f) => format!(
-                "cube map, direction ({:.3}, {:.3}, {:.3}) hits face {} at ({:.3}, {:.3})",
+                "cube map: the direction ({:.3}, {:.3}, {:.3})\nhits face {} at ({:.3}, {:.3})",
                 t.tex_coord.x, t.tex_coord.y, t.tex_coord.z, CUBE_FACES[f.face], f.s, f.t
             ),
             None => format!("texture at ({:.3}, {:.3})", t.tex_coord.x, t.tex_coord.y),

@@ -160,6 +160,33 @@ fn click_at(h: &mut Harness<'static, ViewerApp>, pos: eframe::egui::Pos2) {
     h.step();
 }
 
+/// On CubeMapExample's mirror ball the probe names the cube face the reflected direction
+/// hits, and the point on it, as `TextureCubeMap::face_of` computes them.
+#[test]
+fn probing_the_mirror_ball_names_the_cube_face() {
+    let mut h = viewer("cube_map_example");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let (x, y) = (job.width / 2, job.height / 2);
+    let at = canvas_point(&h, x, y);
+    click_at(&mut h, at);
+    settle(&mut h);
+    let probe = h.state().probe().expect("the click probed a pixel");
+    let t = probe.probe.texture.as_ref().expect("the ball is textured");
+    let face = t.cube_face.expect("a cube map");
+    let want = j3d_core::TextureCubeMap::face_of(t.tex_coord.truncate()).unwrap();
+    assert_eq!(face, want);
+    // The ball's middle faces the eye: the view bounces straight back, onto +Z.
+    assert_eq!(face.face, j3d_core::TextureCubeMap::POSITIVE_Z);
+    assert!(
+        h.query_by_label_contains(&format!(
+            "hits face POSITIVE_Z at ({:.3}, {:.3})",
+            face.s, face.t
+        ))
+        .is_some()
+    );
+}
+
 #[test]
 fn clicking_a_pixel_shows_its_equation_term_by_term() {
     let mut h = viewer("lighting_example");

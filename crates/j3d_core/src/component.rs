@@ -56,8 +56,11 @@ impl<T> Component<T> {
 
     /// Writes the data without a capability check (constructors and internal caches).
     pub(crate) fn write_unchecked(&self) -> RwLockWriteGuard<'_, T> {
-        self.0.changes.fetch_add(1, Ordering::Relaxed);
-        self.0.data.write()
+        // Counted once the lock is held: whoever reads the new count and then the data
+        // reads the new data (a reader that sees the old count converts again next time).
+        let guard = self.0.data.write();
+        self.0.changes.fetch_add(1, Ordering::Release);
+        guard
     }
 
     /// Writes the data after checking capability `bit` when the component is live or
@@ -138,7 +141,7 @@ impl<T> Component<T> {
 
     /// How many times the data was opened for writing.
     pub(crate) fn change_count(&self) -> u64 {
-        self.0.changes.load(Ordering::Relaxed)
+        self.0.changes.load(Ordering::Acquire)
     }
 
     /// The Java class name given at construction.

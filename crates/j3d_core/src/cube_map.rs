@@ -36,7 +36,7 @@ impl From<TextureCubeMap> for Option<Texture> {
     }
 }
 
-/// A face of the cube, the point on it and the direction's major axis (the table's `ma`).
+/// A face of the cube and the point on it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CubeFacePoint {
     /// POSITIVE_X … NEGATIVE_Z.
@@ -45,8 +45,6 @@ pub struct CubeFacePoint {
     pub s: f32,
     /// t on the face, in [0, 1].
     pub t: f32,
-    /// |ma|: the direction's component along the face's axis.
-    pub major: f32,
 }
 
 impl TextureCubeMap {
@@ -141,7 +139,6 @@ impl TextureCubeMap {
             face,
             s: 0.5 * (sc / ma + 1.0),
             t: 0.5 * (tc / ma + 1.0),
-            major: ma,
         })
     }
 
@@ -177,7 +174,7 @@ mod tests {
         ];
         for (face, d) in axes.into_iter().enumerate() {
             let p = TextureCubeMap::face_of(d * 3.0).unwrap();
-            assert_eq!((p.face, p.s, p.t, p.major), (face, 0.5, 0.5, 3.0));
+            assert_eq!((p.face, p.s, p.t), (face, 0.5, 0.5));
         }
         assert_eq!(TextureCubeMap::face_of(Vector3f::ZERO), None);
         assert_eq!(TextureCubeMap::face_of(Vector3f::splat(f32::NAN)), None);
@@ -197,6 +194,25 @@ mod tests {
         let p = TextureCubeMap::face_of(Vector3f::new(0.2, -1.0, 0.6)).unwrap();
         assert_eq!(p.face, TextureCubeMap::NEGATIVE_Y);
         assert!((p.s - 0.6).abs() < 1e-6 && (p.t - 0.2).abs() < 1e-6);
+    }
+
+    #[test]
+    fn every_face_of_the_table_by_hand() {
+        // (direction, face, s, t): each face's sc and tc axes from OpenGL's table, with
+        // sc/|ma| = 0.5 and tc/|ma| = -0.5, so s = 0.75 and t = 0.25 everywhere.
+        use TextureCubeMap as C;
+        let cases = [
+            (Vector3f::new(2.0, 1.0, -1.0), C::POSITIVE_X),
+            (Vector3f::new(-2.0, 1.0, 1.0), C::NEGATIVE_X),
+            (Vector3f::new(1.0, 2.0, -1.0), C::POSITIVE_Y),
+            (Vector3f::new(1.0, -2.0, 1.0), C::NEGATIVE_Y),
+            (Vector3f::new(1.0, 1.0, 2.0), C::POSITIVE_Z),
+            (Vector3f::new(-1.0, 1.0, -2.0), C::NEGATIVE_Z),
+        ];
+        for (d, face) in cases {
+            let p = C::face_of(d).unwrap();
+            assert_eq!((p.face, p.s, p.t), (face, 0.75, 0.25), "{d}");
+        }
     }
 
     #[test]
@@ -232,6 +248,16 @@ mod tests {
             e.contains("TextureCubeMap.setImage: level 0 needs a 4x4 image"),
             "{e}"
         );
-        c.set_image(1, 0, &small).unwrap();
+        let e = c.set_image(1, 0, &small).unwrap_err().to_string();
+        assert!(e.contains("level 1 is not in 0..1"), "{e}");
+        let mipmapped =
+            TextureCubeMap::new(TextureCubeMap::MULTI_LEVEL_MIPMAP, TextureCubeMap::RGB, 4)
+                .unwrap();
+        mipmapped.set_image(1, 0, &small).unwrap();
+        assert!(
+            mipmapped.set_image(3, 0, &small).is_err(),
+            "4, 2, 1: three levels"
+        );
+        assert!(mipmapped.set_image(usize::MAX, 0, &small).is_err());
     }
 }

@@ -84,10 +84,11 @@ impl ImageComponent2D {
     pub const MAX_EDGE: u32 = 16_384;
 
     /// An image of `width × height` RGBA pixels given top row first (what a decoded PNG
-    /// holds), in one of the ten FORMAT_ constants, with `yUp = false`. The pixels keep all
-    /// four channels; the format says which of them the image has: a format without alpha
-    /// makes alpha 1, a luminance format uses the red as L, and CHANNEL8 its red channel as
-    /// its one channel (for an ALPHA texture too).
+    /// holds), in one of the ten FORMAT_ constants, with `yUp = false`. The format says
+    /// which channels the image has: a luminance format keeps the red as L (copied into
+    /// green and blue), CHANNEL8 keeps the red as its one channel (copied into all four, so
+    /// it serves an ALPHA texture too), and the texture stage takes the alpha of a format
+    /// without alpha as 1, whatever the pixels hold.
     pub fn new(format: i32, width: u32, height: u32, pixels: Vec<[u8; 4]>) -> Result<Self> {
         if !(Self::FORMAT_RGB..=Self::FORMAT_CHANNEL8).contains(&format) {
             return Err(J3dError::IllegalArgument(format!(
@@ -137,6 +138,11 @@ impl ImageComponent2D {
     /// `getHeight()`.
     pub fn get_height(&self) -> u32 {
         self.0.read().height
+    }
+
+    /// `getFormat()`.
+    pub fn get_format(&self) -> i32 {
+        self.0.read().format
     }
 
     /// `setYUp(boolean)`: row 0 of the pixels is the bottom of the picture.
@@ -248,8 +254,8 @@ component_capabilities!(Texture);
 impl Texture {
     texture_constants!();
 
-    /// A texture of `kind` with `faces` faces of `width × height` texels, after Java's
-    /// constructor checks (`class` names the Java class in the messages).
+    /// A texture of `kind` (one face, or six for a cube map) of `width × height` texels,
+    /// after Java's constructor checks (`class` names the Java class in the messages).
     pub(crate) fn with_kind(
         kind: TextureKind,
         class: &'static str,
@@ -311,6 +317,23 @@ impl Texture {
     ) -> Result<()> {
         let class = self.0.class_name();
         let mut v = self.0.write_checked(1, "setImage")?;
+        let levels = match v.mipmap_mode {
+            Texture::MULTI_LEVEL_MIPMAP => v.width.max(v.height).ilog2() as usize + 1,
+            _ => 1,
+        };
+        if level >= levels {
+            return Err(J3dError::IllegalArgument(format!(
+                "{class}.setImage: level {level} is not in 0..{levels} (a {}x{} {} texture has {levels} level{})",
+                v.width,
+                v.height,
+                if levels == 1 {
+                    "BASE_LEVEL"
+                } else {
+                    "MULTI_LEVEL_MIPMAP"
+                },
+                if levels == 1 { "" } else { "s" }
+            )));
+        }
         let (w, h) = ((v.width >> level).max(1), (v.height >> level).max(1));
         let d = image.0.read();
         if d.width != w || d.height != h {
@@ -368,9 +391,16 @@ impl Texture {
         Ok(())
     }
 
-    /// `setMagFilter(int)`.
+    /// `setMagFilter(int)`: FASTEST, NICEST, BASE_LEVEL_POINT or BASE_LEVEL_LINEAR (a
+    /// magnified texture has no smaller level to go to, and Java 3D refuses the MULTI_LEVEL
+    /// filters here).
     pub fn set_mag_filter(&self, f: i32) -> Result<()> {
         let f = Self::check_filter(f)?;
+        if f > Self::BASE_LEVEL_LINEAR {
+            return Err(J3dError::IllegalArgument(format!(
+                "setMagFilter: {f} is a MULTI_LEVEL filter, for minification only"
+            )));
+        }
         self.0.write_checked(5, "setMagFilter")?.mag_filter = f;
         Ok(())
     }

@@ -115,9 +115,9 @@ fn texture(t: &TextureDesc) -> Built<Texture> {
             let size = images[0].get_width();
             let alpha = images
                 .iter()
-                .any(|i| ImageComponent2D::format_has_alpha(i.data().format));
+                .any(|i| ImageComponent2D::format_has_alpha(i.get_format()));
             let format = match t.format.as_deref() {
-                Some(f) => api(TextureLoader::texture_format(f))?,
+                Some(f) => api(TextureLoader::formats(f))?.1,
                 None if alpha => Texture::RGBA,
                 None => Texture::RGB,
             };

@@ -15,8 +15,8 @@ pub struct TextureLoader {
     pixels: Vec<[u8; 4]>,
     has_alpha: bool,
     flags: i32,
-    /// The texture format a format string asked for (else it follows the image).
-    texture_format: Option<i32>,
+    /// The (image, texture) formats a format string asked for (else they follow the image).
+    formats: Option<(i32, i32)>,
 }
 
 impl TextureLoader {
@@ -46,14 +46,17 @@ impl TextureLoader {
     }
 
     /// `new TextureLoader(String fname, String format, int flags, Component observer)`: the
-    /// format string picks the texture's format, as in Java 3D: "RGBA", "RGBA4", "RGB5_A1"
-    /// give RGBA; "RGB", "RGB4", "RGB5", "R3_G3_B2" give RGB; "LUM8_ALPHA8",
-    /// "LUM4_ALPHA4" give LUMINANCE_ALPHA; "LUMINANCE" and "ALPHA" give those. (The texels
-    /// keep 8 bits per channel whatever the string.) Any other string is refused.
+    /// format string picks the image's and the texture's format ([`TextureLoader::formats`]).
+    /// For "ALPHA" the image's one channel is the picture's alpha, for "LUMINANCE" its red.
+    /// Java 3D ignores a string it does not know; this refuses it, naming the ones there are.
     pub fn from_file_with_format(path: impl AsRef<Path>, format: &str, flags: i32) -> Result<Self> {
-        let texture_format = Self::texture_format(format)?;
+        let formats = Self::formats(format)?;
         let mut loader = Self::from_file(path, flags)?;
-        loader.texture_format = Some(texture_format);
+        if format == "ALPHA" {
+            // The one channel of CHANNEL8 is read from the red.
+            loader.pixels.iter_mut().for_each(|p| p[0] = p[3]);
+        }
+        loader.formats = Some(formats);
         Ok(loader)
     }
 
@@ -66,12 +69,14 @@ impl TextureLoader {
             pixels: rgba.pixels().map(|p| p.0).collect(),
             has_alpha,
             flags,
-            texture_format: None,
+            formats: None,
         }
     }
 
     fn format(&self) -> i32 {
-        if self.has_alpha {
+        if let Some((image, _)) = self.formats {
+            image
+        } else if self.has_alpha {
             ImageComponent2D::FORMAT_RGBA
         } else {
             ImageComponent2D::FORMAT_RGB
@@ -111,11 +116,11 @@ impl TextureLoader {
     /// BASE_LEVEL_LINEAR as Java 3D sets them (the extra mipmap levels stay unused until
     /// the min filter is changed).
     pub fn get_texture(&self) -> Result<Texture2D> {
-        let format = self.texture_format.unwrap_or(if self.has_alpha {
-            Texture2D::RGBA
-        } else {
-            Texture2D::RGB
-        });
+        let format = match self.formats {
+            Some((_, texture)) => texture,
+            None if self.has_alpha => Texture2D::RGBA,
+            None => Texture2D::RGB,
+        };
         let mipmap = self.flags & Self::GENERATE_MIPMAP != 0;
         let (w, h) = if self.flags & Self::ALLOW_NON_POWER_OF_TWO != 0 {
             (self.width, self.height)
@@ -194,15 +199,23 @@ fn scale_nearest(w: u32, h: u32, px: &[[u8; 4]], nw: u32, nh: u32) -> Vec<[u8; 4
 }
 
 impl TextureLoader {
-    /// The texture format a TextureLoader format string stands for (JAVA3D-REFERENCE
-    /// §4.10), or an error naming the strings Java 3D knows.
-    pub fn texture_format(format: &str) -> Result<i32> {
+    /// The (ImageComponent, Texture) formats a TextureLoader format string stands for
+    /// (JAVA3D-REFERENCE §4.10), or an error naming the strings Java 3D knows. The images
+    /// keep 8 bits per channel whatever the string.
+    pub fn formats(format: &str) -> Result<(i32, i32)> {
+        use ImageComponent2D as I;
         Ok(match format {
-            "RGBA" | "RGBA4" | "RGB5_A1" => Texture2D::RGBA,
-            "RGB" | "RGB4" | "RGB5" | "R3_G3_B2" => Texture2D::RGB,
-            "LUM8_ALPHA8" | "LUM4_ALPHA4" => Texture2D::LUMINANCE_ALPHA,
-            "LUMINANCE" => Texture2D::LUMINANCE,
-            "ALPHA" => Texture2D::ALPHA,
+            "RGBA" => (I::FORMAT_RGBA, Texture2D::RGBA),
+            "RGBA4" => (I::FORMAT_RGBA4, Texture2D::RGBA),
+            "RGB5_A1" => (I::FORMAT_RGB5_A1, Texture2D::RGBA),
+            "RGB" => (I::FORMAT_RGB, Texture2D::RGB),
+            "RGB4" => (I::FORMAT_RGB4, Texture2D::RGB),
+            "RGB5" => (I::FORMAT_RGB5, Texture2D::RGB),
+            "R3_G3_B2" => (I::FORMAT_R3_G3_B2, Texture2D::RGB),
+            "LUM8_ALPHA8" => (I::FORMAT_LUM8_ALPHA8, Texture2D::LUMINANCE_ALPHA),
+            "LUM4_ALPHA4" => (I::FORMAT_LUM4_ALPHA4, Texture2D::LUMINANCE_ALPHA),
+            "LUMINANCE" => (I::FORMAT_CHANNEL8, Texture2D::LUMINANCE),
+            "ALPHA" => (I::FORMAT_CHANNEL8, Texture2D::ALPHA),
             other => {
                 return Err(J3dError::IllegalArgument(format!(
                     "TextureLoader: format \"{other}\" is not one of RGBA, RGBA4, RGB5_A1, RGB, RGB4, RGB5, R3_G3_B2, LUM8_ALPHA8, LUM4_ALPHA4, LUMINANCE, ALPHA"
@@ -259,13 +272,26 @@ mod tests {
             .unwrap();
         assert_eq!(plain.values().format, Texture2D::RGB, "by the image");
         assert_eq!(
-            TextureLoader::texture_format("LUM4_ALPHA4").unwrap(),
-            Texture2D::LUMINANCE_ALPHA
+            TextureLoader::formats("LUM4_ALPHA4").unwrap(),
+            (
+                ImageComponent2D::FORMAT_LUM4_ALPHA4,
+                Texture2D::LUMINANCE_ALPHA
+            )
         );
         assert_eq!(
-            TextureLoader::texture_format("RGB5_A1").unwrap(),
-            Texture2D::RGBA
+            TextureLoader::formats("RGB5_A1").unwrap(),
+            (ImageComponent2D::FORMAT_RGB5_A1, Texture2D::RGBA)
         );
+        // "ALPHA": a one-channel image holding the picture's alpha.
+        let q = dir.join("half.png");
+        image::RgbaImage::from_pixel(2, 2, image::Rgba([10, 20, 30, 128]))
+            .save(&q)
+            .unwrap();
+        let a = TextureLoader::from_file_with_format(&q, "ALPHA", 0).unwrap();
+        let image = a.get_image().unwrap();
+        assert_eq!(image.get_format(), ImageComponent2D::FORMAT_CHANNEL8);
+        assert_eq!(image.data().pixels[0], [128; 4]);
+        assert_eq!(a.get_texture().unwrap().values().format, Texture2D::ALPHA);
         let e = TextureLoader::from_file_with_format(&p, "CMYK", 0)
             .err()
             .unwrap()

@@ -120,7 +120,8 @@ pub(super) struct OldPrimitive {
 /// Differences from Java 3D: one texture-coordinate set of 2D coordinates only; no
 /// USE_COORD_INDEX_ONLY format; `POLYGON_ARRAY` polygons (with holes, by contour counts)
 /// are triangulated by the `earcut` crate, which cuts them differently from Java 3D's
-/// `Triangulator` (the same area, other diagonals); and
+/// `Triangulator` (the same area, other diagonals); `reverse` turns polygons ring by ring
+/// (Java reverses the whole lists); and
 /// [`GeometryInfo::get_indexed_geometry_array`] turns fans into indexed triangles.
 #[derive(Clone, Debug)]
 pub struct GeometryInfo {
@@ -581,7 +582,8 @@ impl GeometryInfo {
     }
 
     /// `reverse()`: reverses the index lists and strip counts, which flips the winding.
-    /// Polygons are reversed ring by ring, so that each keeps its outline before its holes.
+    /// POLYGON_ARRAY is reversed ring by ring instead (the strip counts and the order of
+    /// the polygons stay), so that each polygon keeps its outline before its holes.
     pub fn reverse(&mut self) -> Result<()> {
         self.indexify()?;
         if self.primitive == Self::POLYGON_ARRAY {

@@ -11,7 +11,9 @@ use j3d_core::Point3f;
 /// winding). The triangles index the corners of all contours counted one after the other
 /// (the first hole's first corner comes right after the outline's last), and each is wound
 /// like the outline. A polygon with no area (all corners on a line, or not finite) is fanned
-/// from its first corner, holes ignored.
+/// from its first corner, holes ignored; a hole with a corner that is not finite is left
+/// out. (A self-intersecting outline may come out partly covered: earcut keeps what it can
+/// cut.)
 pub fn triangulate(contours: &[&[Point3f]]) -> Vec<[usize; 3]> {
     let Some(outline) = contours.first() else {
         return Vec::new();
@@ -37,15 +39,20 @@ pub fn triangulate(contours: &[&[Point3f]]) -> Vec<[usize; 3]> {
         _ => (0, 1),
     };
     let sign = normal[axis].signum() as f64;
-    let flat: Vec<[f64; 2]> = contours
-        .iter()
-        .flat_map(|c| c.iter())
-        .map(|p| [p[a] as f64, p[b] as f64 * sign])
-        .collect();
+    let project = |p: &Point3f| [p[a] as f64, p[b] as f64 * sign];
+    // The outline, then the holes whose corners are all finite (a hole with a NaN corner
+    // is left out: there is no telling where it is). `index` maps back to the corners as
+    // counted in `contours`.
+    let mut flat: Vec<[f64; 2]> = outline.iter().map(project).collect();
+    let mut index: Vec<usize> = (0..n).collect();
     let mut holes = Vec::with_capacity(contours.len() - 1);
     let mut start = n;
     for hole in &contours[1..] {
-        holes.push(start);
+        if hole.iter().all(|p| p.is_finite()) {
+            holes.push(flat.len());
+            flat.extend(hole.iter().map(project));
+            index.extend(start..start + hole.len());
+        }
         start += hole.len();
     }
     let mut indices: Vec<usize> = Vec::new();
@@ -66,6 +73,7 @@ pub fn triangulate(contours: &[&[Point3f]]) -> Vec<[usize; 3]> {
                 [t[0], t[2], t[1]]
             }
         })
+        .map(|t| t.map(|k| index[k]))
         .collect()
 }
 
@@ -193,9 +201,11 @@ mod tests {
         assert_eq!(triangulate(&[&line]).len(), 2);
         let nan = [Point3f::ZERO, Point3f::X, Point3f::NAN, Point3f::Y];
         assert_eq!(triangulate(&[&nan]).len(), 2);
-        // A hole with fewer than three corners is ignored by the cut.
+        // A hole with a NaN corner is left out: the square is cut as if it had none.
         let outer = square(1.0, false);
-        let tris = triangulate(&[&outer, &[Point3f::ZERO]]);
-        assert!(!tris.is_empty());
+        let tris = triangulate(&[&outer, &[Point3f::ZERO, Point3f::NAN, Point3f::X]]);
+        assert_eq!(tris.len(), 2);
+        assert!(tris.iter().flatten().all(|&i| i < 4));
+        assert!((area(&outer, &tris) - 4.0).abs() < 1e-6);
     }
 }

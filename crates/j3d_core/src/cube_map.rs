@@ -10,31 +10,14 @@
 //! inverse.
 
 use crate::error::{J3dError, Result};
-use crate::texture::{ImageComponent2D, Texture, TextureKind, texture_constants};
+use crate::texture::{ImageComponent2D, Texture, TextureKind, texture_constants, texture_subclass};
 use crate::vecmath::Vector3f;
 
 /// `javax.media.j3d.TextureCubeMap`. The methods every texture has are [`Texture`]'s.
 #[derive(Clone)]
 pub struct TextureCubeMap(Texture);
 
-impl std::ops::Deref for TextureCubeMap {
-    type Target = Texture;
-    fn deref(&self) -> &Texture {
-        &self.0
-    }
-}
-
-impl From<TextureCubeMap> for Texture {
-    fn from(t: TextureCubeMap) -> Texture {
-        t.0
-    }
-}
-
-impl From<TextureCubeMap> for Option<Texture> {
-    fn from(t: TextureCubeMap) -> Option<Texture> {
-        Some(t.0)
-    }
-}
+texture_subclass!(TextureCubeMap);
 
 /// A face of the cube and the point on it.
 #[derive(Clone, Copy, Debug, PartialEq)]

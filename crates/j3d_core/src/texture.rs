@@ -448,24 +448,34 @@ impl Texture {
 #[derive(Clone)]
 pub struct Texture2D(Texture);
 
-impl std::ops::Deref for Texture2D {
-    type Target = Texture;
-    fn deref(&self) -> &Texture {
-        &self.0
-    }
-}
+/// A kind of texture (Java's subclasses of `Texture`): it dereferences to the [`Texture`]
+/// it wraps, for the methods all textures share, and turns into one for
+/// `Appearance::set_texture`.
+macro_rules! texture_subclass {
+    ($kind:ident) => {
+        impl std::ops::Deref for $kind {
+            type Target = $crate::texture::Texture;
+            fn deref(&self) -> &$crate::texture::Texture {
+                &self.0
+            }
+        }
 
-impl From<Texture2D> for Texture {
-    fn from(t: Texture2D) -> Texture {
-        t.0
-    }
-}
+        impl From<$kind> for $crate::texture::Texture {
+            fn from(t: $kind) -> $crate::texture::Texture {
+                t.0
+            }
+        }
 
-impl From<Texture2D> for Option<Texture> {
-    fn from(t: Texture2D) -> Option<Texture> {
-        Some(t.0)
-    }
+        impl From<$kind> for Option<$crate::texture::Texture> {
+            fn from(t: $kind) -> Option<$crate::texture::Texture> {
+                Some(t.0)
+            }
+        }
+    };
 }
+pub(crate) use texture_subclass;
+
+texture_subclass!(Texture2D);
 
 impl Texture2D {
     texture_constants!();

@@ -869,32 +869,36 @@ mod tests {
                 .sample(Vec4::new(0.5, 0.5, 0.0, 1.0), 0.0)
                 * 255.0
         };
-        // CHANNEL8: the one channel (given as the red) is the ALPHA texture's alpha.
-        assert_eq!(
-            texel(
-                ImageComponent2D::FORMAT_CHANNEL8,
+        use ImageComponent2D as I;
+        let cases = [
+            // CHANNEL8: the one channel (given as the red) is the ALPHA texture's alpha.
+            (
+                I::FORMAT_CHANNEL8,
                 Texture::ALPHA,
-                [51, 0, 0, 255]
+                [51, 0, 0, 255],
+                [0.0, 0.0, 0.0, 51.0],
             ),
-            Vec4::new(0.0, 0.0, 0.0, 51.0)
-        );
-        // LUM8_ALPHA8: L from the red, and the alpha.
-        assert_eq!(
-            texel(
-                ImageComponent2D::FORMAT_LUM8_ALPHA8,
+            // LUM8_ALPHA8: L from the red, and the alpha.
+            (
+                I::FORMAT_LUM8_ALPHA8,
                 Texture::LUMINANCE_ALPHA,
-                [102, 7, 9, 204]
+                [102, 7, 9, 204],
+                [102.0, 102.0, 102.0, 204.0],
             ),
-            Vec4::new(102.0, 102.0, 102.0, 204.0)
-        );
-        // RGB4 has no alpha: an RGBA texture of it is opaque.
-        assert_eq!(
-            texel(
-                ImageComponent2D::FORMAT_RGB4,
+            // RGB4 has no alpha: an RGBA texture of it is opaque.
+            (
+                I::FORMAT_RGB4,
                 Texture::RGBA,
-                [10, 20, 30, 0]
+                [10, 20, 30, 0],
+                [10.0, 20.0, 30.0, 255.0],
             ),
-            Vec4::new(10.0, 20.0, 30.0, 255.0)
-        );
+        ];
+        for (image, texture, pixel, want) in cases {
+            assert_eq!(
+                texel(image, texture, pixel),
+                Vec4::from_array(want),
+                "{image}"
+            );
+        }
     }
 }

@@ -41,43 +41,78 @@ impl BackgroundImage {
 
     /// The image pixel shown at canvas pixel (x, y) of a `w × h` canvas, if any.
     pub fn at(&self, x: u32, y: u32, w: u32, h: u32) -> Option<u32> {
-        let (iw, ih) = (self.width as i64, self.height as i64);
-        let (x, y) = (x as i64, y as i64);
-        let scaled = |s: f64| -> (i64, i64) {
-            (
-                ((x as f64 + 0.5) / s).floor() as i64,
-                ((y as f64 + 0.5) / s).floor() as i64,
-            )
-        };
-        let (sx, sy) = match self.mode {
-            Background::SCALE_REPEAT => (x.rem_euclid(iw), y.rem_euclid(ih)),
-            Background::SCALE_NONE_CENTER => (x - (w as i64 - iw) / 2, y - (h as i64 - ih) / 2),
-            Background::SCALE_FIT_ALL => (
-                (x * 2 + 1) * iw / (2 * w as i64),
-                (y * 2 + 1) * ih / (2 * h as i64),
-            ),
-            Background::SCALE_FIT_MIN => scaled((w as f64 / iw as f64).min(h as f64 / ih as f64)),
-            Background::SCALE_FIT_MAX => scaled((w as f64 / iw as f64).max(h as f64 / ih as f64)),
-            // SCALE_NONE: actual size from the top-left corner.
-            _ => (x, y),
-        };
-        ((0..iw).contains(&sx) && (0..ih).contains(&sy))
-            .then(|| self.pixels[(sy * iw + sx) as usize])
+        let sx = self.source(x, w, self.width, (w, h))?;
+        let sy = self.source(y, h, self.height, (w, h))?;
+        Some(self.pixels[(sy * self.width + sx) as usize])
     }
 
-    /// Fills the colours of the tile whose top-left pixel is `origin` on a `canvas` of
-    /// (width, height): the image where it covers, `clear` elsewhere.
-    pub fn fill_tile(&self, color: &mut [u32], origin: (u32, u32), canvas: (u32, u32), clear: u32) {
-        let (w, h) = canvas;
-        for (k, c) in color.iter_mut().enumerate() {
-            let (x, y) = (origin.0 + (k % TILE) as u32, origin.1 + (k / TILE) as u32);
-            *c = if x < w && y < h {
-                self.at(x, y, w, h).unwrap_or(clear)
-            } else {
-                clear
-            };
+    /// Which image column (or row) canvas column (or row) `k` shows, on an axis where the
+    /// canvas has `canvas` pixels and the image `image`, for a `w × h` canvas; `None` where
+    /// the image does not reach. Every scale mode maps the two axes separately (the FIT
+    /// modes share one scale).
+    fn source(&self, k: u32, canvas: u32, image: u32, (w, h): (u32, u32)) -> Option<u32> {
+        let (k, c, i) = (k as i64, canvas as i64, image as i64);
+        let scaled = |s: f64| ((k as f64 + 0.5) / s).floor() as i64;
+        let (iw, ih) = (self.width as f64, self.height as f64);
+        let src = match self.mode {
+            Background::SCALE_REPEAT => k.rem_euclid(i),
+            Background::SCALE_NONE_CENTER => k - (c - i) / 2,
+            Background::SCALE_FIT_ALL => (k * 2 + 1) * i / (2 * c),
+            Background::SCALE_FIT_MIN => scaled((w as f64 / iw).min(h as f64 / ih)),
+            Background::SCALE_FIT_MAX => scaled((w as f64 / iw).max(h as f64 / ih)),
+            // SCALE_NONE: actual size from the top-left corner.
+            _ => k,
+        };
+        (0..i).contains(&src).then_some(src as u32)
+    }
+
+    /// The image column of every canvas column and the image row of every canvas row of a
+    /// `w × h` canvas: with them, filling a tile is a lookup per pixel.
+    pub fn layout(&self, w: u32, h: u32) -> BackgroundLayout {
+        BackgroundLayout {
+            columns: (0..w)
+                .map(|x| self.source(x, w, self.width, (w, h)))
+                .collect(),
+            rows: (0..h)
+                .map(|y| {
+                    self.source(y, h, self.height, (w, h))
+                        .map(|r| r * self.width)
+                })
+                .collect(),
         }
     }
+
+    /// Fills the colours of the tile whose top-left pixel is `origin`: the image where it
+    /// covers, `clear` elsewhere (and outside the canvas).
+    pub fn fill_tile(
+        &self,
+        layout: &BackgroundLayout,
+        color: &mut [u32],
+        origin: (u32, u32),
+        clear: u32,
+    ) {
+        for (row, line) in color.chunks_exact_mut(TILE).enumerate() {
+            let y = origin.1 as usize + row;
+            let start = layout.rows.get(y).copied().flatten();
+            for (col, c) in line.iter_mut().enumerate() {
+                let x = origin.0 as usize + col;
+                *c = match (start, layout.columns.get(x).copied().flatten()) {
+                    (Some(r), Some(sx)) => self.pixels[(r + sx) as usize],
+                    _ => clear,
+                };
+            }
+        }
+    }
+}
+
+/// Where a background image lands on a canvas, per column and per row
+/// ([`BackgroundImage::layout`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BackgroundLayout {
+    /// The image column each canvas column shows.
+    columns: Vec<Option<u32>>,
+    /// The start, in the image's pixels, of the image row each canvas row shows.
+    rows: Vec<Option<u32>>,
 }
 
 #[cfg(test)]
@@ -119,5 +154,33 @@ mod tests {
         assert_eq!(min.at(0, 4, 8, 8), None);
         let max = image(Background::SCALE_FIT_MAX);
         assert_eq!(max.at(7, 7, 8, 8), Some(11), "scaled by 4 to 16×8, cropped");
+    }
+
+    #[test]
+    fn a_filled_tile_shows_what_at_says_in_every_mode() {
+        let (w, h) = (70, 90);
+        for mode in [
+            Background::SCALE_NONE,
+            Background::SCALE_REPEAT,
+            Background::SCALE_NONE_CENTER,
+            Background::SCALE_FIT_ALL,
+            Background::SCALE_FIT_MIN,
+            Background::SCALE_FIT_MAX,
+        ] {
+            let img = image(mode);
+            let layout = img.layout(w, h);
+            let mut tile = vec![0; TILE * TILE];
+            // The tile at (64, 64) reaches past the canvas on both sides.
+            img.fill_tile(&layout, &mut tile, (64, 64), 99);
+            for (k, c) in tile.iter().enumerate() {
+                let (x, y) = (64 + (k % TILE) as u32, 64 + (k / TILE) as u32);
+                let want = if x < w && y < h {
+                    img.at(x, y, w, h).unwrap_or(99)
+                } else {
+                    99
+                };
+                assert_eq!(*c, want, "mode {mode} at ({x}, {y})");
+            }
+        }
     }
 }

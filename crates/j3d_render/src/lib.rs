@@ -26,6 +26,7 @@ pub mod bump;
 pub mod camera;
 pub mod clip;
 pub mod framebuffer;
+pub mod image_cache;
 pub mod lighting;
 pub mod lines;
 pub mod probe;
@@ -34,7 +35,6 @@ pub mod raster;
 pub mod screen_door;
 pub mod snapshot;
 pub mod span_simd;
-pub mod texture_cache;
 pub mod texturing;
 pub mod vertex;
 
@@ -126,7 +126,7 @@ pub struct Renderer {
     rows: Vec<Vec<span_simd::Row>>,
     framebuffer: Framebuffer,
     image: RgbaImage,
-    textures: texture_cache::TextureCache,
+    images: image_cache::ImageCache,
 }
 
 /// Checks a canvas size.
@@ -167,7 +167,8 @@ impl Renderer {
         Ok(self.render_snapshot(&snap))
     }
 
-    /// [`Snapshot::take`], with the textures converted for earlier frames kept.
+    /// [`Snapshot::take`], with the textures and background images converted for earlier
+    /// frames kept.
     pub fn snapshot(
         &mut self,
         locale: &Locale,
@@ -176,7 +177,7 @@ impl Renderer {
         height: u32,
         time_ms: f64,
     ) -> Snapshot {
-        Snapshot::take_with(locale, view, (width, height), time_ms, &mut self.textures)
+        Snapshot::take_with(locale, view, (width, height), time_ms, &mut self.images)
     }
 
     /// The lighting switches the options and the camera give.
@@ -272,7 +273,10 @@ impl Renderer {
             span_loop: self.options.span_loop,
         };
         let bins = &self.bins;
-        let background = snap.background_image.as_deref();
+        let background = snap
+            .background_image
+            .as_deref()
+            .map(|img| (img, img.layout(width, height)));
         fb.clear_color = clear;
         stats.fragments = fb
             .color
@@ -290,8 +294,8 @@ impl Renderer {
                     return 0;
                 }
                 let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
-                match background {
-                    Some(img) => img.fill_tile(color, (x0, y0), (width, height), clear),
+                match &background {
+                    Some((img, layout)) => img.fill_tile(layout, color, (x0, y0), clear),
                     None => color.fill(clear),
                 }
                 depth.fill(1.0);

@@ -5,8 +5,8 @@
 
 use crate::background_image::BackgroundImage;
 use crate::camera::Camera;
+use crate::image_cache::ImageCache;
 use crate::lighting::{EyeLight, EyeLightKind, SpotCone, SurfaceMaterial};
-use crate::texture_cache::TextureCache;
 use glam::{DMat4, Mat3, Mat4, Vec3, Vec4};
 use j3d_core::lights::{LightKind, LightValues};
 use j3d_core::{
@@ -328,26 +328,27 @@ pub fn activation_sphere(view: &View) -> Bounds {
 
 impl Snapshot {
     /// Runs the behaviours at `time_ms`, then walks `locale`'s live graphs as seen through
-    /// `view` on a `width × height` canvas. (Textures are converted afresh; a renderer keeps
-    /// them between frames with [`Snapshot::take_with`], as [`crate::Renderer::snapshot`]
-    /// does.)
+    /// `view` on a `width × height` canvas. (Textures and background images are converted
+    /// afresh; a renderer keeps them between frames with [`Snapshot::take_with`], as
+    /// [`crate::Renderer::snapshot`] does.)
     pub fn take(locale: &Locale, view: &View, width: u32, height: u32, time_ms: f64) -> Snapshot {
         Self::take_with(
             locale,
             view,
             (width, height),
             time_ms,
-            &mut TextureCache::default(),
+            &mut ImageCache::default(),
         )
     }
 
-    /// [`Snapshot::take`] with the converted textures kept in `textures`.
+    /// [`Snapshot::take`] with the converted textures and background images kept in
+    /// `images`.
     pub fn take_with(
         locale: &Locale,
         view: &View,
         (width, height): (u32, u32),
         time_ms: f64,
-        textures: &mut TextureCache,
+        images: &mut ImageCache,
     ) -> Snapshot {
         let roots = locale.roots();
         let activation = activation_sphere(view);
@@ -363,7 +364,8 @@ impl Snapshot {
         warnings.append(&mut c.warnings);
 
         let camera = Camera::new(view, width, height);
-        let (clear_color, background_image) = active_background(&c.backgrounds, &activation);
+        let (clear_color, background_image) =
+            active_background(&c.backgrounds, &activation, images);
         let view_values = view.values();
 
         let mut opaque = Vec::new();
@@ -375,7 +377,7 @@ impl Snapshot {
                     mesh,
                     &c.lights,
                     &camera,
-                    (view_values.depth_buffer_freeze_transparent, textures),
+                    (view_values.depth_buffer_freeze_transparent, images),
                 );
                 snap.fog = shape_fog(&snap.vworld_bounds, &s.ancestors, &c.fogs, &camera);
                 if snap.appearance.transparency == Transparency::Blended {
@@ -392,7 +394,7 @@ impl Snapshot {
             blended.sort_by(|a, b| dist(b).total_cmp(&dist(a)));
         }
         opaque.append(&mut blended);
-        textures.sweep();
+        images.sweep();
         Snapshot {
             camera,
             clear_color,
@@ -407,6 +409,7 @@ impl Snapshot {
 fn active_background(
     bgs: &[(j3d_core::Background, Transform3D)],
     activation: &Bounds,
+    images: &mut ImageCache,
 ) -> (Vec3, Option<Arc<BackgroundImage>>) {
     let centre = match activation {
         Bounds::Sphere(s) => s.center,
@@ -437,7 +440,7 @@ fn active_background(
                 v.color,
                 v.image
                     .as_ref()
-                    .map(|i| BackgroundImage::new(i, v.image_scale_mode)),
+                    .map(|i| images.background(i, v.image_scale_mode)),
             )
         }
     }
@@ -455,7 +458,7 @@ fn resolve_appearance(
     app: Option<&Appearance>,
     mesh: &TriangleMesh,
     freeze_transparent: bool,
-    textures: &mut TextureCache,
+    images: &mut ImageCache,
 ) -> ResolvedAppearance {
     let v = app.map(|a| a.values()).unwrap_or_default();
     let mat = v.material.as_ref().map(Material::values);
@@ -520,7 +523,7 @@ fn resolve_appearance(
         texturing: v
             .texture
             .as_ref()
-            .and_then(|t| textures.texels(t))
+            .and_then(|t| images.texels(t))
             .map(|texels| {
                 let ta = v.texture_attributes.as_ref().map(|t| t.values());
                 let transform = ta
@@ -554,13 +557,13 @@ fn shape_snapshot(
     mesh: Arc<TriangleMesh>,
     lights: &[LightSnapshot],
     cam: &Camera,
-    (freeze, textures): (bool, &mut TextureCache),
+    (freeze, images): (bool, &mut ImageCache),
 ) -> ShapeSnapshot {
     let appearance = resolve_appearance(
         s.node.appearance_unchecked().as_ref(),
         &mesh,
         freeze,
-        textures,
+        images,
     );
     let l2w = s.local_to_vworld;
     let vworld_bounds = match Bounds::from(mesh.bounds()).transform(&l2w) {

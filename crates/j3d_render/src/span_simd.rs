@@ -17,7 +17,7 @@ pub struct Row {
     pub base: usize,
     /// Pixels in the span.
     pub len: usize,
-    /// Pixels already drawn (set by [`span_rows`]).
+    /// Pixels already drawn (set by `span_rows`).
     pub done: usize,
     /// Canvas column of the first pixel.
     pub x: i64,

@@ -901,4 +901,41 @@ mod tests {
             );
         }
     }
+
+    #[test]
+    fn a_mipmapped_cube_map_minifies_through_its_levels() {
+        let cube = TextureCubeMap::new(Texture::MULTI_LEVEL_MIPMAP, Texture::RGB, 2).unwrap();
+        cube.set_min_filter(Texture::MULTI_LEVEL_POINT).unwrap();
+        let solid = |n: u32, p: [u8; 4]| {
+            ImageComponent2D::new(
+                ImageComponent2D::FORMAT_RGB,
+                n,
+                n,
+                vec![p; (n * n) as usize],
+            )
+            .unwrap()
+        };
+        for face in 0..6 {
+            cube.set_image(0, face, &solid(2, [255, 0, 0, 255]))
+                .unwrap();
+            cube.set_image(1, face, &solid(1, [0, 255, 0, 255]))
+                .unwrap();
+        }
+        let t = Texels::from_texture(&cube).unwrap();
+        let d = Vec4::new(0.3, -0.2, 1.0, 1.0);
+        assert_eq!(
+            t.sample(d, 0.0),
+            Vec4::new(1.0, 0.0, 0.0, 1.0),
+            "magnified: level 0"
+        );
+        assert_eq!(
+            t.sample(d, 1.0),
+            Vec4::new(0.0, 1.0, 0.0, 1.0),
+            "λ = 1: level 1"
+        );
+        // A face without its base image makes the cube map incomplete: no texturing.
+        let partial = TextureCubeMap::new(Texture::BASE_LEVEL, Texture::RGB, 2).unwrap();
+        partial.set_image(0, 0, &solid(2, [0; 4])).unwrap();
+        assert!(Texels::from_texture(&partial).is_none());
+    }
 }

@@ -316,16 +316,19 @@ impl Texture {
         image: &ImageComponent2D,
     ) -> Result<()> {
         let class = self.0.class_name();
-        let mut v = self.0.write_checked(1, "setImage")?;
-        let levels = match v.mipmap_mode {
-            Texture::MULTI_LEVEL_MIPMAP => v.width.max(v.height).ilog2() as usize + 1,
+        // Checked before the write, so that a refused image changes nothing (not even the
+        // change count a renderer keys its conversions by).
+        let (width, height, mode) = {
+            let v = self.0.read();
+            (v.width, v.height, v.mipmap_mode)
+        };
+        let levels = match mode {
+            Texture::MULTI_LEVEL_MIPMAP => width.max(height).ilog2() as usize + 1,
             _ => 1,
         };
         if level >= levels {
             return Err(J3dError::IllegalArgument(format!(
-                "{class}.setImage: level {level} is not in 0..{levels} (a {}x{} {} texture has {levels} level{})",
-                v.width,
-                v.height,
+                "{class}.setImage: level {level} is not in 0..{levels} (a {width}x{height} {} texture has {levels} level{})",
                 if levels == 1 {
                     "BASE_LEVEL"
                 } else {
@@ -334,7 +337,7 @@ impl Texture {
                 if levels == 1 { "" } else { "s" }
             )));
         }
-        let (w, h) = ((v.width >> level).max(1), (v.height >> level).max(1));
+        let (w, h) = ((width >> level).max(1), (height >> level).max(1));
         let d = image.0.read();
         if d.width != w || d.height != h {
             return Err(J3dError::IllegalArgument(format!(
@@ -342,6 +345,8 @@ impl Texture {
                 d.width, d.height
             )));
         }
+        drop(d);
+        let mut v = self.0.write_checked(1, "setImage")?;
         let levels = &mut v.images[face];
         if levels.len() <= level {
             levels.resize(level + 1, None);

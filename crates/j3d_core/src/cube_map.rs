@@ -226,11 +226,13 @@ mod tests {
         assert!(e.contains("face 6"), "{e}");
         let small =
             ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, 2, 2, vec![[0; 4]; 4]).unwrap();
+        let before = c.change_count();
         let e = c.set_image(0, 0, &small).unwrap_err().to_string();
         assert!(
             e.contains("TextureCubeMap.setImage: level 0 needs a 4x4 image"),
             "{e}"
         );
+        assert_eq!(c.change_count(), before, "a refused image changes nothing");
         let e = c.set_image(1, 0, &small).unwrap_err().to_string();
         assert!(e.contains("level 1 is not in 0..1"), "{e}");
         let mipmapped =

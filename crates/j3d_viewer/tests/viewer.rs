@@ -275,6 +275,44 @@ fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
     assert!(h.state().picture().unwrap() == &before);
 }
 
+/// Orbiting CubeMapExample in the window: the example's per-frame behaviour, which the
+/// viewer runs every frame, turns the ball's texture transform with the view, so the mirror
+/// keeps showing the world where it is.
+#[test]
+fn orbiting_the_mirror_ball_turns_its_texture_transform_with_the_view() {
+    let mut h = viewer("cube_map_example");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let start = canvas_point(&h, job.width / 2, job.height / 2);
+    h.hover_at(start);
+    h.step();
+    h.drag_at(start);
+    h.step();
+    for k in 1..=10 {
+        h.hover_at(start + eframe::egui::vec2(5.0 * k as f32, 0.0));
+        h.step();
+    }
+    h.drop_at(start + eframe::egui::vec2(50.0, 0.0));
+    h.step();
+    settle(&mut h);
+    let universe = h.state().scene().unwrap().universe.clone();
+    let mut turns = Vec::new();
+    let mut stack = universe.get_locale().roots();
+    while let Some(n) = stack.pop() {
+        if let j3d_core::NodeRef::Shape3D(s) = n.as_ref_kind()
+            && let Some(ta) = s
+                .appearance_unchecked()
+                .and_then(|a| a.values().texture_attributes)
+        {
+            turns.push(ta.values().transform.matrix());
+        }
+        stack.extend(n.children_unchecked());
+    }
+    // 50 px at 0.01 rad/px: the view turned 0.5 rad about y, and so did the mirror's lookup.
+    let want = glam::DMat4::from_rotation_y(0.5);
+    assert!(turns.iter().any(|m| m.abs_diff_eq(want, 1e-9)), "{turns:?}");
+}
+
 #[test]
 fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     let mut h = viewer("lighting_example");

@@ -1,12 +1,13 @@
 //! The scene graph inspector: the example's graph as a tree (groups, transforms, shapes with
-//! their appearances, lights with their bounds), and live editing of lights and materials
-//! through the API's own setters, so their range checks apply and a refusal shows its
-//! message.
+//! their appearances, lights with their bounds), and live editing of lights, materials and
+//! textures (mode, filters, boundary modes) through the API's own setters, so their range
+//! checks apply and a refusal shows its message.
 
 use eframe::egui;
 use glam::Vec3;
 use j3d_core::{
     Bounds, DirectionalLight, Light, LightKind, Material, Node, NodeRef, PointLight, SpotLight,
+    Texture, TextureAttributes,
 };
 use j3d_utils::universe::SimpleUniverse;
 
@@ -31,7 +32,7 @@ impl Edits {
 /// Shows the graphs of `universe`'s locale; returns what was edited.
 pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse) -> Edits {
     let mut edits = Edits::default();
-    ui.label("Every branch graph of the Locale. Light and material fields are live: changing one calls its setter.");
+    ui.label("Every branch graph of the Locale. Light, material and texture fields are live: changing one calls its setter.");
     for (i, root) in universe.get_locale().roots().iter().enumerate() {
         node(ui, root, &format!("branch graph {i}"), &mut edits, 0);
     }
@@ -101,6 +102,9 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                                 ui.label("no Material: not lit");
                             }
                             Some(m) => material(ui, n.object_id(), m, edits),
+                        }
+                        if let Some(t) = &v.texture {
+                            texture(ui, n.object_id(), t, v.texture_attributes.as_ref(), edits);
                         }
                     }
                 }
@@ -263,6 +267,110 @@ fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
                 .changed()
             {
                 edits.apply(m.set_shininess(s));
+            }
+        });
+}
+
+/// TextureAttributes' modes by name.
+pub const TEXTURE_MODES: [(i32, &str); 5] = [
+    (TextureAttributes::REPLACE, "REPLACE"),
+    (TextureAttributes::MODULATE, "MODULATE"),
+    (TextureAttributes::DECAL, "DECAL"),
+    (TextureAttributes::BLEND, "BLEND"),
+    (TextureAttributes::COMBINE, "COMBINE"),
+];
+
+/// The texture filters by name (the MULTI_LEVEL ones minify only).
+const FILTERS: [(i32, &str); 4] = [
+    (Texture::BASE_LEVEL_POINT, "BASE_LEVEL_POINT"),
+    (Texture::BASE_LEVEL_LINEAR, "BASE_LEVEL_LINEAR"),
+    (Texture::MULTI_LEVEL_POINT, "MULTI_LEVEL_POINT"),
+    (Texture::MULTI_LEVEL_LINEAR, "MULTI_LEVEL_LINEAR"),
+];
+
+/// The boundary modes by name.
+const BOUNDARY_MODES: [(i32, &str); 4] = [
+    (Texture::WRAP, "WRAP"),
+    (Texture::CLAMP, "CLAMP"),
+    (Texture::CLAMP_TO_EDGE, "CLAMP_TO_EDGE"),
+    (Texture::CLAMP_TO_BOUNDARY, "CLAMP_TO_BOUNDARY"),
+];
+
+/// A choice among `options`; the new value when the user picked another.
+fn choice(
+    ui: &mut egui::Ui,
+    id: impl std::hash::Hash + std::fmt::Debug,
+    name: &str,
+    value: i32,
+    options: &[(i32, &str)],
+) -> Option<i32> {
+    let shown = options
+        .iter()
+        .find(|(v, _)| *v == value)
+        .map_or("other", |(_, n)| n);
+    let mut picked = value;
+    egui::ComboBox::new(id, name)
+        .selected_text(shown)
+        .show_ui(ui, |ui| {
+            for (v, n) in options {
+                ui.selectable_value(&mut picked, *v, *n);
+            }
+        });
+    (picked != value).then_some(picked)
+}
+
+/// The texture's switch, filters and boundary modes, and the TextureAttributes' mode:
+/// REPLACE against MODULATE is the lecture's "a replaced texture drops the lighting".
+fn texture(
+    ui: &mut egui::Ui,
+    id: usize,
+    t: &Texture,
+    attributes: Option<&TextureAttributes>,
+    edits: &mut Edits,
+) {
+    let v = t.values();
+    egui::CollapsingHeader::new("Texture")
+        .id_salt(("texture", id))
+        .default_open(false)
+        .show(ui, |ui| {
+            let mut on = v.enable;
+            if ui.checkbox(&mut on, "enabled").changed() {
+                edits.apply(t.set_enable(on));
+            }
+            if let Some(ta) = attributes
+                && let Some(m) = choice(
+                    ui,
+                    ("mode", id),
+                    "texture mode",
+                    ta.values().mode,
+                    &TEXTURE_MODES,
+                )
+            {
+                edits.apply(ta.set_texture_mode(m));
+            }
+            if let Some(f) = choice(ui, ("min", id), "min filter", v.min_filter, &FILTERS) {
+                edits.apply(t.set_min_filter(f));
+            }
+            if let Some(f) = choice(ui, ("mag", id), "mag filter", v.mag_filter, &FILTERS[..2]) {
+                edits.apply(t.set_mag_filter(f));
+            }
+            if let Some(m) = choice(
+                ui,
+                ("s", id),
+                "boundary s",
+                v.boundary_mode_s,
+                &BOUNDARY_MODES,
+            ) {
+                edits.apply(t.set_boundary_mode_s(m));
+            }
+            if let Some(m) = choice(
+                ui,
+                ("t", id),
+                "boundary t",
+                v.boundary_mode_t,
+                &BOUNDARY_MODES,
+            ) {
+                edits.apply(t.set_boundary_mode_t(m));
             }
         });
 }

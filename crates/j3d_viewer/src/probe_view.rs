@@ -280,14 +280,10 @@ const CUBE_FACES: [&str; 6] = [
 ];
 
 fn texture_mode(mode: i32) -> &'static str {
-    use j3d_core::TextureAttributes as T;
-    match mode {
-        T::MODULATE => "MODULATE",
-        T::DECAL => "DECAL",
-        T::BLEND => "BLEND",
-        T::REPLACE => "REPLACE",
-        _ => "COMBINE",
-    }
+    crate::inspector::TEXTURE_MODES
+        .iter()
+        .find(|(m, _)| *m == mode)
+        .map_or("?", |(_, name)| name)
 }
 
 /// One column of the equation table: an evaluation of the equation and what it gives.

@@ -359,6 +359,52 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     );
 }
 
+/// TextureExample's texture replaces the lit colour; picking MODULATE in the inspector calls
+/// TextureAttributes.setTextureMode, and the picture becomes the renderer's picture of the
+/// lit, modulated sphere.
+#[test]
+fn picking_modulate_in_the_inspector_lights_the_texture() {
+    let mut h = viewer("texture_example");
+    settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    h.get_by_label("Scene graph").click();
+    h.step();
+    h.step();
+    // Open the sphere, its shape and the shape's texture.
+    for header in ["0: Sphere", "0: Shape3D", "Texture"] {
+        h.get_by_label(header).click();
+        h.step();
+        h.step();
+    }
+    h.get_by_label("texture mode").click();
+    h.step();
+    h.step();
+    h.get_by_label("MODULATE").click();
+    h.step();
+    settle(&mut h);
+    let universe = h.state().scene().unwrap().universe.clone();
+    let mut modes = Vec::new();
+    let mut stack = universe.get_locale().roots();
+    while let Some(n) = stack.pop() {
+        if let j3d_core::NodeRef::Shape3D(s) = n.as_ref_kind()
+            && let Some(ta) = s
+                .appearance_unchecked()
+                .and_then(|a| a.values().texture_attributes)
+        {
+            modes.push(ta.values().mode);
+        }
+        stack.extend(n.children_unchecked());
+    }
+    assert_eq!(modes, vec![j3d_core::TextureAttributes::MODULATE]);
+    let job = h.state().shown().unwrap().job.clone();
+    let expected = draw(&universe, job.options, job.width, &job);
+    assert!(h.state().picture().unwrap() == &expected);
+    assert!(
+        h.state().picture().unwrap() != &before,
+        "the lighting shows"
+    );
+}
+
 #[test]
 fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
     let mut h = viewer("shading_example");

@@ -10,14 +10,45 @@
 //! from its first end point to its last (so lines that meet at a vertex do not draw it
 //! twice), and at each centre takes the pixel the line passes through on the minor axis:
 //! the "diamond exit" rule of OpenGL in its usual form. Depth and colour are interpolated
-//! along the line (the colour perspective-correctly), then depth test, screen door, fog and
-//! blending as for triangles.
+//! along the line (the colour and the texture coordinates perspective-correctly), then the
+//! texture stage (a textured line or point is looked up at the base level, λ = 0), depth
+//! test, screen door, fog and blending as for triangles.
 
 use crate::framebuffer::TILE;
 use crate::raster::{RasterInput, TileTarget, finish_fragment};
 use crate::screen_door::keeps;
-use crate::vertex::ShapeBuffers;
+use crate::vertex::{ShapeBuffers, Vertex};
+use glam::Vec4;
 use j3d_core::ShadeModel;
+
+/// The colour (0…255) of a line or point fragment a fraction `p` of the way from vertex
+/// `a` to vertex `b` (perspective-correct): the colours mixed from `colors` (both the last
+/// vertex when flat shaded), then the shape's texture stage, if it has one, with texture
+/// coordinates mixed from `a` and `b`.
+fn fragment_color(
+    input: &RasterInput,
+    shape: usize,
+    colors: [&Vertex; 2],
+    [a, b]: [&Vertex; 2],
+    p: f32,
+) -> Vec4 {
+    let [ca, cb] = colors;
+    match &input.shapes[shape].appearance.texturing {
+        Some(t) => {
+            let primary = ca.color.lerp(cb.color, p);
+            let specular = ca.specular.lerp(cb.specular, p);
+            let texel = t.sample(a.tex_coord.lerp(b.tex_coord, p), 0.0);
+            t.apply(primary, specular, texel) * 255.0
+        }
+        None => {
+            let (ca, cb) = (
+                ca.color + ca.specular.extend(0.0),
+                cb.color + cb.specular.extend(0.0),
+            );
+            (ca + (cb - ca) * p) * 255.0
+        }
+    }
+}
 
 /// Draws segment `seg` of shape `shape` into the tile; returns the fragments that passed.
 pub fn draw_line(
@@ -75,15 +106,12 @@ pub fn draw_line(
         (ty0 + TILE as i64).min(input.height as i64),
     );
     let (lo, hi) = if x_major { (tx0, tx1) } else { (ty0, ty1) };
-    // Flat shading: the colour of the last (provoking) vertex along the whole line.
-    let (ca, cb) = if state.shade == ShadeModel::Flat {
-        let c = vb.color + vb.specular.extend(0.0);
-        (c, c)
+    // Flat shading: the colours of the last (provoking) vertex along the whole line (the
+    // texture coordinates still vary).
+    let colors = if state.shade == ShadeModel::Flat {
+        [&vb, &vb]
     } else {
-        (
-            va.color + va.specular.extend(0.0),
-            vb.color + vb.specular.extend(0.0),
-        )
+        [&va, &vb]
     };
     let w = state.line_width as i64;
     let mut passed = 0;
@@ -98,7 +126,7 @@ pub fn draw_line(
         let z = a.z + t * (b.z - a.z);
         // Perspective-correct weight of the far end.
         let p = t * b.inv_w / ((1.0 - t) * a.inv_w + t * b.inv_w);
-        let color = (ca + (cb - ca) * p) * 255.0;
+        let color = fragment_color(input, shape, colors, [&va, &vb], p);
         let fog = va.fog + (vb.fog - va.fog) * p;
         // The run across the minor axis: the pixels whose centres lie within half the
         // width of the line, [m − w/2, m + w/2) in OpenGL's y-up window coordinates (for
@@ -169,7 +197,7 @@ pub fn draw_point(
     );
     let (x0, x1) = point_span(s.x, state.point_size);
     let (y0, y1) = point_span(s.y, state.point_size);
-    let color = (v.color + v.specular.extend(0.0)) * 255.0;
+    let color = fragment_color(input, shape, [&v, &v], [&v, &v], 0.0);
     let mut passed = 0;
     for y in y0.max(ty0)..=y1.min(ty1 - 1) {
         for x in x0.max(tx0)..=x1.min(tx1 - 1) {

@@ -395,6 +395,67 @@ fn a_line_covers_the_pixel_centres_it_passes() {
     assert!(!white(63, 115) && !white(192, 115) && !white(100, 114) && !white(100, 116));
 }
 
+/// A textured line: the line of the test above with texture coordinates s = 0 … 1 along it,
+/// and a 2 × 1 texture, red then green, in REPLACE with nearest filtering. The texel flips
+/// where s = ½: at x = 0, between pixels 127 and 128 (the line is parallel to the screen,
+/// so s is linear across it). Points take the texel at their vertex.
+#[test]
+fn lines_and_points_are_textured_by_their_texture_coordinates() {
+    let universe = nominal_universe();
+    let format = GeometryArray::COORDINATES | GeometryArray::TEXTURE_COORDINATE_2;
+    let line = LineArray::new(2, format).unwrap();
+    line.set_coordinates(
+        0,
+        &[Point3f::new(-0.5, 0.1, 0.0), Point3f::new(0.5, 0.1, 0.0)],
+    )
+    .unwrap();
+    line.set_texture_coordinates(0, &[TexCoord2f::new(0.0, 0.5), TexCoord2f::new(1.0, 0.5)])
+        .unwrap();
+    let point = PointArray::new(1, format).unwrap();
+    point
+        .set_coordinates(0, &[Point3f::new(0.0, -0.3, 0.0)])
+        .unwrap();
+    point
+        .set_texture_coordinates(0, &[TexCoord2f::new(0.9, 0.5)])
+        .unwrap();
+    let image = ImageComponent2D::new(
+        ImageComponent2D::FORMAT_RGB,
+        2,
+        1,
+        vec![[255, 0, 0, 255], [0, 255, 0, 255]],
+    )
+    .unwrap();
+    let texture = Texture2D::new(Texture2D::BASE_LEVEL, Texture2D::RGB, 2, 1).unwrap();
+    texture.set_image(0, &image).unwrap();
+    let app = Appearance::new();
+    app.set_texture(texture).unwrap();
+    let root = BranchGroup::new();
+    root.add_child(&Shape3D::new(Some(line), Some(app.clone())))
+        .unwrap();
+    root.add_child(&Shape3D::new(Some(point), Some(app)))
+        .unwrap();
+    universe.add_branch_graph(&root).unwrap();
+    let (fragments, img) = frame(&universe);
+    assert_eq!(fragments, 129, "128 line pixels and the point");
+    let rgb = |x, y| {
+        let p: &image::Rgba<u8> = img.get_pixel(x, y);
+        [p[0], p[1], p[2]]
+    };
+    assert_eq!(rgb(64, 115), [255, 0, 0]);
+    assert_eq!(rgb(127, 115), [255, 0, 0]);
+    assert_eq!(rgb(128, 115), [0, 255, 0]);
+    assert_eq!(rgb(191, 115), [0, 255, 0]);
+    // The point at (0, −0.3) lies below the line: the only green pixel there.
+    let green_point = (0..SIZE)
+        .flat_map(|y| (0..SIZE).map(move |x| (x, y)))
+        .filter(|&(x, y)| y > 120 && rgb(x, y) == [0, 255, 0])
+        .count();
+    assert_eq!(
+        green_point, 1,
+        "the point shows the texel at s = 0.9: green"
+    );
+}
+
 fn back_facing_triangle(flip: bool, half_width: f32) -> [u8; 3] {
     // The triangle of `scene` (at half width 0.5), wound clockwise as seen from the viewer,
     // with its normal still pointing at the viewer; the light comes from behind it (travels

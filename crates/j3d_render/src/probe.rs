@@ -98,6 +98,9 @@ pub struct TexelShare {
     pub tex_coord: Vec4,
     /// For a cube map: the face the direction (s, t, r) hits and the point on it.
     pub cube_face: Option<j3d_core::CubeFacePoint>,
+    /// The triangle's level of detail λ = log2(texels per pixel): above 0 the texture is
+    /// minified, and a mipmapped texture reads its levels around λ.
+    pub lod: f32,
     /// The filtered texel.
     pub texel: Vec4,
 }
@@ -363,6 +366,7 @@ pub(crate) fn probe(
     };
     let texture = app.texturing.as_ref().map(|tex| {
         let tex_coord = mix4(&|k| verts[k].tex_coord);
+        let lod = level_of_detail(buf, &tri, tex);
         TexelShare {
             stage: tex.clone(),
             tex_coord,
@@ -372,7 +376,8 @@ pub(crate) fn probe(
                 }
                 crate::texturing::Texels::Image(_) => None,
             },
-            texel: tex.sample(tex_coord, level_of_detail(buf, &tri, tex)),
+            lod,
+            texel: tex.sample(tex_coord, lod),
         }
     });
     let fog = state.fog.map(|f| FogShare {

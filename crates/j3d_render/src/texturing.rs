@@ -50,6 +50,20 @@ pub struct TextureImage {
     pub linear_levels: bool,
 }
 
+/// The mipmap levels a texel lookup reads ([`TextureImage::level_choice`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LevelChoice {
+    /// λ ≤ 0: the base level with the magnification filter.
+    Magnified,
+    /// λ > 0 without mipmap levels: the base level with the minification filter.
+    Minified,
+    /// MULTI_LEVEL_POINT: the nearest texel of this level.
+    Nearest(usize),
+    /// MULTI_LEVEL_LINEAR: bilinear in this level and the next, the next weighted by the
+    /// fraction.
+    Mixed(usize, f32),
+}
+
 /// One smaller level of a mipmapped texture.
 #[derive(Clone, Debug, PartialEq)]
 pub struct MipLevel {
@@ -184,8 +198,30 @@ impl TextureImage {
         }
     }
 
-    /// The filtered texel at (s, t) for level of detail `lod` = log2(texels per pixel):
-    /// magnified (≤ 0) or minified, through the mipmap levels when the texture has them.
+    /// Which levels a lookup at level of detail `lod` = log2(texels per pixel) reads:
+    /// magnified (λ ≤ 0, or not a number for a degenerate triangle) or minified, through
+    /// the mipmap levels when the texture has them.
+    pub fn level_choice(&self, lod: f32) -> LevelChoice {
+        if lod.is_nan() || lod <= 0.0 {
+            return LevelChoice::Magnified;
+        }
+        if self.levels.is_empty() {
+            return LevelChoice::Minified;
+        }
+        let last = self.levels.len() as f32;
+        if self.linear_levels {
+            // GL_LINEAR_MIPMAP_LINEAR: bilinear in levels ⌊λ⌋ and ⌊λ⌋ + 1, mixed by frac(λ).
+            let lod = lod.min(last);
+            let k = lod.floor();
+            LevelChoice::Mixed(k as usize, lod - k)
+        } else {
+            // GL_NEAREST_MIPMAP_NEAREST: level ⌈λ + ½⌉ − 1 (0 up to λ = ½), nearest texel.
+            LevelChoice::Nearest(((lod + 0.5).ceil() - 1.0).clamp(0.0, last) as usize)
+        }
+    }
+
+    /// The filtered texel at (s, t) for level of detail `lod` (see
+    /// [`TextureImage::level_choice`]).
     pub fn sample(&self, uv: Vec2, lod: f32) -> Vec4 {
         let clampable = |c: f32, mode: i32| {
             if mode == Texture::CLAMP || mode == Texture::CLAMP_TO_EDGE {
@@ -195,28 +231,17 @@ impl TextureImage {
             }
         };
         let st = Vec2::new(clampable(uv.x, self.wrap_s), clampable(uv.y, self.wrap_t));
-        // Magnified, or a λ that is not a number (a degenerate triangle): the base level.
-        if lod.is_nan() || lod <= 0.0 {
-            return self.filtered(0, st, self.linear_mag);
-        }
-        if self.levels.is_empty() {
-            return self.filtered(0, st, self.linear_min);
-        }
-        let last = self.levels.len() as f32;
-        if self.linear_levels {
-            // GL_LINEAR_MIPMAP_LINEAR: bilinear in levels ⌊λ⌋ and ⌊λ⌋ + 1, mixed by frac(λ).
-            let lod = lod.min(last);
-            let k = lod.floor();
-            let f = lod - k;
-            let a = self.filtered(k as usize, st, true);
-            if f == 0.0 {
-                return a;
+        match self.level_choice(lod) {
+            LevelChoice::Magnified => self.filtered(0, st, self.linear_mag),
+            LevelChoice::Minified => self.filtered(0, st, self.linear_min),
+            LevelChoice::Nearest(k) => self.filtered(k, st, false),
+            LevelChoice::Mixed(k, f) => {
+                let a = self.filtered(k, st, true);
+                if f == 0.0 {
+                    return a;
+                }
+                a * (1.0 - f) + self.filtered(k + 1, st, true) * f
             }
-            a * (1.0 - f) + self.filtered(k as usize + 1, st, true) * f
-        } else {
-            // GL_NEAREST_MIPMAP_NEAREST: level ⌈λ + ½⌉ − 1 (0 up to λ = ½), nearest texel.
-            let k = ((lod + 0.5).ceil() - 1.0).clamp(0.0, last);
-            self.filtered(k as usize, st, false)
         }
     }
 
@@ -593,6 +618,23 @@ mod tests {
             linear_levels,
             ..image(Texture::WRAP, false)
         }
+    }
+
+    #[test]
+    fn the_level_choice_names_what_a_lookup_reads() {
+        use LevelChoice::*;
+        let (point, linear) = (mipmapped(false), mipmapped(true));
+        assert_eq!(point.level_choice(-0.5), Magnified);
+        assert_eq!(point.level_choice(f32::NAN), Magnified);
+        assert_eq!(point.level_choice(0.6), Nearest(1));
+        assert_eq!(point.level_choice(9.0), Nearest(2));
+        assert_eq!(linear.level_choice(1.25), Mixed(1, 0.25));
+        assert_eq!(
+            linear.level_choice(9.0),
+            Mixed(2, 0.0),
+            "held at the last level"
+        );
+        assert_eq!(image(Texture::WRAP, true).level_choice(2.0), Minified);
     }
 
     #[test]

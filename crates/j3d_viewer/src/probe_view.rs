@@ -259,6 +259,21 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
             rgb(t.texel.truncate()),
             texture_mode(t.stage.mode)
         ));
+        use j3d_render::texturing::LevelChoice;
+        let levels = match t.stage.texels.base().level_choice(t.lod) {
+            LevelChoice::Magnified => "magnified: the base level, mag filter".to_string(),
+            LevelChoice::Minified => "minified: the base level, min filter (no mipmaps)".into(),
+            LevelChoice::Nearest(k) => format!("minified: mipmap level {k}, nearest texel"),
+            LevelChoice::Mixed(k, f) => format!(
+                "minified: mipmap levels {k} and {} mixed {:.2} : {f:.2}",
+                k + 1,
+                1.0 - f
+            ),
+        };
+        ui.label(format!(
+            "λ = {:.2} (log2 texels per pixel): {levels}",
+            t.lod
+        ));
     }
     if let Some(f) = &p.fog {
         ui.label(format!(

@@ -185,6 +185,16 @@ fn probing_the_mirror_ball_names_the_cube_face() {
         ))
         .is_some()
     );
+    // And its level of detail: a mirror ball minifies its environment (the reflected
+    // direction turns twice as fast as the normal), and the example has no mipmaps.
+    assert!(t.lod > 0.0, "{}", t.lod);
+    assert!(
+        h.query_by_label_contains(&format!(
+            "λ = {:.2} (log2 texels per pixel): minified: the base level, min filter (no mipmaps)",
+            t.lod
+        ))
+        .is_some()
+    );
 }
 
 #[test]

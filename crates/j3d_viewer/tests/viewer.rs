@@ -241,14 +241,10 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     }
 }
 
-#[test]
-fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
-    let mut h = viewer("lighting_example");
-    settle(&mut h);
-    let before = h.state().picture().unwrap().clone();
-    let home = h.state().scene().unwrap().home;
+/// Drags from the canvas centre 50 px to the right, in ten moves, and lets the picture settle.
+fn drag_50_px_right(h: &mut Harness<'static, ViewerApp>) {
     let job = h.state().shown().unwrap().job.clone();
-    let start = canvas_point(&h, job.width / 2, job.height / 2);
+    let start = canvas_point(h, job.width / 2, job.height / 2);
     h.hover_at(start);
     h.step();
     h.drag_at(start);
@@ -259,7 +255,27 @@ fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
     }
     h.drop_at(start + eframe::egui::vec2(50.0, 0.0));
     h.step();
+    settle(h);
+}
+
+/// The TextureAttributes of every shape of `universe`.
+fn texture_attributes(universe: &SimpleUniverse) -> Vec<j3d_core::TextureAttributes> {
+    j3d_viewer::inspector::nodes(universe)
+        .into_iter()
+        .filter_map(|n| match n.as_ref_kind() {
+            j3d_core::NodeRef::Shape3D(s) => s.appearance_unchecked()?.values().texture_attributes,
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
+    let mut h = viewer("lighting_example");
     settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    let home = h.state().scene().unwrap().home;
+    drag_50_px_right(&mut h);
     // Java 3D's factor: 0.01 rad per pixel. egui starts a drag a few pixels after the press,
     // and the first motion counts from the press, so 50 px turn the viewer by 0.5 rad.
     let scene = h.state().scene().unwrap();
@@ -292,32 +308,12 @@ fn dragging_orbits_the_view_and_reset_view_brings_it_back() {
 fn orbiting_the_mirror_ball_turns_its_texture_transform_with_the_view() {
     let mut h = viewer("cube_map_example");
     settle(&mut h);
-    let job = h.state().shown().unwrap().job.clone();
-    let start = canvas_point(&h, job.width / 2, job.height / 2);
-    h.hover_at(start);
-    h.step();
-    h.drag_at(start);
-    h.step();
-    for k in 1..=10 {
-        h.hover_at(start + eframe::egui::vec2(5.0 * k as f32, 0.0));
-        h.step();
-    }
-    h.drop_at(start + eframe::egui::vec2(50.0, 0.0));
-    h.step();
-    settle(&mut h);
+    drag_50_px_right(&mut h);
     let universe = h.state().scene().unwrap().universe.clone();
-    let mut turns = Vec::new();
-    let mut stack = universe.get_locale().roots();
-    while let Some(n) = stack.pop() {
-        if let j3d_core::NodeRef::Shape3D(s) = n.as_ref_kind()
-            && let Some(ta) = s
-                .appearance_unchecked()
-                .and_then(|a| a.values().texture_attributes)
-        {
-            turns.push(ta.values().transform.matrix());
-        }
-        stack.extend(n.children_unchecked());
-    }
+    let turns: Vec<glam::DMat4> = texture_attributes(&universe)
+        .iter()
+        .map(|ta| ta.values().transform.matrix())
+        .collect();
     // 50 px at 0.01 rad/px: the view turned 0.5 rad about y, and so did the mirror's lookup.
     let want = glam::DMat4::from_rotation_y(0.5);
     assert!(turns.iter().any(|m| m.abs_diff_eq(want, 1e-9)), "{turns:?}");
@@ -393,18 +389,10 @@ fn picking_modulate_in_the_inspector_lights_the_texture() {
     h.step();
     settle(&mut h);
     let universe = h.state().scene().unwrap().universe.clone();
-    let mut modes = Vec::new();
-    let mut stack = universe.get_locale().roots();
-    while let Some(n) = stack.pop() {
-        if let j3d_core::NodeRef::Shape3D(s) = n.as_ref_kind()
-            && let Some(ta) = s
-                .appearance_unchecked()
-                .and_then(|a| a.values().texture_attributes)
-        {
-            modes.push(ta.values().mode);
-        }
-        stack.extend(n.children_unchecked());
-    }
+    let modes: Vec<i32> = texture_attributes(&universe)
+        .iter()
+        .map(|ta| ta.values().mode)
+        .collect();
     assert_eq!(modes, vec![j3d_core::TextureAttributes::MODULATE]);
     let job = h.state().shown().unwrap().job.clone();
     let expected = draw(&universe, job.options, job.width, &job);

@@ -379,18 +379,9 @@ fn a_line_covers_the_pixel_centres_it_passes() {
     let root = BranchGroup::new();
     root.add_child(&Shape3D::new(Some(line), None)).unwrap();
     universe.add_branch_graph(&root).unwrap();
-    let mut r = Renderer::default();
-    let f = r
-        .render(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            SIZE,
-            SIZE,
-            0.0,
-        )
-        .unwrap();
-    assert_eq!(f.stats.fragments, 128);
-    let white = |x, y| f.image.get_pixel(x, y)[0] == 255;
+    let (fragments, img) = frame(&universe);
+    assert_eq!(fragments, 128);
+    let white = |x, y| img.get_pixel(x, y)[0] == 255;
     assert!(white(64, 115) && white(191, 115));
     assert!(!white(63, 115) && !white(192, 115) && !white(100, 114) && !white(100, 116));
 }

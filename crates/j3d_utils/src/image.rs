@@ -166,6 +166,31 @@ impl TextureLoader {
         Ok(t)
     }
 
+    /// The (ImageComponent, Texture) formats a TextureLoader format string stands for
+    /// (JAVA3D-REFERENCE §4.10), or an error naming the strings Java 3D knows. The images
+    /// keep 8 bits per channel whatever the string.
+    pub fn formats(format: &str) -> Result<(i32, i32)> {
+        use ImageComponent2D as I;
+        Ok(match format {
+            "RGBA" => (I::FORMAT_RGBA, Texture2D::RGBA),
+            "RGBA4" => (I::FORMAT_RGBA4, Texture2D::RGBA),
+            "RGB5_A1" => (I::FORMAT_RGB5_A1, Texture2D::RGBA),
+            "RGB" => (I::FORMAT_RGB, Texture2D::RGB),
+            "RGB4" => (I::FORMAT_RGB4, Texture2D::RGB),
+            "RGB5" => (I::FORMAT_RGB5, Texture2D::RGB),
+            "R3_G3_B2" => (I::FORMAT_R3_G3_B2, Texture2D::RGB),
+            "LUM8_ALPHA8" => (I::FORMAT_LUM8_ALPHA8, Texture2D::LUMINANCE_ALPHA),
+            "LUM4_ALPHA4" => (I::FORMAT_LUM4_ALPHA4, Texture2D::LUMINANCE_ALPHA),
+            "LUMINANCE" => (I::FORMAT_CHANNEL8, Texture2D::LUMINANCE),
+            "ALPHA" => (I::FORMAT_CHANNEL8, Texture2D::ALPHA),
+            other => {
+                return Err(J3dError::IllegalArgument(format!(
+                    "TextureLoader: format \"{other}\" is not one of RGBA, RGBA4, RGB5_A1, RGB, RGB4, RGB5, R3_G3_B2, LUM8_ALPHA8, LUM4_ALPHA4, LUMINANCE, ALPHA"
+                )));
+            }
+        })
+    }
+
     /// The size of the loaded image.
     pub fn size(&self) -> (u32, u32) {
         (self.width, self.height)
@@ -196,33 +221,6 @@ fn scale_nearest(w: u32, h: u32, px: &[[u8; 4]], nw: u32, nh: u32) -> Vec<[u8; 4
         }
     }
     out
-}
-
-impl TextureLoader {
-    /// The (ImageComponent, Texture) formats a TextureLoader format string stands for
-    /// (JAVA3D-REFERENCE §4.10), or an error naming the strings Java 3D knows. The images
-    /// keep 8 bits per channel whatever the string.
-    pub fn formats(format: &str) -> Result<(i32, i32)> {
-        use ImageComponent2D as I;
-        Ok(match format {
-            "RGBA" => (I::FORMAT_RGBA, Texture2D::RGBA),
-            "RGBA4" => (I::FORMAT_RGBA4, Texture2D::RGBA),
-            "RGB5_A1" => (I::FORMAT_RGB5_A1, Texture2D::RGBA),
-            "RGB" => (I::FORMAT_RGB, Texture2D::RGB),
-            "RGB4" => (I::FORMAT_RGB4, Texture2D::RGB),
-            "RGB5" => (I::FORMAT_RGB5, Texture2D::RGB),
-            "R3_G3_B2" => (I::FORMAT_R3_G3_B2, Texture2D::RGB),
-            "LUM8_ALPHA8" => (I::FORMAT_LUM8_ALPHA8, Texture2D::LUMINANCE_ALPHA),
-            "LUM4_ALPHA4" => (I::FORMAT_LUM4_ALPHA4, Texture2D::LUMINANCE_ALPHA),
-            "LUMINANCE" => (I::FORMAT_CHANNEL8, Texture2D::LUMINANCE),
-            "ALPHA" => (I::FORMAT_CHANNEL8, Texture2D::ALPHA),
-            other => {
-                return Err(J3dError::IllegalArgument(format!(
-                    "TextureLoader: format \"{other}\" is not one of RGBA, RGBA4, RGB5_A1, RGB, RGB4, RGB5, R3_G3_B2, LUM8_ALPHA8, LUM4_ALPHA4, LUMINANCE, ALPHA"
-                )));
-            }
-        })
-    }
 }
 
 #[cfg(test)]

@@ -3,7 +3,8 @@
 //! snapshot again allocates nothing at all. Taking the snapshot itself allocates a few small
 //! lists per shape (the graph walk and the per-shape light lists); the test reports how many.
 
-use j3d::render::{Renderer, snapshot::Snapshot};
+use j3d::core::run_behaviors;
+use j3d::render::{Renderer, Snapshot};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -39,7 +40,9 @@ fn drawing_a_snapshot_again_allocates_nothing() {
         ("lin_fog_example", 0.0),
     ] {
         let u = (j3d::lectures::find(id).unwrap().build)().unwrap();
-        let snap = Snapshot::take(u.get_locale(), u.get_viewer().get_view(), 700, 700, t);
+        let errors = run_behaviors(u.get_locale(), u.get_viewer().get_view(), t);
+        assert!(errors.is_empty(), "{errors:?}");
+        let snap = Snapshot::take(u.get_locale(), u.get_viewer().get_view(), 700, 700);
         let mut r = Renderer::default();
         // Warm up: the buffers grow to their size.
         for _ in 0..3 {
@@ -54,7 +57,7 @@ fn drawing_a_snapshot_again_allocates_nothing() {
         assert_eq!(n, 0, "{id}: drawing a warm snapshot allocated {n} times");
         assert!(runs[0].0.fragments > 0);
         let (_, taking) =
-            counted(|| Snapshot::take(u.get_locale(), u.get_viewer().get_view(), 700, 700, t));
+            counted(|| Snapshot::take(u.get_locale(), u.get_viewer().get_view(), 700, 700));
         println!(
             "{id}: {} shapes; taking the snapshot allocates {taking} times, drawing it 0",
             snap.shapes.len()

@@ -6,15 +6,16 @@
 use glam::Vec3;
 use j3d::core::*;
 use j3d::lectures::LECTURES;
-use j3d::render::probe::{Equation, PixelProbe, Shading};
-use j3d::render::snapshot::{LightReach, Snapshot};
+use j3d::render::{Equation, LightReach, PixelProbe, Shading, Snapshot};
 use j3d::render::{RenderOptions, Renderer};
 use j3d::utils::universe::SimpleUniverse;
 
 const SIZE: u32 = 160;
 
 fn snapshot(u: &SimpleUniverse, w: u32, h: u32, time_ms: f64) -> Snapshot {
-    Snapshot::take(u.get_locale(), u.get_viewer().get_view(), w, h, time_ms)
+    let errors = run_behaviors(u.get_locale(), u.get_viewer().get_view(), time_ms);
+    assert!(errors.is_empty(), "{errors:?}");
+    Snapshot::take(u.get_locale(), u.get_viewer().get_view(), w, h)
 }
 
 /// The equation's sums are its terms added up.

@@ -3,6 +3,8 @@
 //! Time is an input here. [`Alpha::value_at`] evaluates Java 3D's alpha function at a time in
 //! milliseconds, and [`update_behaviors`] lets every active interpolator write its target at
 //! that time, so any frame of an animation can be rendered exactly, in any order.
+//! [`run_behaviors`] is that step for a Locale seen through a View: the first step of every
+//! frame, before a renderer reads the graph.
 
 use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
@@ -11,7 +13,11 @@ use crate::error::{J3dError, Result};
 use crate::groups::TransformGroup;
 use crate::node::{Node, NodeKind};
 use crate::transform3d::Transform3D;
+use crate::traverse::{Children, walk_roots};
+use crate::universe::Locale;
+use crate::view::View;
 use glam::DVec3;
+use std::collections::HashSet;
 
 /// The fields of an [`Alpha`]; durations and times in milliseconds.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -700,10 +706,7 @@ impl ScaleInterpolator {
 /// Errors (a target without ALLOW_TRANSFORM_WRITE) are collected, not fatal, as Java 3D
 /// reports them on its behaviour thread and goes on.
 pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J3dError> {
-    let mut found = Vec::new();
-    for r in roots {
-        collect_behaviors(r, &mut found, 0);
-    }
+    let found = collect_behaviors(roots);
     // (target id, change time, order, behaviour)
     let mut winners: Vec<(usize, f64, usize, Behavior)> = Vec::new();
     for (order, b) in found.into_iter().enumerate() {
@@ -736,20 +739,25 @@ pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J
     errors
 }
 
-fn collect_behaviors(n: &Node, out: &mut Vec<Behavior>, depth: usize) {
-    if depth > 10_000 {
-        return;
-    }
-    let s = n.0.state.read();
-    match &s.kind {
-        NodeKind::Behavior(_) => out.push(Behavior(n.clone())),
-        NodeKind::Group(g) => {
-            let children = g.children.clone();
-            drop(s);
-            for c in &children {
-                collect_behaviors(c, out, depth + 1);
-            }
+/// Every behaviour under `roots` in graph order: in every child of a Switch (a behaviour
+/// runs whether or not its branch is shown) and through Links, each behaviour once.
+fn collect_behaviors(roots: &[Node]) -> Vec<Behavior> {
+    let mut out = Vec::new();
+    let mut seen = HashSet::new();
+    walk_roots(roots, Children::All, &mut |v| {
+        let n = v.node();
+        let is_behavior = matches!(n.0.state.read().kind, NodeKind::Behavior(_));
+        if is_behavior && seen.insert(n.object_id()) {
+            out.push(Behavior(n.clone()));
         }
-        _ => {}
-    }
+        true
+    });
+    out
+}
+
+/// The behaviour step of a frame: runs every active interpolator of `locale`'s branch graphs
+/// at `t_ms` for the viewer of `view` ([`update_behaviors`] with the view platform's
+/// activation sphere). Renderers call it before they take their snapshot of the graph.
+pub fn run_behaviors(locale: &Locale, view: &View, t_ms: f64) -> Vec<J3dError> {
+    update_behaviors(&locale.roots(), t_ms, &view.activation_sphere())
 }

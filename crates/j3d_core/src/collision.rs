@@ -8,8 +8,7 @@
 
 use crate::bounds::Bounds;
 use crate::node::Node;
-use crate::transform3d::Transform3D;
-use crate::traverse::walk;
+use crate::traverse::{Children, walk_roots};
 use parking_lot::Mutex;
 
 /// What changed.
@@ -62,18 +61,19 @@ impl WakeupOnCollision {
 pub fn colliding(armed: &Node, roots: &[Node]) -> bool {
     // (path, bounds in the virtual world) of every node with collision bounds.
     let mut found: Vec<(Vec<usize>, Bounds)> = Vec::new();
-    for r in roots {
-        walk(r, &Transform3D::new(), &mut |path, m| {
-            let n = path.last().expect("the walk puts the node last");
-            if !n.get_collidable() {
-                return false;
-            }
-            if let Some(b) = n.get_collision_bounds() {
-                found.push((path.iter().map(Node::object_id).collect(), b.transform(m)));
-            }
-            true
-        });
-    }
+    walk_roots(roots, Children::Shown, &mut |v| {
+        let n = v.node();
+        if !n.get_collidable() {
+            return false;
+        }
+        if let Some(b) = n.get_collision_bounds() {
+            found.push((
+                v.path.iter().map(Node::object_id).collect(),
+                b.transform(v.local_to_vworld),
+            ));
+        }
+        true
+    });
     let id = armed.object_id();
     let Some((armed_path, armed_bounds)) = found.iter().find(|(p, _)| p.last() == Some(&id)) else {
         return false;

@@ -11,17 +11,20 @@
 use crate::groups::NodeRef;
 use crate::node::caps::{ENABLE_COLLISION_REPORTING, ENABLE_PICK_REPORTING};
 use crate::node::{Mark, Node};
+use crate::transform3d::Transform3D;
+use crate::traverse::{Children, walk};
+use std::collections::HashSet;
 
-/// Sets every ALLOW capability bit of every node under `root` (itself included), and every
-/// capability bit of the node components their shapes use (the Appearance and each of its
-/// components).
+/// Sets every ALLOW capability bit of every node under `root` (itself included, SharedGroups
+/// reached through Links too), and every capability bit of the node components their
+/// shapes use (the Appearance and each of its components).
 pub fn unlock_capabilities(root: &Node) {
-    let mut stack = vec![root.clone()];
-    let mut guard = 0;
-    while let Some(n) = stack.pop() {
-        guard += 1;
-        if guard > 1_000_000 {
-            return; // a cycle through a Link: the graph is not drawable anyway
+    // A SharedGroup under several Links is unlocked once.
+    let mut done = HashSet::new();
+    walk(root, &Transform3D::new(), Children::All, &mut |v| {
+        let n = v.node();
+        if !done.insert(n.object_id()) {
+            return false;
         }
         {
             // Every ALLOW_* bit; the two ENABLE_*_REPORTING bits change what picking and
@@ -35,6 +38,6 @@ pub fn unlock_capabilities(root: &Node) {
         {
             app.mark(Mark::Unlock);
         }
-        stack.extend(n.children_unchecked());
-    }
+        true
+    });
 }

@@ -6,8 +6,11 @@
 //! screen, `W_s = pixels · 0.0254 / 90`: `d_vworld = d · 2 / W_s`. On a 1024-pixel screen
 //! that puts the near plane 0.692 and the far plane 69.2 units from the eye.
 
+use crate::bounds::{BoundingSphere, Bounds};
 use crate::error::{J3dError, Result};
 use crate::node::{Node, NodeKind, node_handle};
+use crate::transform3d::Transform3D;
+use crate::vecmath::Point3d;
 use parking_lot::RwLock;
 use std::sync::Arc;
 
@@ -240,6 +243,25 @@ impl View {
     /// `getViewPlatform()`.
     pub fn get_view_platform(&self) -> Option<ViewPlatform> {
         self.0.read().1.clone()
+    }
+
+    /// The attached view platform's local-to-vworld transform (the eye's frame); the
+    /// identity without a view platform, or one that is not live.
+    pub fn view_platform_transform(&self) -> Transform3D {
+        self.get_view_platform()
+            .and_then(|vp| vp.get_local_to_vworld().ok())
+            .unwrap_or_default()
+    }
+
+    /// The view platform's activation sphere ([`ViewPlatform::ACTIVATION_RADIUS`] around
+    /// it) in virtual-world coordinates: the Backgrounds and behaviours whose regions meet it
+    /// are active.
+    pub fn activation_sphere(&self) -> Bounds {
+        Bounds::from(BoundingSphere::new(
+            Point3d::ZERO,
+            ViewPlatform::ACTIVATION_RADIUS,
+        ))
+        .transform(&self.view_platform_transform())
     }
 
     /// The projection on a `width × height` canvas, with clip distances in virtual-world units

@@ -4,7 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use j3d_core::*;
-use j3d_render::{Renderer, snapshot::Snapshot};
+use j3d_render::{Renderer, Snapshot};
 use j3d_utils::geometry::{Box, Primitive, Sphere};
 use j3d_utils::universe::SimpleUniverse;
 use std::hint::black_box;
@@ -120,15 +120,9 @@ fn stages(c: &mut Criterion) {
     c.bench_function("snapshot dense sphere", |b| {
         b.iter(|| {
             black_box(
-                Snapshot::take(
-                    dense.get_locale(),
-                    dense.get_viewer().get_view(),
-                    1280,
-                    720,
-                    0.0,
-                )
-                .shapes
-                .len(),
+                Snapshot::take(dense.get_locale(), dense.get_viewer().get_view(), 1280, 720)
+                    .shapes
+                    .len(),
             )
         })
     });
@@ -157,7 +151,7 @@ fn stages(c: &mut Criterion) {
     c.bench_function("snapshot 6 x 256^2 cube map, converted afresh", |b| {
         b.iter(|| {
             black_box(
-                Snapshot::take(sky.get_locale(), sky.get_viewer().get_view(), 700, 700, 0.0)
+                Snapshot::take(sky.get_locale(), sky.get_viewer().get_view(), 700, 700)
                     .shapes
                     .len(),
             )

@@ -4,12 +4,22 @@
 //! lighting, Gouraud interpolation, Java 3D's rounding), and goes further on request
 //! (per-pixel Phong shading, the lecture's reflection-vector specular and attenuation clamp).
 //!
-//! One frame flows through these stages, each in its own module:
+//! One frame flows through these steps:
 //!
-//! 1. [`snapshot`]: behaviours run at the frame's time, then the graph becomes plain data;
-//! 2. [`vertex`]: eye-space positions, per-vertex [`lighting`], [`clip`]ping, culling;
-//! 3. binning: triangles sorted into 64×64 tiles ([`framebuffer`]);
-//! 4. [`raster`]: tiles drawn in parallel, one task per tile.
+//! 1. the behaviours run at the frame's time ([`j3d_core::run_behaviors`]);
+//! 2. the [`Snapshot`] reads the graph once into plain data (world-space shapes, resolved
+//!    appearances, the lights that reach each shape, background, fog, camera);
+//! 3. the rasterizer draws it: vertex stage, clipping, binning into 64×64 tiles, tiles in
+//!    parallel, one task per tile;
+//! 4. the framebuffer becomes an image.
+//!
+//! The crate's modules are private and only point forward, in this order: `framebuffer`
+//! (the target), `shading` (the lecture's formulas: the illumination equation, texturing,
+//! bump, fog, blending, screen door), `snapshot` (the graph as plain data, built from the
+//! shading types), `raster` (the stages of the rasterizer), `probe` (a pixel explained),
+//! `renderer` (the frame driver). What other crates use is re-exported here by name: a
+//! renderer of its own (a ray tracer, a radiosity solver) needs the snapshot and the shading
+//! functions, never the rasterizer's internals. docs/rendering.md shows the whole layout.
 //!
 //! ```no_run
 //! # fn scene() -> (j3d_core::Locale, j3d_core::View) { unimplemented!() }
@@ -19,302 +29,28 @@
 //! frame.image.save("out.png").unwrap();
 //! ```
 
-pub mod background_image;
-pub mod binning;
-pub mod blend;
-pub mod bump;
-pub mod camera;
-pub mod clip;
-pub mod framebuffer;
-pub mod image_cache;
-pub mod lighting;
-pub mod lines;
-pub mod probe;
-pub mod quantize;
-pub mod raster;
-pub mod screen_door;
-pub mod snapshot;
-pub mod span_simd;
-pub mod texturing;
-pub mod vertex;
+#![deny(clippy::undocumented_unsafe_blocks)]
 
-use binning::Bins;
-use framebuffer::{Framebuffer, TILE, TILE_PIXELS};
-use image::RgbaImage;
-use j3d_core::{Locale, ShadeModel, View};
-use lighting::{LightingOptions, SpecularModel};
-use raster::{DrawState, RasterInput, TileTarget, raster_tile};
-use rayon::prelude::*;
-use snapshot::Snapshot;
-use vertex::{ShapeBuffers, VertexContext, process_shape};
+mod framebuffer;
+mod probe;
+mod raster;
+mod renderer;
+mod shading;
+mod snapshot;
 
-/// The largest canvas edge accepted.
-pub const MAX_CANVAS_EDGE: u32 = 16_384;
-/// The largest canvas area accepted (pixels).
-pub const MAX_CANVAS_PIXELS: u64 = 1 << 26;
-
-/// Why a frame could not be drawn.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-pub enum RenderError {
-    /// The canvas size is zero or too large.
-    #[error(
-        "canvas size {0}x{1} is not allowed: each side must be 1..={MAX_CANVAS_EDGE} and the area at most {MAX_CANVAS_PIXELS} pixels"
-    )]
-    InvalidSize(u32, u32),
-}
-
-/// Renderer switches that go beyond Java 3D (all off by default, which is Java 3D's picture).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct RenderOptions {
-    /// Use this shade model for every lit shape instead of its ColoringAttributes'.
-    pub shade_override: Option<ShadeModel>,
-    /// Halfway-vector (Java 3D) or reflection-vector (lecture) specular.
-    pub specular: SpecularModel,
-    /// The lecture's attenuation clamp `min(1/(c1 + c2·d + c3·d²), 1)`.
-    pub clamp_attenuation: bool,
-    /// Fog distances in physical metres, as Java 3D 1.3 applied them, instead of virtual
-    /// units (Java 3D 1.5.2 and 1.6). A virtual unit is half the canvas width in metres at
-    /// 90 dpi, so the older fog is much thinner (EXAMPLES-SPEC.md §1.7).
-    pub fog_in_metres: bool,
-    /// Which span loop draws the common case. Every choice gives the same bytes (the tests
-    /// check it); `Scalar` and `Sse2` exist to show that and to compare their speed.
-    pub span_loop: SpanLoop,
-}
-
-/// The loop that draws depth-tested Gouraud and flat spans (see `span_simd`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum SpanLoop {
-    /// The widest the CPU has: AVX2 (8 pixels) or SSE2 (4 pixels).
-    #[default]
-    Auto,
-    /// SSE2 (4 pixels), even where AVX2 is available.
-    Sse2,
-    /// One pixel at a time.
-    Scalar,
-}
-
-/// Counts from the last frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct FrameStats {
-    /// Triangles submitted (before clipping and culling).
-    pub triangles_submitted: u64,
-    /// Triangles that reached the rasterizer.
-    pub triangles_drawn: u64,
-    /// Fragments that passed the depth test.
-    pub fragments: u64,
-}
-
-/// A finished frame.
-pub struct Frame<'a> {
-    /// The picture.
-    pub image: &'a RgbaImage,
-    /// Problems found while taking the snapshot.
-    pub warnings: Vec<String>,
-    /// Counts.
-    pub stats: FrameStats,
-}
-
-/// The renderer. It keeps its buffers between frames, so drawing the same scene again
-/// allocates (almost) nothing.
-#[derive(Default)]
-pub struct Renderer {
-    /// The switches.
-    pub options: RenderOptions,
-    buffers: Vec<ShapeBuffers>,
-    states: Vec<DrawState>,
-    bins: Bins,
-    rows: Vec<Vec<span_simd::Row>>,
-    framebuffer: Framebuffer,
-    image: RgbaImage,
-    images: image_cache::ImageCache,
-}
-
-/// Checks a canvas size.
-pub fn check_size(width: u32, height: u32) -> Result<(), RenderError> {
-    if width == 0
-        || height == 0
-        || width > MAX_CANVAS_EDGE
-        || height > MAX_CANVAS_EDGE
-        || width as u64 * height as u64 > MAX_CANVAS_PIXELS
-    {
-        Err(RenderError::InvalidSize(width, height))
-    } else {
-        Ok(())
-    }
-}
-
-impl Renderer {
-    /// A renderer with the given switches.
-    pub fn new(options: RenderOptions) -> Self {
-        Renderer {
-            options,
-            ..Default::default()
-        }
-    }
-
-    /// Draws `locale`'s live graphs through `view` on a `width × height` canvas at animation
-    /// time `time_ms` (milliseconds since the alphas started).
-    pub fn render(
-        &mut self,
-        locale: &Locale,
-        view: &View,
-        width: u32,
-        height: u32,
-        time_ms: f64,
-    ) -> Result<Frame<'_>, RenderError> {
-        check_size(width, height)?;
-        let snap = self.snapshot(locale, view, width, height, time_ms);
-        Ok(self.render_snapshot(&snap))
-    }
-
-    /// [`Snapshot::take`], with the textures and background images converted for earlier
-    /// frames kept.
-    pub fn snapshot(
-        &mut self,
-        locale: &Locale,
-        view: &View,
-        width: u32,
-        height: u32,
-        time_ms: f64,
-    ) -> Snapshot {
-        Snapshot::take_with(locale, view, (width, height), time_ms, &mut self.images)
-    }
-
-    /// The lighting switches the options and the camera give.
-    pub fn lighting_options(&self, snap: &Snapshot) -> LightingOptions {
-        LightingOptions {
-            specular: self.options.specular,
-            clamp_attenuation: self.options.clamp_attenuation,
-            local_viewer: snap.camera.local_viewer,
-        }
-    }
-
-    /// Explains pixel (x, y), counted from the top left, of the frame last drawn from `snap`
-    /// by [`Renderer::render_snapshot`] (see [`probe`]). `None` when no triangle covers the
-    /// pixel, or when the last frame was not drawn from a snapshot of this size.
-    pub fn probe(&self, snap: &Snapshot, x: u32, y: u32) -> Option<probe::PixelProbe> {
-        let n = snap.shapes.len();
-        if self.buffers.len() < n
-            || self.states.len() != n
-            || self.image.dimensions() != (snap.camera.width, snap.camera.height)
-        {
-            return None;
-        }
-        probe::probe(
-            snap,
-            &self.buffers[..n],
-            &self.states,
-            &self.lighting_options(snap),
-            &self.image,
-            (x, y),
-        )
-    }
-
-    /// Draws a snapshot.
-    pub fn render_snapshot(&mut self, snap: &Snapshot) -> Frame<'_> {
-        let (width, height) = (snap.camera.width, snap.camera.height);
-        let lighting = self.lighting_options(snap);
-        let shade_override = self.options.shade_override;
-        if self.buffers.len() < snap.shapes.len() {
-            self.buffers
-                .resize_with(snap.shapes.len(), ShapeBuffers::default);
-        }
-        let ctx = VertexContext {
-            projection: snap.camera.projection,
-            width,
-            height,
-            lighting,
-            shade_override,
-            // One virtual unit is half the canvas width, in metres at 90 dpi.
-            fog_unit: if self.options.fog_in_metres {
-                width as f32 * 0.0254 / 90.0 / 2.0
-            } else {
-                1.0
-            },
-        };
-        self.buffers[..snap.shapes.len()]
-            .par_iter_mut()
-            .zip(snap.shapes.par_iter())
-            .for_each(|(buf, shape)| {
-                process_shape(shape, &ctx, buf);
-            });
-        self.states.clear();
-        self.states.extend(
-            snap.shapes
-                .iter()
-                .map(|s| DrawState::for_shape(s, shade_override)),
-        );
-
-        self.framebuffer.resize(width, height);
-        let fb = &mut self.framebuffer;
-        let tiles_x = fb.tiles_x;
-        let buffers = &self.buffers[..snap.shapes.len()];
-        let mut stats = FrameStats::default();
-        for (shape, buf) in snap.shapes.iter().zip(buffers) {
-            stats.triangles_submitted += shape.mesh.triangles.len() as u64;
-            stats.triangles_drawn += buf.tris.len() as u64;
-        }
-        self.bins.fill(buffers, &self.states, width, height);
-        self.rows
-            .resize_with(fb.tile_count(), || Vec::with_capacity(TILE));
-        let clear = quantize::pack_rgba(
-            snap.clear_color.x,
-            snap.clear_color.y,
-            snap.clear_color.z,
-            1.0,
-        );
-        let input = RasterInput {
-            shapes: &snap.shapes,
-            buffers,
-            states: &self.states,
-            width,
-            height,
-            lighting,
-            span_loop: self.options.span_loop,
-        };
-        let bins = &self.bins;
-        let background = snap
-            .background_image
-            .as_deref()
-            .map(|img| (img, img.layout(width, height)));
-        fb.clear_color = clear;
-        stats.fragments = fb
-            .color
-            .par_chunks_mut(TILE_PIXELS)
-            .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
-            .zip(fb.drawn.par_iter_mut())
-            .zip(self.rows.par_iter_mut())
-            .enumerate()
-            .map(|(t, (((color, depth), drawn), rows))| {
-                let lists = bins.tile(t);
-                // A tile no triangle touches is only ever the clear colour: it is written
-                // straight into the image, without clearing its buffers.
-                *drawn = background.is_some() || lists.iter().any(|l| !l.is_empty());
-                if !*drawn {
-                    return 0;
-                }
-                let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
-                match &background {
-                    Some((img, layout)) => img.fill_tile(layout, color, (x0, y0), clear),
-                    None => color.fill(clear),
-                }
-                depth.fill(1.0);
-                let mut tile = TileTarget {
-                    x0: ((t % tiles_x) * TILE) as u32,
-                    y0: ((t / tiles_x) * TILE) as u32,
-                    color,
-                    depth,
-                    rows,
-                };
-                let mut max_depth = 1.0;
-                raster_tile(&input, &lists, &mut tile, &mut max_depth)
-            })
-            .sum();
-        fb.write_image(&mut self.image);
-        Frame {
-            image: &self.image,
-            warnings: snap.warnings.clone(),
-            stats,
-        }
-    }
-}
+pub use probe::{Equation, FogShare, LightShare, PixelProbe, ProbedVertex, Shading, TexelShare};
+pub use raster::span_simd::SpanLoop;
+pub use renderer::{
+    Frame, FrameStats, MAX_CANVAS_EDGE, MAX_CANVAS_PIXELS, RenderError, RenderOptions, Renderer,
+    check_size,
+};
+pub use shading::{
+    BackgroundImage, BackgroundLayout, BlendFactors, Bump, DEFAULT_FACTORS, EyeFog, EyeLight,
+    EyeLightKind, Illumination, LevelChoice, LightTerm, LightingOptions, MipLevel, SpecularModel,
+    SpotCone, SurfaceDerivatives, SurfaceMaterial, Texels, TextureImage, Texturing, illuminate,
+};
+pub use snapshot::appearance::{Cull, ResolvedAppearance, Transparency, gl_shininess};
+pub use snapshot::camera::{Camera, projection_matrix, viewport};
+pub use snapshot::image_cache::ImageCache;
+pub use snapshot::light_reach::{LightReach, LightSnapshot, eye_light, in_scope};
+pub use snapshot::{ShapeSnapshot, Snapshot};

@@ -15,13 +15,20 @@
 //! are shown with their numbers, and [`PixelProbe::predicted`] adds it all up again: the
 //! tests check that this sum is the pixel the renderer drew.
 
-use crate::lighting::{Illumination, LightTerm, LightingOptions, SurfaceMaterial, illuminate};
-use crate::quantize::pack_scaled;
-use crate::raster::{DrawState, fragment_at, level_of_detail};
-use crate::screen_door::keeps;
-use crate::snapshot::{LightReach, ShapeSnapshot, Snapshot, vertex_material};
-use crate::texturing::Texturing;
-use crate::vertex::{ShapeBuffers, vertex_color};
+use crate::raster::assembly::ShapeBuffers;
+use crate::raster::shaders::level_of_detail;
+use crate::raster::state::DrawState;
+use crate::raster::triangle_setup::fragment_at;
+use crate::raster::vertex::vertex_color;
+use crate::shading::bump::surface_derivatives;
+use crate::shading::lighting::{
+    Illumination, LightTerm, LightingOptions, SurfaceMaterial, illuminate,
+};
+use crate::shading::quantize::pack_scaled;
+use crate::shading::screen_door::keeps;
+use crate::shading::{Texels, Texturing};
+use crate::snapshot::light_reach::LightReach;
+use crate::snapshot::{ShapeSnapshot, Snapshot};
 use glam::{Vec2, Vec3, Vec4, Vec4Swizzles};
 use j3d_core::ShadeModel;
 use j3d_core::lights::LightKind;
@@ -259,7 +266,7 @@ impl PixelProbe {
 
 /// The probe of pixel (x, y) of the frame `buffers` and `states` hold for `snap`; `None`
 /// when no triangle covers it (the background shows).
-pub(crate) fn probe(
+pub fn probe(
     snap: &Snapshot,
     buffers: &[ShapeBuffers],
     states: &[DrawState],
@@ -318,7 +325,9 @@ pub(crate) fn probe(
             (v.color, v.specular)
         };
         let equation = mesh_vertex(i).map(|m| {
-            let material = vertex_material(app, vertex_color(shape, m));
+            let material = app
+                .material
+                .with_vertex_color(app.color_target, vertex_color(shape, m));
             Equation::evaluate(snap, shape, material, sign * v.normal, v.eye, opts)
         });
         ProbedVertex {
@@ -342,7 +351,7 @@ pub(crate) fn probe(
         if let (ShadeModel::Phong, Some(bump), Some(d)) = (
             state.shade,
             app.bump.as_deref(),
-            crate::bump::surface_derivatives(verts.map(|v| v.eye), verts.map(|v| v.tex_coord.xy())),
+            surface_derivatives(verts.map(|v| v.eye), verts.map(|v| v.tex_coord.xy())),
         ) {
             n = bump.normal(n, &d, mix4(&|k| verts[k].tex_coord).xy());
         }
@@ -356,7 +365,8 @@ pub(crate) fn probe(
                     .unwrap_or(verts[k].color)
             }),
         });
-        Equation::evaluate(snap, shape, vertex_material(app, vc), n, p, opts)
+        let material = app.material.with_vertex_color(app.color_target, vc);
+        Equation::evaluate(snap, shape, material, n, p, opts)
     });
     let shading = match (app.lit, state.shade) {
         (false, _) => Shading::Unlit,
@@ -371,10 +381,8 @@ pub(crate) fn probe(
             stage: tex.clone(),
             tex_coord,
             cube_face: match &*tex.texels {
-                crate::texturing::Texels::CubeMap(_) => {
-                    j3d_core::TextureCubeMap::face_of(tex_coord.xyz())
-                }
-                crate::texturing::Texels::Image(_) => None,
+                Texels::CubeMap(_) => j3d_core::TextureCubeMap::face_of(tex_coord.xyz()),
+                Texels::Image(_) => None,
             },
             lod,
             texel: tex.sample(tex_coord, lod),

@@ -8,7 +8,7 @@
 
 use glam::DVec3;
 use j3d_core::node::caps::ENABLE_PICK_REPORTING;
-use j3d_core::traverse::walk;
+use j3d_core::traverse::{Children, walk};
 use j3d_core::{Bounds, Node, NodeRef, Shape3D, Transform3D, View};
 
 /// What a pick result holds, and how to ask for one of its nodes (`PickResult.PRIMITIVE`, …).
@@ -166,9 +166,8 @@ impl PickCanvas {
         let mut hits = Vec::new();
         // The root's own place in the virtual world (identity for a branch graph's root).
         let top = self.root.get_local_to_vworld().unwrap_or_default();
-        walk(&self.root, &top, &mut |path, m| {
-            let NodeRef::Shape3D(shape) = path.last().expect("the node is last").as_ref_kind()
-            else {
+        walk(&self.root, &top, Children::Shown, &mut |v| {
+            let NodeRef::Shape3D(shape) = v.node().as_ref_kind() else {
                 return true;
             };
             let local = shape
@@ -180,10 +179,12 @@ impl PickCanvas {
                     a
                 });
             if let Some(local) = local {
-                let b = Bounds::from(local).transform(m).bounding_box();
+                let b = Bounds::from(local)
+                    .transform(v.local_to_vworld)
+                    .bounding_box();
                 if let Some(t) = enter_box(origin, dir, spread, radius, b.lower, b.upper) {
                     hits.push(PickResult {
-                        path: path.to_vec(),
+                        path: v.path.to_vec(),
                         shape: shape.clone(),
                         distance: t,
                     });

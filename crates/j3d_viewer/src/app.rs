@@ -13,7 +13,7 @@ use j3d_core::{ShadeModel, Transform3D};
 use j3d_lectures::interaction::{Drag, Interaction};
 use j3d_lectures::{LECTURES, Topic};
 use j3d_render::RenderOptions;
-use j3d_render::lighting::SpecularModel;
+use j3d_render::SpecularModel;
 use j3d_utils::behaviors::keyboard::{NavigationKey, NavigationModifiers};
 use j3d_utils::behaviors::vp::{MouseButton, MouseEvent, OrbitBehavior};
 use j3d_utils::universe::SimpleUniverse;

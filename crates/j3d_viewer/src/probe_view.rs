@@ -3,11 +3,9 @@
 
 use eframe::egui;
 use glam::{Vec2, Vec3};
-use j3d_render::camera::Camera;
-use j3d_render::lighting::Illumination;
-use j3d_render::lighting::SpecularModel;
-use j3d_render::probe::{Equation, PixelProbe, ProbedVertex, Shading};
-use j3d_render::snapshot::LightReach;
+use j3d_render::{
+    Camera, Equation, Illumination, LightReach, PixelProbe, ProbedVertex, Shading, SpecularModel,
+};
 
 /// A probe with the arrows to draw for it.
 #[derive(Clone, Debug)]
@@ -259,7 +257,7 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
             rgb(t.texel.truncate()),
             texture_mode(t.stage.mode)
         ));
-        use j3d_render::texturing::LevelChoice;
+        use j3d_render::LevelChoice;
         let levels = match t.stage.texels.base().level_choice(t.lod) {
             LevelChoice::Magnified => "magnified: the base level, mag filter".to_string(),
             LevelChoice::Minified => "minified: the base level, min filter (no mipmaps)".into(),

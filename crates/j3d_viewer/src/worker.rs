@@ -61,6 +61,9 @@ pub struct Rendered {
     pub universe: Option<SimpleUniverse>,
     /// The explanation of the probed pixel.
     pub probe: Option<ProbeResult>,
+    /// What went wrong without stopping the frame: behaviours that could not write their
+    /// target, a graph cut short at the depth limit or a Link cycle.
+    pub warnings: Vec<String>,
 }
 
 /// The background renderer.
@@ -173,6 +176,13 @@ fn render(
         }
     };
     let start = Instant::now();
+    // The behaviours animate the graph once for this time; both halves draw that state.
+    let behavior_errors = j3d_core::run_behaviors(
+        universe.get_locale(),
+        universe.get_viewer().get_view(),
+        job.time_ms,
+    );
+    let mut warnings: Vec<String> = behavior_errors.iter().map(|e| e.to_string()).collect();
     let mut image = image::RgbaImage::new(job.width, job.height);
     let mut probe = None;
     for (options, x0, width) in halves {
@@ -182,8 +192,10 @@ fn render(
             universe.get_viewer().get_view(),
             width,
             job.height,
-            job.time_ms,
         );
+        if x0 == 0 {
+            warnings.extend(snap.warnings.iter().cloned());
+        }
         let half = renderer.render_snapshot(&snap).image;
         image::imageops::replace(&mut image, half, x0 as i64, 0);
         if let Some([x, y]) = job.probe
@@ -202,5 +214,6 @@ fn render(
         title: built.as_ref().map(|b| b.1.clone()),
         universe: built.map(|b| b.0),
         probe,
+        warnings,
     })
 }

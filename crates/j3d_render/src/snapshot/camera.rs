@@ -1,7 +1,6 @@
 //! The camera of a frame: the view matrix (virtual world to eye) from the view platform, and
 //! the projection (eye to clip space, OpenGL conventions) from the View's policies.
 
-use crate::snapshot::view_platform_transform;
 use glam::{DMat4, DVec3, Mat4, Vec2, Vec3};
 use j3d_core::{Frustum, Transform3D, View};
 
@@ -27,7 +26,7 @@ pub struct Camera {
 impl Camera {
     /// The camera of `view` on a `width × height` canvas.
     pub fn new(view: &View, width: u32, height: u32) -> Camera {
-        let vp = view_platform_transform(view);
+        let vp = view.view_platform_transform();
         let inverse = vp.inverse().unwrap_or_default();
         let frustum = view.frustum(width, height, vp.get_scale());
         Camera {

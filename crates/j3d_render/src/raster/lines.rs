@@ -14,10 +14,12 @@
 //! texture stage (a textured line or point is looked up at the base level, λ = 0), depth
 //! test, screen door, fog and blending as for triangles.
 
+use super::assembly::ShapeBuffers;
+use super::coverage::point_span;
+use super::fragment::{RasterInput, TileTarget, finish_fragment};
+use super::vertex::Vertex;
 use crate::framebuffer::TILE;
-use crate::raster::{RasterInput, TileTarget, finish_fragment};
-use crate::screen_door::keeps;
-use crate::vertex::{ShapeBuffers, Vertex};
+use crate::shading::screen_door::keeps;
 use glam::Vec4;
 use j3d_core::ShadeModel;
 
@@ -164,20 +166,6 @@ pub fn draw_line(
         }
     }
     passed
-}
-
-/// The first and last pixel (inclusive) along one axis of a point of `size` pixels at
-/// window coordinate `c`: centred on the pixel that holds `c` for odd sizes, on the pixel
-/// corner nearest `c` for even sizes (OpenGL's non-antialiased points).
-pub(crate) fn point_span(c: f32, size: u32) -> (i64, i64) {
-    let s = size as i64;
-    if s % 2 == 1 {
-        let p = c.floor() as i64;
-        (p - (s - 1) / 2, p + (s - 1) / 2)
-    } else {
-        let corner = (c + 0.5).floor() as i64;
-        (corner - s / 2, corner + s / 2 - 1)
-    }
 }
 
 /// Draws vertex `p` of shape `shape` as a point of the shape's point size.

@@ -3,10 +3,25 @@
 //! reads the groups' lists in order, so it still sees its triangles in submission order
 //! whatever the number of groups.
 
+use super::assembly::ShapeBuffers;
+use super::coverage::{pixel_centres_within, point_span};
+use super::state::DrawState;
 use crate::framebuffer::TILE;
-use crate::raster::{BinEntry, DrawState, LINE, POINT, pixel_centres_within};
-use crate::vertex::ShapeBuffers;
 use rayon::prelude::*;
+
+/// Marks a bin entry as a line segment (the index is then into the shape's lines).
+pub const LINE: u32 = 1 << 31;
+/// Marks a bin entry as a point (the index is then into the shape's points).
+pub const POINT: u32 = 1 << 30;
+
+/// A reference from a tile's bin to a triangle (or, with [`LINE`], a line segment).
+#[derive(Clone, Copy, Debug)]
+pub struct BinEntry {
+    /// Index of the shape.
+    pub shape: u32,
+    /// Index of the triangle in that shape's buffers.
+    pub tri: u32,
+}
 
 /// The most groups binned in parallel.
 pub const MAX_GROUPS: usize = 8;
@@ -118,8 +133,8 @@ fn bin_shape(
             continue;
         }
         // The pixels of the point's square (see lines::point_span).
-        let (x0, x1) = crate::lines::point_span(v.x, state.point_size);
-        let (y0, y1) = crate::lines::point_span(v.y, state.point_size);
+        let (x0, x1) = point_span(v.x, state.point_size);
+        let (y0, y1) = point_span(v.y, state.point_size);
         let (x0, x1) = (x0.max(0), x1.min(width as i64 - 1));
         let (y0, y1) = (y0.max(0), y1.min(height as i64 - 1));
         if x0 > x1 || y0 > y1 {

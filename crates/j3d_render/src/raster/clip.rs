@@ -6,7 +6,7 @@
 //! rasterizer's fixed-point arithmetic. Triangles inside the guard band but partly off the
 //! canvas are not clipped: the rasterizer simply skips the pixels off the canvas.
 
-use crate::vertex::Vertex;
+use super::vertex::Vertex;
 use glam::Vec4;
 
 /// Half-width of the guard band in units of the canvas half-width.

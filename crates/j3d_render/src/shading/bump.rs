@@ -9,7 +9,7 @@
 //! Here n keeps the direction of the interpolated (smooth) normal and the length of
 //! ∂P/∂s × ∂P/∂t, so bumps on a curved surface follow its shading normal.
 
-use crate::texturing::TextureImage;
+use super::texture_image::TextureImage;
 use glam::{Vec2, Vec3};
 use j3d_core::{BumpKind, BumpMap, Texture2D};
 use std::sync::Arc;

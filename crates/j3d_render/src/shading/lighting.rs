@@ -17,7 +17,7 @@
 //! and the term-by-term breakdown a pixel probe shows, so there is exactly one place where
 //! the equation lives.
 
-use glam::Vec3;
+use glam::{Vec3, Vec4};
 
 /// Which specular model to use.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
@@ -93,6 +93,31 @@ pub struct SurfaceMaterial {
     pub specular: Vec3,
     /// The shininess exponent.
     pub shininess: f32,
+}
+
+impl SurfaceMaterial {
+    /// The material a lit vertex starts from when the geometry has per-vertex colours
+    /// (OpenGL's GL_COLOR_MATERIAL): the vertex colour `c` takes the place of the material
+    /// colour that `color_target` (Material's AMBIENT, EMISSIVE, DIFFUSE, SPECULAR or
+    /// AMBIENT_AND_DIFFUSE) names. Without a vertex colour the material is unchanged.
+    #[inline]
+    pub fn with_vertex_color(mut self, color_target: i32, c: Option<Vec4>) -> SurfaceMaterial {
+        use j3d_core::Material as M;
+        if let Some(c) = c {
+            let c = c.truncate();
+            match color_target {
+                M::AMBIENT => self.ambient = c,
+                M::EMISSIVE => self.emissive = c,
+                M::SPECULAR => self.specular = c,
+                M::AMBIENT_AND_DIFFUSE => {
+                    self.ambient = c;
+                    self.diffuse = c;
+                }
+                _ => self.diffuse = c,
+            }
+        }
+        self
+    }
 }
 
 /// One light's share of the colour at a point, for explaining a pixel.

@@ -8,8 +8,7 @@
 //! converts again only when a stamp differs, the way an OpenGL driver keeps a texture
 //! object until its image is replaced.
 
-use crate::background_image::BackgroundImage;
-use crate::texturing::Texels;
+use crate::shading::{BackgroundImage, Texels};
 use j3d_core::{ImageComponent2D, Texture};
 use std::collections::HashMap;
 use std::sync::Arc;

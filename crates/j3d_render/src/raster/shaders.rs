@@ -1,0 +1,150 @@
+//! What a fragment of a triangle gets, given its perspective-correct barycentric weights:
+//! the interpolated colour (Gouraud, flat), the texture stage on it, or the illumination
+//! equation evaluated per pixel with the interpolated normal (Phong, bump mapping).
+
+use super::assembly::{ShapeBuffers, Tri};
+use super::vertex::Vertex;
+use crate::shading::bump::{Bump, SurfaceDerivatives};
+use crate::shading::lighting::{LightingOptions, illuminate};
+use crate::shading::texture_stage::Texturing;
+use crate::snapshot::ShapeSnapshot;
+use glam::{Vec4, Vec4Swizzles};
+
+/// What a fragment gets: its perspective-correct barycentric weights of vertices 1 and 2.
+pub trait Shader {
+    fn shade(&self, p1: f32, p2: f32) -> Vec4;
+    /// The colour planes when the colour is linear in the barycentrics (then the SIMD span
+    /// loop can draw it).
+    fn color_planes(&self) -> Option<[Vec4; 3]> {
+        None
+    }
+}
+
+/// Interpolated (Gouraud) or constant (flat) colour. The primary and the specular colour
+/// were clamped separately at the vertices (OpenGL's separate specular colour); since
+/// interpolation is linear, interpolating their sum equals adding them per fragment.
+pub struct ColorShader {
+    c0: Vec4,
+    d1: Vec4,
+    d2: Vec4,
+}
+
+impl ColorShader {
+    /// The shader that mixes the colours of `a`, `b` and `c`.
+    pub fn new(a: &Vertex, b: &Vertex, c: &Vertex) -> ColorShader {
+        let total = |v: &Vertex| v.color + v.specular.extend(0.0);
+        ColorShader {
+            c0: total(a),
+            d1: total(b) - total(a),
+            d2: total(c) - total(a),
+        }
+    }
+}
+
+impl Shader for ColorShader {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        self.c0 + self.d1 * p1 + self.d2 * p2
+    }
+
+    fn color_planes(&self) -> Option<[Vec4; 3]> {
+        Some([self.c0, self.d1, self.d2])
+    }
+}
+
+/// Per-pixel lighting with the interpolated normal and eye position.
+pub struct PhongShader<'a> {
+    /// The shape (its material, lights and ambient sum).
+    pub shape: &'a ShapeSnapshot,
+    /// The triangle's vertices (normal, eye position, base colour, texture coordinates).
+    pub v: [Vertex; 3],
+    /// The lighting switches.
+    pub lighting: LightingOptions,
+    /// The texture stage, if the shape is textured.
+    pub texturing: Option<&'a Texturing>,
+    /// The triangle's texture level of detail.
+    pub lod: f32,
+    /// A bump map with the triangle's surface derivatives in eye coordinates.
+    pub bump: Option<(&'a Bump, SurfaceDerivatives)>,
+}
+
+/// Gouraud or flat colours with a texture: the texture stage applies to the interpolated
+/// primary colour, then the specular colour is added (OpenGL's separate specular colour).
+pub struct TextureShader<'a> {
+    /// The vertices whose colours are interpolated (three times the provoking vertex when
+    /// flat shaded).
+    pub colors: [Vertex; 3],
+    /// Texture coordinates at the three vertices.
+    pub tex_coord: [Vec4; 3],
+    /// The texture stage.
+    pub texturing: &'a Texturing,
+    /// The triangle's texture level of detail.
+    pub lod: f32,
+}
+
+impl Shader for TextureShader<'_> {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        let p0 = 1.0 - p1 - p2;
+        let [a, b, c] = &self.colors;
+        let primary = a.color * p0 + b.color * p1 + c.color * p2;
+        let specular = a.specular * p0 + b.specular * p1 + c.specular * p2;
+        let tc = self.tex_coord[0] * p0 + self.tex_coord[1] * p1 + self.tex_coord[2] * p2;
+        let texel = self.texturing.sample(tc, self.lod);
+        self.texturing.apply(primary, specular, texel)
+    }
+}
+
+/// A triangle's texture level of detail λ = log2(texels per pixel), from the ratio of its
+/// areas in texels (of the base level) and in pixels: above 0 the texture is minified.
+pub fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
+    let texels = t
+        .texels
+        .texel_area(tri.v.map(|i| buf.verts[i as usize].tex_coord));
+    let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
+    let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
+    if pixels > 0.0 && texels > 0.0 {
+        0.5 * (texels / pixels).log2()
+    } else {
+        0.0
+    }
+}
+
+impl Shader for PhongShader<'_> {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        let p0 = 1.0 - p1 - p2;
+        let [a, b, c] = &self.v;
+        let mut n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
+        if let Some((bump, d)) = &self.bump {
+            n = bump.normal(
+                n,
+                d,
+                (a.tex_coord * p0 + b.tex_coord * p1 + c.tex_coord * p2).xy(),
+            );
+        }
+        let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
+        let base = a.color * p0 + b.color * p1 + c.color * p2;
+        let app = &self.shape.appearance;
+        let m = app
+            .material
+            .with_vertex_color(app.color_target, app.vertex_colors.then_some(base));
+        let c = illuminate(
+            &m,
+            self.shape.ambient,
+            &self.shape.lights,
+            n,
+            eye,
+            &self.lighting,
+            |_, _| {},
+        );
+        match self.texturing {
+            Some(t) => {
+                let tc = a.tex_coord * p0 + b.tex_coord * p1 + self.v[2].tex_coord * p2;
+                let texel = t.sample(tc, self.lod);
+                t.apply(c.primary.extend(base.w), c.specular, texel)
+            }
+            None => c.total().extend(base.w),
+        }
+    }
+}

@@ -152,39 +152,39 @@ fn mistakes_are_reported_with_line_and_column() {
     // A misspelt field names itself and the fields there are.
     let e = error_of(&with_node("Sphere(radus: 0.5),"));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("radus"), "{e}");
-    assert!(e.message.contains("radius"), "{e}");
+    assert!(e.kind.to_string().contains("radus"), "{e}");
+    assert!(e.kind.to_string().contains("radius"), "{e}");
     // An unknown node.
     let e = error_of(&with_node("Teapot(size: 1.0),"));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("Teapot"), "{e}");
+    assert!(e.kind.to_string().contains("Teapot"), "{e}");
     // A value the API refuses, at its node.
     let e = error_of(&with_node("Sphere(radius: -1.0),"));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("radius"), "{e}");
+    assert!(e.kind.to_string().contains("radius"), "{e}");
     let e = error_of(&with_node(
         "PointLight(attenuation: (-1.0, 0.0, 0.0), influencing_bounds: Everywhere),",
     ));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("negative"), "{e}");
+    assert!(e.kind.to_string().contains("negative"), "{e}");
     // A texture file that is not there names the file.
     let e = error_of(&with_node(
         "Box(appearance: (texture: (file: \"no/such/image.png\"))),",
     ));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("no/such/image.png"), "{e}");
+    assert!(e.kind.to_string().contains("no/such/image.png"), "{e}");
     // Lists that do not match the vertex count.
     let e = error_of(&with_node(
         "Shape3D(geometry: TriangleArray(coordinates: [(0,0,0), (1,0,0), (0,1,0)], normals: [(0,0,1)])),",
     ));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.message.contains("3 coordinates but 1 normals"), "{e}");
+    assert!(e.kind.to_string().contains("3 coordinates but 1 normals"), "{e}");
     // A wrong type.
     let e = error_of(&with_node("Sphere(divisions: \"many\"),"));
     assert_eq!(e.line, 4, "{e}");
     // A branch graph must be a BranchGroup.
     let e = error_of("Scene(branch_graphs: [Group(children: [])])");
-    assert!(e.message.contains("BranchGroup"), "{e}");
+    assert!(e.kind.to_string().contains("BranchGroup"), "{e}");
     // Not finite.
     let e = error_of(&with_node(
         "TransformGroup(transform: [Translation(0.0, inf, 0.0)]),",
@@ -199,22 +199,22 @@ fn texture_mistakes_are_reported() {
     let e = error_of(&with_node(
         "Sphere(appearance: (texture: (cube_faces: [\"a.png\", \"b.png\"]))),",
     ));
-    assert!(e.message.contains("six files"), "{e}");
+    assert!(e.kind.to_string().contains("six files"), "{e}");
     let e = error_of(&with_node(
         "Sphere(appearance: (texture: (boundary_mode_s: WRAP))),",
     ));
-    assert!(e.message.contains("either `file` or `cube_faces`"), "{e}");
+    assert!(e.kind.to_string().contains("either `file` or `cube_faces`"), "{e}");
     let e = error_of(&with_node(
         "Sphere(appearance: (texture_attributes: (texture_mode: COMBINE, combine: (rgb_source: [COMBINE_TEXTURE_COLOR])))),",
     ));
     assert!(
-        e.message.contains("rgb_source needs three entries, got 1"),
+        e.kind.to_string().contains("rgb_source needs three entries, got 1"),
         "{e}"
     );
     let e = error_of(&with_node(
         "Sphere(appearance: (texture_attributes: (texture_mode: COMBINE, combine: (rgb_scale: 3)))),",
     ));
-    assert!(e.message.contains("3 is not 1, 2 or 4"), "{e}");
+    assert!(e.kind.to_string().contains("3 is not 1, 2 or 4"), "{e}");
 }
 
 /// mirror_ball.ron: the cube map, the generation modes, COMBINE and the faces' modes arrive

@@ -17,32 +17,22 @@
 //! )
 //! ```
 //!
-//! [`load`] reads a file and builds the universe; every node goes through the API's own
-//! constructors and setters as it is read, so the API's checks apply, and a mistake, in the
-//! syntax or in a value, is a [`SceneError`] with its line and column. docs/scene-files.md
-//! is the reference of the format.
+//! [`load`] reads a file and builds the universe, in two steps: [`format::read`] parses the
+//! text into plain descriptions that know their place in the file, and [`build()`] makes the
+//! scene graph from them through the API's own constructors and setters, so the API's checks
+//! apply. A mistake, in the syntax or in a value, is a [`SceneError`] with its file, line
+//! and column and a typed [`SceneErrorKind`]. docs/scene-files.md is the reference of the
+//! format.
 
 pub mod build;
+pub mod error;
 pub mod format;
 
-use format::{ProjectionPolicy, SceneDesc};
-use j3d_core::View;
-use j3d_utils::universe::SimpleUniverse;
-use std::path::{Path, PathBuf};
+pub use build::{BuildContext, build};
+pub use error::{SceneError, SceneErrorKind};
 
-/// A scene file that could not be read or built.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{}:{line}:{column}: {message}", file.display())]
-pub struct SceneError {
-    /// The file.
-    pub file: PathBuf,
-    /// Line (from 1).
-    pub line: usize,
-    /// Column (from 1).
-    pub column: usize,
-    /// What is wrong.
-    pub message: String,
-}
+use j3d_utils::universe::SimpleUniverse;
+use std::path::Path;
 
 /// A scene read from a file: its universe, title and window size.
 pub struct Scene {
@@ -61,68 +51,25 @@ pub fn load(path: &Path) -> Result<Scene, SceneError> {
         file: path.to_path_buf(),
         line: 0,
         column: 0,
-        message: format!("cannot read the file: {e}"),
+        kind: SceneErrorKind::Io {
+            kind: e.kind(),
+            message: e.to_string(),
+        },
     })?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    parse(&text, path, dir)
+    parse(&text, path, path.parent().unwrap_or(Path::new(".")))
 }
 
 /// Builds the scene written in `text`; `file` names it in errors and `dir` is where
 /// relative image files are.
 pub fn parse(text: &str, file: &Path, dir: &Path) -> Result<Scene, SceneError> {
-    let at = |line: usize, column: usize, message: String| SceneError {
-        file: file.to_path_buf(),
-        line,
-        column,
-        message,
-    };
-    // `Sphere(radius: 0.5)` instead of `Sphere((radius: 0.5))`, `material: (…)` instead of
-    // `material: Some((…))`.
-    let options = ron::Options::default().with_default_extension(
-        ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
-            | ron::extensions::Extensions::IMPLICIT_SOME,
-    );
-    let desc: SceneDesc = build::with_base(dir, || options.from_str(text)).map_err(
-        |e: ron::error::SpannedError| at(e.span.start.line, e.span.start.col, e.code.to_string()),
-    )?;
-    let whole = |message: String| at(1, 1, message);
-    let universe = SimpleUniverse::new().map_err(|e| whole(e.to_string()))?;
-    configure_view(universe.get_viewer().get_view(), &desc)
-        .map_err(|e| whole(format!("view: {e}")))?;
-    let vp = universe.get_viewing_platform();
-    match &desc.view.view_platform_transform {
-        Some(steps) => {
-            let t = build::transform(steps).map_err(|e| whole(format!("view: {e}")))?;
-            vp.get_view_platform_transform()
-                .set_transform(&t)
-                .map_err(|e| whole(e.to_string()))?;
-        }
-        None if desc.view.nominal_viewing_transform => vp
-            .set_nominal_viewing_transform()
-            .map_err(|e| whole(e.to_string()))?,
-        None => {}
-    }
-    for bg in &desc.branch_graphs {
-        universe
-            .add_branch_graph(&bg.0)
-            .map_err(|e| whole(e.to_string()))?;
-    }
-    Ok(Scene {
-        universe,
-        title: desc.title,
-        window: desc.window,
-    })
+    build(
+        &format::read(text, file)?,
+        &BuildContext {
+            file,
+            base_dir: dir,
+        },
+    )
 }
 
-fn configure_view(view: &View, desc: &SceneDesc) -> j3d_core::Result<()> {
-    let v = &desc.view;
-    view.set_field_of_view(v.field_of_view)?;
-    view.set_front_clip_distance(v.front_clip_distance)?;
-    view.set_back_clip_distance(v.back_clip_distance)?;
-    view.set_projection_policy(match v.projection_policy {
-        ProjectionPolicy::PERSPECTIVE_PROJECTION => View::PERSPECTIVE_PROJECTION,
-        ProjectionPolicy::PARALLEL_PROJECTION => View::PARALLEL_PROJECTION,
-    })?;
-    view.set_local_eye_lighting_enable(v.local_eye_lighting);
-    Ok(())
-}
+#[cfg(test)]
+mod tests;

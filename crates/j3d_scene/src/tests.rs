@@ -46,7 +46,7 @@ fn a_texture_error_is_placed_at_the_texture_whatever_the_order_of_fields() {
 }
 
 #[test]
-fn value_errors_name_the_field() {
+fn value_errors_name_the_field_and_stay_free_of_rust_type_names() {
     let e = error_of("Scene(branch_graphs: [\n  Group(children: []),\n])");
     assert_eq!((e.line, e.column), (2, 3), "{e}");
     assert_eq!(
@@ -64,6 +64,17 @@ fn value_errors_name_the_field() {
         matches!(e.kind, SceneErrorKind::Value { what: "colors", .. }),
         "{e:?}"
     );
+    for text in [
+        "Scene(branch_graphs: [Teapot()])",
+        "Scene(branch_graphs: [BranchGroup(children: [Sphere(appearance: (materal: ()))])])",
+        "Scene(view: (field_of_vew: 1.0), branch_graphs: [])",
+        "Scene(branch_graphs: [BranchGroup(children: [Shape3D(geometry: Mesh())])])",
+    ] {
+        let e = error_of(text);
+        assert!(matches!(e.kind, SceneErrorKind::Syntax(_)), "{e:?}");
+        let message = e.to_string();
+        assert!(!message.contains("Desc"), "{message}");
+    }
 }
 
 #[test]

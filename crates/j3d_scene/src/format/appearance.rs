@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// `Appearance` and its node components.
 #[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "Appearance", deny_unknown_fields, default)]
 pub struct AppearanceDesc {
     /// `Material` (lighting on).
     pub material: Option<MaterialDesc>,
@@ -32,7 +32,7 @@ pub struct AppearanceDesc {
 
 /// `LineAttributes(lineWidth, …)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "LineAttributes", deny_unknown_fields)]
 pub struct LineAttributesDesc {
     /// Width in pixels (1).
     #[serde(default = "one")]
@@ -41,7 +41,7 @@ pub struct LineAttributesDesc {
 
 /// `PointAttributes(pointSize, …)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "PointAttributes", deny_unknown_fields)]
 pub struct PointAttributesDesc {
     /// Size in pixels (1).
     #[serde(default = "one")]
@@ -50,7 +50,7 @@ pub struct PointAttributesDesc {
 
 /// `Material`, with Java's defaults.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "Material", deny_unknown_fields, default)]
 pub struct MaterialDesc {
     /// Ka (0.2, 0.2, 0.2).
     pub ambient_color: Triple,
@@ -81,7 +81,7 @@ impl Default for MaterialDesc {
 
 /// `ColoringAttributes(color, shadeModel)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "ColoringAttributes", deny_unknown_fields, default)]
 pub struct ColoringDesc {
     /// The colour of unlit shapes (white).
     pub color: Triple,
@@ -101,6 +101,7 @@ impl Default for ColoringDesc {
 /// `ColoringAttributes` shade models.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "shade model")]
 pub enum ShadeModelDesc {
     /// FASTEST.
     FASTEST,
@@ -116,7 +117,7 @@ pub enum ShadeModelDesc {
 
 /// `TransparencyAttributes(mode, transparency)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "TransparencyAttributes", deny_unknown_fields)]
 pub struct TransparencyDesc {
     /// The mode.
     pub transparency_mode: TransparencyModeDesc,
@@ -127,6 +128,7 @@ pub struct TransparencyDesc {
 /// Transparency modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "transparency mode")]
 pub enum TransparencyModeDesc {
     /// FASTEST.
     FASTEST,
@@ -142,7 +144,7 @@ pub enum TransparencyModeDesc {
 
 /// `PolygonAttributes`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "PolygonAttributes", deny_unknown_fields, default)]
 pub struct PolygonDesc {
     /// POLYGON_FILL (default), POLYGON_LINE or POLYGON_POINT.
     pub polygon_mode: PolygonModeDesc,
@@ -165,6 +167,7 @@ impl Default for PolygonDesc {
 /// Polygon modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "polygon mode")]
 pub enum PolygonModeDesc {
     /// Points at the vertices.
     POLYGON_POINT,
@@ -177,6 +180,7 @@ pub enum PolygonModeDesc {
 /// Face culling.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "cull face")]
 pub enum CullFaceDesc {
     /// Draw both sides.
     CULL_NONE,
@@ -188,7 +192,7 @@ pub enum CullFaceDesc {
 
 /// `RenderingAttributes`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "RenderingAttributes", deny_unknown_fields, default)]
 pub struct RenderingDesc {
     /// The depth test (true).
     pub depth_buffer_enable: bool,

@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// `Alpha`: the ten-argument constructor, with Java's defaults (`new Alpha()`).
 #[derive(Clone, Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "Alpha", deny_unknown_fields, default)]
 pub struct AlphaDesc {
     /// Loops (-1: for ever).
     pub loop_count: i32,

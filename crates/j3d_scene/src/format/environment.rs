@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// `Background`: a colour, or an image file (relative to the scene file).
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Background", deny_unknown_fields)]
 pub struct BackgroundDesc {
     /// The colour (black).
     #[serde(default)]
@@ -27,6 +27,7 @@ fn scale_none() -> ScaleModeDesc {
 /// Background image scale modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "image scale mode")]
 pub enum ScaleModeDesc {
     /// At its own size from the top left.
     SCALE_NONE,
@@ -44,7 +45,7 @@ pub enum ScaleModeDesc {
 
 /// `LinearFog(color, frontDistance, backDistance)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "LinearFog", deny_unknown_fields)]
 pub struct LinearFogDesc {
     /// Fog colour (black).
     #[serde(default)]
@@ -65,7 +66,7 @@ fn front_fog() -> f64 {
 
 /// `ExponentialFog(color, density)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "ExponentialFog", deny_unknown_fields)]
 pub struct ExponentialFogDesc {
     /// Fog colour (black).
     #[serde(default)]

@@ -20,7 +20,7 @@ pub enum GeometryDesc {
 
 /// The vertex lists of a geometry array.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "vertex lists", deny_unknown_fields)]
 pub struct VertexData {
     /// Positions.
     pub coordinates: Vec<Triple>,

@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// `AmbientLight`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "AmbientLight", deny_unknown_fields)]
 pub struct AmbientLightDesc {
     /// On (true).
     #[serde(default = "yes")]
@@ -36,7 +36,7 @@ fn no_attenuation() -> Triple {
 
 /// `DirectionalLight`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "DirectionalLight", deny_unknown_fields)]
 pub struct DirectionalLightDesc {
     /// On.
     #[serde(default = "yes")]
@@ -54,7 +54,7 @@ pub struct DirectionalLightDesc {
 
 /// `PointLight`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "PointLight", deny_unknown_fields)]
 pub struct PointLightDesc {
     /// On.
     #[serde(default = "yes")]
@@ -75,7 +75,7 @@ pub struct PointLightDesc {
 
 /// `SpotLight`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "SpotLight", deny_unknown_fields)]
 pub struct SpotLightDesc {
     /// On.
     #[serde(default = "yes")]

@@ -50,7 +50,7 @@ pub enum NodeDesc {
 
 /// `Group` and `BranchGroup`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Group", deny_unknown_fields)]
 pub struct GroupDesc {
     /// `setName`.
     #[serde(default)]
@@ -62,7 +62,7 @@ pub struct GroupDesc {
 
 /// `TransformGroup`, with the interpolators that turn it.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "TransformGroup", deny_unknown_fields)]
 pub struct TransformGroupDesc {
     /// `setName`.
     #[serde(default)]
@@ -81,7 +81,7 @@ pub struct TransformGroupDesc {
 
 /// `Switch`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Switch", deny_unknown_fields)]
 pub struct SwitchDesc {
     /// `setName`.
     #[serde(default)]
@@ -95,7 +95,7 @@ pub struct SwitchDesc {
 
 /// `Shape3D(geometry, appearance)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Shape3D", deny_unknown_fields)]
 pub struct ShapeDesc {
     /// `setName`.
     #[serde(default)]
@@ -109,7 +109,7 @@ pub struct ShapeDesc {
 
 /// `Sphere(radius, flags, divisions, appearance)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Sphere", deny_unknown_fields)]
 pub struct SphereDesc {
     /// Radius (1).
     #[serde(default = "one")]
@@ -131,7 +131,7 @@ fn fifteen() -> i32 {
 
 /// `Box(xdim, ydim, zdim, flags, appearance)`: half-extents.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Box", deny_unknown_fields)]
 pub struct BoxDesc {
     /// Half-extent along X.
     #[serde(default = "one")]
@@ -152,7 +152,7 @@ pub struct BoxDesc {
 
 /// `Cylinder(radius, height, flags, appearance)` and `Cone(…)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Cylinder or Cone", deny_unknown_fields)]
 pub struct RoundDesc {
     /// Radius (1).
     #[serde(default = "one")]
@@ -174,7 +174,7 @@ fn two() -> f32 {
 
 /// `ColorCube(scale)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "ColorCube", deny_unknown_fields)]
 pub struct ColorCubeDesc {
     /// Half-extent (1).
     #[serde(default = "one_f64")]
@@ -184,6 +184,7 @@ pub struct ColorCubeDesc {
 /// The Primitive flags.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "Primitive flag")]
 pub enum PrimitiveFlag {
     /// Normals.
     GENERATE_NORMALS,

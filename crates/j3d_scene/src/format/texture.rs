@@ -6,7 +6,7 @@ use serde::Deserialize;
 /// A texture: one image file (a Texture2D, as `new TextureLoader(file, format,
 /// flags).getTexture()` makes it) or six (a TextureCubeMap), and the texture's modes.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "Texture", deny_unknown_fields)]
 pub struct TextureDesc {
     /// The PNG or JPEG file of a Texture2D, relative to the scene file.
     #[serde(default)]
@@ -50,6 +50,7 @@ fn wrap() -> BoundaryModeDesc {
 /// Texture boundary modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "boundary mode")]
 pub enum BoundaryModeDesc {
     /// Repeat.
     WRAP,
@@ -64,6 +65,7 @@ pub enum BoundaryModeDesc {
 /// Texture filters.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "filter")]
 pub enum FilterDesc {
     /// Nearest texel (Java's FASTEST picks it too).
     FASTEST,
@@ -82,6 +84,7 @@ pub enum FilterDesc {
 /// `TextureAttributes` modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "texture mode")]
 pub enum TextureModeDesc {
     /// Texel × colour.
     MODULATE,
@@ -97,7 +100,7 @@ pub enum TextureModeDesc {
 
 /// `TextureAttributes`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "TextureAttributes", deny_unknown_fields)]
 pub struct TextureAttributesDesc {
     /// The mode.
     pub texture_mode: TextureModeDesc,
@@ -114,7 +117,7 @@ pub struct TextureAttributesDesc {
 
 /// COMBINE: for the colour and for the alpha, an operation on up to three arguments.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "combine", deny_unknown_fields)]
 pub struct CombineDesc {
     /// `setCombineRgbMode` (COMBINE_MODULATE).
     #[serde(default = "modulate")]
@@ -169,6 +172,7 @@ fn scale_one() -> i32 {
 /// COMBINE operations.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "COMBINE mode")]
 pub enum CombineModeDesc {
     /// Argument 0.
     COMBINE_REPLACE,
@@ -189,6 +193,7 @@ pub enum CombineModeDesc {
 /// COMBINE argument sources.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "COMBINE source")]
 pub enum CombineSourceDesc {
     /// The fragment's colour.
     COMBINE_OBJECT_COLOR,
@@ -203,6 +208,7 @@ pub enum CombineSourceDesc {
 /// COMBINE argument functions.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "COMBINE function")]
 pub enum CombineFunctionDesc {
     /// The colour.
     COMBINE_SRC_COLOR,
@@ -216,7 +222,7 @@ pub enum CombineFunctionDesc {
 
 /// `TexCoordGeneration(mode, format, planeS, planeT, planeR, planeQ)`.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(rename = "TexCoordGeneration", deny_unknown_fields)]
 pub struct TexCoordGenerationDesc {
     /// OBJECT_LINEAR, EYE_LINEAR, SPHERE_MAP, NORMAL_MAP or REFLECTION_MAP.
     pub gen_mode: GenModeDesc,
@@ -244,6 +250,7 @@ fn two_coordinates() -> CoordinatesDesc {
 /// How many texture coordinates are generated.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "texture coordinate format")]
 pub enum CoordinatesDesc {
     /// s, t.
     TEXTURE_COORDINATE_2,
@@ -264,6 +271,7 @@ fn plane_t() -> (f32, f32, f32, f32) {
 /// Texture coordinate generation modes.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "generation mode")]
 pub enum GenModeDesc {
     /// From object coordinates.
     OBJECT_LINEAR,

@@ -5,7 +5,7 @@ use serde::Deserialize;
 
 /// `View` settings and where the view platform stands.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(rename = "View", deny_unknown_fields, default)]
 pub struct ViewDesc {
     /// Horizontal field of view in radians (π/4).
     pub field_of_view: f64,
@@ -40,6 +40,7 @@ impl Default for ViewDesc {
 /// `View.setProjectionPolicy`.
 #[allow(non_camel_case_types)]
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename = "projection policy")]
 pub enum ProjectionPolicy {
     /// Perspective.
     PERSPECTIVE_PROJECTION,

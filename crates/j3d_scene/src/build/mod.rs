@@ -30,11 +30,15 @@ pub struct BuildContext<'a> {
 /// Builds the universe a file describes: its View, its view platform and its branch
 /// graphs, every one live.
 pub fn build(scene: &Located<SceneDesc>, ctx: &BuildContext<'_>) -> Result<Scene, SceneError> {
-    scene.build(|d| ctx.scene(d)).map_err(|f| SceneError {
-        file: ctx.file.to_path_buf(),
-        line: f.at.unwrap_or(scene.at).line,
-        column: f.at.unwrap_or(scene.at).column,
-        kind: f.kind,
+    scene.build(|d| ctx.scene(d)).map_err(|f| {
+        // `scene.build` has placed every failure.
+        let at = f.at.unwrap_or(scene.at);
+        SceneError {
+            file: ctx.file.to_path_buf(),
+            line: at.line,
+            column: at.column,
+            kind: f.kind,
+        }
     })
 }
 

@@ -23,6 +23,14 @@ struct Outline<'t> {
 }
 
 impl<'t> Outline<'t> {
+    /// A value with nothing inside, so far.
+    fn default_at(at: Position) -> Self {
+        Outline {
+            at,
+            ..Outline::default()
+        }
+    }
+
     /// The value of field `name`. A newtype written with its own parentheses,
     /// `Sphere((radius: 1.0))`, has its fields one level down.
     fn field(&self, name: &str) -> Option<&Outline<'t>> {
@@ -147,9 +155,9 @@ impl<'t> Scanner<'t> {
         let rest = self.rest();
         let raw_string = |s: &str| s.trim_start_matches('#').starts_with('"');
         match self.peek() {
-            Some(close @ ('(' | '[' | '{')) => {
+            Some(open @ ('(' | '[' | '{')) => {
                 self.bump();
-                self.contents(at, matching(close))
+                self.contents(at, matching(open))
             }
             Some('"') => {
                 self.string();
@@ -289,15 +297,6 @@ impl<'t> Scanner<'t> {
         }
         for _ in 0..end.len() {
             self.bump();
-        }
-    }
-}
-
-impl Outline<'_> {
-    fn default_at(at: Position) -> Self {
-        Outline {
-            at,
-            ..Outline::default()
         }
     }
 }

@@ -9,6 +9,7 @@ use j3d_core::{
     Bounds, DirectionalLight, Light, LightKind, Material, Node, NodeRef, PointLight, SpotLight,
     Texture, TextureAttributes,
 };
+use j3d_core::traverse::{Children, children_of, walk_roots};
 use j3d_utils::universe::SimpleUniverse;
 
 /// What the user changed in one frame of the interface.
@@ -39,6 +40,8 @@ pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse) -> Edits {
     edits
 }
 
+/// How many levels of nested headers the tree shows: a display limit only (deeper headers
+/// would be too narrow to read). The graph's own depth limit is j3d_core::traverse::MAX_DEPTH.
 const MAX_DEPTH: usize = 64;
 
 fn title(n: &Node) -> String {
@@ -205,8 +208,9 @@ fn label_for_leaf(n: &Node) -> String {
     format!("• {}", title(n))
 }
 
+/// The nodes below `n` as the scene graph's walk enters them: a Link shows its SharedGroup.
 fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize) {
-    for (i, c) in n.children_unchecked().iter().enumerate() {
+    for (i, c) in children_of(n, Children::All).iter().enumerate() {
         node(ui, c, &i.to_string(), edits, depth + 1);
     }
 }
@@ -472,20 +476,20 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
     }
 }
 
-/// Every node of `universe`'s graphs, parents before children.
+/// Every node of `universe`'s graphs, parents before children, through Links too (each
+/// node once), by the scene graph's one walk.
 pub fn nodes(universe: &SimpleUniverse) -> Vec<Node> {
     let mut out = Vec::new();
-    let mut stack = universe.get_locale().roots();
-    stack.reverse();
-    while let Some(n) = stack.pop() {
-        if out.len() > 1_000_000 {
-            break; // a cycle through a Link
+    let mut seen = std::collections::HashSet::new();
+    walk_roots(&universe.get_locale().roots(), Children::All, &mut |v| {
+        let n = v.node();
+        // A SharedGroup under several Links is listed (and entered) once.
+        if !seen.insert(n.object_id()) {
+            return false;
         }
-        let mut c = n.children_unchecked();
-        c.reverse();
-        stack.extend(c);
-        out.push(n);
-    }
+        out.push(n.clone());
+        true
+    });
     out
 }
 

@@ -26,6 +26,7 @@ fn floor_div(a: i64, b: i64) -> i64 {
 
 /// The first and last pixel (inclusive) whose centre k + ½ lies in `[min, max]`, given in
 /// sub-pixel units: the binner and the rasterizer must agree on it exactly.
+#[inline]
 pub fn pixel_centres_within(min: i64, max: i64) -> (i64, i64) {
     let half = SUBPIXEL / 2;
     (
@@ -37,6 +38,7 @@ pub fn pixel_centres_within(min: i64, max: i64) -> (i64, i64) {
 /// The first and last pixel (inclusive) along one axis of a point of `size` pixels at
 /// window coordinate `c`: centred on the pixel that holds `c` for odd sizes, on the pixel
 /// corner nearest `c` for even sizes (OpenGL's non-antialiased points).
+#[inline]
 pub fn point_span(c: f32, size: u32) -> (i64, i64) {
     let s = size as i64;
     if s % 2 == 1 {
@@ -61,6 +63,7 @@ pub struct Edge {
 
 impl Edge {
     /// The edge from (xa, ya) to (xb, yb), in sub-pixel units.
+    #[inline]
     pub fn new(xa: i64, ya: i64, xb: i64, yb: i64) -> Edge {
         let a = ya - yb;
         let b = xb - xa;
@@ -81,6 +84,7 @@ impl Edge {
 /// The edge functions of a triangle wound with positive area, opposite vertices 0, 1 and 2
 /// (so edge k's value over the area is vertex k's barycentric weight), and twice the area;
 /// `None` for a triangle with no area.
+#[inline]
 pub fn edge_functions(fx: [i64; 3], fy: [i64; 3]) -> Option<([Edge; 3], i64)> {
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fx[2] - fx[0]) * (fy[1] - fy[0]);
     (area > 0).then(|| {

@@ -53,6 +53,7 @@ fn fragment_color(
 }
 
 /// Draws segment `seg` of shape `shape` into the tile; returns the fragments that passed.
+#[inline]
 pub fn draw_line(
     input: &RasterInput,
     shape: usize,
@@ -169,6 +170,7 @@ pub fn draw_line(
 }
 
 /// Draws vertex `p` of shape `shape` as a point of the shape's point size.
+#[inline]
 pub fn draw_point(
     input: &RasterInput,
     shape: usize,

@@ -97,6 +97,7 @@ impl Shader for TextureShader<'_> {
 
 /// A triangle's texture level of detail λ = log2(texels per pixel), from the ratio of its
 /// areas in texels (of the base level) and in pixels: above 0 the texture is minified.
+#[inline]
 pub fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
     let texels = t
         .texels

@@ -15,6 +15,7 @@ use crate::shading::screen_door::keeps;
 use glam::Vec4;
 
 /// Draws the triangle's rows with shader `sh`, monomorphised for blending and perspective.
+#[inline]
 pub fn dispatch<S: Shader>(
     input: &RasterInput,
     state: &DrawState,

@@ -74,6 +74,7 @@ impl EdgeWalk {
     /// The walk of edge `e` over columns from `x0`, starting on the row whose value at
     /// column x0 is `e_row`; `more_rows` is false when there is only this row (then the
     /// per-row steps are not needed).
+    #[inline]
     pub fn new(e: &Edge, e_row: i64, more_rows: bool) -> EdgeWalk {
         let dy = e.b * SUBPIXEL;
         let step = e.a * SUBPIXEL;
@@ -170,6 +171,7 @@ pub struct Setup {
 
 /// Sets triangle `tri` up for `tile`; `None` when it covers no pixel centre of the tile
 /// (or has no area).
+#[inline]
 pub fn setup(
     buf: &ShapeBuffers,
     tri: &Tri,

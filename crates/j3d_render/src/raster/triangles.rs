@@ -12,6 +12,7 @@ use glam::Vec4Swizzles;
 use j3d_core::ShadeModel;
 
 /// Draws triangle `tri` of shape `shape` into the tile; returns the fragments that passed.
+#[inline]
 pub fn draw_triangle(
     input: &RasterInput,
     shape: usize,
@@ -46,6 +47,7 @@ pub fn draw_triangle(
     fragments
 }
 
+#[inline]
 fn shade_triangle(
     input: &RasterInput,
     shape: usize,

@@ -215,3 +215,18 @@ pub(crate) fn check_color(c: glam::Vec3, what: &str) -> Result<glam::Vec3> {
         )))
     }
 }
+
+/// The largest line width and point size drawn (Mesa's limit); larger values are clamped.
+pub const MAX_PIXEL_WIDTH: f32 = 255.0;
+
+/// Checks a line width or point size: finite and > 0, clamped to [`MAX_PIXEL_WIDTH`];
+/// `method` names the Java method in the error message.
+pub(crate) fn check_pixels(v: f32, method: &str) -> Result<f32> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v.min(MAX_PIXEL_WIDTH))
+    } else {
+        Err(J3dError::IllegalArgument(format!(
+            "{method}: {v} is not a finite number of pixels > 0"
+        )))
+    }
+}

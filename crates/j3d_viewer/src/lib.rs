@@ -7,10 +7,18 @@
 //! specular model, shows the frame time, and saves the picture as PNG.
 
 pub mod app;
+pub mod automation;
+pub mod canvas;
 pub mod inspector;
+pub mod navigation;
+pub mod playback;
 pub mod plots;
 pub mod probe_view;
+pub mod scene;
+pub mod settings;
 pub mod source;
+pub mod tools;
+pub mod watch;
 pub mod worker;
 
 pub use app::{ViewerApp, ViewerOptions};

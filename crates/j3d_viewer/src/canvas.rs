@@ -1,0 +1,234 @@
+//! The picture in the middle of the window: the job asked of the render worker, the picture
+//! it sent back (as an egui texture, with what it shows), how often pictures arrive, and what
+//! is drawn over it (the halves of a split canvas, the probe's vectors).
+
+use crate::probe_view::ProbeResult;
+use crate::settings::CanvasSettings;
+use crate::worker::{Job, RenderWorker};
+use eframe::egui;
+use std::collections::VecDeque;
+use std::time::{Duration, Instant};
+
+/// The largest canvas edge the viewer asks for.
+const MAX_EDGE: u32 = 4096;
+
+/// What the picture on screen shows.
+#[derive(Clone, Debug)]
+pub struct Shown {
+    /// The job the picture answers.
+    pub job: Job,
+    /// The renderer's time for it, in milliseconds.
+    pub render_ms: f64,
+}
+
+impl Shown {
+    /// Where a pixel of the canvas lies on the canvas the example sees: on a split canvas
+    /// each half is a canvas of its own. Returns the pixel in that canvas and its size.
+    pub fn canvas_of(&self, [x, y]: [u32; 2]) -> ([u32; 2], [u32; 2]) {
+        let (w, h) = (self.job.width, self.job.height);
+        match self.job.split {
+            Some(_) if x >= w / 2 => ([x - w / 2, y], [w - w / 2, h]),
+            Some(_) => ([x, y], [w / 2, h]),
+            None => ([x, y], [w, h]),
+        }
+    }
+
+    /// The canvas pixel under a screen position, if it is on the picture drawn in `rect`.
+    pub fn pixel_at(&self, ui: &egui::Ui, rect: egui::Rect, pos: egui::Pos2) -> Option<[u32; 2]> {
+        let ppp = ui.ctx().pixels_per_point();
+        let d = (pos - rect.min) * ppp;
+        let (x, y) = (d.x.floor(), d.y.floor());
+        (x >= 0.0 && y >= 0.0 && (x as u32) < self.job.width && (y as u32) < self.job.height)
+            .then_some([x as u32, y as u32])
+    }
+}
+
+/// The canvas: the render worker and the pictures it sends.
+pub struct Canvas {
+    worker: RenderWorker,
+    /// The newest job sent to the worker.
+    requested: Option<Job>,
+    shown: Option<Shown>,
+    texture: Option<egui::TextureHandle>,
+    picture: Option<image::RgbaImage>,
+    /// When the pictures of the last second arrived.
+    presented: VecDeque<Instant>,
+    /// Where the picture was last drawn, in window pixels.
+    rect: Option<egui::Rect>,
+    /// Counts the interface's changes to the scene (see [`Job::revision`]).
+    revision: u64,
+}
+
+impl Canvas {
+    /// A canvas with its render worker, which repaints `ctx` when a picture is ready.
+    pub fn new(ctx: &egui::Context) -> Canvas {
+        let wake = ctx.clone();
+        Canvas {
+            worker: RenderWorker::spawn(move || wake.request_repaint()),
+            requested: None,
+            shown: None,
+            texture: None,
+            picture: None,
+            presented: VecDeque::new(),
+            rect: None,
+            revision: 0,
+        }
+    }
+
+    /// The worker's finished picture, if one arrived.
+    pub fn poll(&mut self) -> Option<Result<crate::worker::Rendered, String>> {
+        self.worker.poll()
+    }
+
+    /// Puts a finished picture on screen.
+    pub fn present(&mut self, ctx: &egui::Context, shown: Shown, image: image::RgbaImage) {
+        let size = [image.width() as usize, image.height() as usize];
+        let pixels = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
+        match &mut self.texture {
+            Some(t) => t.set(pixels, egui::TextureOptions::NEAREST),
+            None => {
+                self.texture =
+                    Some(ctx.load_texture("canvas", pixels, egui::TextureOptions::NEAREST))
+            }
+        }
+        let now = Instant::now();
+        self.presented.push_back(now);
+        while self
+            .presented
+            .front()
+            .is_some_and(|t| now.duration_since(*t) > Duration::from_secs(1))
+        {
+            self.presented.pop_front();
+        }
+        self.shown = Some(shown);
+        self.picture = Some(image);
+    }
+
+    /// Asks for a new picture after a change to the scene (navigation, an edit).
+    pub fn scene_changed(&mut self) {
+        self.revision += 1;
+    }
+
+    /// The revision of the scene the next job asks for.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// Sends `job` to the worker unless it is the one asked for last.
+    pub fn request(&mut self, job: Job) {
+        if self.requested.as_ref() != Some(&job) {
+            self.requested = Some(job.clone());
+            self.worker.submit(job);
+        }
+    }
+
+    /// What the picture on screen shows, once one arrived.
+    pub fn shown(&self) -> Option<&Shown> {
+        self.shown.as_ref()
+    }
+
+    /// The picture on screen (RGBA, top row first).
+    pub fn picture(&self) -> Option<&image::RgbaImage> {
+        self.picture.as_ref()
+    }
+
+    /// Whether a picture is on screen.
+    pub fn has_texture(&self) -> bool {
+        self.texture.is_some()
+    }
+
+    /// Where the picture was last drawn, in window pixels.
+    pub fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+
+    /// Whether the picture on screen answers the newest request (nothing left to render).
+    pub fn is_current(&self) -> bool {
+        !self.worker.is_busy() && self.shown.as_ref().map(|s| &s.job) == self.requested.as_ref()
+    }
+
+    /// Pictures shown per second over the last second.
+    pub fn frames_per_second(&self) -> f64 {
+        self.presented.len().saturating_sub(1) as f64
+    }
+
+    /// The size in pixels of the picture that fills the space `ui` has left.
+    pub fn size_for(ui: &egui::Ui) -> [u32; 2] {
+        let points = ui.available_size();
+        let ppp = ui.ctx().pixels_per_point();
+        let px = |v: f32| ((v * ppp).round() as u32).clamp(16, MAX_EDGE);
+        [px(points.x), px(points.y)]
+    }
+
+    /// Draws the picture, which senses clicks and drags (a spinner while there is none).
+    pub fn image(&mut self, ui: &mut egui::Ui) -> Option<egui::Response> {
+        let Some(t) = &self.texture else {
+            ui.centered_and_justified(|ui| ui.spinner());
+            return None;
+        };
+        let ppp = ui.ctx().pixels_per_point();
+        let size = t.size_vec2() / ppp;
+        let response = ui.add(
+            egui::Image::new(t)
+                .fit_to_exact_size(size)
+                .alt_text("canvas")
+                .sense(egui::Sense::click_and_drag()),
+        );
+        self.rect = Some(response.rect * ppp);
+        Some(response)
+    }
+
+    /// Draws over the picture in `rect`: what each half of a split canvas shows, and the
+    /// probe's vectors with their labels.
+    pub fn decorate(
+        &self,
+        ui: &mut egui::Ui,
+        rect: egui::Rect,
+        settings: &CanvasSettings,
+        probe: Option<(&egui::TextureHandle, &ProbeResult)>,
+    ) {
+        let ppp = ui.ctx().pixels_per_point();
+        if let (Some(right), Some(shown)) = (&settings.split, &self.shown)
+            && shown.job.split.is_some()
+        {
+            // Each half says what it shows; a line parts them.
+            let painter = ui.painter_at(rect);
+            let mid = rect.min.x + (shown.job.width / 2) as f32 / ppp;
+            painter.vline(
+                mid,
+                rect.y_range(),
+                egui::Stroke::new(2.0, egui::Color32::DARK_GRAY),
+            );
+            for (x, text) in [(rect.min.x, settings.left.label()), (mid, right.label())] {
+                let area = egui::Rect::from_min_size(
+                    egui::pos2(x + 6.0, rect.min.y + 4.0),
+                    egui::vec2(mid - rect.min.x - 12.0, 24.0),
+                );
+                ui.scope_builder(egui::UiBuilder::new().max_rect(area), |ui| {
+                    ui.label(
+                        egui::RichText::new(text)
+                            .color(egui::Color32::WHITE)
+                            .background_color(egui::Color32::from_black_alpha(160)),
+                    );
+                });
+            }
+        }
+        if let Some((o, p)) = probe {
+            let painter = ui.painter_at(rect);
+            let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
+            painter.image(o.id(), rect, uv, egui::Color32::WHITE);
+            // Labels at the tips (an arrow seen end on, like v, gets none).
+            for a in p.arrows.iter().filter(|a| (a.to - a.from).length() > 4.0) {
+                let at = rect.min + egui::vec2(a.to.x, a.to.y) / ppp;
+                let [r, g, b] = a.color;
+                painter.text(
+                    at + egui::vec2(4.0, -4.0),
+                    egui::Align2::LEFT_BOTTOM,
+                    &a.label,
+                    egui::FontId::proportional(14.0),
+                    egui::Color32::from_rgb(r, g, b),
+                );
+            }
+        }
+    }
+}

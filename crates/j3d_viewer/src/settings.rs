@@ -1,0 +1,166 @@
+//! The renderer switches the toolbar sets: the shading switch, the specular model and the
+//! lecture's attenuation clamp, for the whole canvas or for each half of a split canvas.
+
+use eframe::egui;
+use j3d_core::ShadeModel;
+use j3d_render::RenderOptions;
+use j3d_render::lighting::SpecularModel;
+
+/// The shading switch: the scene's own ColoringAttributes, or one model for every shape.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shading {
+    /// What the example sets (Java 3D's picture).
+    AsInScene,
+    /// One model for every lit shape.
+    Override(ShadeModel),
+}
+
+impl std::str::FromStr for Shading {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Shading, String> {
+        match s {
+            "scene" => Ok(Shading::AsInScene),
+            "flat" => Ok(Shading::Override(ShadeModel::Flat)),
+            "gouraud" => Ok(Shading::Override(ShadeModel::Gouraud)),
+            "phong" => Ok(Shading::Override(ShadeModel::Phong)),
+            _ => Err(format!("no shading '{s}': scene, flat, gouraud or phong")),
+        }
+    }
+}
+
+impl Shading {
+    fn label(self) -> &'static str {
+        match self {
+            Shading::AsInScene => "as in the scene",
+            Shading::Override(ShadeModel::Flat) => "flat",
+            Shading::Override(ShadeModel::Gouraud) => "Gouraud",
+            Shading::Override(ShadeModel::Phong) => "Phong (per pixel)",
+        }
+    }
+}
+
+/// The renderer switches of one picture (or of one half of a split canvas).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    /// The shading switch.
+    pub shading: Shading,
+    /// Halfway or reflection vector.
+    pub specular: SpecularModel,
+    /// The lecture's attenuation clamp `min(att, 1)`.
+    pub clamp_attenuation: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Settings {
+        Settings {
+            shading: Shading::AsInScene,
+            specular: SpecularModel::HalfVector,
+            clamp_attenuation: false,
+        }
+    }
+}
+
+impl Settings {
+    /// The renderer's options for these settings.
+    pub fn options(&self) -> RenderOptions {
+        RenderOptions {
+            shade_override: match self.shading {
+                Shading::AsInScene => None,
+                Shading::Override(m) => Some(m),
+            },
+            specular: self.specular,
+            clamp_attenuation: self.clamp_attenuation,
+            ..RenderOptions::default()
+        }
+    }
+
+    /// A short description, shown over the picture.
+    pub fn label(&self) -> String {
+        format!(
+            "{} · {}{}",
+            self.shading.label(),
+            specular_label(self.specular),
+            if self.clamp_attenuation {
+                " · min(att, 1)"
+            } else {
+                ""
+            }
+        )
+    }
+
+    /// The switches, in the toolbar (`id` tells two sets apart).
+    fn ui(&mut self, ui: &mut egui::Ui, id: &str) {
+        egui::ComboBox::new(("shading", id), "shading")
+            .selected_text(self.shading.label())
+            .show_ui(ui, |ui| {
+                for s in [
+                    Shading::AsInScene,
+                    Shading::Override(ShadeModel::Flat),
+                    Shading::Override(ShadeModel::Gouraud),
+                    Shading::Override(ShadeModel::Phong),
+                ] {
+                    ui.selectable_value(&mut self.shading, s, s.label());
+                }
+            });
+        egui::ComboBox::new(("specular", id), "specular")
+            .selected_text(specular_label(self.specular))
+            .show_ui(ui, |ui| {
+                for m in [SpecularModel::HalfVector, SpecularModel::Reflection] {
+                    ui.selectable_value(&mut self.specular, m, specular_label(m));
+                }
+            });
+        ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
+            .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
+    }
+}
+
+/// The name of a specular model in the interface.
+fn specular_label(m: SpecularModel) -> &'static str {
+    match m {
+        SpecularModel::HalfVector => "halfway vector",
+        SpecularModel::Reflection => "reflection vector",
+    }
+}
+
+/// The switches of the canvas: one set, and a second for the right half when it is split.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CanvasSettings {
+    /// The settings of the whole canvas, or of its left half when it is split.
+    pub left: Settings,
+    /// The settings of the right half when the canvas is split.
+    pub split: Option<Settings>,
+}
+
+impl CanvasSettings {
+    /// The default settings, the canvas split from the start when `split` gives the right
+    /// half's shading.
+    pub fn new(split: Option<Shading>) -> CanvasSettings {
+        CanvasSettings {
+            left: Settings::default(),
+            split: split.map(|shading| Settings {
+                shading,
+                ..Settings::default()
+            }),
+        }
+    }
+
+    /// The switches and the split check box, in the toolbar.
+    pub fn ui(&mut self, ui: &mut egui::Ui) {
+        self.left.ui(ui, "left");
+        let mut split = self.split.is_some();
+        if ui
+            .checkbox(&mut split, "split")
+            .on_hover_text("two settings of the same scene side by side")
+            .changed()
+        {
+            self.split = split.then_some(Settings {
+                shading: Shading::Override(ShadeModel::Phong),
+                ..self.left
+            });
+        }
+        if let Some(right) = &mut self.split {
+            ui.label("right:");
+            right.ui(ui, "right");
+        }
+    }
+}

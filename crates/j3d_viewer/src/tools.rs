@@ -1,0 +1,146 @@
+//! The right-hand panel: which tool it shows (the pixel probe, the scene graph inspector or
+//! the plots), and the probe's state: the pixel asked about, its explanation, and the
+//! picture of its vectors drawn over the canvas.
+
+use crate::probe_view::{self, ProbeResult};
+use crate::scene::Scene;
+use eframe::egui;
+use j3d_lectures::interaction::Reaction;
+
+/// The tools of the right-hand panel.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Tool {
+    /// The pixel probe.
+    #[default]
+    Probe,
+    /// The scene graph inspector.
+    Scene,
+    /// Attenuation, spot and highlight plots.
+    Plots,
+}
+
+impl std::str::FromStr for Tool {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Tool, String> {
+        match s {
+            "probe" => Ok(Tool::Probe),
+            "scene" => Ok(Tool::Scene),
+            "plots" => Ok(Tool::Plots),
+            _ => Err(format!("no tool '{s}': probe, scene or plots")),
+        }
+    }
+}
+
+/// The panel's state.
+pub struct Tools {
+    tool: Tool,
+    /// The canvas pixel to probe.
+    probe_at: Option<[u32; 2]>,
+    /// The explanation of the probed pixel on screen.
+    probe: Option<ProbeResult>,
+    /// The probe's vectors, drawn over the canvas.
+    overlay: Option<egui::TextureHandle>,
+}
+
+impl Tools {
+    /// The panel showing `tool`, probing `probe_at` from the start.
+    pub fn new(tool: Tool, probe_at: Option<[u32; 2]>) -> Tools {
+        Tools {
+            tool,
+            probe_at,
+            probe: None,
+            overlay: None,
+        }
+    }
+
+    /// The pixel the next picture is to explain.
+    pub fn probe_at(&self) -> Option<[u32; 2]> {
+        self.probe_at
+    }
+
+    /// The explanation of the probed pixel on screen.
+    pub fn probe(&self) -> Option<&ProbeResult> {
+        self.probe.as_ref()
+    }
+
+    /// The probe's vectors over the canvas, with the probe they belong to.
+    pub fn overlay(&self) -> Option<(&egui::TextureHandle, &ProbeResult)> {
+        self.overlay.as_ref().zip(self.probe.as_ref())
+    }
+
+    /// A click on the canvas: probe that pixel (`None`: off the picture) and show the probe.
+    pub fn probe_pixel(&mut self, at: Option<[u32; 2]>) {
+        self.probe_at = at;
+        self.tool = Tool::Probe;
+    }
+
+    /// Forgets the probe (another example is shown).
+    pub fn clear_probe(&mut self) {
+        self.probe_at = None;
+        self.probe = None;
+        self.overlay = None;
+    }
+
+    /// Takes in the probe that came with a picture of the given size.
+    pub fn receive(&mut self, ctx: &egui::Context, probe: Option<ProbeResult>, [w, h]: [u32; 2]) {
+        self.overlay = probe.as_ref().and_then(|p| {
+            let img = probe_view::overlay(&p.arrows, w, h)?;
+            Some(ctx.load_texture("probe vectors", img, egui::TextureOptions::LINEAR))
+        });
+        self.probe = probe;
+    }
+
+    /// The panel, for the example's live `scene` (`None` until it arrived); the plots draw
+    /// the attenuation with the lecture's clamp when `clamp_attenuation`. Returns what the
+    /// inspector's edits did.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        scene: Option<&Scene>,
+        clamp_attenuation: bool,
+    ) -> Reaction {
+        let mut reaction = Reaction::default();
+        ui.horizontal(|ui| {
+            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe");
+            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph");
+            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots");
+        });
+        ui.separator();
+        // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
+        egui::ScrollArea::both().show(ui, |ui| match self.tool {
+            Tool::Probe => match &self.probe {
+                Some(p) => {
+                    probe_view::panel(ui, p);
+                    if ui.button("Clear probe").clicked() {
+                        self.probe_at = None;
+                    }
+                }
+                None => {
+                    ui.label(match self.probe_at {
+                        Some([x, y]) => format!("Pixel ({x}, {y}) shows the background."),
+                        None => "Click the picture to see the illumination equation at a pixel, term by term.".into(),
+                    });
+                }
+            },
+            Tool::Scene => match scene {
+                Some(scene) => {
+                    let edits = crate::inspector::show(ui, &scene.universe);
+                    reaction = Reaction {
+                        changed: edits.changed,
+                        message: edits.error,
+                    };
+                }
+                None => {
+                    ui.spinner();
+                }
+            },
+            Tool::Plots => match scene {
+                Some(scene) => crate::plots::show(ui, &scene.universe, clamp_attenuation),
+                None => {
+                    ui.spinner();
+                }
+            },
+        });
+        reaction
+    }
+}

@@ -5,11 +5,11 @@
 
 use eframe::egui;
 use glam::Vec3;
+use j3d_core::traverse::{Children, children_of, walk_roots};
 use j3d_core::{
     Bounds, DirectionalLight, Light, LightKind, Material, Node, NodeRef, PointLight, SpotLight,
     Texture, TextureAttributes,
 };
-use j3d_core::traverse::{Children, children_of, walk_roots};
 use j3d_utils::universe::SimpleUniverse;
 
 /// What the user changed in one frame of the interface.

@@ -2,9 +2,7 @@
 //! box shows the same world, and the example's behaviour keeps the mirrored world still
 //! while the viewer orbits.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use j3d::lectures::environment::world;
 use j3d::lectures::find;
 use j3d::prelude::*;

@@ -1242,8 +1242,15 @@ fn alpha_with_enormous_durations_does_not_panic() {
 /// a stack overflow or a hang fails one test instead of killing the whole suite.
 fn run_in_child(name: &str, secs: u64) -> std::result::Result<String, String> {
     use std::process::Stdio;
+    // Test names count from the test crate's root: this module's path without the crate.
+    let module = module_path!().split_once("::").map_or("", |(_, m)| m);
     let mut child = Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", name, "--nocapture", "--test-threads=1"])
+        .args([
+            "--exact",
+            &format!("{module}::{name}"),
+            "--nocapture",
+            "--test-threads=1",
+        ])
         .env(CHILD_ENV, name)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())

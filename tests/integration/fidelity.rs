@@ -4,9 +4,7 @@
 //! in tests/fixtures/java3d/. The bar: at most 0.2 % of the pixels may differ by more than
 //! two levels; the worst difference of every scene is printed (`cargo test -- --nocapture`).
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use j3d::prelude::*;
 use std::f32::consts::PI;
 

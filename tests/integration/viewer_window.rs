@@ -3,8 +3,6 @@
 //! of the whole window and closes. The canvas in the screenshot must be the renderer's
 //! picture of the example. Needs `xvfb-run` (package xvfb; `.ci/run` installs it).
 
-mod common;
-
 use std::process::Command;
 
 #[test]
@@ -49,15 +47,15 @@ fn the_viewer_window_shows_the_example() {
     let [x, y, w, h, t] = numbers[..] else {
         panic!("cannot read {line:?}")
     };
-    let window = common::load(&shot);
+    let window = crate::common::load(&shot);
     std::fs::remove_file(&shot).ok();
     let (x, y, w, h) = (x as u32, y as u32, w as u32, h as u32);
     assert!(w >= 400 && h >= 400, "canvas {w}×{h} in {line:?}");
     assert!(x + w <= window.width() && y + h <= window.height());
     let canvas = image::imageops::crop_imm(&window, x, y, w, h).to_image();
     let lecture = j3d::lectures::find("lighting_example").unwrap();
-    let want = common::render(&(lecture.build)().unwrap(), w, h, t);
-    let d = common::diff(&canvas, &want);
+    let want = crate::common::render(&(lecture.build)().unwrap(), w, h, t);
+    let d = crate::common::diff(&canvas, &want);
     // The canvas is the renderer's picture, put on screen by OpenGL as an sRGB texture.
     assert!(
         d.max <= 1,

@@ -4,9 +4,7 @@
 //! Regenerate on purpose only, and look at every image that changed:
 //! `J3D_UPDATE_GOLDEN=1 cargo test --test golden`.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 /// (lecture id, animation time in ms) at 400×400.
 const FRAMES: &[(&str, f64)] = &[

@@ -5,9 +5,7 @@
 //! Regenerate the goldens on purpose only, and look at every image that changed:
 //! `J3D_UPDATE_GOLDEN=1 cargo test --test scene_files`.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use j3d::core::*;
 use j3d::scene::{SceneError, parse};
 use j3d::utils::geometry::{Primitive, Sphere};
@@ -178,7 +176,10 @@ fn mistakes_are_reported_with_line_and_column() {
         "Shape3D(geometry: TriangleArray(coordinates: [(0,0,0), (1,0,0), (0,1,0)], normals: [(0,0,1)])),",
     ));
     assert_eq!(e.line, 4, "{e}");
-    assert!(e.kind.to_string().contains("3 coordinates but 1 normals"), "{e}");
+    assert!(
+        e.kind.to_string().contains("3 coordinates but 1 normals"),
+        "{e}"
+    );
     // A wrong type.
     let e = error_of(&with_node("Sphere(divisions: \"many\"),"));
     assert_eq!(e.line, 4, "{e}");
@@ -203,12 +204,17 @@ fn texture_mistakes_are_reported() {
     let e = error_of(&with_node(
         "Sphere(appearance: (texture: (boundary_mode_s: WRAP))),",
     ));
-    assert!(e.kind.to_string().contains("either `file` or `cube_faces`"), "{e}");
+    assert!(
+        e.kind.to_string().contains("either `file` or `cube_faces`"),
+        "{e}"
+    );
     let e = error_of(&with_node(
         "Sphere(appearance: (texture_attributes: (texture_mode: COMBINE, combine: (rgb_source: [COMBINE_TEXTURE_COLOR])))),",
     ));
     assert!(
-        e.kind.to_string().contains("rgb_source needs three entries, got 1"),
+        e.kind
+            .to_string()
+            .contains("rgb_source needs three entries, got 1"),
         "{e}"
     );
     let e = error_of(&with_node(

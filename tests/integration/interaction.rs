@@ -1,9 +1,7 @@
 //! The interaction examples: picking says which object is under the mouse, and in
 //! InteractionExample a click sets the object moving at the time of the click.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 use j3d::lectures::find;
 
 const SIZE: u32 = 700;

@@ -491,12 +491,12 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
     let job = h.state().shown().unwrap().job.clone();
     assert!(h.state().picture().unwrap() == &file_picture(&path, &job));
 
-    // A mistake is reported with its line and column (a value the API refuses, at the end of
-    // its node: the Sphere closes on line 20); the last good picture stays.
+    // A mistake is reported with its line and column (a value the API refuses, at the start
+    // of its node: the Sphere opens on line 9, column 17); the last good picture stays.
     let green = h.state().picture().unwrap().clone();
     write_with_new_mtime(&path, &original.replace("radius: 0.6", "radius: -0.6"), 3);
     wait_for(&mut h, "the error", |app| {
-        app.status().contains("sphere.ron:20:17:")
+        app.status().contains("sphere.ron:9:17:")
     });
     assert!(
         h.query_by_label_contains("the radius must be finite")

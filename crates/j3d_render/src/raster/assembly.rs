@@ -66,33 +66,19 @@ pub fn process_shape(
     ctx: &VertexContext,
     out: &mut ShapeBuffers,
 ) {
-    let (width, height) = (ctx.width, ctx.height);
     out.verts.clear();
     out.screen.clear();
     out.tris.clear();
     out.lines.clear();
     out.points.clear();
-    let app = &shape.appearance;
     let mesh = &*shape.mesh;
-    let wire = app.polygon_mode == PolygonAttributes::POLYGON_LINE;
-    let dots = app.polygon_mode == PolygonAttributes::POLYGON_POINT;
     if mesh.triangles.is_empty() && mesh.lines.is_empty() && mesh.points.is_empty() {
         return;
     }
     shade_vertices(shape, state, ctx, &mut out.verts);
-    let to_screen = |v: &Vertex| {
-        let inv_w = 1.0 / v.clip.w;
-        let Vec2 { x, y } = viewport(v.clip.x * inv_w, v.clip.y * inv_w, width, height);
-        ScreenVertex {
-            x,
-            y,
-            z: (v.clip.z * inv_w + 1.0) * 0.5,
-            inv_w,
-            fx: snap(x),
-            fy: snap(y),
-        }
-    };
-    out.screen.extend(out.verts.iter().map(to_screen));
+    let size = (ctx.width, ctx.height);
+    out.screen
+        .extend(out.verts.iter().map(|v| to_screen(v, size)));
     out.codes.clear();
     out.codes.extend(out.verts.iter().map(|v| outcode(v.clip)));
     let ShapeBuffers {
@@ -101,113 +87,149 @@ pub fn process_shape(
         tris,
         lines,
         points,
-        codes: vertex_codes,
+        codes,
         clip,
-        ..
     } = out;
-    // A segment, clipped where it leaves the clip volume.
-    let mut push_line =
-        |verts: &mut Vec<Vertex>, screen: &mut Vec<ScreenVertex>, a: u32, b: u32, codes: u8| {
-            if codes == 0 {
-                lines.push([a, b]);
-                return;
-            }
-            if let Some((p, q)) = clip_segment(verts, a as usize, b as usize, codes) {
-                let mut id = |v: PolyVertex| match v {
-                    PolyVertex::Original(i) => i as u32,
-                    PolyVertex::New(v) => {
-                        verts.push(v);
-                        screen.push(to_screen(&v));
-                        (verts.len() - 1) as u32
-                    }
-                };
-                let (p, q) = (id(p), id(q));
-                lines.push([p, q]);
-            }
-        };
+    let mut p = Primitives {
+        verts,
+        screen,
+        tris,
+        lines,
+        points,
+        size,
+    };
     for &i in &mesh.points {
-        if vertex_codes.get(i as usize) == Some(&0) {
-            points.push(i);
+        if codes.get(i as usize) == Some(&0) {
+            p.points.push(i);
         }
     }
     for l in &mesh.lines {
-        let (Some(&ca), Some(&cb)) = (
-            vertex_codes.get(l[0] as usize),
-            vertex_codes.get(l[1] as usize),
-        ) else {
+        let (Some(&ca), Some(&cb)) = (codes.get(l[0] as usize), codes.get(l[1] as usize)) else {
             continue;
         };
         if ca & cb == 0 {
-            push_line(verts, screen, l[0], l[1], ca | cb);
+            p.line(l[0], l[1], ca | cb);
         }
     }
+    let mode = shape.appearance.polygon_mode;
+    let cull = shape.appearance.cull;
     for t in &mesh.triangles {
-        let idx = [t[0] as usize, t[1] as usize, t[2] as usize];
         let (Some(&c0), Some(&c1), Some(&c2)) = (
-            vertex_codes.get(idx[0]),
-            vertex_codes.get(idx[1]),
-            vertex_codes.get(idx[2]),
+            codes.get(t[0] as usize),
+            codes.get(t[1] as usize),
+            codes.get(t[2] as usize),
         ) else {
             continue;
         };
-        let codes = [c0, c1, c2];
-        if codes[0] & codes[1] & codes[2] != 0 {
-            continue;
+        p.face(*t, [c0, c1, c2], mode, cull, clip);
+    }
+}
+
+/// The vertex in window coordinates: the perspective divide and the viewport transform of
+/// a `size` canvas, snapped for the edge tests.
+fn to_screen(v: &Vertex, (width, height): (u32, u32)) -> ScreenVertex {
+    let inv_w = 1.0 / v.clip.w;
+    let Vec2 { x, y } = viewport(v.clip.x * inv_w, v.clip.y * inv_w, width, height);
+    ScreenVertex {
+        x,
+        y,
+        z: (v.clip.z * inv_w + 1.0) * 0.5,
+        inv_w,
+        fx: snap(x),
+        fy: snap(y),
+    }
+}
+
+/// A shape's primitives while they are assembled, with the vertices clipping adds.
+struct Primitives<'a> {
+    verts: &'a mut Vec<Vertex>,
+    screen: &'a mut Vec<ScreenVertex>,
+    tris: &'a mut Vec<Tri>,
+    lines: &'a mut Vec<[u32; 2]>,
+    points: &'a mut Vec<u32>,
+    /// The canvas size.
+    size: (u32, u32),
+}
+
+impl Primitives<'_> {
+    /// The index of a vertex of a clipped primitive: one of the shape's own, or a new one
+    /// on a clip plane, appended.
+    fn vertex(&mut self, v: &PolyVertex) -> u32 {
+        match v {
+            PolyVertex::Original(i) => *i as u32,
+            PolyVertex::New(v) => {
+                self.verts.push(*v);
+                self.screen.push(to_screen(v, self.size));
+                (self.verts.len() - 1) as u32
+            }
         }
+    }
+
+    /// Segment a–b whose end points lie outside the clip planes `codes`, clipped where it
+    /// leaves the clip volume.
+    fn line(&mut self, a: u32, b: u32, codes: u8) {
+        if codes == 0 {
+            self.lines.push([a, b]);
+            return;
+        }
+        if let Some((p, q)) = clip_segment(self.verts, a as usize, b as usize, codes) {
+            let (p, q) = (self.vertex(&p), self.vertex(&q));
+            self.lines.push([p, q]);
+        }
+    }
+
+    /// Face `t` with the outcodes of its vertices, as the polygon mode draws it: its
+    /// vertices (POLYGON_POINT), its edges (POLYGON_LINE) or the triangle, clipped and fanned
+    /// where it crosses the clip volume, then culled.
+    fn face(&mut self, t: [u32; 3], codes: [u8; 3], mode: i32, cull: Cull, clip: &mut ClipScratch) {
+        if codes[0] & codes[1] & codes[2] != 0 {
+            return;
+        }
+        let inside = codes[0] | codes[1] | codes[2] == 0;
         let provoking = t[2];
-        if dots {
-            // POLYGON_POINT: a face that survives culling draws its vertices inside the view.
-            if codes[0] | codes[1] | codes[2] == 0
-                && facing(screen, [t[0], t[1], t[2]], app.cull).is_none()
-            {
-                continue;
+        if mode == PolygonAttributes::POLYGON_POINT {
+            // A face that survives culling draws its vertices inside the view.
+            if inside && facing(self.screen, t, cull).is_none() {
+                return;
             }
             for k in 0..3 {
                 if codes[k] == 0 {
-                    points.push(t[k]);
+                    self.points.push(t[k]);
                 }
             }
-            continue;
+            return;
         }
-        if wire {
-            // POLYGON_LINE: a face that survives culling draws its three edges.
-            if codes[0] | codes[1] | codes[2] == 0
-                && facing(screen, [t[0], t[1], t[2]], app.cull).is_none()
-            {
-                continue;
+        if mode == PolygonAttributes::POLYGON_LINE {
+            // A face that survives culling draws its three edges.
+            if inside && facing(self.screen, t, cull).is_none() {
+                return;
             }
             for (a, b) in [(0, 1), (1, 2), (2, 0)] {
                 if codes[a] & codes[b] == 0 {
-                    push_line(verts, screen, t[a], t[b], codes[a] | codes[b]);
+                    self.line(t[a], t[b], codes[a] | codes[b]);
                 }
             }
-            continue;
+            return;
         }
-        if codes[0] | codes[1] | codes[2] == 0 {
-            push_tri(tris, screen, [t[0], t[1], t[2]], provoking, app.cull);
-            continue;
+        if inside {
+            push_tri(self.tris, self.screen, t, provoking, cull);
+            return;
         }
         // Clip against the planes the triangle crosses, then fan the polygon.
-        let poly = clip_triangle(clip, verts, idx, codes[0] | codes[1] | codes[2]);
+        let idx = t.map(|i| i as usize);
+        let poly = clip_triangle(clip, self.verts, idx, codes[0] | codes[1] | codes[2]);
         let mut ids = [0u32; 16];
         let count = poly.len().min(ids.len());
         for (k, v) in poly.iter().take(count).enumerate() {
-            ids[k] = match v {
-                PolyVertex::Original(i) => *i as u32,
-                PolyVertex::New(v) => {
-                    verts.push(*v);
-                    screen.push(to_screen(v));
-                    (verts.len() - 1) as u32
-                }
-            };
+            ids[k] = self.vertex(v);
         }
         for k in 1..count.saturating_sub(1) {
             push_tri(
-                tris,
-                screen,
+                self.tris,
+                self.screen,
                 [ids[0], ids[k], ids[k + 1]],
                 provoking,
-                app.cull,
+                cull,
             );
         }
     }

@@ -98,3 +98,72 @@ pub fn edge_functions(fx: [i64; 3], fy: [i64; 3]) -> Option<([Edge; 3], i64)> {
         )
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Whether the pixel centre (x + ½, y + ½) is inside the triangle with these snapped
+    /// corners (wound with positive area), by its edge functions.
+    fn covers(fx: [i64; 3], fy: [i64; 3], x: i64, y: i64) -> bool {
+        let (edges, _) = edge_functions(fx, fy).expect("has area");
+        let (px, py) = (x * SUBPIXEL + SUBPIXEL / 2, y * SUBPIXEL + SUBPIXEL / 2);
+        edges.iter().all(|e| e.at(px, py) >= 0)
+    }
+
+    #[test]
+    fn snapping_rounds_half_away_from_zero_to_the_sub_pixel_grid() {
+        assert_eq!(snap(1.0), 256);
+        assert_eq!(snap(0.5 / 256.0), 1);
+        assert_eq!(snap(-0.5 / 256.0), -1);
+        assert_eq!(snap(0.49 / 256.0), 0);
+        assert_eq!(snap(-2.75), -704);
+    }
+
+    #[test]
+    fn pixel_centres_within_a_range() {
+        // [0.5, 2.5] pixels holds the centres of pixels 0, 1 and 2 (both ends included).
+        assert_eq!(pixel_centres_within(128, 640), (0, 2));
+        // [0.6, 1.4] holds no centre: the first is after the last.
+        let (a, b) = pixel_centres_within(154, 358);
+        assert!(a > b);
+        // Negative coordinates round towards −∞: [−1.5, −0.5] holds pixels −2 and −1.
+        assert_eq!(pixel_centres_within(-384, -128), (-2, -1));
+    }
+
+    #[test]
+    fn a_shared_edge_is_drawn_exactly_once() {
+        // The square (0, 0)–(4, 4) pixels cut along its diagonal, whose centres (k + ½, k + ½)
+        // lie exactly on the shared edge: the top-left rule gives each to one triangle.
+        let s = SUBPIXEL;
+        let (a, b, c, d) = ((0, 0), (4 * s, 0), (4 * s, 4 * s), (0, 4 * s));
+        // Wound with positive area in y-down coordinates.
+        let upper = ([a.0, b.0, c.0], [a.1, b.1, c.1]);
+        let lower = ([a.0, c.0, d.0], [a.1, c.1, d.1]);
+        for y in 0..4 {
+            for x in 0..4 {
+                let n = [upper, lower]
+                    .iter()
+                    .filter(|(fx, fy)| covers(*fx, *fy, x, y))
+                    .count();
+                assert_eq!(n, 1, "pixel ({x}, {y})");
+            }
+        }
+    }
+
+    #[test]
+    fn a_triangle_without_area_has_no_edge_functions() {
+        assert!(edge_functions([0, 256, 512], [0, 256, 512]).is_none());
+        // The other winding has negative area: the caller winds triangles first.
+        assert!(edge_functions([0, 0, 256], [0, 256, 0]).is_none());
+    }
+
+    #[test]
+    fn points_cover_a_square_of_their_size() {
+        // Odd sizes centre on the pixel holding the point, even ones on the nearest corner.
+        assert_eq!(point_span(10.3, 1), (10, 10));
+        assert_eq!(point_span(10.3, 3), (9, 11));
+        assert_eq!(point_span(10.3, 2), (9, 10));
+        assert_eq!(point_span(10.7, 2), (10, 11));
+    }
+}

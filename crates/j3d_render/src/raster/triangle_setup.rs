@@ -29,8 +29,9 @@ pub fn fragment_at(buf: &ShapeBuffers, tri: &Tri, x: i64, y: i64) -> Option<(f32
     Some((z, [1.0 - p1 - p2, p1, p2]))
 }
 
-/// The smallest k ≥ 0 with `e + step·k ≥ 0` for `step > 0`: a float estimate, corrected to
-/// the exact integer answer (an i64 division costs several times more).
+/// The smallest integer k with `e + step·k ≥ 0` for `step > 0`, that is ⌈−e/step⌉ (negative
+/// when e ≥ step): a float estimate, corrected to the exact integer answer (an i64 division
+/// costs several times more).
 #[inline]
 fn first_inside(e: i64, step: i64) -> i64 {
     // Truncation is within one of the ceiling, and the division within one more.
@@ -222,4 +223,62 @@ pub fn setup(
         covers_rect,
         fog: tri.v.map(|i| buf.verts[i as usize].fog),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn first_inside_is_the_exact_ceiling() {
+        for e in -2000..2000i64 {
+            for step in [1i64, 3, 7, 256, 1000] {
+                let k = first_inside(e, step);
+                // ⌈−e/step⌉, by exact integer arithmetic.
+                let want = (-e).div_euclid(step) + i64::from((-e).rem_euclid(step) != 0);
+                assert_eq!(k, want, "e = {e}, step = {step}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_edge_walk_gives_every_row_the_span_a_brute_force_test_gives() {
+        // Triangles with steep, shallow, left, right and horizontal edges, in sub-pixels.
+        let triangles: [([i64; 3], [i64; 3]); 4] = [
+            ([300, 5000, 1200], [200, 1900, 7000]),
+            ([0, 9000, 4000], [0, 100, 300]),
+            ([2000, 2000, 100], [100, 6000, 3000]),
+            ([100, 7000, 100], [100, 100, 5000]),
+        ];
+        for (fx, fy) in triangles {
+            let Some((edges, _)) = edge_functions(fx, fy) else {
+                // Wound the other way: the same triangle, the other order.
+                let (edges, _) = edge_functions([fx[0], fx[2], fx[1]], [fy[0], fy[2], fy[1]])
+                    .expect("one winding has positive area");
+                check(&edges);
+                continue;
+            };
+            check(&edges);
+        }
+
+        fn check(edges: &[Edge; 3]) {
+            let (x0, x1, y0, y1) = (0i64, 40i64, 0i64, 30i64);
+            let half = SUBPIXEL / 2;
+            let (px0, py0) = (x0 * SUBPIXEL + half, y0 * SUBPIXEL + half);
+            let mut walks = edges.map(|e| EdgeWalk::new(&e, e.at(px0, py0), true));
+            for y in y0..y1 {
+                let (mut lo, mut hi) = (x0, x1);
+                for w in walks.iter_mut() {
+                    w.clip(x0, &mut lo, &mut hi);
+                    w.next_row();
+                }
+                let py = y * SUBPIXEL + half;
+                let inside: Vec<i64> = (x0..x1)
+                    .filter(|x| edges.iter().all(|e| e.at(x * SUBPIXEL + half, py) >= 0))
+                    .collect();
+                let walked: Vec<i64> = (lo..hi).collect();
+                assert_eq!(walked, inside, "row {y}");
+            }
+        }
+    }
 }

@@ -12,7 +12,6 @@ use glam::Vec4Swizzles;
 use j3d_core::ShadeModel;
 
 /// Draws triangle `tri` of shape `shape` into the tile; returns the fragments that passed.
-#[inline]
 pub fn draw_triangle(
     input: &RasterInput,
     shape: usize,
@@ -47,7 +46,6 @@ pub fn draw_triangle(
     fragments
 }
 
-#[inline]
 fn shade_triangle(
     input: &RasterInput,
     shape: usize,

@@ -235,6 +235,34 @@ fn background_color() {
     check("BackgroundColor", &root);
 }
 
+/// Two Backgrounds apply: red's bounds hold the viewer and reach past the activation sphere,
+/// blue's lie wholly inside it but farther away. Java 3D prefers the bounds inside the sphere
+/// (BoundingSphere.closestIntersection), so blue shows.
+#[test]
+fn background_selection_prefers_bounds_inside_the_activation_sphere() {
+    let root = BranchGroup::new();
+    for (color, centre, radius) in [
+        ([0.8, 0.1, 0.1], glam::DVec3::ZERO, 100.0),
+        ([0.1, 0.2, 0.8], glam::DVec3::new(10.0, 0.0, 0.0), 5.0),
+    ] {
+        let bg = Background::with_color(Color3f::from_array(color)).unwrap();
+        bg.set_application_bounds(Bounds::from(BoundingSphere::new(centre, radius)))
+            .unwrap();
+        root.add_child(&bg).unwrap();
+    }
+    let ap = Appearance::new();
+    ap.set_coloring_attributes(
+        ColoringAttributes::with_color(
+            Color3f::new(1.0, 0.85, 0.2),
+            ColoringAttributes::SHADE_GOURAUD,
+        )
+        .unwrap(),
+    )
+    .unwrap();
+    root.add_child(&sphere(0.5, ap)).unwrap();
+    check("BackgroundSelection", &root);
+}
+
 /// Blended and ScreenDoor: an opaque box behind a sphere with transparency 0.5.
 fn transparent_sphere_over_box(mode: i32) -> BranchGroup {
     let root = BranchGroup::new();

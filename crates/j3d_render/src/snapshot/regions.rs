@@ -1,14 +1,18 @@
 //! The nodes a region selects: the Background that is active for the viewer, and the Fog
 //! that reaches a shape. Both choose, among the nodes whose region (bounds or bounding leaf)
 //! meets what they apply to, the one whose region is closest (centre to centre, the first
-//! of equals in graph order), as Java 3D does.
+//! of equals in graph order), as Java 3D does. For the Background, Java 3D's
+//! `BoundingSphere.closestIntersection` on the activation sphere first prefers the regions
+//! that lie wholly inside that sphere, and only then compares distances.
 
 use super::camera::Camera;
 use super::image_cache::ImageCache;
 use super::light_reach::in_scope;
 use crate::shading::{BackgroundImage, EyeFog};
 use glam::Vec3;
-use j3d_core::{Background, BoundingBox, BoundingLeaf, Bounds, FogValues, Point3d, Transform3D};
+use j3d_core::{
+    Background, BoundingBox, BoundingLeaf, BoundingSphere, Bounds, FogValues, Point3d, Transform3D,
+};
 use std::sync::Arc;
 
 /// A region in virtual-world coordinates: the bounding leaf's, which wins when there is
@@ -32,11 +36,13 @@ pub fn active_background(
     activation: &Bounds,
     images: &mut ImageCache,
 ) -> (Vec3, Option<Arc<BackgroundImage>>) {
-    let centre = match activation {
-        Bounds::Sphere(s) => s.center,
-        _ => Point3d::ZERO,
+    let sphere = match activation {
+        Bounds::Sphere(s) => Some(*s),
+        _ => None,
     };
-    let mut best: Option<(f64, &Background)> = None;
+    let centre = sphere.map_or(Point3d::ZERO, |s| s.center);
+    // (lies inside the activation sphere, distance, the background)
+    let mut best: Option<(bool, f64, &Background)> = None;
     for (bg, m) in bgs {
         let v = bg.values();
         let region = vworld_region(
@@ -50,13 +56,17 @@ pub fn active_background(
         }
         let d = (region.bounding_box().center() - centre).length();
         let d = if d.is_finite() { d } else { 0.0 };
-        if best.is_none_or(|(bd, _)| d < bd) {
-            best = Some((d, bg));
+        let inside = sphere.is_some_and(|s| lies_inside(&region, &s));
+        let better = best.is_none_or(|(best_inside, best_d, _)| {
+            (inside && !best_inside) || (inside == best_inside && d < best_d)
+        });
+        if better {
+            best = Some((inside, d, bg));
         }
     }
     match best {
         None => (Vec3::ZERO, None),
-        Some((_, bg)) => {
+        Some((_, _, bg)) => {
             let v = bg.values();
             (
                 v.color,
@@ -66,6 +76,25 @@ pub fn active_background(
             )
         }
     }
+}
+
+/// Whether `region` lies wholly inside `sphere`: a sphere whose far side is within the
+/// radius, a box whose farthest corner is. A polytope is judged by its bounding box (inside
+/// when the box is; Java 3D tests the polytope's vertices, which its box encloses).
+fn lies_inside(region: &Bounds, sphere: &BoundingSphere) -> bool {
+    let c = sphere.center;
+    match region {
+        Bounds::Sphere(s) => (s.center - c).length() + s.radius <= sphere.radius,
+        Bounds::Box(b) => box_inside(b, sphere),
+        Bounds::Polytope(_) => box_inside(&region.bounding_box(), sphere),
+    }
+}
+
+/// Whether the box's farthest corner from the sphere's centre is within the radius.
+fn box_inside(b: &BoundingBox, sphere: &BoundingSphere) -> bool {
+    let c = sphere.center;
+    let far = (c - b.lower).abs().max((c - b.upper).abs());
+    far.length_squared() <= sphere.radius * sphere.radius
 }
 
 /// The fog that reaches a shape, in eye units: of the fogs whose regions meet its bounds

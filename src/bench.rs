@@ -9,12 +9,17 @@
 //! ```
 
 use clap::Args;
+use clap::builder::{PathBufValueParser, RangedU64ValueParser, TypedValueParser};
 use j3d_core::*;
+use j3d_output::PictureFile;
 use j3d_render::Renderer;
 use j3d_utils::universe::SimpleUniverse;
 use std::f32::consts::{PI, TAU};
-use std::path::PathBuf;
 use std::time::Instant;
+
+/// The most frames a run may time or warm up with (`-n`, `-m`, `-u`): a million frame
+/// times are 8 MB, and more would not finish anyway.
+pub const MAX_FRAMES: usize = 1_000_000;
 
 /// The flags of glbench.
 #[derive(Args, Debug)]
@@ -22,21 +27,38 @@ pub struct BenchArgs {
     /// Workload: W1, W2, W3, W3r or W4.
     #[arg(short = 'w', default_value = "W1")]
     pub workload: String,
-    /// Most frames to time.
-    #[arg(short = 'n', default_value_t = 200)]
+    /// Most frames to time (1 to 1000000).
+    #[arg(short = 'n', default_value_t = 200, value_parser = frames(1))]
     pub max_frames: usize,
-    /// Fewest frames to time.
-    #[arg(short = 'm', default_value_t = 5)]
+    /// Fewest frames to time (0 to 1000000; -n still caps the run, as in glbench).
+    #[arg(short = 'm', default_value_t = 5, value_parser = frames(0))]
     pub min_frames: usize,
-    /// Time budget in seconds (stop after it once the minimum is reached).
-    #[arg(short = 't', default_value_t = 2.0)]
+    /// Time budget in seconds, finite and not negative (stop after it once the minimum is
+    /// reached).
+    #[arg(short = 't', default_value_t = 2.0, value_parser = parse_budget, allow_negative_numbers = true)]
     pub seconds: f64,
-    /// Untimed warm-up frames.
-    #[arg(short = 'u', default_value_t = 3)]
+    /// Untimed warm-up frames (0 to 1000000).
+    #[arg(short = 'u', default_value_t = 3, value_parser = frames(0))]
     pub warmup: usize,
-    /// Write the last frame to this PNG.
-    #[arg(short = 'o')]
-    pub output: Option<PathBuf>,
+    /// Write the last frame to this file (.png, .jpg or .jpeg).
+    #[arg(short = 'o', value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
+    pub output: Option<PictureFile>,
+}
+
+/// A frame count of `least..=MAX_FRAMES`, read as clap reads a ranged number (its message
+/// says the range).
+fn frames(least: usize) -> RangedU64ValueParser<usize> {
+    RangedU64ValueParser::new().range(least as u64..=MAX_FRAMES as u64)
+}
+
+/// The `-t` budget: a finite number of seconds, 0 or more.
+fn parse_budget(s: &str) -> std::result::Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t >= 0.0 => Ok(t),
+        _ => Err(format!(
+            "'{s}' is not a finite number of seconds, 0 or more"
+        )),
+    }
 }
 
 /// A mesh of the workloads: indexed triangles with normals.
@@ -439,7 +461,8 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     for _ in 0..args.warmup {
         frame(&mut r)?;
     }
-    let mut times = Vec::with_capacity(args.max_frames);
+    // At most MAX_FRAMES times (8 MB), even for arguments that did not come through clap.
+    let mut times = Vec::with_capacity(args.max_frames.min(MAX_FRAMES));
     let start = Instant::now();
     while times.len() < args.max_frames.max(1) {
         let t0 = Instant::now();
@@ -456,10 +479,9 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
             .map_err(|e| e.to_string())?
             .image
             .clone();
-        image::DynamicImage::ImageRgba8(img)
-            .to_rgb8()
-            .save(out)
-            .map_err(|e| format!("cannot write {}: {e}", out.display()))?;
+        let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
+        out.write(&image::DynamicImage::ImageRgb8(rgb))
+            .map_err(|e| e.to_string())?;
     }
     let frames: Vec<String> = times.iter().map(|t| format!("{t:.4}")).collect();
     let (min, max) = times

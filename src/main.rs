@@ -1,8 +1,10 @@
 //! The `j3d` command: open the viewer (the default), render lecture examples to PNG files,
 //! list them, and benchmark the renderer on the standard workloads.
 
+use clap::builder::{PathBufValueParser, TypedValueParser};
 use clap::{Parser, Subcommand};
-use std::path::PathBuf;
+use j3d::render::{MAX_CANVAS_EDGE, MAX_CANVAS_PIXELS};
+use j3d_output::PictureFile;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -22,9 +24,10 @@ enum Command {
     View {
         /// The example to show first (id or Java class name).
         scene: Option<String>,
-        /// Save a screenshot of the window to this PNG once the picture shows, then close.
-        #[arg(long)]
-        screenshot: Option<PathBuf>,
+        /// Save a screenshot of the window to this file (.png, .jpg or .jpeg) once the
+        /// picture shows, then close.
+        #[arg(long, value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
+        screenshot: Option<PictureFile>,
         /// Probe this canvas pixel X,Y (from the top left) once the picture shows.
         #[arg(long, value_parser = parse_pixel)]
         probe: Option<[u32; 2]>,
@@ -32,7 +35,7 @@ enum Command {
         #[arg(long, default_value = "probe")]
         tool: j3d_viewer::app::Tool,
         /// Play for this many seconds, print the frames per second shown, then close.
-        #[arg(long, value_name = "SECONDS")]
+        #[arg(long, value_name = "SECONDS", value_parser = parse_seconds)]
         measure_fps: Option<f64>,
         /// The window's inner size WxH in points.
         #[arg(long, value_parser = parse_size)]
@@ -41,14 +44,15 @@ enum Command {
         #[arg(long)]
         split: Option<j3d_viewer::app::Shading>,
     },
-    /// Render a lecture example to a PNG file.
+    /// Render a lecture example to a PNG or JPEG file.
     Render {
         /// The example's id (its Java class name in snake_case) or Java class name, or a
         /// scene file (`.ron`).
         scene: String,
-        /// The output PNG file.
-        #[arg(short, long)]
-        output: PathBuf,
+        /// The output file: .png, or .jpg / .jpeg (the format follows the extension). An
+        /// existing file is replaced only once the new picture is complete.
+        #[arg(short, long, value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
+        output: PictureFile,
         /// Canvas size WxH (Java 3D's horizontal field of view is kept for any aspect); the
         /// example's own window size by default.
         #[arg(long, value_parser = parse_size)]
@@ -75,20 +79,44 @@ fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
     Ok([whole(x)?, whole(y)?])
 }
 
+/// A canvas size `WxH`: each side a whole number of 1..=MAX_CANVAS_EDGE, the area at most
+/// MAX_CANVAS_PIXELS (the renderer's limits); the message names the side that is wrong.
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s
         .split_once(['x', 'X'])
         .ok_or_else(|| format!("size '{s}' is not WIDTHxHEIGHT"))?;
-    let w: u32 = w
-        .trim()
-        .parse()
-        .map_err(|_| format!("width '{w}' is not a whole number"))?;
-    let h: u32 = h
-        .trim()
-        .parse()
-        .map_err(|_| format!("height '{h}' is not a whole number"))?;
+    let side = |name: &str, v: &str| {
+        let v = v.trim();
+        let digits = !v.is_empty() && v.bytes().all(|b| b.is_ascii_digit());
+        match v.parse::<u32>() {
+            Ok(n) if (1..=MAX_CANVAS_EDGE).contains(&n) => Ok(n),
+            // A whole number too big for u32 is as much out of range.
+            _ if digits => Err(format!(
+                "the {name} {v} is out of range: each side must be 1..={MAX_CANVAS_EDGE}"
+            )),
+            _ => Err(format!(
+                "the {name} '{v}' is not a whole number (each side must be 1..={MAX_CANVAS_EDGE})"
+            )),
+        }
+    };
+    let (w, h) = (side("width", w)?, side("height", h)?);
+    if u64::from(w) * u64::from(h) > MAX_CANVAS_PIXELS {
+        return Err(format!(
+            "{w}x{h} is {} pixels, more than the {MAX_CANVAS_PIXELS} a canvas may have",
+            u64::from(w) * u64::from(h)
+        ));
+    }
+    // The renderer's own check, in case its limits grow rules of their own.
     j3d::render::check_size(w, h).map_err(|e| e.to_string())?;
     Ok((w, h))
+}
+
+/// A duration for `--measure-fps`: a finite number of seconds above 0.
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(t) if t.is_finite() && t > 0.0 => Ok(t),
+        _ => Err(format!("'{s}' is not a number of seconds above 0")),
+    }
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -156,12 +184,24 @@ fn run(cli: Cli) -> Result<(), String> {
             };
             let size = size.unwrap_or(window);
             let mut renderer = j3d::render::Renderer::default();
-            let img = j3d::render_universe(&mut renderer, &universe, size.0, size.1, time)
+            let frame = renderer
+                .render(
+                    universe.get_locale(),
+                    universe.get_viewer().get_view(),
+                    size.0,
+                    size.1,
+                    time,
+                )
                 .map_err(|e| e.to_string())?;
-            let rgb = image::DynamicImage::ImageRgba8(img).to_rgb8();
-            rgb.save(&output)
-                .map_err(|e| format!("cannot write {}: {e}", output.display()))?;
-            Ok(())
+            // What went wrong without stopping the frame (a behaviour that could not write
+            // its target, a graph cut at the depth limit, a Link cycle) is said, not lost.
+            for w in &frame.warnings {
+                eprintln!("warning: {w}");
+            }
+            let rgb = image::DynamicImage::ImageRgba8(frame.image.clone()).to_rgb8();
+            output
+                .write(&image::DynamicImage::ImageRgb8(rgb))
+                .map_err(|e| e.to_string())
         }
         Command::Bench(args) => j3d::bench::run(&args),
     }

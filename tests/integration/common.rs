@@ -11,6 +11,13 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// Held while a test runs a program under `xvfb-run -a`: two servers started at the same
+/// moment can pick the same display number.
+pub fn xvfb() -> std::sync::MutexGuard<'static, ()> {
+    static XVFB: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    XVFB.lock().unwrap_or_else(|e| e.into_inner())
+}
+
 /// Renders `u` on a `w × h` canvas at `time_ms` as RGB.
 pub fn render(u: &SimpleUniverse, w: u32, h: u32, time_ms: f64) -> RgbImage {
     let mut r = j3d::render::Renderer::default();

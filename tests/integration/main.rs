@@ -1,12 +1,14 @@
 //! The integration tests of the facade crate, as one test binary: the toolkit's pictures
 //! against real Java 3D (fidelity), golden images, analytic checks, the API's behaviour, bad
-//! input, scene files and the viewer's window. One binary links the workspace once instead
-//! of once per file (a clean `cargo test --workspace` spends most of its time building).
+//! input, the `j3d` command, scene files and the viewer's window. One binary links the
+//! workspace once instead of once per file (a clean `cargo test --workspace` spends most of
+//! its time building).
 //! `cargo test --test integration fidelity` runs the tests of one module. The allocation
 //! count (tests/allocation.rs) stays a binary of its own: it replaces the global allocator.
 
 mod api;
 mod bad_input;
+mod cli;
 mod common;
 mod environment;
 mod fidelity;

@@ -8,6 +8,7 @@ use std::process::Command;
 #[test]
 fn the_viewer_window_shows_the_example() {
     let shot = std::env::temp_dir().join(format!("j3d_viewer_smoke_{}.png", std::process::id()));
+    let display = crate::common::xvfb();
     let out = Command::new("timeout")
         .args([
             "180",
@@ -22,6 +23,7 @@ fn the_viewer_window_shows_the_example() {
         .env("LIBGL_ALWAYS_SOFTWARE", "1")
         .output()
         .expect("xvfb-run is needed for this test (apt-get install xvfb; see .ci/run)");
+    drop(display);
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(
         out.status.success(),

@@ -59,7 +59,7 @@ pub struct ViewerOptions {
     pub lecture: Option<String>,
     /// Save a screenshot of the window here once the first picture shows (at t = 0, paused),
     /// then close.
-    pub screenshot: Option<PathBuf>,
+    pub screenshot: Option<j3d_output::PictureFile>,
     /// Probe this canvas pixel (x, y from the top left) from the start.
     pub probe: Option<[u32; 2]>,
     /// The tool the right-hand panel shows first.
@@ -129,6 +129,11 @@ impl ViewerApp {
     /// The status line (errors, saved files).
     pub fn status(&self) -> &str {
         &self.status
+    }
+
+    /// How the command-line runs (`--screenshot`, `--measure-fps`) ended.
+    pub fn outcome(&self) -> crate::automation::Outcome {
+        self.automation.outcome()
     }
 
     /// Shows another example or scene file from its start.
@@ -212,6 +217,7 @@ impl ViewerApp {
         let r = match frame {
             Ok(r) => r,
             Err(e) => {
+                self.automation.fail(ctx, &e);
                 self.status = e;
                 return;
             }

@@ -23,7 +23,8 @@ pub mod worker;
 
 pub use app::{ViewerApp, ViewerOptions};
 
-/// Opens the viewer window and runs it until it is closed.
+/// Opens the viewer window and runs it until it is closed; the error of a command-line run
+/// that did not finish ([`automation::Outcome`]) once it is.
 pub fn run(options: ViewerOptions) -> Result<(), String> {
     // A wrong name is reported before any window opens.
     if let Some(name) = &options.lecture {
@@ -36,13 +37,16 @@ pub fn run(options: ViewerOptions) -> Result<(), String> {
         renderer: eframe::Renderer::Glow,
         ..Default::default()
     };
+    let mut outcome = None;
     eframe::run_native(
         "j3d",
         native,
-        Box::new(move |cc| {
+        Box::new(|cc| {
             let app = ViewerApp::new(&cc.egui_ctx, options)?;
+            outcome = Some(app.outcome());
             Ok(Box::new(app))
         }),
     )
-    .map_err(|e| format!("the viewer window could not open: {e}"))
+    .map_err(|e| format!("the viewer window could not open: {e}"))?;
+    outcome.map_or(Ok(()), |o| o.result())
 }

@@ -220,6 +220,19 @@ fn sizes_name_the_side_and_the_range() {
     assert!(!out.exists());
 }
 
+/// `--measure-fps` takes a finite number of seconds above 0 (NaN used to measure nothing and
+/// print NaN frames per second), checked before any window opens.
+#[test]
+fn measure_fps_takes_seconds_above_zero() {
+    for t in ["NaN", "inf", "0", "-1", "soon"] {
+        let r = assert_one_line_failure(
+            &["view", &format!("--measure-fps={t}")],
+            &format!("'{t}' is not a number of seconds above 0"),
+        );
+        assert_eq!(r.code, Some(2), "--measure-fps {t}");
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // Output files
 
@@ -549,7 +562,7 @@ fn screenshot_runs_end_with_the_error_within_seconds() {
     let jpg = existing(dir.path(), "shot.jpg");
     let args = [
         "--window",
-        "480x360",
+        "1000x500",
         "lighting_example",
         "--screenshot",
         s(&jpg),
@@ -564,7 +577,7 @@ fn screenshot_runs_end_with_the_error_within_seconds() {
     );
     let img = image::open(&jpg).expect("a JPEG screenshot");
     assert!(
-        img.width() >= 480 && img.height() >= 360,
+        img.width() >= 1000 && img.height() >= 500,
         "{}x{}",
         img.width(),
         img.height()

@@ -1,5 +1,5 @@
-//! The `j3d` command: open the viewer (the default), render lecture examples to PNG files,
-//! list them, and benchmark the renderer on the standard workloads.
+//! The `j3d` command: open the viewer (the default), render lecture examples and scene files
+//! to PNG or JPEG files, list them, and benchmark the renderer on the standard workloads.
 
 use clap::builder::{PathBufValueParser, TypedValueParser};
 use clap::{Parser, Subcommand};

@@ -1139,7 +1139,8 @@ fn rotation_interpolator_with_an_axis_frame_and_angle_range() {
     // axis = rotX(π/2) carries +Y to +Z: the target turns about Z.
     let mut axis = Transform3D::new();
     axis.rot_x(PI64 / 2.0);
-    let rot = RotationInterpolator::with_axis(&alpha, &tg, &axis, 0.5, FRAC_PI_2_PLUS_HALF);
+    let rot =
+        RotationInterpolator::with_axis(&alpha, &tg, &axis, 0.5, FRAC_PI_2_PLUS_HALF).unwrap();
     rot.set_scheduling_bounds(everywhere()).unwrap();
     root.add_child(&rot).unwrap();
     let u = universe(&root);
@@ -1226,7 +1227,8 @@ fn position_and_scale_interpolators() {
         &Transform3D::new(),
         -1.0,
         3.0,
-    );
+    )
+    .unwrap();
     p.set_scheduling_bounds(everywhere()).unwrap();
     root.add_child(&p).unwrap();
     let u = universe(&root);
@@ -1274,7 +1276,8 @@ fn of_two_interpolators_on_one_target_the_last_changed_wins() {
             &Transform3D::new(),
             0.0,
             std::f32::consts::FRAC_PI_2,
-        );
+        )
+        .unwrap();
         // B: moves 0 → 1 along X during 2000..3000 ms, once.
         let b = PositionInterpolator::with_axis(
             &Alpha::with_phases(1, Alpha::INCREASING_ENABLE, 2000, 0, 1000, 0, 0, 0, 0, 0).unwrap(),
@@ -1282,7 +1285,8 @@ fn of_two_interpolators_on_one_target_the_last_changed_wins() {
             &Transform3D::new(),
             0.0,
             1.0,
-        );
+        )
+        .unwrap();
         a.set_scheduling_bounds(everywhere()).unwrap();
         b.set_scheduling_bounds(everywhere()).unwrap();
         if rotation_first {

@@ -1534,3 +1534,136 @@ fn image_formats_outside_java3ds_ten_and_cube_faces_outside_six_are_refused() {
     nan.set_translation(Vector3f::new(f32::NAN, 0.0, 0.0));
     assert!(is_illegal(&ta.set_texture_transform(&nan)));
 }
+
+// ---------------------------------------------------------------------------------------------
+// Values that would silently draw nothing
+
+#[test]
+fn look_at_without_a_frame_is_refused_and_leaves_the_matrix() {
+    let (eye, center, up) = (DVec3::new(0.0, 0.0, 2.0), DVec3::ZERO, DVec3::Y);
+    let mut t = Transform3D::new();
+    t.look_at(eye, center, up).unwrap();
+    assert_eq!(t.transform_point(DVec3::ZERO), DVec3::new(0.0, 0.0, -2.0));
+    let before = t;
+    for (eye, center, up, why) in [
+        (eye, eye, up, "same point"),
+        (eye, center, DVec3::Z, "parallel"),
+        (eye, center, DVec3::new(0.0, 1e-9, -1.0), "parallel"),
+        (eye, center, DVec3::ZERO, "up vector is zero"),
+        (eye, DVec3::new(0.0, f64::NAN, 0.0), up, "finite"),
+        (eye, center, DVec3::new(0.0, f64::INFINITY, 0.0), "finite"),
+        (
+            DVec3::splat(-1e308),
+            DVec3::splat(1e308),
+            up,
+            "too far apart",
+        ),
+    ] {
+        match t.look_at(eye, center, up) {
+            Err(J3dError::IllegalArgument(m)) => assert!(m.contains(why), "{m}"),
+            other => panic!("{eye} {center} {up}: {other:?}"),
+        }
+        assert_eq!(t, before);
+    }
+    // Huge but sound: up is only a direction.
+    t.look_at(eye, center, DVec3::new(0.0, 1e300, 0.0)).unwrap();
+    assert_eq!(t, before);
+}
+
+#[test]
+fn interpolator_values_that_are_not_finite_are_refused() {
+    let (alpha, tg, id) = (Alpha::new(), TransformGroup::new(), Transform3D::new());
+    for bad in bad_floats() {
+        for (a, b) in [(bad, 1.0), (0.0, bad)] {
+            assert!(is_illegal(&RotationInterpolator::with_axis(
+                &alpha, &tg, &id, a, b
+            )));
+            assert!(is_illegal(&PositionInterpolator::with_axis(
+                &alpha, &tg, &id, a, b
+            )));
+            assert!(is_illegal(&ScaleInterpolator::with_axis(
+                &alpha, &tg, &id, a, b
+            )));
+        }
+    }
+    let mut flat = Transform3D::new();
+    flat.set_scale(0.0);
+    let e = ScaleInterpolator::with_axis(&alpha, &tg, &flat, 0.1, 1.0)
+        .err()
+        .unwrap();
+    assert!(
+        e.to_string().contains("axisOfTransform has no inverse"),
+        "{e}"
+    );
+    // A zero scale is a value, not a mistake.
+    ScaleInterpolator::with_axis(&alpha, &tg, &id, 0.0, 1.0).unwrap();
+}
+
+#[test]
+fn the_front_clip_plane_must_stay_nearer_than_the_back_one() {
+    let v = View::new();
+    let e = v.set_front_clip_distance(10.0).err().unwrap();
+    assert!(
+        e.to_string()
+            .contains("front clip distance 10 must be nearer than the back clip distance 10"),
+        "{e}"
+    );
+    assert!(is_illegal(&v.set_back_clip_distance(0.05)));
+    // A back plane 0.5 virtual units away, nearer than the front one (0.1 m: 0.69 units on
+    // the default screen).
+    v.set_back_clip_policy(View::VIRTUAL_EYE).unwrap();
+    assert!(is_illegal(&v.set_back_clip_distance(0.5)));
+    assert_eq!(
+        v.values().back_clip_distance,
+        10.0,
+        "a refused call changes nothing"
+    );
+    // A screen so narrow that 0.1 m is farther than 10 virtual units.
+    let v = View::new();
+    v.set_back_clip_policy(View::VIRTUAL_EYE).unwrap();
+    let tiny = Screen3D {
+        width_px: 1,
+        height_px: 1,
+        dpi: 90.0,
+    };
+    assert!(is_illegal(&v.set_screen(tiny)));
+    // Moving both out in the order that keeps them apart works.
+    let v = View::new();
+    v.set_back_clip_distance(100.0).unwrap();
+    v.set_front_clip_distance(20.0).unwrap();
+    let f = v.frustum(64, 64, 1.0);
+    assert!(f.near < f.far);
+}
+
+#[test]
+fn fog_distances_beyond_single_precision_are_refused() {
+    for (front, back) in [(-1e308, 1e308), (0.1, 1e39), (-3e38, 3e38), (f64::NAN, 1.0)] {
+        let r = LinearFog::with_distances(Color3f::ZERO, front, back);
+        assert!(is_illegal(&r), "{front} {back}");
+    }
+    LinearFog::with_distances(Color3f::ZERO, -1e30, 1e30).unwrap();
+}
+
+#[test]
+fn texture_coordinates_and_transforms_without_a_fraction_are_refused() {
+    let g = TriangleArray::new(
+        3,
+        GeometryArray::COORDINATES | GeometryArray::TEXTURE_COORDINATE_2,
+    )
+    .unwrap();
+    let at = |s: f32| [TexCoord2f::ZERO, TexCoord2f::new(s, 0.0), TexCoord2f::ONE];
+    for s in [3e38, -3e38, 16_777_217.0 * 2.0] {
+        let e = g.set_texture_coordinates(0, &at(s)).err().unwrap();
+        assert!(e.to_string().contains("value 1"), "{e}");
+    }
+    g.set_texture_coordinates(0, &at(16_777_216.0)).unwrap();
+    let ta = TextureAttributes::new();
+    for s in [1e300, 1e30, 2e7] {
+        let mut t = Transform3D::new();
+        t.set_scale(s);
+        assert!(is_illegal(&ta.set_texture_transform(&t)), "{s}");
+    }
+    let mut t = Transform3D::new();
+    t.set_scale(1000.0);
+    ta.set_texture_transform(&t).unwrap();
+}

@@ -612,17 +612,24 @@ impl RotationInterpolator {
             0.0,
             std::f32::consts::TAU,
         )
+        .expect("the defaults are valid")
     }
 
-    /// `new RotationInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumAngle, float maximumAngle)`.
+    /// `new RotationInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumAngle, float maximumAngle)`:
+    /// the angles must be finite and the axis frame finite and invertible.
     pub fn with_axis(
         alpha: &Alpha,
         target: &TransformGroup,
         axis: &Transform3D,
         min_angle: f32,
         max_angle: f32,
-    ) -> Self {
-        RotationInterpolator(Behavior::create(
+    ) -> Result<Self> {
+        check_interpolator(
+            "RotationInterpolator",
+            axis,
+            [("minimumAngle", min_angle), ("maximumAngle", max_angle)],
+        )?;
+        Ok(RotationInterpolator(Behavior::create(
             "RotationInterpolator",
             alpha,
             target,
@@ -631,7 +638,7 @@ impl RotationInterpolator {
                 min_angle,
                 max_angle,
             },
-        ))
+        )))
     }
 }
 
@@ -644,17 +651,24 @@ impl PositionInterpolator {
     /// `new PositionInterpolator(Alpha, TransformGroup)`: along X, 0 to 1.
     pub fn new(alpha: &Alpha, target: &TransformGroup) -> Self {
         Self::with_axis(alpha, target, &Transform3D::new(), 0.0, 1.0)
+            .expect("the defaults are valid")
     }
 
-    /// `new PositionInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float startPosition, float endPosition)`.
+    /// `new PositionInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float startPosition, float endPosition)`:
+    /// the positions must be finite and the axis frame finite and invertible.
     pub fn with_axis(
         alpha: &Alpha,
         target: &TransformGroup,
         axis: &Transform3D,
         start: f32,
         end: f32,
-    ) -> Self {
-        PositionInterpolator(Behavior::create(
+    ) -> Result<Self> {
+        check_interpolator(
+            "PositionInterpolator",
+            axis,
+            [("startPosition", start), ("endPosition", end)],
+        )?;
+        Ok(PositionInterpolator(Behavior::create(
             "PositionInterpolator",
             alpha,
             target,
@@ -663,7 +677,7 @@ impl PositionInterpolator {
                 start,
                 end,
             },
-        ))
+        )))
     }
 }
 
@@ -676,17 +690,24 @@ impl ScaleInterpolator {
     /// `new ScaleInterpolator(Alpha, TransformGroup)`: 0.1 to 1.
     pub fn new(alpha: &Alpha, target: &TransformGroup) -> Self {
         Self::with_axis(alpha, target, &Transform3D::new(), 0.1, 1.0)
+            .expect("the defaults are valid")
     }
 
-    /// `new ScaleInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumScale, float maximumScale)`.
+    /// `new ScaleInterpolator(Alpha, TransformGroup, Transform3D axisOfTransform, float minimumScale, float maximumScale)`:
+    /// the scales must be finite and the axis frame finite and invertible.
     pub fn with_axis(
         alpha: &Alpha,
         target: &TransformGroup,
         axis: &Transform3D,
         min_scale: f32,
         max_scale: f32,
-    ) -> Self {
-        ScaleInterpolator(Behavior::create(
+    ) -> Result<Self> {
+        check_interpolator(
+            "ScaleInterpolator",
+            axis,
+            [("minimumScale", min_scale), ("maximumScale", max_scale)],
+        )?;
+        Ok(ScaleInterpolator(Behavior::create(
             "ScaleInterpolator",
             alpha,
             target,
@@ -695,8 +716,31 @@ impl ScaleInterpolator {
                 min_scale,
                 max_scale,
             },
-        ))
+        )))
     }
+}
+
+/// The check of an interpolator's constructor. Java 3D accepts anything and writes NaN into
+/// its target, which then vanishes; here a parameter that is not finite is an
+/// IllegalArgument, and so is an axis frame that is not finite or has no inverse (the motion
+/// is `axis · X · axis⁻¹`).
+fn check_interpolator(class: &str, axis: &Transform3D, values: [(&str, f32); 2]) -> Result<()> {
+    if let Some((what, v)) = values.into_iter().find(|(_, v)| !v.is_finite()) {
+        return Err(J3dError::IllegalArgument(format!(
+            "{class}: {what} {v} is not finite"
+        )));
+    }
+    if !axis.is_finite() {
+        return Err(J3dError::IllegalArgument(format!(
+            "{class}: axisOfTransform has NaN or infinite entries"
+        )));
+    }
+    axis.inverse().map_err(|_| {
+        J3dError::IllegalArgument(format!(
+            "{class}: axisOfTransform has no inverse, so the motion cannot be placed in its frame"
+        ))
+    })?;
+    Ok(())
 }
 
 /// Runs every enabled, active interpolator under `roots` at time `t_ms`: each target

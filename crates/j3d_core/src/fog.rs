@@ -158,14 +158,29 @@ impl Fog {
     }
 }
 
-fn check_distance(d: f64, what: &str) -> Result<f64> {
-    if d.is_finite() {
-        Ok(d)
-    } else {
-        Err(J3dError::IllegalArgument(format!(
-            "{what} must be finite, got {d}"
-        )))
+/// The check of a linear fog's distances: finite, and within single precision, which the
+/// renderer computes the fog in, together with their difference (beyond it the blend factor
+/// is NaN and the fragments turn to the fog colour).
+fn check_distances(front: f64, back: f64) -> Result<FogKind> {
+    for (what, d) in [("front distance", front), ("back distance", back)] {
+        if !d.is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "LinearFog: {what} must be finite, got {d:?}"
+            )));
+        }
+        if !(d as f32).is_finite() {
+            return Err(J3dError::IllegalArgument(format!(
+                "LinearFog: {what} {d:?} is beyond single precision (±{:e}), which the fog is computed in",
+                f32::MAX
+            )));
+        }
     }
+    if !(back as f32 - front as f32).is_finite() {
+        return Err(J3dError::IllegalArgument(format!(
+            "LinearFog: front distance {front:?} and back distance {back:?} are too far apart for single precision, which the fog is computed in"
+        )));
+    }
+    Ok(FogKind::Linear { front, back })
 }
 
 /// `javax.media.j3d.LinearFog`.
@@ -187,13 +202,10 @@ impl LinearFog {
         Self::with_distances(color, 0.1, 1.0)
     }
 
-    /// `new LinearFog(Color3f color, double frontDistance, double backDistance)`.
+    /// `new LinearFog(Color3f color, double frontDistance, double backDistance)`: the
+    /// distances must be finite in single precision, and so must their difference.
     pub fn with_distances(color: Color3f, front: f64, back: f64) -> Result<Fog> {
-        let kind = FogKind::Linear {
-            front: check_distance(front, "front distance")?,
-            back: check_distance(back, "back distance")?,
-        };
-        Fog::create("LinearFog", color, kind)
+        Fog::create("LinearFog", color, check_distances(front, back)?)
     }
 }
 

@@ -12,6 +12,7 @@
 use crate::bounds::BoundingBox;
 use crate::component::{Component, bits, component_capabilities};
 use crate::error::{J3dError, Result};
+use crate::texture::MAX_TEXTURE_COORDINATE;
 use crate::vecmath::{Color3f, Color4f, Point3f, TexCoord2f, Vector3f};
 use std::sync::Arc;
 
@@ -533,8 +534,17 @@ impl GeometryArray {
         )
     }
 
-    /// `setTextureCoordinates(int texCoordSet, int index, TexCoord2f[] texCoords)` for set 0.
+    /// `setTextureCoordinates(int texCoordSet, int index, TexCoord2f[] texCoords)` for set 0:
+    /// finite, within ±[`MAX_TEXTURE_COORDINATE`].
     pub fn set_texture_coordinates(&self, start: usize, tc: &[TexCoord2f]) -> Result<()> {
+        let too_far = |t: &TexCoord2f| t.abs().max_element() > MAX_TEXTURE_COORDINATE;
+        if let Some(bad) = tc.iter().position(|t| t.is_finite() && too_far(t)) {
+            return illegal(format!(
+                "GeometryArray.setTextureCoordinates: value {bad}, ({:?}, {:?}), is beyond ±{MAX_TEXTURE_COORDINATE} \
+                 (2^24), where single precision has no fraction left to address a texel",
+                tc[bad].x, tc[bad].y
+            ));
+        }
         self.set_range(
             Self::ALLOW_TEXCOORD_WRITE,
             "setTextureCoordinates",

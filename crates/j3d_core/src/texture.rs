@@ -13,6 +13,12 @@ use crate::error::{J3dError, Result};
 use crate::transform3d::Transform3D;
 use crate::vecmath::Color4f;
 
+/// The largest magnitude of a texture coordinate (`GeometryArray.setTextureCoordinates`)
+/// and of an entry of a texture transform: 2^24. The renderer works in single precision,
+/// which has no fraction left beyond it to address a texel; and within it, no product of a
+/// coordinate and a transform entry can overflow.
+pub const MAX_TEXTURE_COORDINATE: f32 = 16_777_216.0;
+
 // ---------------------------------------------------------------------------------------------
 // ImageComponent2D
 
@@ -670,12 +676,21 @@ impl TextureAttributes {
     /// (s, t, r, q) before the lookup. With a cube map and REFLECTION_MAP it can turn the
     /// eye-space reflection vector back into the virtual world, so that the environment
     /// stays put when the viewer moves.
+    /// Its entries must lie within ±[`MAX_TEXTURE_COORDINATE`].
     pub fn set_texture_transform(&self, t: &Transform3D) -> Result<()> {
         if !t.is_finite() {
             return Err(J3dError::IllegalArgument(
                 "TextureAttributes.setTextureTransform: the matrix has a NaN or infinite entry"
                     .into(),
             ));
+        }
+        let m = t.to_row_major();
+        if let Some(e) = m.iter().find(|e| e.abs() > MAX_TEXTURE_COORDINATE as f64) {
+            return Err(J3dError::IllegalArgument(format!(
+                "TextureAttributes.setTextureTransform: the entry {e:?} is beyond ±{MAX_TEXTURE_COORDINATE} \
+                 (2^24): the texture coordinates it makes would have no fraction left in the \
+                 single precision the renderer works in, or overflow it"
+            )));
         }
         self.0
             .write_checked(Self::ALLOW_TRANSFORM_WRITE, "setTextureTransform")?

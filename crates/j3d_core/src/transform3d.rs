@@ -213,14 +213,52 @@ impl Transform3D {
 
     /// `lookAt(eye, center, up)`: a **view** matrix (world to eye). Invert it before putting
     /// it into a view platform's TransformGroup, as in Java 3D.
-    pub fn look_at(&mut self, eye: DVec3, center: DVec3, up: DVec3) {
-        let f = (eye - center).normalize_or_zero();
-        let side = up.cross(f).normalize_or_zero();
+    ///
+    /// Java 3D fills the matrix with NaN when the three points give no frame (its javadoc
+    /// defines nothing), and the scene vanishes; here that is an IllegalArgument and the
+    /// matrix stays as it was: `eye` and `center` must differ, `up` must not be zero nor
+    /// parallel to the direction of view, and all must be finite.
+    pub fn look_at(&mut self, eye: DVec3, center: DVec3, up: DVec3) -> Result<()> {
+        let refuse = |why: &str| {
+            Err(J3dError::IllegalArgument(format!(
+                "Transform3D.lookAt(eye {eye}, center {center}, up {up}): {why}"
+            )))
+        };
+        if !(eye.is_finite() && center.is_finite() && up.is_finite()) {
+            return refuse("every coordinate must be finite");
+        }
+        let view = eye - center;
+        if !view.is_finite() {
+            return refuse("eye and center are too far apart for a finite direction");
+        }
+        let Some(f) = view.try_normalize() else {
+            return refuse(
+                "eye and center are the same point, so there is no direction to look in",
+            );
+        };
+        if up == DVec3::ZERO {
+            return refuse("the up vector is zero");
+        }
+        // Less than a millionth of a radian off the direction of view, the side vector would
+        // be rounding noise (`up` is scaled to a largest coordinate of 1 first, so that no
+        // length overflows).
+        let up_1 = up / up.abs().max_element();
+        let across = up_1.cross(f);
+        if across.length() <= 1e-6 * up_1.length() {
+            return refuse(
+                "the up vector is parallel to the direction of view, so it does not say which way is up",
+            );
+        }
+        let side = across.normalize();
         let u = f.cross(side);
         let r = DMat3::from_cols(side, u, f).transpose();
         let t = -(r * eye);
+        if !t.is_finite() {
+            return refuse("the eye is too far from the origin for a finite matrix");
+        }
         self.m = DMat4::from_mat3(r);
         self.m.w_axis = DVec4::new(t.x, t.y, t.z, 1.0);
+        Ok(())
     }
 
     /// `transform(Point3d)`: `p' = M·(p, 1)`.

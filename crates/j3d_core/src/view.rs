@@ -67,6 +67,18 @@ pub struct ViewValues {
     pub screen: Screen3D,
 }
 
+impl ViewValues {
+    /// A clip distance of `policy` in virtual-world units (for a view platform without
+    /// scale).
+    fn clip_to_vworld(&self, d: f64, policy: i32) -> f64 {
+        if policy == View::PHYSICAL_EYE {
+            d * 2.0 / self.screen.physical_width()
+        } else {
+            d
+        }
+    }
+}
+
 /// The projection a view gives on a canvas, in virtual-world units.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Frustum {
@@ -135,6 +147,30 @@ impl View {
         f(&mut self.0.write().0);
     }
 
+    /// Sets what `f` changes of the clip distances, their policies or the screen, unless the
+    /// front clip plane would then not be nearer than the back one (Java 3D leaves that
+    /// undefined: the picture is empty). The two are compared in virtual-world units, as
+    /// [`View::frustum`] places them.
+    fn set_clipping(&self, f: impl FnOnce(&mut ViewValues)) -> Result<()> {
+        let mut guard = self.0.write();
+        let mut v = guard.0.clone();
+        f(&mut v);
+        let (near, far) = (
+            v.clip_to_vworld(v.front_clip_distance, v.front_clip_policy),
+            v.clip_to_vworld(v.back_clip_distance, v.back_clip_policy),
+        );
+        if !(near < far) {
+            return Err(J3dError::IllegalArgument(format!(
+                "the front clip distance {} must be nearer than the back clip distance {} \
+                 ({near:.3} and {far:.3} virtual-world units from the eye), or nothing is drawn; \
+                 when moving both, set first the one that keeps them in this order",
+                v.front_clip_distance, v.back_clip_distance
+            )));
+        }
+        guard.0 = v;
+        Ok(())
+    }
+
     /// `setProjectionPolicy(int)`.
     pub fn set_projection_policy(&self, p: i32) -> Result<()> {
         if p != Self::PARALLEL_PROJECTION && p != Self::PERSPECTIVE_PROJECTION {
@@ -157,40 +193,38 @@ impl View {
         Ok(())
     }
 
-    /// `setFrontClipDistance(double)`: must be positive and finite.
+    /// `setFrontClipDistance(double)`: must be positive and finite, and nearer than the back
+    /// clip distance.
     pub fn set_front_clip_distance(&self, d: f64) -> Result<()> {
         if !(d > 0.0 && d.is_finite()) {
             return Err(J3dError::IllegalArgument(format!(
                 "front clip distance {d} must be positive"
             )));
         }
-        self.set(|v| v.front_clip_distance = d);
-        Ok(())
+        self.set_clipping(|v| v.front_clip_distance = d)
     }
 
-    /// `setBackClipDistance(double)`: must be positive and finite.
+    /// `setBackClipDistance(double)`: must be positive and finite, and farther than the front
+    /// clip distance.
     pub fn set_back_clip_distance(&self, d: f64) -> Result<()> {
         if !(d > 0.0 && d.is_finite()) {
             return Err(J3dError::IllegalArgument(format!(
                 "back clip distance {d} must be positive"
             )));
         }
-        self.set(|v| v.back_clip_distance = d);
-        Ok(())
+        self.set_clipping(|v| v.back_clip_distance = d)
     }
 
     /// `setFrontClipPolicy(int)`: PHYSICAL_EYE or VIRTUAL_EYE.
     pub fn set_front_clip_policy(&self, p: i32) -> Result<()> {
         Self::check_clip_policy(p)?;
-        self.set(|v| v.front_clip_policy = p);
-        Ok(())
+        self.set_clipping(|v| v.front_clip_policy = p)
     }
 
     /// `setBackClipPolicy(int)`: PHYSICAL_EYE or VIRTUAL_EYE.
     pub fn set_back_clip_policy(&self, p: i32) -> Result<()> {
         Self::check_clip_policy(p)?;
-        self.set(|v| v.back_clip_policy = p);
-        Ok(())
+        self.set_clipping(|v| v.back_clip_policy = p)
     }
 
     fn check_clip_policy(p: i32) -> Result<()> {
@@ -231,8 +265,7 @@ impl View {
                 "screen {screen:?} needs a positive width and dpi"
             )));
         }
-        self.set(|v| v.screen = screen);
-        Ok(())
+        self.set_clipping(|v| v.screen = screen)
     }
 
     /// `attachViewPlatform(ViewPlatform)`.
@@ -268,14 +301,7 @@ impl View {
     /// (`vp_scale` is the scale of the view platform's transform).
     pub fn frustum(&self, width: u32, height: u32, vp_scale: f64) -> Frustum {
         let v = self.values();
-        let to_vworld = |d: f64, policy: i32| {
-            let d = if policy == Self::PHYSICAL_EYE {
-                d * 2.0 / v.screen.physical_width()
-            } else {
-                d
-            };
-            d * vp_scale
-        };
+        let to_vworld = |d: f64, policy: i32| v.clip_to_vworld(d, policy) * vp_scale;
         let aspect = height.max(1) as f64 / width.max(1) as f64;
         let parallel = v.projection_policy == Self::PARALLEL_PROJECTION;
         // The parallel view volume spans the perspective view's extent at the image plate

@@ -175,8 +175,8 @@ pub fn collision_example() -> Result<SimpleUniverse> {
     };
     let (alpha_r, alpha_l) = (dormant()?, dormant()?);
     let identity = Transform3D::new();
-    let cyl_move_r = PositionInterpolator::with_axis(&alpha_r, &tgm_cyl, &identity, 0.0, 0.5);
-    let cyl_move_l = PositionInterpolator::with_axis(&alpha_l, &tgm_cyl, &identity, 0.5, 0.0);
+    let cyl_move_r = PositionInterpolator::with_axis(&alpha_r, &tgm_cyl, &identity, 0.0, 0.5)?;
+    let cyl_move_l = PositionInterpolator::with_axis(&alpha_l, &tgm_cyl, &identity, 0.5, 0.0)?;
     // §3.15 (as §3.14): before any collision both write their alpha-0 position, and the
     // later one in graph order wins; cylMoveR goes last so that the start offset is 0.
     for mover in [&cyl_move_l, &cyl_move_r] {

@@ -223,8 +223,8 @@ pub fn interaction_example() -> Result<SimpleUniverse> {
     tgm_sphere.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)?;
     tgm_sphere.add_child(&sphere()?)?;
     let identity = Transform3D::new();
-    let shrinker = ScaleInterpolator::with_axis(&shrink_alpha, &tgm_sphere, &identity, 1.0, 0.5);
-    let stretcher = ScaleInterpolator::with_axis(&stretch_alpha, &tgm_sphere, &identity, 0.5, 1.0);
+    let shrinker = ScaleInterpolator::with_axis(&shrink_alpha, &tgm_sphere, &identity, 1.0, 0.5)?;
+    let stretcher = ScaleInterpolator::with_axis(&stretch_alpha, &tgm_sphere, &identity, 0.5, 1.0)?;
     // EXAMPLES-SPEC §3.14: before any click both write their alpha-0 scale on the first frame
     // and the later one in graph order wins. The stretcher goes first so that the shrinker's
     // 1.0 holds: the intended starting size.

@@ -86,7 +86,7 @@ fn rotating_light_rig(light: &impl AsRef<Node>) -> Result<BranchGroup> {
         &Transform3D::new(),
         0.0,
         (PI * 2.0) as f32,
-    );
+    )?;
     rot.set_scheduling_bounds(bounds_max())?;
     tfm_light.add_child(&rot)?;
     bg_light.add_child(&tfm_light)?;

@@ -167,7 +167,7 @@ pub fn simple_animation3d() -> Result<SimpleUniverse> {
         &Transform3D::new(),
         0.0,
         (PI as f32) * 2.0,
-    );
+    )?;
     slow.set_scheduling_bounds(bounds_max())?;
     tgm_rotor.add_child(&slow)?;
     let fast_start = rotor_start + slow_turns as i64 * slow_turn;
@@ -189,7 +189,7 @@ pub fn simple_animation3d() -> Result<SimpleUniverse> {
         &Transform3D::new(),
         0.0,
         (PI as f32) * 2.0,
-    );
+    )?;
     fast.set_scheduling_bounds(bounds_max())?;
     tgm_rotor.add_child(&fast)?;
     let tg_rotor = tg(&translation(0.0, CABIN_RADIUS, 0.0), &[&tgm_rotor])?;
@@ -212,8 +212,13 @@ pub fn simple_animation3d() -> Result<SimpleUniverse> {
         0,
     )?;
     // The flight goes along the x axis of Rz(0.4π): up and slightly to the right.
-    let flight =
-        PositionInterpolator::with_axis(&flight_alpha, &tgm_helicopter, &rot_z(0.4 * PI), 0.0, 0.5);
+    let flight = PositionInterpolator::with_axis(
+        &flight_alpha,
+        &tgm_helicopter,
+        &rot_z(0.4 * PI),
+        0.0,
+        0.5,
+    )?;
     flight.set_scheduling_bounds(bounds_max())?;
     tgm_helicopter.add_child(&flight)?;
     let tg_helicopter = tg(

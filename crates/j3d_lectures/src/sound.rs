@@ -39,7 +39,7 @@ pub fn sound_example() -> Result<SimpleUniverse> {
         0,
         0,
     )?;
-    let flight = PositionInterpolator::with_axis(&alpha, &tgm_bird, &Transform3D::new(), 0.0, 9.0);
+    let flight = PositionInterpolator::with_axis(&alpha, &tgm_bird, &Transform3D::new(), 0.0, 9.0)?;
     flight.set_scheduling_bounds(bounds_max())?;
     tgm_bird.add_child(&flight)?;
     let bird_song = looping(PointSound::with_data(

@@ -29,6 +29,30 @@ pub enum SceneErrorKind {
         /// Its message.
         message: String,
     },
+    /// The file is larger than [`crate::MAX_FILE_BYTES`] (it is not read further).
+    #[error("the file is larger than {limit} bytes, the most a scene file may hold")]
+    TooLarge {
+        /// The cap, in bytes.
+        limit: u64,
+    },
+    /// The file is not UTF-8 text: the place is that of the first byte that is not.
+    #[error("the file is not UTF-8 text: byte 0x{byte:02X} here is not a character")]
+    NotUtf8 {
+        /// The first byte that is not UTF-8.
+        byte: u8,
+    },
+    /// Nodes nested deeper than [`crate::format::MAX_NESTING`] levels (a node inside the
+    /// `children` of another is one level down), or brackets nested deeper than
+    /// [`crate::format::MAX_BRACKETS`]; the place is the first value too deep.
+    #[error(
+        "{what} nest deeper than {limit} levels here, the most a scene file allows (docs/scene-files.md)"
+    )]
+    TooDeep {
+        /// `nodes` or `brackets`.
+        what: &'static str,
+        /// The limit.
+        limit: usize,
+    },
     /// The text is not a scene file: bad RON syntax, a node or field the format does not
     /// have, a missing field, a value of the wrong type.
     #[error("{0}")]

@@ -44,19 +44,44 @@ pub struct Scene {
     pub window: (u32, u32),
 }
 
+/// The largest scene file [`load`] reads, in bytes (32 MiB, room for about a million
+/// vertices written out): a longer file, or one that never ends (`/dev/zero`), is refused
+/// once this much has been read.
+pub const MAX_FILE_BYTES: u64 = 32 << 20;
+
 /// Reads and builds the scene file at `path` (image files in it are relative to its
-/// directory).
+/// directory). The file must be UTF-8 text of at most [`MAX_FILE_BYTES`].
 pub fn load(path: &Path) -> Result<Scene, SceneError> {
-    let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+    use std::io::Read;
+    let error = |line, column, kind| SceneError {
         file: path.to_path_buf(),
-        line: 0,
-        column: 0,
-        kind: SceneErrorKind::Io {
-            kind: e.kind(),
-            message: e.to_string(),
-        },
+        line,
+        column,
+        kind,
+    };
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_end(&mut bytes))
+        .map_err(|e| {
+            let kind = SceneErrorKind::Io {
+                kind: e.kind(),
+                message: e.to_string(),
+            };
+            error(0, 0, kind)
+        })?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        let kind = SceneErrorKind::TooLarge {
+            limit: MAX_FILE_BYTES,
+        };
+        return Err(error(0, 0, kind));
+    }
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let valid = std::str::from_utf8(&bytes[..e.valid_up_to()]).unwrap_or_default();
+        let at = format::Position::after(valid.strip_prefix('\u{FEFF}').unwrap_or(valid));
+        let byte = bytes[e.valid_up_to()];
+        error(at.line, at.column, SceneErrorKind::NotUtf8 { byte })
     })?;
-    parse(&text, path, path.parent().unwrap_or(Path::new(".")))
+    parse(text, path, path.parent().unwrap_or(Path::new(".")))
 }
 
 /// Builds the scene written in `text`; `file` names it in errors and `dir` is where

@@ -11,9 +11,12 @@ mod transform;
 
 use crate::Scene;
 use crate::error::{SceneError, SceneErrorKind};
-use crate::format::{Located, NodeDesc, Position, ProjectionPolicy, SceneDesc, Triple, ViewDesc};
+use crate::format::{
+    ClipPolicy, Located, NodeDesc, Position, ProjectionPolicy, SceneDesc,
+    TransparencySortingPolicy, Triple, ViewDesc,
+};
 use glam::{Vec3, Vec4};
-use j3d_core::{J3dError, View};
+use j3d_core::{J3dError, Screen3D, View};
 use j3d_utils::universe::SimpleUniverse;
 use std::path::{Path, PathBuf};
 
@@ -101,12 +104,18 @@ impl<T> Located<T> {
 }
 
 impl BuildContext<'_> {
-    /// Where a file the scene names is.
-    fn resolve(&self, file: &str) -> PathBuf {
-        self.base_dir.join(file)
+    /// Where a file the scene names in its field `what` is.
+    fn resolve(&self, what: &'static str, file: &str) -> Built<PathBuf> {
+        if file.is_empty() {
+            return Err(invalid(what, "the file name is empty"));
+        }
+        Ok(self.base_dir.join(file))
     }
 
     fn scene(&self, desc: &SceneDesc) -> Built<Scene> {
+        desc.window.build(|&(w, h)| {
+            j3d_render::check_size(w, h).map_err(|e| invalid("window", e.to_string()))
+        })?;
         let universe = SimpleUniverse::new()?;
         desc.view.build(|v| view(&universe, v))?;
         // Every graph is built before the first goes live, as a program would do it.
@@ -131,7 +140,7 @@ impl BuildContext<'_> {
         Ok(Scene {
             universe,
             title: desc.title.clone(),
-            window: desc.window,
+            window: desc.window.value,
         })
     }
 }
@@ -140,13 +149,33 @@ impl BuildContext<'_> {
 fn view(universe: &SimpleUniverse, v: &ViewDesc) -> Built<()> {
     let view = universe.get_viewer().get_view();
     view.set_field_of_view(v.field_of_view)?;
-    view.set_front_clip_distance(v.front_clip_distance)?;
-    view.set_back_clip_distance(v.back_clip_distance)?;
     view.set_projection_policy(match v.projection_policy {
         ProjectionPolicy::PERSPECTIVE_PROJECTION => View::PERSPECTIVE_PROJECTION,
         ProjectionPolicy::PARALLEL_PROJECTION => View::PARALLEL_PROJECTION,
     })?;
+    view.set_screen(Screen3D {
+        width_px: v.screen.width_px,
+        height_px: v.screen.height_px,
+        dpi: v.screen.dpi,
+    })?;
+    let clip_policy = |p: ClipPolicy| match p {
+        ClipPolicy::PHYSICAL_EYE => View::PHYSICAL_EYE,
+        ClipPolicy::VIRTUAL_EYE => View::VIRTUAL_EYE,
+    };
+    // The View keeps the front clip plane nearer than the back one at every call, so the
+    // front plane first goes as near as it can: then any order the file asks for is
+    // reached, and one it cannot be is refused at the front distance.
+    view.set_front_clip_distance(f64::MIN_POSITIVE)?;
+    view.set_back_clip_policy(clip_policy(v.back_clip_policy))?;
+    view.set_back_clip_distance(v.back_clip_distance)?;
+    view.set_front_clip_policy(clip_policy(v.front_clip_policy))?;
+    view.set_front_clip_distance(v.front_clip_distance)?;
     view.set_local_eye_lighting_enable(v.local_eye_lighting);
+    view.set_transparency_sorting_policy(match v.transparency_sorting_policy {
+        TransparencySortingPolicy::TRANSPARENCY_SORT_NONE => View::TRANSPARENCY_SORT_NONE,
+        TransparencySortingPolicy::TRANSPARENCY_SORT_GEOMETRY => View::TRANSPARENCY_SORT_GEOMETRY,
+    })?;
+    view.set_depth_buffer_freeze_transparent(v.depth_buffer_freeze_transparent);
     let vp = universe.get_viewing_platform();
     match &v.view_platform_transform {
         Some(steps) => vp

@@ -3,6 +3,7 @@
 use super::geometry::geometry;
 use super::transform::{bounds, transform};
 use super::{BuildContext, Built, image_failure, v3};
+use crate::format::grow;
 use crate::format::*;
 use j3d_core::*;
 use j3d_utils::geometry::{Box as BoxShape, ColorCube, Cone, Cylinder, Primitive, Sphere};
@@ -57,7 +58,7 @@ fn interpolator(desc: &InterpolatorDesc, target: &TransformGroup) -> Built<Node>
                 &transform(axis)?,
                 *minimum_angle,
                 *maximum_angle,
-            )
+            )?
             .as_ref()
             .clone(),
             scheduling_bounds,
@@ -75,7 +76,7 @@ fn interpolator(desc: &InterpolatorDesc, target: &TransformGroup) -> Built<Node>
                 &transform(axis)?,
                 *start_position,
                 *end_position,
-            )
+            )?
             .as_ref()
             .clone(),
             scheduling_bounds,
@@ -93,7 +94,7 @@ fn interpolator(desc: &InterpolatorDesc, target: &TransformGroup) -> Built<Node>
                 &transform(axis)?,
                 *minimum_scale,
                 *maximum_scale,
-            )
+            )?
             .as_ref()
             .clone(),
             scheduling_bounds,
@@ -140,6 +141,10 @@ impl BuildContext<'_> {
 
     /// The node of an entry, with everything under it.
     fn node(&self, d: &NodeDesc) -> Built<Node> {
+        grow(|| self.node_here(d))
+    }
+
+    fn node_here(&self, d: &NodeDesc) -> Built<Node> {
         Ok(match d {
             NodeDesc::BranchGroup(g) => self.branch_group(g)?.as_ref().clone(),
             NodeDesc::Group(g) => {
@@ -241,7 +246,7 @@ impl BuildContext<'_> {
                 let bg = match &b.image {
                     None => Background::with_color(v3(b.color))?,
                     Some(file) => {
-                        let image = TextureLoader::from_file(self.resolve(file), 0)
+                        let image = TextureLoader::from_file(self.resolve("image", file)?, 0)
                             .and_then(|t| t.get_image())
                             .map_err(image_failure(file))?;
                         let bg = Background::with_image(&image);

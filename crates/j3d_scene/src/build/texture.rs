@@ -7,30 +7,38 @@ use j3d_core::{ImageComponent2D, Texture, Texture2D, TextureAttributes, TextureC
 use j3d_utils::image::TextureLoader;
 
 impl BuildContext<'_> {
-    /// A TextureLoader for `file`, with the format string and flags of `t`.
-    fn loader(&self, file: &str, t: &TextureDesc, mipmap: bool) -> Built<TextureLoader> {
+    /// A TextureLoader for `file` (of the field `what`), with the format string and flags of
+    /// `t`.
+    fn loader(
+        &self,
+        what: &'static str,
+        file: &str,
+        t: &TextureDesc,
+        mipmap: bool,
+    ) -> Built<TextureLoader> {
         let flags = if mipmap {
             TextureLoader::GENERATE_MIPMAP
         } else {
             0
         } | if t.y_up { TextureLoader::Y_UP } else { 0 };
+        let path = self.resolve(what, file)?;
         match &t.format {
-            Some(f) => TextureLoader::from_file_with_format(self.resolve(file), f, flags),
-            None => TextureLoader::from_file(self.resolve(file), flags),
+            Some(f) => TextureLoader::from_file_with_format(path, f, flags),
+            None => TextureLoader::from_file(path, flags),
         }
         .map_err(image_failure(file))
     }
 
     /// The Texture2D of a single file, as `getTexture()` makes it.
     fn texture_2d(&self, file: &str, t: &TextureDesc) -> Built<Texture2D> {
-        self.loader(file, t, t.generate_mipmap)?
+        self.loader("file", file, t, t.generate_mipmap)?
             .get_texture()
             .map_err(image_failure(file))
     }
 
     /// The image of one file.
     fn image(&self, file: &str, t: &TextureDesc) -> Built<ImageComponent2D> {
-        self.loader(file, t, false)?
+        self.loader("cube_faces", file, t, false)?
             .get_image()
             .map_err(image_failure(file))
     }

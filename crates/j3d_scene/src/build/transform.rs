@@ -32,7 +32,7 @@ pub(super) fn transform(steps: &[Step]) -> Built<Transform3D> {
             }
             Step::LookAt { eye, center, up } => {
                 let mut t = Transform3D::new();
-                t.look_at(d3(*eye), d3(*center), d3(*up));
+                t.look_at(d3(*eye), d3(*center), d3(*up))?;
                 t.matrix()
             }
             Step::Matrix(v) => {

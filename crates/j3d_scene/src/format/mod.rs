@@ -30,6 +30,8 @@ pub use texture::*;
 pub use transform::*;
 pub use view::*;
 
+pub(crate) use outline::grow;
+
 use crate::error::{SceneError, SceneErrorKind};
 use serde::Deserialize;
 use std::path::Path;
@@ -60,27 +62,65 @@ pub struct Located<T> {
     pub value: T,
 }
 
+/// The deepest a scene file may nest its nodes: a node in the `children` of a node is one
+/// level below it, and a branch graph's BranchGroup is level 1. Every node of a file within
+/// the limit is drawn (the graph walk reaches [`j3d_core::traverse::MAX_DEPTH`] levels).
+pub const MAX_NESTING: usize = 4096;
+
+/// The deepest brackets (`(`, `[`, `{`) may nest: two for each level of nodes
+/// (`Group(children: [`), and room for what a node holds.
+pub const MAX_BRACKETS: usize = 2 * MAX_NESTING + 64;
+
+// A file within the nesting limit is drawn whole.
+const _: () = assert!(MAX_NESTING <= j3d_core::traverse::MAX_DEPTH + 1);
+
 /// Reads the descriptions of a scene file from its text; `file` names it in errors. Only
 /// the format is checked here (the syntax, the names of nodes and fields, the types of
-/// values); [`crate::build`] checks the values.
+/// values, the nesting limits [`MAX_NESTING`] and [`MAX_BRACKETS`]); [`crate::build`]
+/// checks the values. A byte order mark at the start is skipped. Any depth within the
+/// limits is read without overflowing the stack, on any thread.
 pub fn read(text: &str, file: &Path) -> Result<Located<SceneDesc>, SceneError> {
+    let text = text.strip_prefix('\u{FEFF}').unwrap_or(text);
+    let error = |at: Position, kind| SceneError {
+        file: file.to_path_buf(),
+        line: at.line,
+        column: at.column,
+        kind,
+    };
+    let syntax = |e: ron::error::SpannedError| {
+        let at = Position {
+            line: e.span.start.line,
+            column: e.span.start.col,
+        };
+        error(at, SceneErrorKind::Syntax(e.code))
+    };
+    outline::check_nesting(text).map_err(|(at, kind)| error(at, kind))?;
     // `Sphere(radius: 0.5)` instead of `Sphere((radius: 0.5))`, `material: (…)` instead of
-    // `material: Some((…))`.
-    let options = ron::Options::default().with_default_extension(
-        ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
-            | ron::extensions::Extensions::IMPLICIT_SOME,
-    );
-    let mut scene: Located<SceneDesc> =
-        options
-            .from_str(text)
-            .map_err(|e: ron::error::SpannedError| SceneError {
-                file: file.to_path_buf(),
-                line: e.span.start.line,
-                column: e.span.start.col,
-                kind: SceneErrorKind::Syntax(e.code),
-            })?;
+    // `material: Some((…))`. The nesting is bounded above, and serde_stacker moves the
+    // parse to a bigger stack when it runs low, so ron's own recursion limit is not needed.
+    let options = ron::Options::default()
+        .with_default_extension(
+            ron::extensions::Extensions::UNWRAP_VARIANT_NEWTYPES
+                | ron::extensions::Extensions::IMPLICIT_SOME,
+        )
+        .without_recursion_limit();
+    let mut de = ron::Deserializer::from_str_with_options(text, &options).map_err(syntax)?;
+    let mut scene = Located::<SceneDesc>::deserialize(serde_stacker::Deserializer::new(&mut de))
+        .and_then(|scene| de.end().map(|()| scene))
+        .map_err(|e| syntax(de.span_error(e)))?;
     outline::locate(text, &mut scene);
     Ok(scene)
+}
+
+impl Position {
+    /// The place just after `text` (a prefix of the file).
+    pub fn after(text: &str) -> Position {
+        let line_start = text.rfind('\n').map_or(0, |i| i + 1);
+        Position {
+            line: text.matches('\n').count() + 1,
+            column: text[line_start..].chars().count() + 1,
+        }
+    }
 }
 
 /// `(x, y, z)`: a point, vector or colour.
@@ -95,7 +135,7 @@ pub struct SceneDesc {
     pub title: String,
     /// The canvas size `j3d render` uses by default.
     #[serde(default = "default_window")]
-    pub window: (u32, u32),
+    pub window: Located<(u32, u32)>,
     /// The View and the view platform.
     #[serde(default)]
     pub view: Located<ViewDesc>,
@@ -103,8 +143,11 @@ pub struct SceneDesc {
     pub branch_graphs: Vec<Located<NodeDesc>>,
 }
 
-fn default_window() -> (u32, u32) {
-    (700, 700)
+fn default_window() -> Located<(u32, u32)> {
+    Located {
+        at: Position::default(),
+        value: (700, 700),
+    }
 }
 
 /// One, the default of many sizes and scales.

@@ -48,6 +48,20 @@ pub enum NodeDesc {
     ExponentialFog(ExponentialFogDesc),
 }
 
+impl Drop for NodeDesc {
+    /// Drops the children on a stack that grows when it runs low, so that a deep graph
+    /// cannot overflow it.
+    fn drop(&mut self) {
+        let children = match self {
+            NodeDesc::BranchGroup(g) | NodeDesc::Group(g) => std::mem::take(&mut g.children),
+            NodeDesc::TransformGroup(t) => std::mem::take(&mut t.children),
+            NodeDesc::Switch(s) => std::mem::take(&mut s.children),
+            _ => return,
+        };
+        super::grow(|| drop(children));
+    }
+}
+
 /// `Group` and `BranchGroup`.
 #[derive(Debug, Deserialize)]
 #[serde(rename = "Group", deny_unknown_fields)]

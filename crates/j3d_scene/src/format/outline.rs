@@ -9,8 +9,78 @@
 //! [`Located`] description. Matching by field name and index, not by the order of reading,
 //! keeps it right whatever order the fields are written in; a value the outline does not
 //! know (left out, so taking its default) takes the place of the value that holds it.
+//!
+//! Before ron reads the text, [`check_nesting`] makes one flat pass over it and refuses
+//! nodes or brackets nested deeper than the limits, so that no later step meets a deeper
+//! text. The outline and the walks over the descriptions are recursive, on a stack that
+//! grows when it runs low ([`grow`]).
 
 use super::*;
+
+/// Runs `f` on a stack with room for one more level of a recursive walk, moving to a new
+/// stack segment when the current one runs low: deep files cannot overflow the stack of any
+/// thread, however small.
+pub(crate) fn grow<R>(f: impl FnOnce() -> R) -> R {
+    stacker::maybe_grow(64 * 1024, 1024 * 1024, f)
+}
+
+/// Refuses nodes nested deeper than [`MAX_NESTING`] and brackets deeper than
+/// [`MAX_BRACKETS`], at the first value too deep. One pass, no recursion: a file of a
+/// million levels is refused as fast as it is read.
+pub(super) fn check_nesting(text: &str) -> Result<(), (Position, SceneErrorKind)> {
+    let mut s = Scanner::new(text);
+    // Each open bracket, and whether it is a `children` list.
+    let mut open: Vec<bool> = Vec::new();
+    let mut lists = 0;
+    let mut children_next = false;
+    loop {
+        s.skip_trivia();
+        let at = s.here();
+        let too_deep = |what, limit| Err((at, SceneErrorKind::TooDeep { what, limit }));
+        let rest = s.rest();
+        match s.peek() {
+            None => return Ok(()),
+            Some('(' | '[' | '{') => {
+                if open.len() == MAX_BRACKETS {
+                    return too_deep("brackets", MAX_BRACKETS);
+                }
+                s.bump();
+                open.push(children_next);
+                lists += usize::from(children_next);
+            }
+            Some(')' | ']' | '}') => {
+                s.bump();
+                if open.pop() == Some(true) {
+                    lists -= 1;
+                }
+            }
+            Some('"') => s.string(),
+            Some('\'') => s.character(),
+            Some('r') if is_raw_string(&rest[1..]) => {
+                s.bump();
+                s.raw_string();
+            }
+            Some('b') if rest[1..].starts_with(['"', '\'']) || rest[1..].starts_with("r\"") => {
+                s.bump();
+            }
+            Some(c) if is_word(c) => {
+                if let Some(name) = s.field_name() {
+                    children_next = name == "children";
+                    continue;
+                }
+                // A node in a `children` list, one level below the node of the list.
+                if open.last() == Some(&true) && lists + 1 > MAX_NESTING {
+                    return too_deep("nodes", MAX_NESTING);
+                }
+                s.word();
+            }
+            _ => {
+                s.bump();
+            }
+        }
+        children_next = false;
+    }
+}
 
 /// The outline of one value: where it starts, and the values inside it.
 #[derive(Debug, Default)]
@@ -22,12 +92,27 @@ struct Outline<'t> {
     items: Vec<Outline<'t>>,
 }
 
+impl Drop for Outline<'_> {
+    /// Drops what is inside on a stack that grows when it runs low (a deep file has a deep
+    /// outline).
+    fn drop(&mut self) {
+        if !(self.fields.is_empty() && self.items.is_empty()) {
+            let inside = (
+                std::mem::take(&mut self.fields),
+                std::mem::take(&mut self.items),
+            );
+            grow(|| drop(inside));
+        }
+    }
+}
+
 impl<'t> Outline<'t> {
     /// A value with nothing inside, so far.
     fn default_at(at: Position) -> Self {
         Outline {
             at,
-            ..Outline::default()
+            fields: Vec::new(),
+            items: Vec::new(),
         }
     }
 
@@ -50,7 +135,7 @@ pub(super) fn locate(text: &str, scene: &mut Located<SceneDesc>) {
 
 /// Reads the outline of a RON text. It follows ron's lexical rules (comments, strings, raw
 /// strings, characters) only as far as needed to find where values start and end; it runs on
-/// text that ron accepted, so its recursion is bounded by ron's recursion limit.
+/// text that [`check_nesting`] and ron accepted, so its recursion is bounded.
 #[derive(Clone, Copy)]
 struct Scanner<'t> {
     text: &'t str,
@@ -150,10 +235,13 @@ impl<'t> Scanner<'t> {
     }
 
     fn value(&mut self) -> Outline<'t> {
+        grow(|| self.value_here())
+    }
+
+    fn value_here(&mut self) -> Outline<'t> {
         self.skip_trivia();
         let at = self.here();
         let rest = self.rest();
-        let raw_string = |s: &str| s.trim_start_matches('#').starts_with('"');
         match self.peek() {
             Some(open @ ('(' | '[' | '{')) => {
                 self.bump();
@@ -167,7 +255,7 @@ impl<'t> Scanner<'t> {
                 self.character();
                 Outline::default_at(at)
             }
-            Some('r') if raw_string(&rest[1..]) => {
+            Some('r') if is_raw_string(&rest[1..]) => {
                 self.bump();
                 self.raw_string();
                 Outline::default_at(at)
@@ -186,16 +274,12 @@ impl<'t> Scanner<'t> {
                 }
                 *self = after;
                 self.bump();
-                let inner = self.contents(at, ')');
-                match (name, inner) {
-                    // `Some(x)` is x (IMPLICIT_SOME lets files leave it out, and paths do).
-                    (
-                        "Some",
-                        Outline {
-                            fields, mut items, ..
-                        },
-                    ) if fields.is_empty() && items.len() == 1 => items.pop().unwrap_or_default(),
-                    (_, inner) => inner,
+                let mut inner = self.contents(at, ')');
+                // `Some(x)` is x (IMPLICIT_SOME lets files leave it out, and paths do).
+                if name == "Some" && inner.fields.is_empty() && inner.items.len() == 1 {
+                    inner.items.pop().unwrap_or_default()
+                } else {
+                    inner
                 }
             }
             _ => {
@@ -301,6 +385,11 @@ impl<'t> Scanner<'t> {
     }
 }
 
+/// True when the text after an `r` starts a raw string (`#…#"`).
+fn is_raw_string(after_r: &str) -> bool {
+    after_r.trim_start_matches('#').starts_with('"')
+}
+
 fn matching(open: char) -> char {
     match open {
         '(' => ')',
@@ -358,6 +447,7 @@ macro_rules! leaves {
     )*};
 }
 leaves!(
+    (u32, u32),
     ViewDesc,
     InterpolatorDesc,
     GeometryDesc,
@@ -367,6 +457,7 @@ leaves!(
 
 impl Locate for SceneDesc {
     fn locate(&mut self, outline: &Outline<'_>) {
+        field(&mut self.window, outline, "window");
         field(&mut self.view, outline, "view");
         field(&mut self.branch_graphs, outline, "branch_graphs");
     }
@@ -374,6 +465,12 @@ impl Locate for SceneDesc {
 
 impl Locate for NodeDesc {
     fn locate(&mut self, outline: &Outline<'_>) {
+        grow(|| self.locate_here(outline))
+    }
+}
+
+impl NodeDesc {
+    fn locate_here(&mut self, outline: &Outline<'_>) {
         match self {
             NodeDesc::BranchGroup(g) | NodeDesc::Group(g) => {
                 field(&mut g.children, outline, "children")

@@ -159,7 +159,7 @@ impl View {
             v.clip_to_vworld(v.front_clip_distance, v.front_clip_policy),
             v.clip_to_vworld(v.back_clip_distance, v.back_clip_policy),
         );
-        if !(near < far) {
+        if near >= far {
             return Err(J3dError::IllegalArgument(format!(
                 "the front clip distance {} must be nearer than the back clip distance {} \
                  ({near:.3} and {far:.3} virtual-world units from the eye), or nothing is drawn; \

@@ -196,10 +196,9 @@ fn deep_nesting_loads_and_draws_the_shape_at_the_bottom() {
     for levels in [1000, format::MAX_NESTING - 2] {
         let text = nested(levels);
         let desc = on_small_stack(|| {
-            format::read(&text, Path::new("deep.ron")).map(|d| {
-                drop(format::read(&text, Path::new("deep.ron")));
-                d
-            })
+            // One to drop on the small stack, one to keep.
+            drop(format::read(&text, Path::new("deep.ron")));
+            format::read(&text, Path::new("deep.ron"))
         })
         .unwrap_or_else(|e| panic!("{levels} levels: {e}"));
         let ctx = BuildContext {
@@ -210,7 +209,7 @@ fn deep_nesting_loads_and_draws_the_shape_at_the_bottom() {
         let view = scene.universe.get_viewer().get_view();
         let mut r = j3d_render::Renderer::default();
         let frame = r
-            .render(&scene.universe.get_locale(), &view, 32, 32, 0.0)
+            .render(scene.universe.get_locale(), view, 32, 32, 0.0)
             .unwrap();
         assert!(frame.warnings.is_empty(), "{:?}", frame.warnings);
         assert_eq!(

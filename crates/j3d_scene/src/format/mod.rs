@@ -4,7 +4,7 @@
 //!
 //! Reading a file ([`read`]) only describes it: the text becomes these plain values, and the
 //! nodes, geometries, appearances and textures among them are [`Located`] at their place in
-//! the file. [`crate::build`] then makes the scene graph from them through the API, and
+//! the file. [`crate::build()`] then makes the scene graph from them through the API, and
 //! reports what the API refuses at the place of the value it is about.
 
 mod appearance;
@@ -76,7 +76,7 @@ const _: () = assert!(MAX_NESTING <= j3d_core::traverse::MAX_DEPTH + 1);
 
 /// Reads the descriptions of a scene file from its text; `file` names it in errors. Only
 /// the format is checked here (the syntax, the names of nodes and fields, the types of
-/// values, the nesting limits [`MAX_NESTING`] and [`MAX_BRACKETS`]); [`crate::build`]
+/// values, the nesting limits [`MAX_NESTING`] and [`MAX_BRACKETS`]); [`crate::build()`]
 /// checks the values. A byte order mark at the start is skipped. Any depth within the
 /// limits is read without overflowing the stack, on any thread.
 pub fn read(text: &str, file: &Path) -> Result<Located<SceneDesc>, SceneError> {

@@ -558,8 +558,13 @@ mod tests {
             "r##\"x\"#",
             "é(ü: 'ß')",
             "{1: (a: 2)}",
+            "b",
+            "r",
+            "children: [[[",
+            "]]]",
         ] {
             Scanner::new(text).document();
+            assert!(check_nesting(text).is_ok(), "{text}");
         }
     }
 }

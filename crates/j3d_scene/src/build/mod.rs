@@ -148,15 +148,17 @@ impl BuildContext<'_> {
 /// The View's settings and the view platform's transform.
 fn view(universe: &SimpleUniverse, v: &ViewDesc) -> Built<()> {
     let view = universe.get_viewer().get_view();
-    view.set_field_of_view(v.field_of_view)?;
+    v.field_of_view.build(|&f| Ok(view.set_field_of_view(f)?))?;
     view.set_projection_policy(match v.projection_policy {
         ProjectionPolicy::PERSPECTIVE_PROJECTION => View::PERSPECTIVE_PROJECTION,
         ProjectionPolicy::PARALLEL_PROJECTION => View::PARALLEL_PROJECTION,
     })?;
-    view.set_screen(Screen3D {
-        width_px: v.screen.width_px,
-        height_px: v.screen.height_px,
-        dpi: v.screen.dpi,
+    v.screen.build(|s| {
+        Ok(view.set_screen(Screen3D {
+            width_px: s.width_px,
+            height_px: s.height_px,
+            dpi: s.dpi,
+        })?)
     })?;
     let clip_policy = |p: ClipPolicy| match p {
         ClipPolicy::PHYSICAL_EYE => View::PHYSICAL_EYE,
@@ -167,9 +169,11 @@ fn view(universe: &SimpleUniverse, v: &ViewDesc) -> Built<()> {
     // reached, and one it cannot be is refused at the front distance.
     view.set_front_clip_distance(f64::MIN_POSITIVE)?;
     view.set_back_clip_policy(clip_policy(v.back_clip_policy))?;
-    view.set_back_clip_distance(v.back_clip_distance)?;
+    v.back_clip_distance
+        .build(|&d| Ok(view.set_back_clip_distance(d)?))?;
     view.set_front_clip_policy(clip_policy(v.front_clip_policy))?;
-    view.set_front_clip_distance(v.front_clip_distance)?;
+    v.front_clip_distance
+        .build(|&d| Ok(view.set_front_clip_distance(d)?))?;
     view.set_local_eye_lighting_enable(v.local_eye_lighting);
     view.set_transparency_sorting_policy(match v.transparency_sorting_policy {
         TransparencySortingPolicy::TRANSPARENCY_SORT_NONE => View::TRANSPARENCY_SORT_NONE,
@@ -177,12 +181,14 @@ fn view(universe: &SimpleUniverse, v: &ViewDesc) -> Built<()> {
     })?;
     view.set_depth_buffer_freeze_transparent(v.depth_buffer_freeze_transparent);
     let vp = universe.get_viewing_platform();
-    match &v.view_platform_transform {
-        Some(steps) => vp
-            .get_view_platform_transform()
-            .set_transform(&transform::transform(steps)?)?,
-        None if v.nominal_viewing_transform => vp.set_nominal_viewing_transform()?,
-        None => {}
-    }
-    Ok(())
+    v.view_platform_transform.build(|steps| {
+        match steps {
+            Some(steps) => vp
+                .get_view_platform_transform()
+                .set_transform(&transform::transform(steps)?)?,
+            None if v.nominal_viewing_transform => vp.set_nominal_viewing_transform()?,
+            None => {}
+        }
+        Ok(())
+    })
 }

@@ -112,6 +112,16 @@ pub fn read(text: &str, file: &Path) -> Result<Located<SceneDesc>, SceneError> {
     Ok(scene)
 }
 
+impl<T> Located<T> {
+    /// A value not placed yet (a default: [`read`] places it at the value that holds it).
+    pub fn unplaced(value: T) -> Located<T> {
+        Located {
+            at: Position::default(),
+            value,
+        }
+    }
+}
+
 impl Position {
     /// The place just after `text` (a prefix of the file).
     pub fn after(text: &str) -> Position {
@@ -144,10 +154,7 @@ pub struct SceneDesc {
 }
 
 fn default_window() -> Located<(u32, u32)> {
-    Located {
-        at: Position::default(),
-        value: (700, 700),
-    }
+    Located::unplaced((700, 700))
 }
 
 /// One, the default of many sizes and scales.

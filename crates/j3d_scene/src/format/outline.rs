@@ -448,12 +448,32 @@ macro_rules! leaves {
 }
 leaves!(
     (u32, u32),
-    ViewDesc,
+    f64,
+    ScreenDesc,
+    Option<Vec<Step>>,
     InterpolatorDesc,
     GeometryDesc,
     TextureDesc,
     TextureAttributesDesc
 );
+
+impl Locate for ViewDesc {
+    fn locate(&mut self, outline: &Outline<'_>) {
+        field(&mut self.field_of_view, outline, "field_of_view");
+        field(
+            &mut self.front_clip_distance,
+            outline,
+            "front_clip_distance",
+        );
+        field(&mut self.back_clip_distance, outline, "back_clip_distance");
+        field(&mut self.screen, outline, "screen");
+        field(
+            &mut self.view_platform_transform,
+            outline,
+            "view_platform_transform",
+        );
+    }
+}
 
 impl Locate for SceneDesc {
     fn locate(&mut self, outline: &Outline<'_>) {

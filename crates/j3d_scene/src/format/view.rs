@@ -1,19 +1,20 @@
 //! The `View` and where the view platform stands.
 
-use super::Step;
+use super::{Located, Step};
 use serde::Deserialize;
 
 /// `View` settings and where the view platform stands: every setting of the View, with
-/// Java's defaults.
+/// Java's defaults. The settings the View can refuse are placed, so that the refusal is
+/// reported at the field.
 #[derive(Debug, Deserialize)]
 #[serde(rename = "View", deny_unknown_fields, default)]
 pub struct ViewDesc {
     /// Horizontal field of view in radians (π/4).
-    pub field_of_view: f64,
+    pub field_of_view: Located<f64>,
     /// Front clip distance (0.1, in the unit of `front_clip_policy`).
-    pub front_clip_distance: f64,
+    pub front_clip_distance: Located<f64>,
     /// Back clip distance (10, in the unit of `back_clip_policy`).
-    pub back_clip_distance: f64,
+    pub back_clip_distance: Located<f64>,
     /// `setFrontClipPolicy` (PHYSICAL_EYE: metres from the eye).
     pub front_clip_policy: ClipPolicy,
     /// `setBackClipPolicy` (PHYSICAL_EYE).
@@ -28,28 +29,28 @@ pub struct ViewDesc {
     /// `setDepthBufferFreezeTransparent` (true: blended shapes do not write depth).
     pub depth_buffer_freeze_transparent: bool,
     /// The screen whose physical width turns PHYSICAL_EYE distances into virtual units.
-    pub screen: ScreenDesc,
+    pub screen: Located<ScreenDesc>,
     /// `setNominalViewingTransform()` (true), unless `view_platform_transform` is given.
     pub nominal_viewing_transform: bool,
     /// The view platform's transform, as Transform3D steps.
-    pub view_platform_transform: Option<Vec<Step>>,
+    pub view_platform_transform: Located<Option<Vec<Step>>>,
 }
 
 impl Default for ViewDesc {
     fn default() -> ViewDesc {
         ViewDesc {
-            field_of_view: std::f64::consts::FRAC_PI_4,
-            front_clip_distance: 0.1,
-            back_clip_distance: 10.0,
+            field_of_view: Located::unplaced(std::f64::consts::FRAC_PI_4),
+            front_clip_distance: Located::unplaced(0.1),
+            back_clip_distance: Located::unplaced(10.0),
             front_clip_policy: ClipPolicy::PHYSICAL_EYE,
             back_clip_policy: ClipPolicy::PHYSICAL_EYE,
             projection_policy: ProjectionPolicy::PERSPECTIVE_PROJECTION,
             local_eye_lighting: false,
             transparency_sorting_policy: TransparencySortingPolicy::TRANSPARENCY_SORT_NONE,
             depth_buffer_freeze_transparent: true,
-            screen: ScreenDesc::default(),
+            screen: Located::unplaced(ScreenDesc::default()),
             nominal_viewing_transform: true,
-            view_platform_transform: None,
+            view_platform_transform: Located::unplaced(None),
         }
     }
 }

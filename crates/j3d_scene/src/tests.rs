@@ -82,7 +82,9 @@ fn a_view_error_is_placed_at_its_field_or_at_the_view() {
     let e = error_of("Scene(\n  view: (front_clip_distance: -1.0),\n  branch_graphs: [],\n)");
     assert_eq!((e.line, e.column), (2, 31), "{e}");
     assert!(matches!(e.kind, SceneErrorKind::Api(_)), "{e:?}");
-    let e = error_of("Scene(\n  view: (\n    field_of_view: 1.0,\n    screen: (dpi: 0.0)),\n  branch_graphs: [])");
+    let e = error_of(
+        "Scene(\n  view: (\n    field_of_view: 1.0,\n    screen: (dpi: 0.0)),\n  branch_graphs: [])",
+    );
     assert_eq!((e.line, e.column), (4, 13), "{e}");
     // The front plane left at its default, behind a back plane set too near.
     let e = error_of("Scene(\n  view: (back_clip_distance: 0.05),\n  branch_graphs: [])");

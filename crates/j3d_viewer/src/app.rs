@@ -1,9 +1,14 @@
-//! The viewer's window: the examples by topic on the left, the picture in the middle, a
-//! toolbar with the animation controls, the shading switches, the frame time and Save PNG,
-//! and on the right the teaching tools (pixel probe, scene graph inspector, plots).
+//! The viewer's window: a toolbar on one line (the panels' switches, the shading switches,
+//! Reset view, Save PNG), the examples by topic on the left, the picture in the middle with
+//! the timeline under it, the teaching tools on the right (pixel probe, scene graph
+//! inspector, plots) and a status bar at the bottom (messages, errors, render time). Every
+//! control keeps its place whatever the example: what does not apply is disabled, not
+//! hidden. The side panels fold away and resize, and never leave the canvas less than
+//! [`CANVAS_SHARE`] of the window's width.
 //!
 //! On the picture: a click probes the pixel; left, right and middle drags and the wheel
-//! navigate as the examples' OrbitBehavior does.
+//! navigate as the examples' OrbitBehavior does. Space plays and pauses, the arrow keys
+//! step, F1 or ? shows the shortcuts.
 //!
 //! [`ViewerApp`] lays the window out and passes what happens between its parts, whose state
 //! lives in their own modules: [`crate::playback`] (the clock), [`crate::settings`] (the
@@ -48,8 +53,44 @@ pub const TOPICS: &[(Topic, &str)] = &[
     (Topic::Additions, "Our additions"),
 ];
 
-/// The width of the tools panel, in points.
+/// The width of the tools panel, in points, when the window has room for it.
 const TOOLS_WIDTH: f32 = 440.0;
+/// The width of the examples panel, in points, when the window has room for it.
+const EXAMPLES_WIDTH: f32 = 190.0;
+/// The least share of the window's width the canvas keeps: the side panels together take
+/// at most the rest, less the central panel's margins.
+pub const CANVAS_SHARE: f32 = 0.6;
+
+/// The shortcuts, as the sheet (F1 or ?) lists them.
+const SHORTCUTS: &[(&str, &str)] = &[
+    (
+        "click",
+        "probe the pixel: its illumination equation, term by term",
+    ),
+    ("drag", "orbit the view (OrbitBehavior)"),
+    (
+        "right-drag",
+        "pan the view, or move the picked object in examples that pick",
+    ),
+    ("middle-drag or wheel", "zoom"),
+    ("Space", "play or pause the animation"),
+    (
+        "Left / Right arrow",
+        "step the animation back or on (unless the example flies with the arrow keys)",
+    ),
+    ("F1 or ?", "show or hide this sheet"),
+];
+
+/// How much a status message matters: errors and warnings are highlighted.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Level {
+    /// What happened (a file saved, an object picked).
+    Info,
+    /// The picture is drawn, but something in the scene is not as written.
+    Warning,
+    /// Something failed: the scene file, an edit, the renderer.
+    Error,
+}
 
 /// What the viewer opens with.
 #[derive(Clone, Debug, Default)]
@@ -89,8 +130,16 @@ pub struct ViewerApp {
     tools: Tools,
     navigation: Navigation,
     automation: Automation,
-    /// The status line.
-    status: String,
+    /// The status line and how much it matters.
+    status: (String, Level),
+    /// Whether the examples panel is open.
+    examples_open: bool,
+    /// Whether the tools panel is open.
+    tools_open: bool,
+    /// Whether the shortcut sheet is open.
+    shortcuts_open: bool,
+    /// Where the toolbar was last drawn (points).
+    toolbar_rect: Option<egui::Rect>,
 }
 
 impl ViewerApp {
@@ -105,6 +154,7 @@ impl ViewerApp {
             // A screenshot shows the example at t = 0, paused, so that it is reproducible.
             playback: Playback::new(
                 source.animated() && !automation.takes_screenshot() && source.lecture().is_some(),
+                wraps(&source),
             ),
             title: source
                 .lecture()
@@ -117,7 +167,11 @@ impl ViewerApp {
             tools: Tools::new(options.tool, options.probe),
             navigation: Navigation::default(),
             automation,
-            status: String::new(),
+            status: (String::new(), Level::Info),
+            examples_open: true,
+            tools_open: true,
+            shortcuts_open: false,
+            toolbar_rect: None,
         })
     }
 
@@ -126,15 +180,40 @@ impl ViewerApp {
         &self.source
     }
 
-    /// The status line (errors, saved files).
+    /// The status line (errors, warnings, saved files).
     pub fn status(&self) -> &str {
-        &self.status
+        &self.status.0
+    }
+
+    /// How much the status line matters.
+    pub fn status_level(&self) -> Level {
+        self.status.1
+    }
+
+    /// Where the toolbar was last drawn, in points.
+    pub fn toolbar_rect(&self) -> Option<egui::Rect> {
+        self.toolbar_rect
+    }
+
+    /// Whether the shortcut sheet is open.
+    pub fn shortcuts_open(&self) -> bool {
+        self.shortcuts_open
+    }
+
+    /// Whether the animation clock runs.
+    pub fn is_playing(&self) -> bool {
+        self.playback.is_playing()
+    }
+
+    fn say(&mut self, text: impl Into<String>, level: Level) {
+        self.status = (text.into(), level);
     }
 
     /// Shows another example or scene file from its start.
     pub fn select(&mut self, source: Source) {
         if source != self.source {
-            self.playback = Playback::new(source.lecture().is_some_and(|l| l.animated));
+            self.playback =
+                Playback::new(source.lecture().is_some_and(|l| l.animated), wraps(&source));
             self.title = source
                 .lecture()
                 .map_or_else(String::new, |l| l.title.to_string());
@@ -152,7 +231,8 @@ impl ViewerApp {
     }
 
     /// The end of the time slider: the example's own Alpha timeline (the longest alpha's
-    /// first loop, or its end when it stops), at least one second.
+    /// first loop, or its end when it stops), at least one second; for an interactive
+    /// example, whose clock does not loop, at least the time itself.
     pub fn timeline_ms(&self) -> f64 {
         self.playback.timeline_ms(self.scene_timeline())
     }
@@ -197,10 +277,11 @@ impl ViewerApp {
         self.canvas.frames_per_second()
     }
 
-    /// What input or an edit did: a new picture when the scene changed, and the status line.
-    fn react(&mut self, reaction: Reaction) {
+    /// What input or an edit did: a new picture when the scene changed, and the status line
+    /// (a message at `level`).
+    fn react(&mut self, reaction: Reaction, level: Level) {
         if let Some(message) = reaction.message {
-            self.status = message;
+            self.say(message, level);
         }
         if reaction.changed {
             self.canvas.scene_changed();
@@ -212,7 +293,7 @@ impl ViewerApp {
         let r = match frame {
             Ok(r) => r,
             Err(e) => {
-                self.status = e;
+                self.say(e, Level::Error);
                 return;
             }
         };
@@ -225,15 +306,16 @@ impl ViewerApp {
                     if kept_view {
                         self.canvas.scene_changed();
                     }
+                    let warnings = scene.warnings();
                     self.scene = Some(scene);
-                    self.status.clear();
+                    self.say(warnings.join("; "), Level::Warning);
                 }
-                Err(e) => self.status = e,
+                Err(e) => self.say(e, Level::Error),
             }
         }
         if !r.warnings.is_empty() {
             // A behaviour that could not write, a graph cut short: said, not silently lost.
-            self.status = r.warnings.join("; ");
+            self.say(r.warnings.join("; "), Level::Warning);
         }
         let size = [r.image.width(), r.image.height()];
         self.tools.receive(ctx, r.probe, size);
@@ -249,27 +331,30 @@ impl ViewerApp {
         let Some(img) = self.canvas.picture() else {
             return;
         };
-        let path = PathBuf::from(format!(
+        let name = PathBuf::from(format!(
             "{}_t{}.png",
             self.source.id(),
             self.playback.time_ms().round()
         ));
-        self.status = match img.save(&path) {
-            Ok(()) => format!("saved {}", path.display()),
-            Err(e) => format!("cannot write {}: {e}", path.display()),
-        };
+        // The full path, so that the file can be found.
+        let path = std::path::absolute(&name).unwrap_or(name);
+        match img.save(&path) {
+            Ok(()) => self.say(format!("saved {}", path.display()), Level::Info),
+            Err(e) => self.say(
+                format!("cannot write {}: {e}", path.display()),
+                Level::Error,
+            ),
+        }
     }
 
+    /// The toolbar, on one line: the panels' switches, the renderer switches, Reset view,
+    /// Save PNG and the shortcut sheet, each always in its place.
     fn toolbar(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.strong(self.source.name());
-            ui.label(&self.title);
+        ui.horizontal(|ui| {
+            ui.spacing_mut().item_spacing.x = 5.0;
+            ui.toggle_value(&mut self.examples_open, "Examples")
+                .on_hover_text("show or hide the list of examples");
             ui.separator();
-            if self.source.animated() {
-                let timeline = self.scene_timeline();
-                self.playback.ui(ui, timeline);
-                ui.separator();
-            }
             self.settings.ui(ui);
             ui.separator();
             if ui
@@ -279,26 +364,113 @@ impl ViewerApp {
                 && let Some(scene) = &mut self.scene
             {
                 if let Err(e) = scene.reset_view() {
-                    self.status = e;
+                    self.say(e, Level::Error);
                 }
                 self.canvas.scene_changed();
             }
-            if ui.button("Save PNG").clicked() {
+            if ui
+                .add_enabled(
+                    self.canvas.picture().is_some(),
+                    egui::Button::new("Save PNG"),
+                )
+                .on_hover_text("save the picture as it is drawn, in the current folder")
+                .clicked()
+            {
                 self.save_png();
             }
-            if let Some(s) = self.canvas.shown() {
-                ui.label(format!(
-                    "{}×{} · render {:.1} ms · {:.0} fps",
-                    s.job.width,
-                    s.job.height,
-                    s.render_ms,
-                    self.frames_per_second()
-                ));
-            }
-            if !self.status.is_empty() {
-                ui.label(&self.status);
-            }
+            ui.toggle_value(&mut self.shortcuts_open, "?")
+                .on_hover_text("the mouse and keyboard shortcuts (F1)");
+            ui.toggle_value(&mut self.tools_open, "Tools")
+                .on_hover_text("show or hide the probe, the scene graph inspector and the plots");
         });
+    }
+
+    /// The status bar: the message (errors and warnings highlighted) on the left, the
+    /// picture's size and timings on the right.
+    fn status_bar(&mut self, ui: &mut egui::Ui) {
+        let timings = self.canvas.shown().map(|s| {
+            format!(
+                "{}×{} · render {:.1} ms · {:.0} fps",
+                s.job.width,
+                s.job.height,
+                s.render_ms,
+                self.frames_per_second()
+            )
+        });
+        let (text, level) = &self.status;
+        egui::Sides::new().shrink_left().truncate().show(
+            ui,
+            |ui| {
+                let visuals = ui.visuals();
+                let message = match level {
+                    Level::Info => egui::RichText::new(text),
+                    Level::Warning => egui::RichText::new(text)
+                        .color(visuals.warn_fg_color)
+                        .background_color(visuals.warn_fg_color.gamma_multiply(0.12)),
+                    Level::Error => egui::RichText::new(text)
+                        .strong()
+                        .color(visuals.error_fg_color)
+                        .background_color(visuals.error_fg_color.gamma_multiply(0.12)),
+                };
+                ui.label(message).on_hover_text(text.as_str());
+            },
+            |ui| {
+                if let Some(t) = timings {
+                    ui.label(t)
+                        .on_hover_text("the canvas in pixels, the renderer's time for the picture, pictures shown per second");
+                }
+            },
+        );
+    }
+
+    /// The shortcut sheet (F1 or ?).
+    fn shortcut_sheet(&mut self, ctx: &egui::Context) {
+        egui::Window::new("Shortcuts")
+            .open(&mut self.shortcuts_open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+            .show(ctx, |ui| {
+                egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                    for (key, what) in SHORTCUTS {
+                        ui.strong(*key);
+                        ui.label(*what);
+                        ui.end_row();
+                    }
+                });
+            });
+    }
+
+    /// Space, the arrow keys, F1 and ? (not while a text field has the keyboard); the
+    /// arrow keys stay the example's when it flies with them.
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        let animated = self.source.animated();
+        let arrows_free = self.interaction().is_none_or(|i| i.key.is_none());
+        let timeline = self.scene_timeline();
+        let events = ctx.input(|i| i.events.clone());
+        for e in events {
+            match e {
+                egui::Event::Key {
+                    key, pressed: true, ..
+                } => match key {
+                    egui::Key::Space if animated => self.playback.toggle(),
+                    egui::Key::ArrowRight if animated && arrows_free => {
+                        self.playback.step(1.0, timeline)
+                    }
+                    egui::Key::ArrowLeft if animated && arrows_free => {
+                        self.playback.step(-1.0, timeline)
+                    }
+                    egui::Key::F1 => self.shortcuts_open = !self.shortcuts_open,
+                    egui::Key::Escape => self.shortcuts_open = false,
+                    _ => {}
+                },
+                egui::Event::Text(t) if t == "?" => self.shortcuts_open = !self.shortcuts_open,
+                _ => {}
+            }
+        }
     }
 
     fn example_list(&mut self, ui: &mut egui::Ui) {
@@ -327,6 +499,22 @@ impl ViewerApp {
         });
     }
 
+    /// The central panel: what is shown, the picture, and the timeline under it.
+    fn centre(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.strong(self.source.name());
+            ui.add(egui::Label::new(&self.title).truncate());
+        });
+        egui::Panel::bottom("timeline")
+            .show_separator_line(false)
+            .show(ui, |ui| {
+                let timeline = self.scene_timeline();
+                let animated = self.source.animated();
+                self.playback.ui(ui, timeline, animated);
+            });
+        self.canvas(ui);
+    }
+
     fn canvas(&mut self, ui: &mut egui::Ui) {
         let [width, height] = Canvas::size_for(ui);
         let job = Job {
@@ -342,8 +530,20 @@ impl ViewerApp {
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {
             self.mouse(ui, &response);
-            self.canvas
-                .decorate(ui, response.rect, &self.settings, self.tools.overlay());
+            let right_drag = if self.interaction().is_some_and(|i| i.right_drag.is_some()) {
+                "right-drag moves the object"
+            } else {
+                "right-drag pans"
+            };
+            let hint =
+                format!("drag orbits · {right_drag} · wheel zooms · click probes · F1 shortcuts");
+            self.canvas.decorate(
+                ui,
+                response.rect,
+                &self.settings,
+                self.tools.overlay(),
+                &hint,
+            );
         }
     }
 
@@ -359,7 +559,7 @@ impl ViewerApp {
             self.scene.as_ref(),
             shown,
         ) {
-            self.react(reaction);
+            self.react(reaction, Level::Info);
             return;
         }
         if response.clicked()
@@ -367,29 +567,34 @@ impl ViewerApp {
         {
             let at = shown.and_then(|s| s.pixel_at(ui, response.rect, pos));
             self.tools.probe_pixel(at);
+            // The probe shows in the tools panel.
+            self.tools_open = true;
             if let Some(at) = at {
                 let click = interaction.and_then(|i| i.click);
                 let time_ms = self.playback.time_ms();
-                self.react(navigation::pick(
-                    click,
-                    self.scene.as_ref(),
-                    shown,
-                    at,
-                    time_ms,
-                ));
+                self.react(
+                    navigation::pick(click, self.scene.as_ref(), shown, at, time_ms),
+                    Level::Info,
+                );
             }
         }
         let orbit = self.scene.as_mut().and_then(|s| s.orbit.as_mut());
         let reaction = self
             .navigation
             .orbit(ui, response, self.canvas.shown(), orbit);
-        self.react(reaction);
+        self.react(reaction, Level::Info);
     }
 
     /// The example's own behaviours (see [`Interaction`]).
     fn interaction(&self) -> Option<Interaction> {
         self.source.lecture().and_then(|l| l.interaction)
     }
+}
+
+/// Whether the example's clock loops over its timeline: not for an interactive one, whose
+/// clicks and collisions start alphas at "now" (going back would undo them).
+fn wraps(source: &Source) -> bool {
+    source.lecture().is_none_or(|l| l.interaction.is_none())
 }
 
 impl eframe::App for ViewerApp {
@@ -399,32 +604,47 @@ impl eframe::App for ViewerApp {
             self.receive(&ctx, frame);
         }
         let interaction = self.interaction();
-        self.playback
-            .tick(self.scene_timeline(), interaction.is_none());
+        self.playback.tick(self.scene_timeline());
         self.watch.poll(&ctx, &mut self.source);
+        self.shortcuts(&ctx);
         let keys = navigation::keys(&ctx, interaction.and_then(|i| i.key), self.scene.as_ref());
-        self.react(keys);
+        self.react(keys, Level::Info);
         let frame = self.navigation.frame_behaviours(
             &ctx,
             interaction.and_then(|i| i.frame),
             self.scene.as_ref(),
             self.playback.time_ms(),
         );
-        self.react(frame);
-        egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
+        self.react(frame, Level::Info);
+        // The side panels share what the canvas leaves: a third for the examples, two
+        // thirds for the tools.
+        let window = ui.max_rect().width();
+        let sides = ((1.0 - CANVAS_SHARE) * window - 24.0).max(0.0);
+        let toolbar = egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
+        self.toolbar_rect = Some(toolbar.response.rect);
+        egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
+        let examples_max = (sides / 3.0).max(60.0);
+        let mut examples_open = self.examples_open;
         egui::Panel::left("examples")
             .resizable(true)
-            .show(ui, |ui| self.example_list(ui));
+            .default_size(EXAMPLES_WIDTH.min(examples_max))
+            .size_range(60.0..=examples_max)
+            .show_collapsible(ui, &mut examples_open, |ui| self.example_list(ui));
+        self.examples_open = examples_open;
+        let tools_max = (sides * 2.0 / 3.0).max(120.0);
+        let mut tools_open = self.tools_open;
         egui::Panel::right("tools")
             .resizable(true)
-            .default_size(TOOLS_WIDTH)
-            .max_size(2.0 * TOOLS_WIDTH)
-            .show(ui, |ui| {
+            .default_size(TOOLS_WIDTH.min(tools_max))
+            .size_range(120.0..=tools_max)
+            .show_collapsible(ui, &mut tools_open, |ui| {
                 let clamp = self.settings.left.clamp_attenuation;
                 let edits = self.tools.ui(ui, self.scene.as_ref(), clamp);
-                self.react(edits);
+                self.react(edits, Level::Error);
             });
-        egui::CentralPanel::default().show(ui, |ui| self.canvas(ui));
+        self.tools_open = tools_open;
+        egui::CentralPanel::default().show(ui, |ui| self.centre(ui));
+        self.shortcut_sheet(&ctx);
         if self.playback.is_playing() {
             ctx.request_repaint();
         }

@@ -22,15 +22,26 @@ pub struct Shown {
 }
 
 impl Shown {
-    /// Where a pixel of the canvas lies on the canvas the example sees: on a split canvas
-    /// each half is a canvas of its own. Returns the pixel in that canvas and its size.
+    /// Where a pixel of the canvas lies on the canvas the example sees: each half of a
+    /// split canvas shows the middle of a picture of the whole canvas. Returns the pixel in
+    /// that canvas and its size.
     pub fn canvas_of(&self, [x, y]: [u32; 2]) -> ([u32; 2], [u32; 2]) {
-        let (w, h) = (self.job.width, self.job.height);
-        match self.job.split {
-            Some(_) if x >= w / 2 => ([x - w / 2, y], [w - w / 2, h]),
-            Some(_) => ([x, y], [w / 2, h]),
-            None => ([x, y], [w, h]),
-        }
+        (
+            [self.shift_of(x).apply(x), y],
+            [self.job.width, self.job.height],
+        )
+    }
+
+    /// The columns between the screen and the canvas the example sees, for the half of the
+    /// canvas column `x` lies in.
+    pub fn shift_of(&self, x: u32) -> Shift {
+        let w = self.job.width;
+        let (x0, width) = match self.job.split {
+            Some(_) if x >= w / 2 => (w / 2, w - w / 2),
+            Some(_) => (0, w / 2),
+            None => (0, w),
+        };
+        Shift((w - width) as i64 / 2 - x0 as i64)
     }
 
     /// The canvas pixel under a screen position, if it is on the picture drawn in `rect`.
@@ -40,6 +51,17 @@ impl Shown {
         let (x, y) = (d.x.floor(), d.y.floor());
         (x >= 0.0 && y >= 0.0 && (x as u32) < self.job.width && (y as u32) < self.job.height)
             .then_some([x as u32, y as u32])
+    }
+}
+
+/// Columns added to a screen column to give the column of the canvas the example sees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Shift(pub i64);
+
+impl Shift {
+    /// Column `x` of the screen in the example's canvas (0 at the left edge at the least).
+    pub fn apply(self, x: u32) -> u32 {
+        (x as i64 + self.0).max(0) as u32
     }
 }
 
@@ -178,16 +200,31 @@ impl Canvas {
         Some(response)
     }
 
-    /// Draws over the picture in `rect`: what each half of a split canvas shows, and the
-    /// probe's vectors with their labels.
+    /// Draws over the picture in `rect`: what each half of a split canvas shows, the
+    /// probe's vectors with their labels, and a one-line `hint` along the bottom.
     pub fn decorate(
         &self,
         ui: &mut egui::Ui,
         rect: egui::Rect,
         settings: &CanvasSettings,
         probe: Option<(&egui::TextureHandle, &ProbeResult)>,
+        hint: &str,
     ) {
         let ppp = ui.ctx().pixels_per_point();
+        // Painted, not a widget: it must not take the clicks and drags meant for the picture.
+        let painter = ui.painter_at(rect);
+        let galley = painter.layout_no_wrap(
+            hint.to_owned(),
+            egui::FontId::proportional(12.0),
+            egui::Color32::WHITE,
+        );
+        let at = egui::pos2(rect.min.x + 6.0, rect.max.y - 6.0 - galley.size().y);
+        painter.rect_filled(
+            egui::Rect::from_min_size(at, galley.size()).expand(3.0),
+            3.0,
+            egui::Color32::from_black_alpha(150),
+        );
+        painter.galley(at, galley, egui::Color32::WHITE);
         if let (Some(right), Some(shown)) = (&settings.split, &self.shown)
             && shown.job.split.is_some()
         {

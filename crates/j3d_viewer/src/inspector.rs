@@ -266,8 +266,15 @@ fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
                 edits.apply(m.set_specular_color(c));
             }
             let mut s = v.shininess;
+            // Logarithmic: a small drag near 120 stays near 120, and 1 to 10 is as wide as
+            // 10 to 100.
             if ui
-                .add(egui::Slider::new(&mut s, 1.0..=128.0).text("shininess"))
+                .add(
+                    egui::Slider::new(&mut s, 1.0..=128.0)
+                        .logarithmic(true)
+                        .text("shininess"),
+                )
+                .on_hover_text("the exponent n of (n·h)^n: larger is a smaller, sharper highlight (setShininess clamps to [1, 128])")
                 .changed()
             {
                 edits.apply(m.set_shininess(s));

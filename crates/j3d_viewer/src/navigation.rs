@@ -61,11 +61,11 @@ impl Navigation {
             Drag::Pressed(p) => p,
             _ => self.drag_start.unwrap_or([0, 0]),
         };
-        let (in_canvas, size) = shown.canvas_of(start);
-        let x0 = start[0] - in_canvas[0];
+        let (_, size) = shown.canvas_of(start);
+        let shift = shown.shift_of(start[0]);
         let drag = match drag {
-            Drag::Pressed(p) => Drag::Pressed([p[0] - x0, p[1]]),
-            Drag::Moved(p) => Drag::Moved([p[0].saturating_sub(x0), p[1]]),
+            Drag::Pressed(p) => Drag::Pressed([shift.apply(p[0]), p[1]]),
+            Drag::Moved(p) => Drag::Moved([shift.apply(p[0]), p[1]]),
             Drag::Released => Drag::Released,
         };
         if let Drag::Pressed(_) = drag {

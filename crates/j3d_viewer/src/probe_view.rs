@@ -17,10 +17,11 @@ pub struct ProbeResult {
 }
 
 impl ProbeResult {
-    /// The probe of a picture drawn `dx` columns right of the canvas's left edge (the right
-    /// half of a split canvas), in canvas coordinates.
-    pub fn shifted(mut self, dx: u32) -> ProbeResult {
-        self.probe.x += dx;
+    /// The probe of a picture drawn `dx` columns right of the canvas's left edge (a half of
+    /// a split canvas, which shows the middle of a picture of the whole canvas), in canvas
+    /// coordinates.
+    pub fn shifted(mut self, dx: i32) -> ProbeResult {
+        self.probe.x = self.probe.x.saturating_add_signed(dx);
         let d = Vec2::new(dx as f32, 0.0);
         for a in &mut self.arrows {
             a.from += d;

@@ -29,6 +29,20 @@ impl std::str::FromStr for Shading {
 }
 
 impl Shading {
+    /// What the choice does, for its tooltip.
+    fn tooltip(self) -> &'static str {
+        match self {
+            Shading::AsInScene => "each shape as its ColoringAttributes say (Java 3D's picture)",
+            Shading::Override(ShadeModel::Flat) => "one colour per triangle",
+            Shading::Override(ShadeModel::Gouraud) => {
+                "lit at the vertices, colours interpolated across the triangle"
+            }
+            Shading::Override(ShadeModel::Phong) => {
+                "normals interpolated, lit at every pixel (not in Java 3D)"
+            }
+        }
+    }
+
     fn label(self) -> &'static str {
         match self {
             Shading::AsInScene => "as in the scene",
@@ -88,9 +102,11 @@ impl Settings {
         )
     }
 
-    /// The switches, in the toolbar (`id` tells two sets apart).
+    /// The switches, in the toolbar (`id` tells two sets apart). The boxes keep their width
+    /// whatever they show, so that nothing after them moves.
     fn ui(&mut self, ui: &mut egui::Ui, id: &str) {
-        egui::ComboBox::new(("shading", id), "shading")
+        egui::ComboBox::from_id_salt(("shading", id))
+            .width(115.0)
             .selected_text(self.shading.label())
             .show_ui(ui, |ui| {
                 for s in [
@@ -99,16 +115,27 @@ impl Settings {
                     Shading::Override(ShadeModel::Gouraud),
                     Shading::Override(ShadeModel::Phong),
                 ] {
-                    ui.selectable_value(&mut self.shading, s, s.label());
+                    ui.selectable_value(&mut self.shading, s, s.label())
+                        .on_hover_text(s.tooltip());
                 }
-            });
-        egui::ComboBox::new(("specular", id), "specular")
+            })
+            .response
+            .on_hover_text(
+                "shading: the scene's own ColoringAttributes, or one model for every lit shape",
+            );
+        egui::ComboBox::from_id_salt(("specular", id))
+            .width(105.0)
             .selected_text(specular_label(self.specular))
             .show_ui(ui, |ui| {
                 for m in [SpecularModel::HalfVector, SpecularModel::Reflection] {
                     ui.selectable_value(&mut self.specular, m, specular_label(m));
                 }
-            });
+            })
+            .response
+            .on_hover_text(
+                "specular: Blinn's (n·h)^n with the halfway vector h (Java 3D), \
+                 or Phong's (r·v)^n with the reflection vector r",
+            );
         ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
             .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
     }
@@ -144,13 +171,16 @@ impl CanvasSettings {
         }
     }
 
-    /// The switches and the split check box, in the toolbar.
+    /// The switches, the split check box and the right half's switches (a menu, disabled
+    /// while the canvas is not split), in the toolbar.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         self.left.ui(ui, "left");
         let mut split = self.split.is_some();
         if ui
             .checkbox(&mut split, "split")
-            .on_hover_text("two settings of the same scene side by side")
+            .on_hover_text(
+                "two settings of the same scene side by side, each at the scale of the whole canvas",
+            )
             .changed()
         {
             self.split = split.then_some(Settings {
@@ -158,9 +188,15 @@ impl CanvasSettings {
                 ..self.left
             });
         }
-        if let Some(right) = &mut self.split {
-            ui.label("right:");
-            right.ui(ui, "right");
+        let mut right = self.split.unwrap_or(self.left);
+        ui.add_enabled_ui(self.split.is_some(), |ui| {
+            ui.menu_button("right half", |ui| right.ui(ui, "right"))
+                .response
+                .on_hover_text("the switches of the right half")
+                .on_disabled_hover_text("split the canvas to set its right half");
+        });
+        if let Some(r) = &mut self.split {
+            *r = right;
         }
     }
 }

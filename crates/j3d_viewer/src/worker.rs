@@ -164,7 +164,8 @@ fn render(
     }
     let (_, universe) = scene.as_ref().expect("built above");
     j3d_render::check_size(job.width, job.height).map_err(|e| e.to_string())?;
-    // One half per setting: (options, first column, width).
+    // One half per setting: (options, first column, width). Each half is the middle of a
+    // picture of the whole canvas, so that it keeps the scale of the single view.
     let halves = match job.split {
         None => vec![(job.options, 0, job.width)],
         Some(right) => {
@@ -185,25 +186,26 @@ fn render(
     let mut warnings: Vec<String> = behavior_errors.iter().map(|e| e.to_string()).collect();
     let mut image = image::RgbaImage::new(job.width, job.height);
     let mut probe = None;
+    let snap = renderer.snapshot(
+        universe.get_locale(),
+        universe.get_viewer().get_view(),
+        job.width,
+        job.height,
+    );
+    warnings.extend(snap.warnings.iter().cloned());
     for (options, x0, width) in halves {
         renderer.options = options;
-        let snap = renderer.snapshot(
-            universe.get_locale(),
-            universe.get_viewer().get_view(),
-            width,
-            job.height,
-        );
-        if x0 == 0 {
-            warnings.extend(snap.warnings.iter().cloned());
-        }
-        let half = renderer.render_snapshot(&snap).image;
-        image::imageops::replace(&mut image, half, x0 as i64, 0);
+        let whole = renderer.render_snapshot(&snap).image;
+        // The columns of the whole picture this half shows.
+        let from = (job.width - width) / 2;
+        let half = image::imageops::crop_imm(whole, from, 0, width, job.height);
+        image::imageops::replace(&mut image, &*half, x0 as i64, 0);
         if let Some([x, y]) = job.probe
             && (x0..x0 + width).contains(&x)
-            && let Some(p) = renderer.probe(&snap, x - x0, y)
+            && let Some(p) = renderer.probe(&snap, x - x0 + from, y)
         {
             let arrows = arrows(&p, &snap.camera, options.specular);
-            probe = Some(ProbeResult { probe: p, arrows }.shifted(x0));
+            probe = Some(ProbeResult { probe: p, arrows }.shifted(x0 as i32 - from as i32));
         }
     }
     let render_ms = start.elapsed().as_secs_f64() * 1e3;

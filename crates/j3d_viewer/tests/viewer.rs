@@ -13,23 +13,25 @@ use j3d_viewer::{ViewerApp, ViewerOptions};
 use std::time::{Duration, Instant};
 
 fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
-    Harness::builder()
-        .with_size([1300.0, 800.0])
-        .build_eframe(|cc| {
-            ViewerApp::new(
-                &cc.egui_ctx,
-                ViewerOptions {
-                    lecture: Some(lecture.into()),
-                    screenshot: None,
-                    probe: None,
-                    tool: Default::default(),
-                    measure_fps: None,
-                    window: None,
-                    split: None,
-                },
-            )
-            .unwrap()
-        })
+    viewer_sized(lecture, [1300.0, 800.0])
+}
+
+fn viewer_sized(lecture: &str, size: [f32; 2]) -> Harness<'static, ViewerApp> {
+    Harness::builder().with_size(size).build_eframe(|cc| {
+        ViewerApp::new(
+            &cc.egui_ctx,
+            ViewerOptions {
+                lecture: Some(lecture.into()),
+                screenshot: None,
+                probe: None,
+                tool: Default::default(),
+                measure_fps: None,
+                window: None,
+                split: None,
+            },
+        )
+        .unwrap()
+    })
 }
 
 /// Steps the interface until the picture on screen answers the newest request.
@@ -414,15 +416,20 @@ fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
     let right = job.split.expect("split on");
     assert_eq!(right.shade_override, Some(j3d_core::ShadeModel::Phong));
     assert_eq!(job.options.shade_override, None);
-    // Each half is the renderer's own picture of the scene with its settings.
+    // Each half is the middle of the renderer's own picture of the whole canvas with its
+    // settings: the split keeps the scale of the single view.
     let u = (job.source.lecture().unwrap().build)().unwrap();
-    let half = |options, width| draw(&u, options, width, &job);
     let left_w = job.width / 2;
-    let (left, right_img) = (half(job.options, left_w), half(right, job.width - left_w));
+    let right_w = job.width - left_w;
+    let half = |options, width: u32| {
+        let whole = draw(&u, options, job.width, &job);
+        image::imageops::crop_imm(&whole, (job.width - width) / 2, 0, width, job.height).to_image()
+    };
+    let (left, right_img) = (half(job.options, left_w), half(right, right_w));
     let shown = h.state().picture().unwrap();
     let view = |x0, w| image::imageops::crop_imm(shown, x0, 0, w, job.height).to_image();
     assert!(view(0, left_w) == left);
-    assert!(view(left_w, job.width - left_w) == right_img);
+    assert!(view(left_w, right_w) == right_img);
     assert!(left != right_img, "flat and Phong differ");
     assert!(
         h.query_by_label_contains("Phong (per pixel) · halfway vector")
@@ -440,7 +447,10 @@ fn wait_for(h: &mut Harness<'static, ViewerApp>, what: &str, done: impl Fn(&View
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    panic!("timed out waiting for {what}");
+    panic!(
+        "timed out waiting for {what}; the status line says: {}",
+        h.state().status()
+    );
 }
 
 fn write_with_new_mtime(path: &std::path::Path, text: &str, age: u64) {
@@ -491,17 +501,19 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
     let job = h.state().shown().unwrap().job.clone();
     assert!(h.state().picture().unwrap() == &file_picture(&path, &job));
 
-    // A mistake is reported with its line and column (a value the API refuses, at the end of
-    // its node: the Sphere closes on line 20); the last good picture stays.
+    // A mistake is reported with its line and column (a value the API refuses: the Sphere
+    // node it belongs to starts on line 9, column 17); the last good picture stays. The error
+    // is highlighted.
     let green = h.state().picture().unwrap().clone();
     write_with_new_mtime(&path, &original.replace("radius: 0.6", "radius: -0.6"), 3);
     wait_for(&mut h, "the error", |app| {
-        app.status().contains("sphere.ron:20:17:")
+        app.status().contains("sphere.ron:9:17:")
     });
     assert!(
         h.query_by_label_contains("the radius must be finite")
             .is_some()
     );
+    assert_eq!(h.state().status_level(), j3d_viewer::app::Level::Error);
     assert!(h.state().picture().unwrap() == &green);
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -648,4 +660,142 @@ fn an_interactive_examples_clock_runs_on_instead_of_undoing_clicks() {
         "{} vs {end}",
         h.state().time_ms()
     );
+}
+
+/// The frame at a small and a large window: the canvas keeps at least 60 % of the width,
+/// and the toolbar is one line whose every control lies inside the window.
+#[test]
+fn the_frame_holds_from_800_by_500_to_full_hd() {
+    for size in [[800.0, 500.0], [1920.0, 1080.0]] {
+        let mut h = viewer_sized("lighting_example", size);
+        settle(&mut h);
+        let canvas = h.get_by_label("canvas").rect();
+        assert!(
+            canvas.width() >= 0.6 * size[0],
+            "{size:?}: the canvas is {canvas:?}"
+        );
+        let toolbar = h.state().toolbar_rect().unwrap();
+        let first = h.get_by_label("Examples").rect();
+        let save = h.get_by_label("Save PNG").rect();
+        let last = h.get_by_label("Tools").rect();
+        // One row: every control at the height of the first, the bar no taller than one
+        // control and its margins, and the last control inside the window.
+        for r in [save, last] {
+            assert!(
+                (r.center().y - first.center().y).abs() < 1.0,
+                "{size:?}: {r:?}"
+            );
+        }
+        assert!(
+            toolbar.height() < save.height() + 20.0,
+            "{size:?}: the toolbar is {toolbar:?}, a button {save:?}"
+        );
+        assert!(last.max.x <= size[0], "{size:?}: {last:?}");
+        // The timeline keeps its place for an example that does not animate: disabled.
+        assert!(h.query_by_label("Step").is_some());
+        // The picture's size and render time are in the status bar, under the canvas.
+        let shown = h.state().shown().unwrap();
+        let timings = h
+            .get_by_label_contains(&format!(
+                "{}×{} · render",
+                shown.job.width, shown.job.height
+            ))
+            .rect();
+        assert!(timings.min.y > canvas.max.y, "{timings:?} vs {canvas:?}");
+    }
+}
+
+#[test]
+fn space_plays_and_pauses_and_the_arrow_keys_step() {
+    use eframe::egui::Key;
+    let mut h = viewer("moving_light");
+    h.step();
+    assert!(h.state().is_playing());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(!h.state().is_playing());
+    let t0 = h.state().time_ms();
+    h.key_press(Key::ArrowRight);
+    h.step();
+    assert_eq!(h.state().time_ms(), t0 + STEP_MS);
+    h.key_press(Key::ArrowLeft);
+    h.step();
+    assert!((h.state().time_ms() - t0).abs() < 1e-9);
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().is_playing());
+}
+
+#[test]
+fn step_at_the_end_of_the_timeline_goes_on_from_its_start() {
+    let mut h = viewer("moving_light");
+    h.step();
+    settle_playing(&mut h);
+    h.get_by_label("Pause").click();
+    h.step();
+    let end = h.state().timeline_ms();
+    assert_eq!(end, 4000.0);
+    h.get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "time (ms)")
+        .set_value_accesskit(end);
+    h.step();
+    assert_eq!(h.state().time_ms(), end);
+    h.get_by_label("Step").click();
+    h.step();
+    // MovingLight loops: a step past the end is a step into the next loop.
+    assert_eq!(h.state().time_ms(), STEP_MS);
+    assert_eq!(h.state().timeline_ms(), end);
+}
+
+#[test]
+fn f1_opens_the_shortcut_sheet_and_escape_closes_it() {
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    assert!(!h.state().shortcuts_open());
+    h.key_press(eframe::egui::Key::F1);
+    h.step();
+    h.step();
+    assert!(h.state().shortcuts_open());
+    assert!(h.query_by_label("play or pause the animation").is_some());
+    h.key_press(eframe::egui::Key::Escape);
+    h.step();
+    assert!(!h.state().shortcuts_open());
+}
+
+/// A scene file's Material shininess outside [1, 128] keeps the picture Java 3D on Mesa
+/// draws (GL refuses the exponent), and the status line says so.
+#[test]
+fn an_out_of_range_shininess_is_drawn_as_java_3d_draws_it_and_warned_about() {
+    let dir = std::env::temp_dir().join(format!("j3d-viewer-shininess-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("shiny.ron");
+    let original = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/scenes/red_sphere.ron"),
+    )
+    .unwrap();
+    std::fs::write(
+        &path,
+        original.replace("shininess: 40.0", "shininess: 500.0"),
+    )
+    .unwrap();
+    let mut h = viewer(path.to_str().unwrap());
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let loaded = j3d_scene::load(&path).unwrap().universe;
+    assert!(h.state().picture().unwrap() == &draw(&loaded, job.options, job.width, &job));
+    let status = h.state().status();
+    assert_eq!(h.state().status_level(), j3d_viewer::app::Level::Warning);
+    for part in [
+        "shininess 500 lies outside [1, 128]",
+        "as Java 3D on Mesa draws it",
+        "OpenGL refuses an exponent outside [0, 128]",
+        "setShininess would clamp it to 128",
+    ] {
+        assert!(status.contains(part), "{status}");
+    }
+    assert!(
+        h.query_by_label_contains("shininess 500 lies outside")
+            .is_some()
+    );
+    std::fs::remove_dir_all(&dir).ok();
 }

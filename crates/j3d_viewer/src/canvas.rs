@@ -254,15 +254,33 @@ impl Canvas {
             let painter = ui.painter_at(rect);
             let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
             painter.image(o.id(), rect, uv, egui::Color32::WHITE);
-            // Labels at the tips (an arrow seen end on, like v, gets none).
+            // Labels at the tips (an arrow seen end on, like v, gets none), outlined in
+            // black so that they show on any colour, and moved down where one would cover
+            // another.
+            let font = egui::FontId::proportional(14.0);
+            let mut placed: Vec<egui::Rect> = Vec::new();
             for a in p.arrows.iter().filter(|a| (a.to - a.from).length() > 4.0) {
-                let at = rect.min + egui::vec2(a.to.x, a.to.y) / ppp;
+                let tip = rect.min + egui::vec2(a.to.x, a.to.y) / ppp;
                 let [r, g, b] = a.color;
-                painter.text(
-                    at + egui::vec2(4.0, -4.0),
-                    egui::Align2::LEFT_BOTTOM,
-                    &a.label,
-                    egui::FontId::proportional(14.0),
+                let galley =
+                    painter.layout_no_wrap(a.label.clone(), font.clone(), egui::Color32::WHITE);
+                let mut at = tip + egui::vec2(4.0, -4.0 - galley.size().y);
+                let mut area = egui::Rect::from_min_size(at, galley.size());
+                while placed.iter().any(|p| p.intersects(area)) {
+                    at.y += galley.size().y;
+                    area = egui::Rect::from_min_size(at, galley.size());
+                }
+                placed.push(area);
+                for d in [(-1.0, 0.0), (1.0, 0.0), (0.0, -1.0), (0.0, 1.0)] {
+                    painter.galley_with_override_text_color(
+                        at + egui::vec2(d.0, d.1),
+                        galley.clone(),
+                        egui::Color32::BLACK,
+                    );
+                }
+                painter.galley_with_override_text_color(
+                    at,
+                    galley,
                     egui::Color32::from_rgb(r, g, b),
                 );
             }

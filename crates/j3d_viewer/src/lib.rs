@@ -19,6 +19,7 @@ pub mod settings;
 pub mod source;
 pub mod tools;
 pub mod watch;
+pub mod worked;
 pub mod worker;
 
 pub use app::{ViewerApp, ViewerOptions};

@@ -14,6 +14,8 @@ pub struct ProbeResult {
     pub probe: PixelProbe,
     /// The vectors at the probed point, in canvas pixels.
     pub arrows: Vec<Arrow>,
+    /// The specular model the probed half of the canvas was drawn with.
+    pub specular: SpecularModel,
 }
 
 impl ProbeResult {
@@ -131,7 +133,7 @@ pub fn overlay(arrows: &[Arrow], width: u32, height: u32) -> Option<egui::ColorI
             ..Default::default()
         };
         for (width, color) in [
-            (4.0, tiny_skia::Color::from_rgba8(0, 0, 0, 200)),
+            (5.0, tiny_skia::Color::from_rgba8(0, 0, 0, 255)),
             (
                 2.0,
                 tiny_skia::Color::from_rgba8(a.color[0], a.color[1], a.color[2], 255),
@@ -177,7 +179,8 @@ fn arrow_path(from: Vec2, to: Vec2) -> Option<tiny_skia::Path> {
     pb.finish()
 }
 
-fn rgb(c: Vec3) -> String {
+/// A colour as the probe shows it.
+pub(crate) fn rgb(c: Vec3) -> String {
     format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z)
 }
 
@@ -244,6 +247,8 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
             ));
         }
     }
+    ui.separator();
+    crate::worked::show(ui, p, r.specular);
     if let Some(t) = &p.texture {
         ui.separator();
         let at = match &t.cube_face {
@@ -370,13 +375,16 @@ fn equation_table(ui: &mut egui::Ui, columns: &[Column]) {
                         row(ui, &title, &|_| "in the ambient sum".into());
                     }
                     (LightReach::Reaches, _) => {
-                        row(ui, &title, &|c| {
-                            term(c).map_or_else(String::new, |t| {
-                                format!(
-                                    "n·l {:.3}  att {:.3}  spot {:.3}",
-                                    t.n_dot_l, t.attenuation, t.spot
-                                )
-                            })
+                        // One factor a row, so that the columns stay narrow.
+                        row(ui, &title, &|_| String::new());
+                        row(ui, "    n·l", &|c| {
+                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.n_dot_l))
+                        });
+                        row(ui, "    att", &|c| {
+                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.attenuation))
+                        });
+                        row(ui, "    spot", &|c| {
+                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.spot))
                         });
                         row(ui, "    diffuse", &|c| {
                             term(c).map_or_else(String::new, |t| rgb(t.diffuse))

@@ -100,10 +100,14 @@ impl Tools {
         clamp_attenuation: bool,
     ) -> Reaction {
         let mut reaction = Reaction::default();
-        ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe");
-            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph");
-            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots");
+        // Wrapped: a narrow panel must not push the tabs out of sight.
+        ui.horizontal_wrapped(|ui| {
+            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe")
+                .on_hover_text("the illumination equation at the clicked pixel, term by term");
+            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph")
+                .on_hover_text("the example's graph; light, material and texture fields are live");
+            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots")
+                .on_hover_text("attenuation, spot falloff and highlight lobes of the scene's lights and materials");
         });
         ui.separator();
         // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
@@ -111,7 +115,11 @@ impl Tools {
             Tool::Probe => match &self.probe {
                 Some(p) => {
                     probe_view::panel(ui, p);
-                    if ui.button("Clear probe").clicked() {
+                    if ui
+                        .button("Clear probe")
+                        .on_hover_text("forget the probed pixel")
+                        .clicked()
+                    {
                         self.probe_at = None;
                     }
                 }

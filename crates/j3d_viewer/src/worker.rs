@@ -205,7 +205,13 @@ fn render(
             && let Some(p) = renderer.probe(&snap, x - x0 + from, y)
         {
             let arrows = arrows(&p, &snap.camera, options.specular);
-            probe = Some(ProbeResult { probe: p, arrows }.shifted(x0 as i32 - from as i32));
+            let specular = options.specular;
+            let result = ProbeResult {
+                probe: p,
+                arrows,
+                specular,
+            };
+            probe = Some(result.shifted(x0 as i32 - from as i32));
         }
     }
     let render_ms = start.elapsed().as_secs_f64() * 1e3;

@@ -231,7 +231,11 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
         assert!(a.abs_diff(b) <= 1, "{:?} vs {drawn:?}", p.predicted_rgba8());
     }
     assert!(h.query_by_label_contains("emissive Ke").is_some());
-    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    assert!(
+        h.query_all_by_label_contains("DirectionalLight")
+            .next()
+            .is_some()
+    );
     // The vectors n and v, and l and h of the lights that reach the point, are drawn.
     let labels: Vec<&str> = probe.arrows.iter().map(|a| a.label.as_str()).collect();
     assert!(labels.contains(&"n") && labels.contains(&"v"), "{labels:?}");
@@ -330,7 +334,11 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     h.step();
     h.step();
     // The lights' branch graph is open; every light colour has red, green and blue sliders.
-    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    assert!(
+        h.query_all_by_label_contains("DirectionalLight")
+            .next()
+            .is_some()
+    );
     let universe = h.state().scene().unwrap().universe.clone();
     let lights = || -> Vec<j3d_core::Light> {
         let mut out = Vec::new();
@@ -798,4 +806,67 @@ fn an_out_of_range_shininess_is_drawn_as_java_3d_draws_it_and_warned_about() {
             .is_some()
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The probe's worked equation: every light's diffuse and specular share rebuilt from its
+/// factors is the renderer's, and the 8-bit value of the sums is the drawn pixel.
+#[test]
+fn the_probes_worked_equation_reproduces_the_drawn_pixel() {
+    use j3d_viewer::worked::{Worked, lit_color, rgb8};
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let (x, y) = (job.width / 4, job.height / 2);
+    let at = canvas_point(&h, x, y);
+    click_at(&mut h, at);
+    settle(&mut h);
+    let probe = h.state().probe().expect("the click probed a pixel");
+    let p = &probe.probe;
+    let equations: Vec<&j3d_render::Equation> = match &p.shading {
+        j3d_render::Shading::Gouraud(v) => v.iter().filter_map(|v| v.equation.as_ref()).collect(),
+        j3d_render::Shading::PerPixel | j3d_render::Shading::Flat(_) => p.at_pixel.iter().collect(),
+        j3d_render::Shading::Unlit => panic!("the sphere is lit"),
+    };
+    assert!(!equations.is_empty());
+    let mut lights = 0;
+    for e in equations {
+        let w = Worked::of(e, probe.specular);
+        for l in &w.lights {
+            let t = e
+                .lights
+                .iter()
+                .find(|s| s.light == l.light)
+                .and_then(|s| s.term.as_ref())
+                .unwrap();
+            assert!(
+                (l.diffuse - t.diffuse).abs().max_element() < 1e-5,
+                "{l:?} vs {t:?}"
+            );
+            assert!(
+                (l.specular - t.specular).abs().max_element() < 1e-5,
+                "{l:?} vs {t:?}"
+            );
+            lights += 1;
+        }
+        assert!((w.primary - e.sum.primary).abs().max_element() < 1e-5);
+        assert!((w.specular - e.sum.specular).abs().max_element() < 1e-5);
+    }
+    assert!(lights > 0, "a light reaches the sphere");
+    let [r, g, b] = rgb8(lit_color(p, probe.specular).unwrap());
+    let drawn = h.state().picture().unwrap().get_pixel(x, y).0;
+    assert_eq!([r, g, b], [drawn[0], drawn[1], drawn[2]]);
+    assert!(
+        h.query_by_label_contains(&format!("= ({r}, {g}, {b})"))
+            .is_some()
+    );
+    assert!(
+        h.query_all_by_label_contains("Kd · I_L · (n·l) · att · spot = ")
+            .next()
+            .is_some()
+    );
+    assert!(
+        h.query_all_by_label_contains("Ks · I_L · (n·h)^n · att · spot = ")
+            .next()
+            .is_some()
+    );
 }

@@ -616,14 +616,14 @@ impl eframe::App for ViewerApp {
             self.playback.time_ms(),
         );
         self.react(frame, Level::Info);
-        // The side panels share what the canvas leaves: a third for the examples, two
-        // thirds for the tools.
+        // The side panels share what the canvas leaves: 30 % for the examples, 70 % for
+        // the tools.
         let window = ui.max_rect().width();
         let sides = ((1.0 - CANVAS_SHARE) * window - 24.0).max(0.0);
         let toolbar = egui::Panel::top("toolbar").show(ui, |ui| self.toolbar(ui));
         self.toolbar_rect = Some(toolbar.response.rect);
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui));
-        let examples_max = (sides / 3.0).max(60.0);
+        let examples_max = (sides * 0.3).max(60.0);
         let mut examples_open = self.examples_open;
         egui::Panel::left("examples")
             .resizable(true)
@@ -631,7 +631,7 @@ impl eframe::App for ViewerApp {
             .size_range(60.0..=examples_max)
             .show_collapsible(ui, &mut examples_open, |ui| self.example_list(ui));
         self.examples_open = examples_open;
-        let tools_max = (sides * 2.0 / 3.0).max(120.0);
+        let tools_max = (sides * 0.7).max(120.0);
         let mut tools_open = self.tools_open;
         egui::Panel::right("tools")
             .resizable(true)

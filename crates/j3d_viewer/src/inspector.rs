@@ -215,11 +215,23 @@ fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize) {
     }
 }
 
-/// Three sliders for a colour in [0, 1]; `Some` with the new colour when one moved.
+/// A swatch with a colour picker and three sliders for a colour in [0, 1]; `Some` with the
+/// new colour when one moved.
 fn color(ui: &mut egui::Ui, name: &str, c: Vec3) -> Option<Vec3> {
     let mut v = c;
     let mut moved = false;
-    ui.label(name);
+    ui.horizontal(|ui| {
+        let mut rgb = v.to_array();
+        if ui
+            .color_edit_button_rgb(&mut rgb)
+            .on_hover_text("pick the colour")
+            .changed()
+        {
+            v = Vec3::from_array(rgb);
+            moved = true;
+        }
+        ui.label(name);
+    });
     for (k, channel) in ["red", "green", "blue"].iter().enumerate() {
         moved |= ui
             .add(egui::Slider::new(&mut v[k], 0.0..=1.0).text(*channel))

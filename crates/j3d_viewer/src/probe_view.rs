@@ -184,10 +184,6 @@ pub(crate) fn rgb(c: Vec3) -> String {
     format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z)
 }
 
-fn vector(v: Vec3) -> String {
-    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
-}
-
 /// Lists the probe's breakdown.
 pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
     let p = &r.probe;
@@ -335,75 +331,118 @@ impl<'a> Column<'a> {
     }
 }
 
-/// The terms of the equation, one row per term and one column per place it is evaluated
-/// (the three vertices for Gouraud, the pixel for Phong). The rows of a light list n·l, the
-/// attenuation and the spot factor, then its diffuse and specular share.
+/// The terms of the equation side by side, one row per place it is evaluated (the three
+/// vertices and the pixel for Gouraud, the pixel for Phong): first the normal, the weight,
+/// Ke + Ka·ΣIa and the clamped colours, then a small table per light with its factors and
+/// shares. Short cells, so that the tools panel shows every place without scrolling sideways.
 fn equation_table(ui: &mut egui::Ui, columns: &[Column]) {
     let lights = columns
         .iter()
         .find_map(|c| c.equation)
         .map(|e| e.lights.as_slice())
         .unwrap_or_default();
-    let row = |ui: &mut egui::Ui, name: &str, cell: &dyn Fn(&Column) -> String| {
-        ui.label(name);
-        for c in columns {
-            ui.label(cell(c));
-        }
-        ui.end_row();
+    let cell = |ui: &mut egui::Ui, text: String| {
+        ui.label(egui::RichText::new(text).monospace().size(10.0));
     };
-    let eq = |c: &Column, f: &dyn Fn(&Equation) -> String| {
-        c.equation
-            .map_or_else(|| "(made by the clipper)".to_string(), f)
+    let grid = |ui: &mut egui::Ui,
+                id: (&str, usize),
+                heads: &[&str],
+                rows: &dyn Fn(&mut egui::Ui, &Column)| {
+        egui::Grid::new(id)
+            .striped(true)
+            .spacing([5.0, 2.0])
+            .show(ui, |ui| {
+                for h in heads {
+                    ui.label(egui::RichText::new(*h).small().strong());
+                }
+                ui.end_row();
+                for c in columns {
+                    ui.label(egui::RichText::new(&c.header).small());
+                    rows(ui, c);
+                    ui.end_row();
+                }
+            });
     };
-    egui::Grid::new("equation")
-        .striped(true)
-        .num_columns(columns.len() + 1)
-        .show(ui, |ui| {
-            row(ui, "", &|c| c.header.clone());
-            row(ui, "normal n", &|c| eq(c, &|e| vector(e.normal)));
-            row(ui, "emissive Ke", &|c| eq(c, &|e| rgb(e.emissive)));
-            row(ui, "ambient Ka·ΣIa", &|c| eq(c, &|e| rgb(e.ambient)));
-            for l in lights {
-                let title = format!("{} {}", l.kind, l.light);
-                let term = |c: &Column| {
-                    c.equation
-                        .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
-                        .and_then(|m| m.term)
-                };
-                match (l.reach, l.kind) {
-                    (LightReach::Reaches, "AmbientLight") => {
-                        row(ui, &title, &|_| "in the ambient sum".into());
-                    }
-                    (LightReach::Reaches, _) => {
-                        // One factor a row, so that the columns stay narrow.
-                        row(ui, &title, &|_| String::new());
-                        row(ui, "    n·l", &|c| {
-                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.n_dot_l))
-                        });
-                        row(ui, "    att", &|c| {
-                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.attenuation))
-                        });
-                        row(ui, "    spot", &|c| {
-                            term(c).map_or_else(String::new, |t| format!("{:.3}", t.spot))
-                        });
-                        row(ui, "    diffuse", &|c| {
-                            term(c).map_or_else(String::new, |t| rgb(t.diffuse))
-                        });
-                        row(ui, "    specular", &|c| {
-                            term(c).map_or_else(String::new, |t| rgb(t.specular))
-                        });
-                    }
-                    (reach, _) => row(ui, &title, &|_| verdict(reach).into()),
+    let weighted = columns.iter().any(|c| c.weight.is_some());
+    grid(
+        ui,
+        ("places", 0),
+        &[
+            "",
+            "normal n",
+            "Ke + Ka·ΣIa",
+            if weighted { "weight" } else { "" },
+        ],
+        &|ui, c| {
+            match c.equation {
+                Some(e) => {
+                    cell(ui, short_vector(e.normal));
+                    cell(ui, short_rgb(e.emissive + e.ambient));
+                }
+                None => {
+                    cell(ui, "(made by the clipper)".into());
+                    cell(ui, String::new());
                 }
             }
-            row(ui, "colour (clamped)", &|c| rgb(c.color.primary));
-            row(ui, "specular (clamped)", &|c| rgb(c.color.specular));
-            if columns.iter().any(|c| c.weight.is_some()) {
-                row(ui, "weight", &|c| {
-                    c.weight.map_or_else(String::new, |w| format!("{w:.4}"))
-                });
+            cell(ui, c.weight.map_or_else(String::new, |w| format!("{w:.4}")));
+        },
+    );
+    grid(
+        ui,
+        ("places", 1),
+        &["", "colour (clamped)", "specular (clamped)"],
+        &|ui, c| {
+            cell(ui, short_rgb(c.color.primary));
+            cell(ui, short_rgb(c.color.specular));
+        },
+    );
+    for l in lights {
+        let title = format!("{} {}", l.kind, l.light);
+        match (l.reach, l.kind) {
+            (LightReach::Reaches, "AmbientLight") => {
+                ui.label(format!("{title}: in the ambient sum ΣIa"));
             }
-        });
+            (LightReach::Reaches, _) => {
+                ui.label(
+                    egui::RichText::new(format!("{title}, colour I_L {}", rgb(l.color))).strong(),
+                );
+                grid(
+                    ui,
+                    ("light", l.light),
+                    &["", "n·l", "att", "spot", "diffuse", "specular"],
+                    &|ui, c| {
+                        let term = c
+                            .equation
+                            .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
+                            .and_then(|m| m.term);
+                        match term {
+                            Some(t) => {
+                                cell(ui, format!("{:.3}", t.n_dot_l));
+                                cell(ui, format!("{:.3}", t.attenuation));
+                                cell(ui, format!("{:.3}", t.spot));
+                                cell(ui, short_rgb(t.diffuse));
+                                cell(ui, short_rgb(t.specular));
+                            }
+                            None => cell(ui, String::new()),
+                        }
+                    },
+                );
+            }
+            (reach, _) => {
+                ui.label(format!("{title}: {}", verdict(reach)));
+            }
+        }
+    }
+}
+
+/// A colour in a narrow cell.
+fn short_rgb(c: Vec3) -> String {
+    format!("{:.2} {:.2} {:.2}", c.x, c.y, c.z)
+}
+
+/// A unit vector in a narrow cell.
+fn short_vector(v: Vec3) -> String {
+    format!("{:+.2} {:+.2} {:+.2}", v.x, v.y, v.z)
 }
 
 fn verdict(r: LightReach) -> &'static str {

@@ -230,7 +230,11 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     for (a, b) in [(pr, r), (pg, g), (pb, b)] {
         assert!(a.abs_diff(b) <= 1, "{:?} vs {drawn:?}", p.predicted_rgba8());
     }
-    assert!(h.query_by_label_contains("emissive Ke").is_some());
+    assert!(
+        h.query_all_by_label_contains("Ke + Ka·ΣIa")
+            .next()
+            .is_some()
+    );
     assert!(
         h.query_all_by_label_contains("DirectionalLight")
             .next()

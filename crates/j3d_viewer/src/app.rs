@@ -530,19 +530,22 @@ impl ViewerApp {
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {
             self.mouse(ui, &response);
-            let right_drag = if self.interaction().is_some_and(|i| i.right_drag.is_some()) {
-                "right-drag moves the object"
-            } else {
-                "right-drag pans"
-            };
-            let hint =
-                format!("drag orbits · {right_drag} · wheel zooms · click probes · F1 shortcuts");
+            // While the pointer is over the picture (so that a screenshot shows the
+            // picture alone).
+            let hint = response.hovered().then(|| {
+                let right_drag = if self.interaction().is_some_and(|i| i.right_drag.is_some()) {
+                    "right-drag moves the object"
+                } else {
+                    "right-drag pans"
+                };
+                format!("drag orbits · {right_drag} · wheel zooms · click probes · F1 shortcuts")
+            });
             self.canvas.decorate(
                 ui,
                 response.rect,
                 &self.settings,
                 self.tools.overlay(),
-                &hint,
+                hint.as_deref(),
             );
         }
     }

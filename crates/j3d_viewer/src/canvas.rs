@@ -201,30 +201,32 @@ impl Canvas {
     }
 
     /// Draws over the picture in `rect`: what each half of a split canvas shows, the
-    /// probe's vectors with their labels, and a one-line `hint` along the bottom.
+    /// probe's vectors with their labels, and a one-line `hint` along the bottom, if any.
     pub fn decorate(
         &self,
         ui: &mut egui::Ui,
         rect: egui::Rect,
         settings: &CanvasSettings,
         probe: Option<(&egui::TextureHandle, &ProbeResult)>,
-        hint: &str,
+        hint: Option<&str>,
     ) {
         let ppp = ui.ctx().pixels_per_point();
         // Painted, not a widget: it must not take the clicks and drags meant for the picture.
-        let painter = ui.painter_at(rect);
-        let galley = painter.layout_no_wrap(
-            hint.to_owned(),
-            egui::FontId::proportional(12.0),
-            egui::Color32::WHITE,
-        );
-        let at = egui::pos2(rect.min.x + 6.0, rect.max.y - 6.0 - galley.size().y);
-        painter.rect_filled(
-            egui::Rect::from_min_size(at, galley.size()).expand(3.0),
-            3.0,
-            egui::Color32::from_black_alpha(150),
-        );
-        painter.galley(at, galley, egui::Color32::WHITE);
+        if let Some(hint) = hint {
+            let painter = ui.painter_at(rect);
+            let galley = painter.layout_no_wrap(
+                hint.to_owned(),
+                egui::FontId::proportional(12.0),
+                egui::Color32::WHITE,
+            );
+            let at = egui::pos2(rect.min.x + 6.0, rect.max.y - 6.0 - galley.size().y);
+            painter.rect_filled(
+                egui::Rect::from_min_size(at, galley.size()).expand(3.0),
+                3.0,
+                egui::Color32::from_black_alpha(150),
+            );
+            painter.galley(at, galley, egui::Color32::WHITE);
+        }
         if let (Some(right), Some(shown)) = (&settings.split, &self.shown)
             && shown.job.split.is_some()
         {

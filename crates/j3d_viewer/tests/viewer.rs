@@ -874,3 +874,32 @@ fn the_probes_worked_equation_reproduces_the_drawn_pixel() {
             .is_some()
     );
 }
+
+/// The plots name each highlight lobe by the shapes that use it and mark the spot's cut-off
+/// angle in degrees.
+#[test]
+fn the_plots_name_the_lobes_by_shape_and_mark_the_cut_off() {
+    let mut h = viewer("moving_spot_light");
+    settle_playing(&mut h);
+    h.get_by_label("Plots").click();
+    h.step();
+    h.step();
+    let universe = h.state().scene().unwrap().universe.clone();
+    let spread = j3d_viewer::inspector::lights(&universe)
+        .iter()
+        .find_map(|l| match l.values().kind {
+            j3d_core::LightKind::Spot { spread_angle, .. } => Some(spread_angle),
+            _ => None,
+        })
+        .expect("a spot light");
+    let cut_off = format!("cut-off {:.1}°", (spread as f64).to_degrees());
+    assert!(
+        h.query_all_by_label_contains(&cut_off).next().is_some(),
+        "{cut_off}"
+    );
+    assert!(
+        h.query_all_by_label_contains(": Shape3D #")
+            .next()
+            .is_some()
+    );
+}

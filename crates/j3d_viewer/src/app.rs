@@ -140,6 +140,9 @@ pub struct ViewerApp {
     shortcuts_open: bool,
     /// Where the toolbar was last drawn (points).
     toolbar_rect: Option<egui::Rect>,
+    /// The scene file the viewer was opened on, listed first so that it stays one click
+    /// away when a lecture example is shown.
+    opened_file: Option<Source>,
 }
 
 impl ViewerApp {
@@ -150,6 +153,7 @@ impl ViewerApp {
             Some(name) => Source::find(name)?,
         };
         let automation = Automation::new(options.screenshot, options.measure_fps);
+        let opened_file = matches!(source, Source::File { .. }).then(|| source.clone());
         Ok(ViewerApp {
             // A screenshot shows the example at t = 0, paused, so that it is reproducible.
             playback: Playback::new(
@@ -172,6 +176,7 @@ impl ViewerApp {
             tools_open: true,
             shortcuts_open: false,
             toolbar_rect: None,
+            opened_file,
         })
     }
 
@@ -475,6 +480,21 @@ impl ViewerApp {
 
     fn example_list(&mut self, ui: &mut egui::Ui) {
         egui::ScrollArea::vertical().show(ui, |ui| {
+            if let Some(file) = self.opened_file.clone() {
+                ui.strong("Scene file");
+                let selected = matches!(&self.source, Source::File { .. });
+                if ui
+                    .selectable_label(selected, file.name())
+                    .on_hover_text(
+                        "the scene file the viewer was opened on (read again when it changes)",
+                    )
+                    .clicked()
+                    && !selected
+                {
+                    self.select(file);
+                }
+                ui.separator();
+            }
             for &(topic, heading) in TOPICS {
                 let mut in_topic = LECTURES.iter().filter(|l| l.topic == topic).peekable();
                 if in_topic.peek().is_none() {

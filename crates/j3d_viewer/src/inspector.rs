@@ -235,6 +235,9 @@ fn color(ui: &mut egui::Ui, name: &str, c: Vec3) -> Option<Vec3> {
     for (k, channel) in ["red", "green", "blue"].iter().enumerate() {
         moved |= ui
             .add(egui::Slider::new(&mut v[k], 0.0..=1.0).text(*channel))
+            .on_hover_text(format!(
+                "{name}: its {channel} part in [0, 1] (calls the setter)"
+            ))
             .changed();
     }
     moved.then_some(v)
@@ -249,6 +252,9 @@ fn vector(ui: &mut egui::Ui, name: &str, v: Vec3, speed: f64) -> Option<Vec3> {
         for k in 0..3 {
             moved |= ui
                 .add(egui::DragValue::new(&mut v[k]).speed(speed).max_decimals(3))
+                .on_hover_text(format!(
+                    "{name}: drag sideways or type a value (calls the setter)"
+                ))
                 .changed();
         }
     });
@@ -262,7 +268,11 @@ fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
         .default_open(false)
         .show(ui, |ui| {
             let mut lit = v.lighting_enable;
-            if ui.checkbox(&mut lit, "lighting enabled").changed() {
+            if ui
+                .checkbox(&mut lit, "lighting enabled")
+                .on_hover_text("setLightingEnable: off, the shape shows its colour unlit")
+                .changed()
+            {
                 edits.apply(m.set_lighting_enable(lit));
             }
             if let Some(c) = color(ui, "ambient Ka", v.ambient) {
@@ -338,7 +348,9 @@ fn choice(
             for (v, n) in options {
                 ui.selectable_value(&mut picked, *v, *n);
             }
-        });
+        })
+        .response
+        .on_hover_text(format!("the {name} (calls the setter)"));
     (picked != value).then_some(picked)
 }
 
@@ -357,7 +369,11 @@ fn texture(
         .default_open(false)
         .show(ui, |ui| {
             let mut on = v.enable;
-            if ui.checkbox(&mut on, "enabled").changed() {
+            if ui
+                .checkbox(&mut on, "enabled")
+                .on_hover_text("setEnable: texture the shape or not")
+                .changed()
+            {
                 edits.apply(t.set_enable(on));
             }
             if let Some(ta) = attributes
@@ -423,7 +439,11 @@ fn bounds_text(b: &Option<Bounds>) -> String {
 fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
     let v = l.values();
     let mut on = v.enable;
-    if ui.checkbox(&mut on, "enabled").changed() {
+    if ui
+        .checkbox(&mut on, "enabled")
+        .on_hover_text("setEnable: switch the light on or off")
+        .changed()
+    {
         edits.apply(l.set_enable(on));
     }
     ui.label(if v.influencing_bounding_leaf.is_some() {
@@ -479,6 +499,7 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
                 let mut deg = spread_angle.to_degrees();
                 if ui
                     .add(egui::Slider::new(&mut deg, 0.0..=90.0).text("spread angle (°)"))
+                    .on_hover_text("setSpreadAngle: the cone's half angle, the cut-off")
                     .changed()
                 {
                     edits.apply(sl.set_spread_angle(deg.to_radians()));
@@ -486,6 +507,7 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
                 let mut c = concentration;
                 if ui
                     .add(egui::Slider::new(&mut c, 0.0..=128.0).text("concentration"))
+                    .on_hover_text("setConcentration: the exponent of cos(θ) inside the cone")
                     .changed()
                 {
                     edits.apply(sl.set_concentration(c));

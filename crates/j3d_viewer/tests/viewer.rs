@@ -903,3 +903,36 @@ fn the_plots_name_the_lobes_by_shape_and_mark_the_cut_off() {
             .is_some()
     );
 }
+
+/// The scene file the viewer was opened on stays one click away after a lecture example
+/// was chosen, and Save PNG says where the file went (its full path).
+#[test]
+fn the_opened_scene_file_stays_listed_and_saved_says_the_full_path() {
+    let dir = std::env::temp_dir().join(format!("j3d-viewer-opened-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sphere.ron");
+    std::fs::copy(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/scenes/red_sphere.ron"),
+        &path,
+    )
+    .unwrap();
+    let mut h = viewer(path.to_str().unwrap());
+    settle(&mut h);
+    h.get_by_label("LightingExample").click();
+    settle(&mut h);
+    assert_eq!(h.state().source().name(), "LightingExample");
+    h.get_by_label(path.to_str().unwrap()).click();
+    settle(&mut h);
+    assert_eq!(h.state().source().name(), path.display().to_string());
+
+    h.get_by_label("Save PNG").click();
+    h.step();
+    let status = h.state().status().to_string();
+    let saved = std::path::PathBuf::from(status.strip_prefix("saved ").expect(&status));
+    assert!(saved.is_absolute(), "{status}");
+    let png = image::open(&saved).unwrap().to_rgba8();
+    std::fs::remove_file(&saved).ok();
+    assert!(&png == h.state().picture().unwrap());
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -545,6 +545,34 @@ pub fn lights(universe: &SimpleUniverse) -> Vec<Light> {
         .collect()
 }
 
+/// The inspector's headers from a branch graph down to the node with `object_id` (the
+/// first place it is found), as the tree shows them: "branch graph 1", "0: TransformGroup",
+/// …, "0: Shape3D".
+pub fn path_to(universe: &SimpleUniverse, object_id: usize) -> Option<Vec<String>> {
+    fn find(n: &Node, label: String, id: usize, depth: usize) -> Option<Vec<String>> {
+        if n.object_id() == id {
+            return Some(vec![label]);
+        }
+        if depth >= MAX_DEPTH {
+            return None;
+        }
+        children_of(n, Children::All)
+            .iter()
+            .enumerate()
+            .find_map(|(i, c)| find(c, format!("{i}: {}", title(c)), id, depth + 1))
+            .map(|mut below| {
+                below.insert(0, label.clone());
+                below
+            })
+    }
+    universe
+        .get_locale()
+        .roots()
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| find(r, format!("branch graph {i}: {}", title(r)), object_id, 0))
+}
+
 /// Every Material the shapes of `universe` use, in graph order.
 pub fn materials(universe: &SimpleUniverse) -> Vec<Material> {
     nodes(universe)

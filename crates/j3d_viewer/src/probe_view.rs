@@ -16,6 +16,8 @@ pub struct ProbeResult {
     pub arrows: Vec<Arrow>,
     /// The specular model the probed half of the canvas was drawn with.
     pub specular: SpecularModel,
+    /// The probed Shape3D's object id (see [`crate::inspector::path_to`]).
+    pub shape_id: Option<usize>,
 }
 
 impl ProbeResult {
@@ -184,23 +186,28 @@ pub(crate) fn rgb(c: Vec3) -> String {
     format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z)
 }
 
-/// Lists the probe's breakdown.
-pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
+/// Lists the probe's breakdown; `shape_path` names the shape as the inspector does.
+pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) {
     let p = &r.probe;
     let [cr, cg, cb, _] = p.rendered;
     let [pr, pg, pb, _] = p.predicted_rgba8();
     ui.strong(format!("Pixel ({}, {})", p.x, p.y));
     ui.label(format!("drawn: ({cr}, {cg}, {cb})"));
     ui.label(format!("the terms below add up to: ({pr}, {pg}, {pb})"));
-    let name = p
-        .shape_name
-        .clone()
-        .unwrap_or_else(|| format!("#{}", p.shape));
+    // The shape as the scene graph inspector names it.
+    let name = match shape_path {
+        Some(path) => path.join(" / "),
+        None => p.shape_name.clone().map_or_else(
+            || format!("Shape3D #{}", p.shape),
+            |n| format!("Shape3D {n}"),
+        ),
+    };
     ui.label(format!(
-        "Shape3D {name}, {:?} shading{}",
+        "{name}, {:?} shading{}",
         p.shade,
         if p.back_facing { ", back face" } else { "" }
-    ));
+    ))
+    .on_hover_text("the shape's place in the scene graph, as the Scene graph tab lists it");
     if p.blended {
         ui.label("blended over what lies behind it: the pixel mixes both");
     }

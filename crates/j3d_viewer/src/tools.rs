@@ -114,7 +114,10 @@ impl Tools {
         egui::ScrollArea::both().show(ui, |ui| match self.tool {
             Tool::Probe => match &self.probe {
                 Some(p) => {
-                    probe_view::panel(ui, p);
+                    let path = scene
+                        .zip(p.shape_id)
+                        .and_then(|(s, id)| crate::inspector::path_to(&s.universe, id));
+                    probe_view::panel(ui, p, path.as_deref());
                     if ui
                         .button("Clear probe")
                         .on_hover_text("forget the probed pixel")

@@ -206,10 +206,12 @@ fn render(
         {
             let arrows = arrows(&p, &snap.camera, options.specular);
             let specular = options.specular;
+            let shape_id = snap.shapes.get(p.shape).map(|s| s.node.object_id());
             let result = ProbeResult {
                 probe: p,
                 arrows,
                 specular,
+                shape_id,
             };
             probe = Some(result.shifted(x0 as i32 - from as i32));
         }

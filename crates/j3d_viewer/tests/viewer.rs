@@ -235,6 +235,17 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
             .next()
             .is_some()
     );
+    // The shape is named as the scene graph inspector names it: its headers from the
+    // branch graph down.
+    let universe = &h.state().scene().unwrap().universe;
+    let path = j3d_viewer::inspector::path_to(universe, probe.shape_id.unwrap()).unwrap();
+    assert!(path[0].starts_with("branch graph "), "{path:?}");
+    assert!(path.last().unwrap().ends_with(": Shape3D"), "{path:?}");
+    assert!(
+        h.query_by_label_contains(&format!("{}, Gouraud shading", path.join(" / ")))
+            .is_some(),
+        "{path:?}"
+    );
     assert!(
         h.query_all_by_label_contains("DirectionalLight")
             .next()

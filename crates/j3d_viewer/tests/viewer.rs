@@ -747,6 +747,14 @@ fn space_plays_and_pauses_and_the_arrow_keys_step() {
     h.key_press(Key::Space);
     h.step();
     assert!(h.state().is_playing());
+    // After a click on the button, Space still toggles once (the focused button does not
+    // take the key as a second press).
+    h.get_by_label("Pause").click();
+    h.step();
+    assert!(!h.state().is_playing());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().is_playing());
 }
 
 #[test]

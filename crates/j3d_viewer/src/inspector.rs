@@ -30,12 +30,21 @@ impl Edits {
     }
 }
 
-/// Shows the graphs of `universe`'s locale; returns what was edited.
-pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse) -> Edits {
+/// Shows the graphs of `universe`'s locale, with the nodes in `reveal` (a path from a
+/// branch graph down, see [`path_to`]) opened and the last one scrolled into view; returns
+/// what was edited.
+pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse, reveal: &[usize]) -> Edits {
     let mut edits = Edits::default();
     ui.label("Every branch graph of the Locale. Light, material and texture fields are live: changing one calls its setter.");
     for (i, root) in universe.get_locale().roots().iter().enumerate() {
-        node(ui, root, &format!("branch graph {i}"), &mut edits, 0);
+        node(
+            ui,
+            root,
+            &format!("branch graph {i}"),
+            &mut edits,
+            0,
+            reveal,
+        );
     }
     edits
 }
@@ -51,7 +60,14 @@ fn title(n: &Node) -> String {
     }
 }
 
-fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usize) {
+fn node(
+    ui: &mut egui::Ui,
+    n: &Node,
+    prefix: &str,
+    edits: &mut Edits,
+    depth: usize,
+    reveal: &[usize],
+) {
     if depth > MAX_DEPTH {
         ui.label("… (deeper levels not shown)");
         return;
@@ -61,12 +77,17 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
     } else {
         format!("{prefix}: {}", title(n))
     };
+    let revealed = reveal.contains(&n.object_id());
     let header = egui::CollapsingHeader::new(label)
         .id_salt(n.object_id())
-        .default_open(depth < 2);
+        .default_open(depth < 2)
+        .open(revealed.then_some(true));
+    if revealed && reveal.last() == Some(&n.object_id()) {
+        ui.scroll_to_cursor(Some(egui::Align::Center));
+    }
     match n.as_ref_kind() {
         NodeRef::Group(_) | NodeRef::Switch(_) | NodeRef::Link(_) => {
-            header.show(ui, |ui| children(ui, n, edits, depth));
+            header.show(ui, |ui| children(ui, n, edits, depth, reveal));
         }
         NodeRef::TransformGroup(tg) => {
             header.show(ui, |ui| {
@@ -79,7 +100,7 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                         ui.end_row();
                     }
                 });
-                children(ui, n, edits, depth);
+                children(ui, n, edits, depth, reveal);
             });
         }
         NodeRef::Shape3D(s) => {
@@ -104,7 +125,7 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                             None => {
                                 ui.label("no Material: not lit");
                             }
-                            Some(m) => material(ui, n.object_id(), m, edits),
+                            Some(m) => material(ui, n.object_id(), m, edits, revealed),
                         }
                         if let Some(t) = &v.texture {
                             texture(ui, n.object_id(), t, v.texture_attributes.as_ref(), edits);
@@ -209,9 +230,9 @@ fn label_for_leaf(n: &Node) -> String {
 }
 
 /// The nodes below `n` as the scene graph's walk enters them: a Link shows its SharedGroup.
-fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize) {
+fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize, reveal: &[usize]) {
     for (i, c) in children_of(n, Children::All).iter().enumerate() {
-        node(ui, c, &i.to_string(), edits, depth + 1);
+        node(ui, c, &i.to_string(), edits, depth + 1, reveal);
     }
 }
 
@@ -261,11 +282,13 @@ fn vector(ui: &mut egui::Ui, name: &str, v: Vec3, speed: f64) -> Option<Vec3> {
     moved.then_some(v)
 }
 
-fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
+/// The Material's live fields, under a header that opens when `reveal` (the probe's shape).
+fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits, reveal: bool) {
     let v = m.values();
     egui::CollapsingHeader::new("Material")
         .id_salt(("material", id))
         .default_open(false)
+        .open(reveal.then_some(true))
         .show(ui, |ui| {
             let mut lit = v.lighting_enable;
             if ui
@@ -546,12 +569,12 @@ pub fn lights(universe: &SimpleUniverse) -> Vec<Light> {
 }
 
 /// The inspector's headers from a branch graph down to the node with `object_id` (the
-/// first place it is found), as the tree shows them: "branch graph 1", "0: TransformGroup",
-/// …, "0: Shape3D".
-pub fn path_to(universe: &SimpleUniverse, object_id: usize) -> Option<Vec<String>> {
-    fn find(n: &Node, label: String, id: usize, depth: usize) -> Option<Vec<String>> {
+/// first place it is found), as the tree shows them ("branch graph 1: BranchGroup",
+/// "0: TransformGroup", …, "0: Shape3D"), each with its node's object id.
+pub fn path_to(universe: &SimpleUniverse, object_id: usize) -> Option<Vec<(String, usize)>> {
+    fn find(n: &Node, label: String, id: usize, depth: usize) -> Option<Vec<(String, usize)>> {
         if n.object_id() == id {
-            return Some(vec![label]);
+            return Some(vec![(label, id)]);
         }
         if depth >= MAX_DEPTH {
             return None;
@@ -561,7 +584,7 @@ pub fn path_to(universe: &SimpleUniverse, object_id: usize) -> Option<Vec<String
             .enumerate()
             .find_map(|(i, c)| find(c, format!("{i}: {}", title(c)), id, depth + 1))
             .map(|mut below| {
-                below.insert(0, label.clone());
+                below.insert(0, (label.clone(), n.object_id()));
                 below
             })
     }

@@ -187,14 +187,15 @@ pub(crate) fn rgb(c: Vec3) -> String {
 }
 
 /// Lists the probe's breakdown; `shape_path` names the shape as the inspector does.
-pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) {
+/// Returns whether "show in the scene graph" was clicked.
+pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) -> bool {
     let p = &r.probe;
     let [cr, cg, cb, _] = p.rendered;
     let [pr, pg, pb, _] = p.predicted_rgba8();
     ui.strong(format!("Pixel ({}, {})", p.x, p.y));
     ui.label(format!("drawn: ({cr}, {cg}, {cb})"));
     ui.label(format!("the terms below add up to: ({pr}, {pg}, {pb})"));
-    // The shape as the scene graph inspector names it.
+    // The shape as the scene graph inspector names it; a click shows it there.
     let name = match shape_path {
         Some(path) => path.join(" / "),
         None => p.shape_name.clone().map_or_else(
@@ -208,6 +209,11 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) 
         if p.back_facing { ", back face" } else { "" }
     ))
     .on_hover_text("the shape's place in the scene graph, as the Scene graph tab lists it");
+    let show_in_inspector = shape_path.is_some()
+        && ui
+            .link("show in the scene graph")
+            .on_hover_text("open the shape and its Material in the Scene graph tab")
+            .clicked();
     if p.blended {
         ui.label("blended over what lies behind it: the pixel mixes both");
     }
@@ -289,6 +295,7 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) 
             rgb(f.color)
         ));
     }
+    show_in_inspector
 }
 
 /// The Java names of the cube faces, in TextureCubeMap's order.

@@ -40,6 +40,9 @@ pub struct Tools {
     probe: Option<ProbeResult>,
     /// The probe's vectors, drawn over the canvas.
     overlay: Option<egui::TextureHandle>,
+    /// The nodes the inspector opens next time it shows (the probed shape and the groups
+    /// above it), by object id.
+    reveal: Vec<usize>,
 }
 
 impl Tools {
@@ -50,6 +53,7 @@ impl Tools {
             probe_at,
             probe: None,
             overlay: None,
+            reveal: Vec::new(),
         }
     }
 
@@ -116,8 +120,14 @@ impl Tools {
                 Some(p) => {
                     let path = scene
                         .zip(p.shape_id)
-                        .and_then(|(s, id)| crate::inspector::path_to(&s.universe, id));
-                    probe_view::panel(ui, p, path.as_deref());
+                        .and_then(|(s, id)| crate::inspector::path_to(&s.universe, id))
+                        .unwrap_or_default();
+                    let names: Vec<String> = path.iter().map(|(n, _)| n.clone()).collect();
+                    let shown = (!names.is_empty()).then_some(names.as_slice());
+                    if probe_view::panel(ui, p, shown) {
+                        self.reveal = path.iter().map(|&(_, id)| id).collect();
+                        self.tool = Tool::Scene;
+                    }
                     if ui
                         .button("Clear probe")
                         .on_hover_text("forget the probed pixel")
@@ -135,7 +145,9 @@ impl Tools {
             },
             Tool::Scene => match scene {
                 Some(scene) => {
-                    let edits = crate::inspector::show(ui, &scene.universe);
+                    // The probed shape's path is opened once, then the tree is the user's.
+                    let reveal = std::mem::take(&mut self.reveal);
+                    let edits = crate::inspector::show(ui, &scene.universe, &reveal);
                     reaction = Reaction {
                         changed: edits.changed,
                         message: edits.error,

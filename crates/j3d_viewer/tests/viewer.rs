@@ -209,7 +209,7 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     let at = canvas_point(&h, x, y);
     click_at(&mut h, at);
     settle(&mut h);
-    let probe = h.state().probe().expect("the click probed a pixel");
+    let probe = h.state().probe().expect("the click probed a pixel").clone();
     let p = &probe.probe;
     assert_eq!((p.x, p.y), (x, y));
     let drawn = h.state().picture().unwrap().get_pixel(x, y).0;
@@ -238,7 +238,11 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     // The shape is named as the scene graph inspector names it: its headers from the
     // branch graph down.
     let universe = &h.state().scene().unwrap().universe;
-    let path = j3d_viewer::inspector::path_to(universe, probe.shape_id.unwrap()).unwrap();
+    let path: Vec<String> = j3d_viewer::inspector::path_to(universe, probe.shape_id.unwrap())
+        .unwrap()
+        .into_iter()
+        .map(|(name, _)| name)
+        .collect();
     assert!(path[0].starts_with("branch graph "), "{path:?}");
     assert!(path.last().unwrap().ends_with(": Shape3D"), "{path:?}");
     assert!(
@@ -246,6 +250,21 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
             .is_some(),
         "{path:?}"
     );
+    // A click shows it in the inspector, opened down to its Material's fields.
+    h.get_by_label("show in the scene graph").click();
+    h.step();
+    h.step();
+    h.step();
+    assert!(
+        h.query_by_label_contains("Every branch graph").is_some(),
+        "the Scene graph tab shows"
+    );
+    assert!(
+        h.query_by_label_contains(path.last().unwrap()).is_some(),
+        "{path:?}"
+    );
+    assert!(h.query_by_label("Material").is_some());
+    assert!(h.query_all_by_label_contains("diffuse Kd").next().is_some());
     assert!(
         h.query_all_by_label_contains("DirectionalLight")
             .next()

@@ -30,12 +30,21 @@ impl Edits {
     }
 }
 
-/// Shows the graphs of `universe`'s locale; returns what was edited.
-pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse) -> Edits {
+/// Shows the graphs of `universe`'s locale, with the nodes in `reveal` (a path from a
+/// branch graph down, see [`path_to`]) opened and the last one scrolled into view; returns
+/// what was edited.
+pub fn show(ui: &mut egui::Ui, universe: &SimpleUniverse, reveal: &[usize]) -> Edits {
     let mut edits = Edits::default();
     ui.label("Every branch graph of the Locale. Light, material and texture fields are live: changing one calls its setter.");
     for (i, root) in universe.get_locale().roots().iter().enumerate() {
-        node(ui, root, &format!("branch graph {i}"), &mut edits, 0);
+        node(
+            ui,
+            root,
+            &format!("branch graph {i}"),
+            &mut edits,
+            0,
+            reveal,
+        );
     }
     edits
 }
@@ -51,7 +60,14 @@ fn title(n: &Node) -> String {
     }
 }
 
-fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usize) {
+fn node(
+    ui: &mut egui::Ui,
+    n: &Node,
+    prefix: &str,
+    edits: &mut Edits,
+    depth: usize,
+    reveal: &[usize],
+) {
     if depth > MAX_DEPTH {
         ui.label("… (deeper levels not shown)");
         return;
@@ -61,12 +77,17 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
     } else {
         format!("{prefix}: {}", title(n))
     };
+    let revealed = reveal.contains(&n.object_id());
     let header = egui::CollapsingHeader::new(label)
         .id_salt(n.object_id())
-        .default_open(depth < 2);
+        .default_open(depth < 2)
+        .open(revealed.then_some(true));
+    if revealed && reveal.last() == Some(&n.object_id()) {
+        ui.scroll_to_cursor(Some(egui::Align::Center));
+    }
     match n.as_ref_kind() {
         NodeRef::Group(_) | NodeRef::Switch(_) | NodeRef::Link(_) => {
-            header.show(ui, |ui| children(ui, n, edits, depth));
+            header.show(ui, |ui| children(ui, n, edits, depth, reveal));
         }
         NodeRef::TransformGroup(tg) => {
             header.show(ui, |ui| {
@@ -79,7 +100,7 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                         ui.end_row();
                     }
                 });
-                children(ui, n, edits, depth);
+                children(ui, n, edits, depth, reveal);
             });
         }
         NodeRef::Shape3D(s) => {
@@ -104,7 +125,7 @@ fn node(ui: &mut egui::Ui, n: &Node, prefix: &str, edits: &mut Edits, depth: usi
                             None => {
                                 ui.label("no Material: not lit");
                             }
-                            Some(m) => material(ui, n.object_id(), m, edits),
+                            Some(m) => material(ui, n.object_id(), m, edits, revealed),
                         }
                         if let Some(t) = &v.texture {
                             texture(ui, n.object_id(), t, v.texture_attributes.as_ref(), edits);
@@ -209,20 +230,35 @@ fn label_for_leaf(n: &Node) -> String {
 }
 
 /// The nodes below `n` as the scene graph's walk enters them: a Link shows its SharedGroup.
-fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize) {
+fn children(ui: &mut egui::Ui, n: &Node, edits: &mut Edits, depth: usize, reveal: &[usize]) {
     for (i, c) in children_of(n, Children::All).iter().enumerate() {
-        node(ui, c, &i.to_string(), edits, depth + 1);
+        node(ui, c, &i.to_string(), edits, depth + 1, reveal);
     }
 }
 
-/// Three sliders for a colour in [0, 1]; `Some` with the new colour when one moved.
+/// A swatch with a colour picker and three sliders for a colour in [0, 1]; `Some` with the
+/// new colour when one moved.
 fn color(ui: &mut egui::Ui, name: &str, c: Vec3) -> Option<Vec3> {
     let mut v = c;
     let mut moved = false;
-    ui.label(name);
+    ui.horizontal(|ui| {
+        let mut rgb = v.to_array();
+        if ui
+            .color_edit_button_rgb(&mut rgb)
+            .on_hover_text("pick the colour")
+            .changed()
+        {
+            v = Vec3::from_array(rgb);
+            moved = true;
+        }
+        ui.label(name);
+    });
     for (k, channel) in ["red", "green", "blue"].iter().enumerate() {
         moved |= ui
             .add(egui::Slider::new(&mut v[k], 0.0..=1.0).text(*channel))
+            .on_hover_text(format!(
+                "{name}: its {channel} part in [0, 1] (calls the setter)"
+            ))
             .changed();
     }
     moved.then_some(v)
@@ -237,20 +273,29 @@ fn vector(ui: &mut egui::Ui, name: &str, v: Vec3, speed: f64) -> Option<Vec3> {
         for k in 0..3 {
             moved |= ui
                 .add(egui::DragValue::new(&mut v[k]).speed(speed).max_decimals(3))
+                .on_hover_text(format!(
+                    "{name}: drag sideways or type a value (calls the setter)"
+                ))
                 .changed();
         }
     });
     moved.then_some(v)
 }
 
-fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
+/// The Material's live fields, under a header that opens when `reveal` (the probe's shape).
+fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits, reveal: bool) {
     let v = m.values();
     egui::CollapsingHeader::new("Material")
         .id_salt(("material", id))
         .default_open(false)
+        .open(reveal.then_some(true))
         .show(ui, |ui| {
             let mut lit = v.lighting_enable;
-            if ui.checkbox(&mut lit, "lighting enabled").changed() {
+            if ui
+                .checkbox(&mut lit, "lighting enabled")
+                .on_hover_text("setLightingEnable: off, the shape shows its colour unlit")
+                .changed()
+            {
                 edits.apply(m.set_lighting_enable(lit));
             }
             if let Some(c) = color(ui, "ambient Ka", v.ambient) {
@@ -266,8 +311,15 @@ fn material(ui: &mut egui::Ui, id: usize, m: &Material, edits: &mut Edits) {
                 edits.apply(m.set_specular_color(c));
             }
             let mut s = v.shininess;
+            // Logarithmic: a small drag near 120 stays near 120, and 1 to 10 is as wide as
+            // 10 to 100.
             if ui
-                .add(egui::Slider::new(&mut s, 1.0..=128.0).text("shininess"))
+                .add(
+                    egui::Slider::new(&mut s, 1.0..=128.0)
+                        .logarithmic(true)
+                        .text("shininess"),
+                )
+                .on_hover_text("the exponent n of (n·h)^n: larger is a smaller, sharper highlight (setShininess clamps to [1, 128])")
                 .changed()
             {
                 edits.apply(m.set_shininess(s));
@@ -319,7 +371,9 @@ fn choice(
             for (v, n) in options {
                 ui.selectable_value(&mut picked, *v, *n);
             }
-        });
+        })
+        .response
+        .on_hover_text(format!("the {name} (calls the setter)"));
     (picked != value).then_some(picked)
 }
 
@@ -338,7 +392,11 @@ fn texture(
         .default_open(false)
         .show(ui, |ui| {
             let mut on = v.enable;
-            if ui.checkbox(&mut on, "enabled").changed() {
+            if ui
+                .checkbox(&mut on, "enabled")
+                .on_hover_text("setEnable: texture the shape or not")
+                .changed()
+            {
                 edits.apply(t.set_enable(on));
             }
             if let Some(ta) = attributes
@@ -404,7 +462,11 @@ fn bounds_text(b: &Option<Bounds>) -> String {
 fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
     let v = l.values();
     let mut on = v.enable;
-    if ui.checkbox(&mut on, "enabled").changed() {
+    if ui
+        .checkbox(&mut on, "enabled")
+        .on_hover_text("setEnable: switch the light on or off")
+        .changed()
+    {
         edits.apply(l.set_enable(on));
     }
     ui.label(if v.influencing_bounding_leaf.is_some() {
@@ -460,6 +522,7 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
                 let mut deg = spread_angle.to_degrees();
                 if ui
                     .add(egui::Slider::new(&mut deg, 0.0..=90.0).text("spread angle (°)"))
+                    .on_hover_text("setSpreadAngle: the cone's half angle, the cut-off")
                     .changed()
                 {
                     edits.apply(sl.set_spread_angle(deg.to_radians()));
@@ -467,6 +530,7 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
                 let mut c = concentration;
                 if ui
                     .add(egui::Slider::new(&mut c, 0.0..=128.0).text("concentration"))
+                    .on_hover_text("setConcentration: the exponent of cos(θ) inside the cone")
                     .changed()
                 {
                     edits.apply(sl.set_concentration(c));
@@ -502,6 +566,34 @@ pub fn lights(universe: &SimpleUniverse) -> Vec<Light> {
             _ => None,
         })
         .collect()
+}
+
+/// The inspector's headers from a branch graph down to the node with `object_id` (the
+/// first place it is found), as the tree shows them ("branch graph 1: BranchGroup",
+/// "0: TransformGroup", …, "0: Shape3D"), each with its node's object id.
+pub fn path_to(universe: &SimpleUniverse, object_id: usize) -> Option<Vec<(String, usize)>> {
+    fn find(n: &Node, label: String, id: usize, depth: usize) -> Option<Vec<(String, usize)>> {
+        if n.object_id() == id {
+            return Some(vec![(label, id)]);
+        }
+        if depth >= MAX_DEPTH {
+            return None;
+        }
+        children_of(n, Children::All)
+            .iter()
+            .enumerate()
+            .find_map(|(i, c)| find(c, format!("{i}: {}", title(c)), id, depth + 1))
+            .map(|mut below| {
+                below.insert(0, (label.clone(), n.object_id()));
+                below
+            })
+    }
+    universe
+        .get_locale()
+        .roots()
+        .iter()
+        .enumerate()
+        .find_map(|(i, r)| find(r, format!("branch graph {i}: {}", title(r)), object_id, 0))
 }
 
 /// Every Material the shapes of `universe` use, in graph order.

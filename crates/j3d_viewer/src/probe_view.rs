@@ -14,13 +14,18 @@ pub struct ProbeResult {
     pub probe: PixelProbe,
     /// The vectors at the probed point, in canvas pixels.
     pub arrows: Vec<Arrow>,
+    /// The specular model the probed half of the canvas was drawn with.
+    pub specular: SpecularModel,
+    /// The probed Shape3D's object id (see [`crate::inspector::path_to`]).
+    pub shape_id: Option<usize>,
 }
 
 impl ProbeResult {
-    /// The probe of a picture drawn `dx` columns right of the canvas's left edge (the right
-    /// half of a split canvas), in canvas coordinates.
-    pub fn shifted(mut self, dx: u32) -> ProbeResult {
-        self.probe.x += dx;
+    /// The probe of a picture drawn `dx` columns right of the canvas's left edge (a half of
+    /// a split canvas, which shows the middle of a picture of the whole canvas), in canvas
+    /// coordinates.
+    pub fn shifted(mut self, dx: i32) -> ProbeResult {
+        self.probe.x = self.probe.x.saturating_add_signed(dx);
         let d = Vec2::new(dx as f32, 0.0);
         for a in &mut self.arrows {
             a.from += d;
@@ -130,7 +135,7 @@ pub fn overlay(arrows: &[Arrow], width: u32, height: u32) -> Option<egui::ColorI
             ..Default::default()
         };
         for (width, color) in [
-            (4.0, tiny_skia::Color::from_rgba8(0, 0, 0, 200)),
+            (5.0, tiny_skia::Color::from_rgba8(0, 0, 0, 255)),
             (
                 2.0,
                 tiny_skia::Color::from_rgba8(a.color[0], a.color[1], a.color[2], 255),
@@ -176,31 +181,39 @@ fn arrow_path(from: Vec2, to: Vec2) -> Option<tiny_skia::Path> {
     pb.finish()
 }
 
-fn rgb(c: Vec3) -> String {
+/// A colour as the probe shows it.
+pub(crate) fn rgb(c: Vec3) -> String {
     format!("({:.3}, {:.3}, {:.3})", c.x, c.y, c.z)
 }
 
-fn vector(v: Vec3) -> String {
-    format!("({:+.3}, {:+.3}, {:+.3})", v.x, v.y, v.z)
-}
-
-/// Lists the probe's breakdown.
-pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
+/// Lists the probe's breakdown; `shape_path` names the shape as the inspector does.
+/// Returns whether "show in the scene graph" was clicked.
+pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) -> bool {
     let p = &r.probe;
     let [cr, cg, cb, _] = p.rendered;
     let [pr, pg, pb, _] = p.predicted_rgba8();
     ui.strong(format!("Pixel ({}, {})", p.x, p.y));
     ui.label(format!("drawn: ({cr}, {cg}, {cb})"));
     ui.label(format!("the terms below add up to: ({pr}, {pg}, {pb})"));
-    let name = p
-        .shape_name
-        .clone()
-        .unwrap_or_else(|| format!("#{}", p.shape));
+    // The shape as the scene graph inspector names it; a click shows it there.
+    let name = match shape_path {
+        Some(path) => path.join(" / "),
+        None => p.shape_name.clone().map_or_else(
+            || format!("Shape3D #{}", p.shape),
+            |n| format!("Shape3D {n}"),
+        ),
+    };
     ui.label(format!(
-        "Shape3D {name}, {:?} shading{}",
+        "{name}, {:?} shading{}",
         p.shade,
         if p.back_facing { ", back face" } else { "" }
-    ));
+    ))
+    .on_hover_text("the shape's place in the scene graph, as the Scene graph tab lists it");
+    let show_in_inspector = shape_path.is_some()
+        && ui
+            .link("show in the scene graph")
+            .on_hover_text("open the shape and its Material in the Scene graph tab")
+            .clicked();
     if p.blended {
         ui.label("blended over what lies behind it: the pixel mixes both");
     }
@@ -243,6 +256,8 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
             ));
         }
     }
+    ui.separator();
+    crate::worked::show(ui, p, r.specular);
     if let Some(t) = &p.texture {
         ui.separator();
         let at = match &t.cube_face {
@@ -280,6 +295,7 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult) {
             rgb(f.color)
         ));
     }
+    show_in_inspector
 }
 
 /// The Java names of the cube faces, in TextureCubeMap's order.
@@ -329,72 +345,118 @@ impl<'a> Column<'a> {
     }
 }
 
-/// The terms of the equation, one row per term and one column per place it is evaluated
-/// (the three vertices for Gouraud, the pixel for Phong). The rows of a light list n·l, the
-/// attenuation and the spot factor, then its diffuse and specular share.
+/// The terms of the equation side by side, one row per place it is evaluated (the three
+/// vertices and the pixel for Gouraud, the pixel for Phong): first the normal, the weight,
+/// Ke + Ka·ΣIa and the clamped colours, then a small table per light with its factors and
+/// shares. Short cells, so that the tools panel shows every place without scrolling sideways.
 fn equation_table(ui: &mut egui::Ui, columns: &[Column]) {
     let lights = columns
         .iter()
         .find_map(|c| c.equation)
         .map(|e| e.lights.as_slice())
         .unwrap_or_default();
-    let row = |ui: &mut egui::Ui, name: &str, cell: &dyn Fn(&Column) -> String| {
-        ui.label(name);
-        for c in columns {
-            ui.label(cell(c));
-        }
-        ui.end_row();
+    let cell = |ui: &mut egui::Ui, text: String| {
+        ui.label(egui::RichText::new(text).monospace().size(10.0));
     };
-    let eq = |c: &Column, f: &dyn Fn(&Equation) -> String| {
-        c.equation
-            .map_or_else(|| "(made by the clipper)".to_string(), f)
+    let grid = |ui: &mut egui::Ui,
+                id: (&str, usize),
+                heads: &[&str],
+                rows: &dyn Fn(&mut egui::Ui, &Column)| {
+        egui::Grid::new(id)
+            .striped(true)
+            .spacing([5.0, 2.0])
+            .show(ui, |ui| {
+                for h in heads {
+                    ui.label(egui::RichText::new(*h).small().strong());
+                }
+                ui.end_row();
+                for c in columns {
+                    ui.label(egui::RichText::new(&c.header).small());
+                    rows(ui, c);
+                    ui.end_row();
+                }
+            });
     };
-    egui::Grid::new("equation")
-        .striped(true)
-        .num_columns(columns.len() + 1)
-        .show(ui, |ui| {
-            row(ui, "", &|c| c.header.clone());
-            row(ui, "normal n", &|c| eq(c, &|e| vector(e.normal)));
-            row(ui, "emissive Ke", &|c| eq(c, &|e| rgb(e.emissive)));
-            row(ui, "ambient Ka·ΣIa", &|c| eq(c, &|e| rgb(e.ambient)));
-            for l in lights {
-                let title = format!("{} {}", l.kind, l.light);
-                let term = |c: &Column| {
-                    c.equation
-                        .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
-                        .and_then(|m| m.term)
-                };
-                match (l.reach, l.kind) {
-                    (LightReach::Reaches, "AmbientLight") => {
-                        row(ui, &title, &|_| "in the ambient sum".into());
-                    }
-                    (LightReach::Reaches, _) => {
-                        row(ui, &title, &|c| {
-                            term(c).map_or_else(String::new, |t| {
-                                format!(
-                                    "n·l {:.3}  att {:.3}  spot {:.3}",
-                                    t.n_dot_l, t.attenuation, t.spot
-                                )
-                            })
-                        });
-                        row(ui, "    diffuse", &|c| {
-                            term(c).map_or_else(String::new, |t| rgb(t.diffuse))
-                        });
-                        row(ui, "    specular", &|c| {
-                            term(c).map_or_else(String::new, |t| rgb(t.specular))
-                        });
-                    }
-                    (reach, _) => row(ui, &title, &|_| verdict(reach).into()),
+    let weighted = columns.iter().any(|c| c.weight.is_some());
+    grid(
+        ui,
+        ("places", 0),
+        &[
+            "",
+            "normal n",
+            "Ke + Ka·ΣIa",
+            if weighted { "weight" } else { "" },
+        ],
+        &|ui, c| {
+            match c.equation {
+                Some(e) => {
+                    cell(ui, short_vector(e.normal));
+                    cell(ui, short_rgb(e.emissive + e.ambient));
+                }
+                None => {
+                    cell(ui, "(made by the clipper)".into());
+                    cell(ui, String::new());
                 }
             }
-            row(ui, "colour (clamped)", &|c| rgb(c.color.primary));
-            row(ui, "specular (clamped)", &|c| rgb(c.color.specular));
-            if columns.iter().any(|c| c.weight.is_some()) {
-                row(ui, "weight", &|c| {
-                    c.weight.map_or_else(String::new, |w| format!("{w:.4}"))
-                });
+            cell(ui, c.weight.map_or_else(String::new, |w| format!("{w:.4}")));
+        },
+    );
+    grid(
+        ui,
+        ("places", 1),
+        &["", "colour (clamped)", "specular (clamped)"],
+        &|ui, c| {
+            cell(ui, short_rgb(c.color.primary));
+            cell(ui, short_rgb(c.color.specular));
+        },
+    );
+    for l in lights {
+        let title = format!("{} {}", l.kind, l.light);
+        match (l.reach, l.kind) {
+            (LightReach::Reaches, "AmbientLight") => {
+                ui.label(format!("{title}: in the ambient sum ΣIa"));
             }
-        });
+            (LightReach::Reaches, _) => {
+                ui.label(
+                    egui::RichText::new(format!("{title}, colour I_L {}", rgb(l.color))).strong(),
+                );
+                grid(
+                    ui,
+                    ("light", l.light),
+                    &["", "n·l", "att", "spot", "diffuse", "specular"],
+                    &|ui, c| {
+                        let term = c
+                            .equation
+                            .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
+                            .and_then(|m| m.term);
+                        match term {
+                            Some(t) => {
+                                cell(ui, format!("{:.3}", t.n_dot_l));
+                                cell(ui, format!("{:.3}", t.attenuation));
+                                cell(ui, format!("{:.3}", t.spot));
+                                cell(ui, short_rgb(t.diffuse));
+                                cell(ui, short_rgb(t.specular));
+                            }
+                            None => cell(ui, String::new()),
+                        }
+                    },
+                );
+            }
+            (reach, _) => {
+                ui.label(format!("{title}: {}", verdict(reach)));
+            }
+        }
+    }
+}
+
+/// A colour in a narrow cell.
+fn short_rgb(c: Vec3) -> String {
+    format!("{:.2} {:.2} {:.2}", c.x, c.y, c.z)
+}
+
+/// A unit vector in a narrow cell.
+fn short_vector(v: Vec3) -> String {
+    format!("{:+.2} {:+.2} {:+.2}", v.x, v.y, v.z)
 }
 
 fn verdict(r: LightReach) -> &'static str {

@@ -40,6 +40,9 @@ pub struct Tools {
     probe: Option<ProbeResult>,
     /// The probe's vectors, drawn over the canvas.
     overlay: Option<egui::TextureHandle>,
+    /// The nodes the inspector opens next time it shows (the probed shape and the groups
+    /// above it), by object id.
+    reveal: Vec<usize>,
 }
 
 impl Tools {
@@ -50,6 +53,7 @@ impl Tools {
             probe_at,
             probe: None,
             overlay: None,
+            reveal: Vec::new(),
         }
     }
 
@@ -100,18 +104,35 @@ impl Tools {
         clamp_attenuation: bool,
     ) -> Reaction {
         let mut reaction = Reaction::default();
-        ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe");
-            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph");
-            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots");
+        // Wrapped: a narrow panel must not push the tabs out of sight.
+        ui.horizontal_wrapped(|ui| {
+            ui.selectable_value(&mut self.tool, Tool::Probe, "Probe")
+                .on_hover_text("the illumination equation at the clicked pixel, term by term");
+            ui.selectable_value(&mut self.tool, Tool::Scene, "Scene graph")
+                .on_hover_text("the example's graph; light, material and texture fields are live");
+            ui.selectable_value(&mut self.tool, Tool::Plots, "Plots")
+                .on_hover_text("attenuation, spot falloff and highlight lobes of the scene's lights and materials");
         });
         ui.separator();
         // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
         egui::ScrollArea::both().show(ui, |ui| match self.tool {
             Tool::Probe => match &self.probe {
                 Some(p) => {
-                    probe_view::panel(ui, p);
-                    if ui.button("Clear probe").clicked() {
+                    let path = scene
+                        .zip(p.shape_id)
+                        .and_then(|(s, id)| crate::inspector::path_to(&s.universe, id))
+                        .unwrap_or_default();
+                    let names: Vec<String> = path.iter().map(|(n, _)| n.clone()).collect();
+                    let shown = (!names.is_empty()).then_some(names.as_slice());
+                    if probe_view::panel(ui, p, shown) {
+                        self.reveal = path.iter().map(|&(_, id)| id).collect();
+                        self.tool = Tool::Scene;
+                    }
+                    if ui
+                        .button("Clear probe")
+                        .on_hover_text("forget the probed pixel")
+                        .clicked()
+                    {
                         self.probe_at = None;
                     }
                 }
@@ -124,7 +145,9 @@ impl Tools {
             },
             Tool::Scene => match scene {
                 Some(scene) => {
-                    let edits = crate::inspector::show(ui, &scene.universe);
+                    // The probed shape's path is opened once, then the tree is the user's.
+                    let reveal = std::mem::take(&mut self.reveal);
+                    let edits = crate::inspector::show(ui, &scene.universe, &reveal);
                     reaction = Reaction {
                         changed: edits.changed,
                         message: edits.error,

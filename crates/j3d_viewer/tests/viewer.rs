@@ -13,23 +13,25 @@ use j3d_viewer::{ViewerApp, ViewerOptions};
 use std::time::{Duration, Instant};
 
 fn viewer(lecture: &str) -> Harness<'static, ViewerApp> {
-    Harness::builder()
-        .with_size([1300.0, 800.0])
-        .build_eframe(|cc| {
-            ViewerApp::new(
-                &cc.egui_ctx,
-                ViewerOptions {
-                    lecture: Some(lecture.into()),
-                    screenshot: None,
-                    probe: None,
-                    tool: Default::default(),
-                    measure_fps: None,
-                    window: None,
-                    split: None,
-                },
-            )
-            .unwrap()
-        })
+    viewer_sized(lecture, [1300.0, 800.0])
+}
+
+fn viewer_sized(lecture: &str, size: [f32; 2]) -> Harness<'static, ViewerApp> {
+    Harness::builder().with_size(size).build_eframe(|cc| {
+        ViewerApp::new(
+            &cc.egui_ctx,
+            ViewerOptions {
+                lecture: Some(lecture.into()),
+                screenshot: None,
+                probe: None,
+                tool: Default::default(),
+                measure_fps: None,
+                window: None,
+                split: None,
+            },
+        )
+        .unwrap()
+    })
 }
 
 /// Steps the interface until the picture on screen answers the newest request.
@@ -207,7 +209,7 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     let at = canvas_point(&h, x, y);
     click_at(&mut h, at);
     settle(&mut h);
-    let probe = h.state().probe().expect("the click probed a pixel");
+    let probe = h.state().probe().expect("the click probed a pixel").clone();
     let p = &probe.probe;
     assert_eq!((p.x, p.y), (x, y));
     let drawn = h.state().picture().unwrap().get_pixel(x, y).0;
@@ -228,8 +230,46 @@ fn clicking_a_pixel_shows_its_equation_term_by_term() {
     for (a, b) in [(pr, r), (pg, g), (pb, b)] {
         assert!(a.abs_diff(b) <= 1, "{:?} vs {drawn:?}", p.predicted_rgba8());
     }
-    assert!(h.query_by_label_contains("emissive Ke").is_some());
-    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    assert!(
+        h.query_all_by_label_contains("Ke + Ka·ΣIa")
+            .next()
+            .is_some()
+    );
+    // The shape is named as the scene graph inspector names it: its headers from the
+    // branch graph down.
+    let universe = &h.state().scene().unwrap().universe;
+    let path: Vec<String> = j3d_viewer::inspector::path_to(universe, probe.shape_id.unwrap())
+        .unwrap()
+        .into_iter()
+        .map(|(name, _)| name)
+        .collect();
+    assert!(path[0].starts_with("branch graph "), "{path:?}");
+    assert!(path.last().unwrap().ends_with(": Shape3D"), "{path:?}");
+    assert!(
+        h.query_by_label_contains(&format!("{}, Gouraud shading", path.join(" / ")))
+            .is_some(),
+        "{path:?}"
+    );
+    // A click shows it in the inspector, opened down to its Material's fields.
+    h.get_by_label("show in the scene graph").click();
+    h.step();
+    h.step();
+    h.step();
+    assert!(
+        h.query_by_label_contains("Every branch graph").is_some(),
+        "the Scene graph tab shows"
+    );
+    assert!(
+        h.query_by_label_contains(path.last().unwrap()).is_some(),
+        "{path:?}"
+    );
+    assert!(h.query_by_label("Material").is_some());
+    assert!(h.query_all_by_label_contains("diffuse Kd").next().is_some());
+    assert!(
+        h.query_all_by_label_contains("DirectionalLight")
+            .next()
+            .is_some()
+    );
     // The vectors n and v, and l and h of the lights that reach the point, are drawn.
     let labels: Vec<&str> = probe.arrows.iter().map(|a| a.label.as_str()).collect();
     assert!(labels.contains(&"n") && labels.contains(&"v"), "{labels:?}");
@@ -328,7 +368,11 @@ fn changing_a_lights_colour_in_the_inspector_calls_its_setter_and_redraws() {
     h.step();
     h.step();
     // The lights' branch graph is open; every light colour has red, green and blue sliders.
-    assert!(h.query_by_label_contains("DirectionalLight").is_some());
+    assert!(
+        h.query_all_by_label_contains("DirectionalLight")
+            .next()
+            .is_some()
+    );
     let universe = h.state().scene().unwrap().universe.clone();
     let lights = || -> Vec<j3d_core::Light> {
         let mut out = Vec::new();
@@ -414,15 +458,20 @@ fn the_split_shows_two_settings_of_the_same_scene_side_by_side() {
     let right = job.split.expect("split on");
     assert_eq!(right.shade_override, Some(j3d_core::ShadeModel::Phong));
     assert_eq!(job.options.shade_override, None);
-    // Each half is the renderer's own picture of the scene with its settings.
+    // Each half is the middle of the renderer's own picture of the whole canvas with its
+    // settings: the split keeps the scale of the single view.
     let u = (job.source.lecture().unwrap().build)().unwrap();
-    let half = |options, width| draw(&u, options, width, &job);
     let left_w = job.width / 2;
-    let (left, right_img) = (half(job.options, left_w), half(right, job.width - left_w));
+    let right_w = job.width - left_w;
+    let half = |options, width: u32| {
+        let whole = draw(&u, options, job.width, &job);
+        image::imageops::crop_imm(&whole, (job.width - width) / 2, 0, width, job.height).to_image()
+    };
+    let (left, right_img) = (half(job.options, left_w), half(right, right_w));
     let shown = h.state().picture().unwrap();
     let view = |x0, w| image::imageops::crop_imm(shown, x0, 0, w, job.height).to_image();
     assert!(view(0, left_w) == left);
-    assert!(view(left_w, job.width - left_w) == right_img);
+    assert!(view(left_w, right_w) == right_img);
     assert!(left != right_img, "flat and Phong differ");
     assert!(
         h.query_by_label_contains("Phong (per pixel) · halfway vector")
@@ -440,7 +489,10 @@ fn wait_for(h: &mut Harness<'static, ViewerApp>, what: &str, done: impl Fn(&View
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    panic!("timed out waiting for {what}");
+    panic!(
+        "timed out waiting for {what}; the status line says: {}",
+        h.state().status()
+    );
 }
 
 fn write_with_new_mtime(path: &std::path::Path, text: &str, age: u64) {
@@ -491,8 +543,9 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
     let job = h.state().shown().unwrap().job.clone();
     assert!(h.state().picture().unwrap() == &file_picture(&path, &job));
 
-    // A mistake is reported with its line and column (a value the API refuses, at the start
-    // of its node: the Sphere opens on line 9, column 17); the last good picture stays.
+    // A mistake is reported with its line and column (a value the API refuses: the Sphere
+    // node it belongs to starts on line 9, column 17); the last good picture stays. The error
+    // is highlighted.
     let green = h.state().picture().unwrap().clone();
     write_with_new_mtime(&path, &original.replace("radius: 0.6", "radius: -0.6"), 3);
     wait_for(&mut h, "the error", |app| {
@@ -502,6 +555,7 @@ fn a_scene_file_is_shown_and_read_again_when_it_changes() {
         h.query_by_label_contains("the radius must be finite")
             .is_some()
     );
+    assert_eq!(h.state().status_level(), j3d_viewer::app::Level::Error);
     assert!(h.state().picture().unwrap() == &green);
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -648,4 +702,275 @@ fn an_interactive_examples_clock_runs_on_instead_of_undoing_clicks() {
         "{} vs {end}",
         h.state().time_ms()
     );
+}
+
+/// The frame at a small and a large window: the canvas keeps at least 60 % of the width,
+/// and the toolbar is one line whose every control lies inside the window.
+#[test]
+fn the_frame_holds_from_800_by_500_to_full_hd() {
+    for size in [[800.0, 500.0], [1920.0, 1080.0]] {
+        let mut h = viewer_sized("lighting_example", size);
+        settle(&mut h);
+        let canvas = h.get_by_label("canvas").rect();
+        assert!(
+            canvas.width() >= 0.6 * size[0],
+            "{size:?}: the canvas is {canvas:?}"
+        );
+        let toolbar = h.state().toolbar_rect().unwrap();
+        let first = h.get_by_label("Examples").rect();
+        let save = h.get_by_label("Save PNG").rect();
+        let last = h.get_by_label("Tools").rect();
+        // One row: every control at the height of the first, the bar no taller than one
+        // control and its margins, and the last control inside the window.
+        for r in [save, last] {
+            assert!(
+                (r.center().y - first.center().y).abs() < 1.0,
+                "{size:?}: {r:?}"
+            );
+        }
+        assert!(
+            toolbar.height() < save.height() + 20.0,
+            "{size:?}: the toolbar is {toolbar:?}, a button {save:?}"
+        );
+        assert!(last.max.x <= size[0], "{size:?}: {last:?}");
+        // The timeline keeps its place for an example that does not animate: disabled.
+        assert!(h.query_by_label("Step").is_some());
+        // The picture's size and render time are in the status bar, under the canvas.
+        let shown = h.state().shown().unwrap();
+        let timings = h
+            .get_by_label_contains(&format!(
+                "{}×{} · render",
+                shown.job.width, shown.job.height
+            ))
+            .rect();
+        assert!(timings.min.y > canvas.max.y, "{timings:?} vs {canvas:?}");
+    }
+}
+
+#[test]
+fn space_plays_and_pauses_and_the_arrow_keys_step() {
+    use eframe::egui::Key;
+    let mut h = viewer("moving_light");
+    h.step();
+    assert!(h.state().is_playing());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(!h.state().is_playing());
+    let t0 = h.state().time_ms();
+    h.key_press(Key::ArrowRight);
+    h.step();
+    assert_eq!(h.state().time_ms(), t0 + STEP_MS);
+    h.key_press(Key::ArrowLeft);
+    h.step();
+    assert!((h.state().time_ms() - t0).abs() < 1e-9);
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().is_playing());
+    // After a click on the button, Space still toggles once (the focused button does not
+    // take the key as a second press).
+    h.get_by_label("Pause").click();
+    h.step();
+    assert!(!h.state().is_playing());
+    h.key_press(Key::Space);
+    h.step();
+    assert!(h.state().is_playing());
+}
+
+#[test]
+fn step_at_the_end_of_the_timeline_goes_on_from_its_start() {
+    let mut h = viewer("moving_light");
+    h.step();
+    settle_playing(&mut h);
+    h.get_by_label("Pause").click();
+    h.step();
+    let end = h.state().timeline_ms();
+    assert_eq!(end, 4000.0);
+    h.get_by_role_and_label(eframe::egui::accesskit::Role::Slider, "time (ms)")
+        .set_value_accesskit(end);
+    h.step();
+    assert_eq!(h.state().time_ms(), end);
+    h.get_by_label("Step").click();
+    h.step();
+    // MovingLight loops: a step past the end is a step into the next loop.
+    assert_eq!(h.state().time_ms(), STEP_MS);
+    assert_eq!(h.state().timeline_ms(), end);
+}
+
+#[test]
+fn f1_opens_the_shortcut_sheet_and_escape_closes_it() {
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    assert!(!h.state().shortcuts_open());
+    h.key_press(eframe::egui::Key::F1);
+    h.step();
+    h.step();
+    assert!(h.state().shortcuts_open());
+    assert!(h.query_by_label("play or pause the animation").is_some());
+    h.key_press(eframe::egui::Key::Escape);
+    h.step();
+    assert!(!h.state().shortcuts_open());
+}
+
+/// A scene file's Material shininess outside [1, 128] keeps the picture Java 3D on Mesa
+/// draws (GL refuses the exponent), and the status line says so.
+#[test]
+fn an_out_of_range_shininess_is_drawn_as_java_3d_draws_it_and_warned_about() {
+    let dir = std::env::temp_dir().join(format!("j3d-viewer-shininess-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("shiny.ron");
+    let original = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/scenes/red_sphere.ron"),
+    )
+    .unwrap();
+    std::fs::write(
+        &path,
+        original.replace("shininess: 40.0", "shininess: 500.0"),
+    )
+    .unwrap();
+    let mut h = viewer(path.to_str().unwrap());
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let loaded = j3d_scene::load(&path).unwrap().universe;
+    assert!(h.state().picture().unwrap() == &draw(&loaded, job.options, job.width, &job));
+    let status = h.state().status();
+    assert_eq!(h.state().status_level(), j3d_viewer::app::Level::Warning);
+    for part in [
+        "shininess 500 lies outside [1, 128]",
+        "as Java 3D on Mesa draws it",
+        "OpenGL refuses an exponent outside [0, 128]",
+        "setShininess would clamp it to 128",
+    ] {
+        assert!(status.contains(part), "{status}");
+    }
+    assert!(
+        h.query_by_label_contains("shininess 500 lies outside")
+            .is_some()
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The probe's worked equation: every light's diffuse and specular share rebuilt from its
+/// factors is the renderer's, and the 8-bit value of the sums is the drawn pixel.
+#[test]
+fn the_probes_worked_equation_reproduces_the_drawn_pixel() {
+    use j3d_viewer::worked::{Worked, lit_color, rgb8};
+    let mut h = viewer("lighting_example");
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let (x, y) = (job.width / 4, job.height / 2);
+    let at = canvas_point(&h, x, y);
+    click_at(&mut h, at);
+    settle(&mut h);
+    let probe = h.state().probe().expect("the click probed a pixel");
+    let p = &probe.probe;
+    let equations: Vec<&j3d_render::Equation> = match &p.shading {
+        j3d_render::Shading::Gouraud(v) => v.iter().filter_map(|v| v.equation.as_ref()).collect(),
+        j3d_render::Shading::PerPixel | j3d_render::Shading::Flat(_) => p.at_pixel.iter().collect(),
+        j3d_render::Shading::Unlit => panic!("the sphere is lit"),
+    };
+    assert!(!equations.is_empty());
+    let mut lights = 0;
+    for e in equations {
+        let w = Worked::of(e, probe.specular);
+        for l in &w.lights {
+            let t = e
+                .lights
+                .iter()
+                .find(|s| s.light == l.light)
+                .and_then(|s| s.term.as_ref())
+                .unwrap();
+            assert!(
+                (l.diffuse - t.diffuse).abs().max_element() < 1e-5,
+                "{l:?} vs {t:?}"
+            );
+            assert!(
+                (l.specular - t.specular).abs().max_element() < 1e-5,
+                "{l:?} vs {t:?}"
+            );
+            lights += 1;
+        }
+        assert!((w.primary - e.sum.primary).abs().max_element() < 1e-5);
+        assert!((w.specular - e.sum.specular).abs().max_element() < 1e-5);
+    }
+    assert!(lights > 0, "a light reaches the sphere");
+    let [r, g, b] = rgb8(lit_color(p, probe.specular).unwrap());
+    let drawn = h.state().picture().unwrap().get_pixel(x, y).0;
+    assert_eq!([r, g, b], [drawn[0], drawn[1], drawn[2]]);
+    assert!(
+        h.query_by_label_contains(&format!("= ({r}, {g}, {b})"))
+            .is_some()
+    );
+    assert!(
+        h.query_all_by_label_contains("Kd · I_L · (n·l) · att · spot = ")
+            .next()
+            .is_some()
+    );
+    assert!(
+        h.query_all_by_label_contains("Ks · I_L · (n·h)^n · att · spot = ")
+            .next()
+            .is_some()
+    );
+}
+
+/// The plots name each highlight lobe by the shapes that use it and mark the spot's cut-off
+/// angle in degrees.
+#[test]
+fn the_plots_name_the_lobes_by_shape_and_mark_the_cut_off() {
+    let mut h = viewer("moving_spot_light");
+    settle_playing(&mut h);
+    h.get_by_label("Plots").click();
+    h.step();
+    h.step();
+    let universe = h.state().scene().unwrap().universe.clone();
+    let spread = j3d_viewer::inspector::lights(&universe)
+        .iter()
+        .find_map(|l| match l.values().kind {
+            j3d_core::LightKind::Spot { spread_angle, .. } => Some(spread_angle),
+            _ => None,
+        })
+        .expect("a spot light");
+    let cut_off = format!("cut-off {:.1}°", (spread as f64).to_degrees());
+    assert!(
+        h.query_all_by_label_contains(&cut_off).next().is_some(),
+        "{cut_off}"
+    );
+    assert!(
+        h.query_all_by_label_contains(": Shape3D #")
+            .next()
+            .is_some()
+    );
+}
+
+/// The scene file the viewer was opened on stays one click away after a lecture example
+/// was chosen, and Save PNG says where the file went (its full path).
+#[test]
+fn the_opened_scene_file_stays_listed_and_saved_says_the_full_path() {
+    let dir = std::env::temp_dir().join(format!("j3d-viewer-opened-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("sphere.ron");
+    std::fs::copy(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../../examples/scenes/red_sphere.ron"),
+        &path,
+    )
+    .unwrap();
+    let mut h = viewer(path.to_str().unwrap());
+    settle(&mut h);
+    h.get_by_label("LightingExample").click();
+    settle(&mut h);
+    assert_eq!(h.state().source().name(), "LightingExample");
+    h.get_by_label(path.to_str().unwrap()).click();
+    settle(&mut h);
+    assert_eq!(h.state().source().name(), path.display().to_string());
+
+    h.get_by_label("Save PNG").click();
+    h.step();
+    let status = h.state().status().to_string();
+    let saved = std::path::PathBuf::from(status.strip_prefix("saved ").expect(&status));
+    assert!(saved.is_absolute(), "{status}");
+    let png = image::open(&saved).unwrap().to_rgba8();
+    std::fs::remove_file(&saved).ok();
+    assert!(&png == h.state().picture().unwrap());
+    std::fs::remove_dir_all(&dir).ok();
 }

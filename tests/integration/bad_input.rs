@@ -578,12 +578,10 @@ fn other_bad_values_are_rejected() {
     for r in [-1.0, f32::NAN, f32::INFINITY] {
         assert!(is_illegal(&Sphere::with_radius(r)), "radius {r}");
     }
-    assert!(is_illegal(&Sphere::with_divisions(
-        1.0,
-        Primitive::GENERATE_NORMALS,
-        i32::MAX,
-        None
-    )));
+    assert!(matches!(
+        Sphere::with_divisions(1.0, Primitive::GENERATE_NORMALS, i32::MAX, None),
+        Err(J3dError::ResourceLimit(_))
+    ));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -12,6 +12,7 @@ mod environment;
 mod fidelity;
 mod golden;
 mod interaction;
+mod limits;
 mod probe;
 mod properties;
 mod scene_files;

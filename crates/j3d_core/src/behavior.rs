@@ -743,11 +743,15 @@ pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J
 /// runs whether or not its branch is shown) and through Links, each behaviour once.
 fn collect_behaviors(roots: &[Node]) -> Vec<Behavior> {
     let mut out = Vec::new();
+    // Every node is looked at once: a SharedGroup under several Links is entered through
+    // the first only (a chain of doubly linked SharedGroups has exponentially many paths).
     let mut seen = HashSet::new();
     walk_roots(roots, Children::All, &mut |v| {
         let n = v.node();
-        let is_behavior = matches!(n.0.state.read().kind, NodeKind::Behavior(_));
-        if is_behavior && seen.insert(n.object_id()) {
+        if !seen.insert(n.object_id()) {
+            return false;
+        }
+        if matches!(n.0.state.read().kind, NodeKind::Behavior(_)) {
             out.push(Behavior(n.clone()));
         }
         true

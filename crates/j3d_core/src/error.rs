@@ -41,6 +41,10 @@ pub enum J3dError {
     /// the file.
     #[error("cannot load {0}")]
     FileLoad(String),
+    /// A request larger than the resource [`crate::Budget`] allows (a j3d extension: Java 3D
+    /// has no such limit); the message names what is too big and the limit.
+    #[error("resource limit: {0}")]
+    ResourceLimit(String),
 }
 
 /// The result type of every fallible Java 3D call.

@@ -280,6 +280,11 @@ fn indexed(
             "{class}: indexCount {index_count} must be at least {min} and a multiple of {multiple}"
         ));
     }
+    // Each index is a vertex drawn: the four index lists are as big as a geometry.
+    crate::limits::Budget::global().check_vertices(
+        &format!("{class} of indexCount {index_count}"),
+        index_count as u64,
+    )?;
     let g = GeometryArray::create(kind, vertex_count as usize, format)?;
     {
         let mut d = g.0.write_unchecked();
@@ -403,11 +408,7 @@ impl GeometryArray {
         if format & Self::COORDINATES == 0 {
             return illegal("GeometryArray: the vertex format must include COORDINATES".into());
         }
-        if vertex_count > 1 << 28 {
-            return illegal(format!(
-                "GeometryArray: vertexCount {vertex_count} is too large"
-            ));
-        }
+        crate::limits::Budget::global().check_vertices("a GeometryArray", vertex_count as u64)?;
         let mut d = GeometryData {
             format,
             coords: vec![Point3f::ZERO; vertex_count],
@@ -433,6 +434,17 @@ impl GeometryArray {
     /// `getVertexCount()`.
     pub fn vertex_count(&self) -> usize {
         self.0.read().coords.len()
+    }
+
+    /// The vertices it draws: its index count when it is indexed, else its vertex count
+    /// (what a renderer's frame budget counts, [`crate::Budget::frame_vertices`]).
+    pub fn drawn_vertex_count(&self) -> usize {
+        let d = self.0.read();
+        if d.coord_indices.is_empty() {
+            d.coords.len()
+        } else {
+            d.coord_indices.len()
+        }
     }
 
     /// `getVertexFormat()`.

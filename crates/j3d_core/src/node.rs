@@ -14,9 +14,11 @@ use crate::error::{J3dError, Result};
 use crate::geometry::GeometryArray;
 use crate::lights::LightData;
 use crate::transform3d::Transform3D;
+use crate::traverse::{Children, walk_to_depth};
 use crate::vecmath::Color3f;
 use parking_lot::RwLock;
 use std::any::Any;
+use std::collections::HashSet;
 use std::sync::{Arc, Weak};
 
 /// Java 3D's `Node` capability bits and the Group bits every group shares.
@@ -109,6 +111,28 @@ pub(crate) struct NodeState {
 pub(crate) struct NodeCell {
     pub(crate) class: &'static str,
     pub(crate) state: RwLock<NodeState>,
+}
+
+impl Drop for NodeCell {
+    /// Takes the children (and a Link's SharedGroup) apart with a stack of its own: dropping
+    /// a chain of 100 000 groups one inside the next would overflow the thread's stack.
+    fn drop(&mut self) {
+        fn take_below(state: &mut NodeState, out: &mut Vec<Node>) {
+            match &mut state.kind {
+                NodeKind::Group(g) => out.append(&mut g.children),
+                NodeKind::Link(sg) => out.extend(sg.take()),
+                _ => {}
+            }
+        }
+        let mut stack = Vec::new();
+        take_below(self.state.get_mut(), &mut stack);
+        while let Some(node) = stack.pop() {
+            // The last handle to a node: its own children are taken out before it goes.
+            if let Ok(mut cell) = Arc::try_unwrap(node.0) {
+                take_below(cell.state.get_mut(), &mut stack);
+            }
+        }
+    }
 }
 
 /// Any scene-graph node (`javax.media.j3d.Node`): a shared handle.
@@ -308,16 +332,30 @@ impl Node {
         Ok(m)
     }
 
-    /// True when this node is `ancestor` or lies below it.
+    /// True when this node is `ancestor` or lies below it. It climbs from this node and
+    /// descends from `ancestor` by turns, and stops as soon as either is done, so the cost
+    /// is that of the shorter search: adding a fresh node under the end of a long chain (a
+    /// graph built top-down) and adding a long chain under a fresh group (bottom-up) both
+    /// take a few steps, and a chain of n groups is built in linear time either way.
     pub(crate) fn is_descendant_of(&self, ancestor: &Node) -> bool {
-        let mut cur = Some(self.clone());
-        while let Some(n) = cur {
+        let mut up = Some(self.clone());
+        let mut down = vec![ancestor.clone()];
+        loop {
+            let Some(n) = up.take() else {
+                return false;
+            };
             if n.ptr_eq(ancestor) {
                 return true;
             }
-            cur = n.parent();
+            up = n.parent();
+            let Some(d) = down.pop() else {
+                return false;
+            };
+            if d.ptr_eq(self) {
+                return true;
+            }
+            down.extend(d.children_unchecked());
         }
-        false
     }
 
     pub(crate) fn is_branch_group(&self) -> bool {
@@ -331,57 +369,62 @@ impl Node {
     }
 
     /// Marks this node and its whole subgraph (with the node components it uses) live or
-    /// not live.
+    /// not live. Through the one walk (its own stack: any depth), with no depth limit; a
+    /// SharedGroup under several Links is marked once, so a chain of doubly linked
+    /// SharedGroups costs its size, not the number of paths through it, and a Link back to
+    /// one of its own ancestors (Java 3D's SceneGraphCycleException) is not followed.
     pub(crate) fn set_live_recursive(&self, live: bool) {
-        self.set_live_below(live, &mut Vec::new());
+        let mut shared = HashSet::new();
+        let mark = if live { Mark::Live } else { Mark::NotLive };
+        walk_to_depth(
+            self,
+            &Transform3D::new(),
+            Children::All,
+            usize::MAX,
+            &mut |v| {
+                let n = v.node();
+                if n.is_shared_group() && !shared.insert(n.object_id()) {
+                    return false;
+                }
+                let mut s = n.0.state.write();
+                s.live = live;
+                if let NodeKind::Shape(sh) = &s.kind {
+                    mark_shape_components(sh, mark);
+                }
+                true
+            },
+        );
     }
 
-    /// `shared` holds the SharedGroups on the path from the branch root: a Link back to one
-    /// of them would be a cycle (Java 3D's SceneGraphCycleException) and is not followed.
-    fn set_live_below(&self, live: bool, shared: &mut Vec<usize>) {
-        let (children, via_link) = {
-            let mut s = self.0.state.write();
-            s.live = live;
-            match &s.kind {
-                NodeKind::Group(g) => (g.children.clone(), false),
-                NodeKind::Link(Some(sg)) if !shared.contains(&sg.object_id()) => {
-                    (vec![sg.clone()], true)
-                }
-                NodeKind::Shape(sh) => {
-                    mark_shape_components(sh, if live { Mark::Live } else { Mark::NotLive });
-                    (Vec::new(), false)
-                }
-                _ => (Vec::new(), false),
-            }
-        };
-        for c in children {
-            if via_link {
-                shared.push(c.object_id());
-            }
-            c.set_live_below(live, shared);
-            if via_link {
-                shared.pop();
-            }
-        }
-    }
-
-    /// Marks this node and its subgraph compiled.
+    /// Marks this node and its subgraph compiled (not the SharedGroups its Links lead to:
+    /// a SharedGroup is compiled by its own `compile()`).
     pub(crate) fn set_compiled_recursive(&self) {
-        let children: Vec<Node> = {
-            let mut s = self.0.state.write();
-            s.compiled = true;
-            match &s.kind {
-                NodeKind::Group(g) => g.children.clone(),
-                NodeKind::Shape(sh) => {
-                    mark_shape_components(sh, Mark::Compiled);
-                    Vec::new()
+        walk_to_depth(
+            self,
+            &Transform3D::new(),
+            Children::All,
+            usize::MAX,
+            &mut |v| {
+                let mut s = v.node().0.state.write();
+                s.compiled = true;
+                match &s.kind {
+                    NodeKind::Shape(sh) => mark_shape_components(sh, Mark::Compiled),
+                    NodeKind::Link(_) => return false,
+                    _ => {}
                 }
-                _ => Vec::new(),
-            }
-        };
-        for c in children {
-            c.set_compiled_recursive();
-        }
+                true
+            },
+        );
+    }
+
+    fn is_shared_group(&self) -> bool {
+        matches!(
+            &self.0.state.read().kind,
+            NodeKind::Group(GroupData {
+                role: GroupRole::Shared,
+                ..
+            })
+        )
     }
 
     /// The children of a group (empty for a leaf), without a capability check.

@@ -116,13 +116,25 @@ pub fn walk(
     children: Children,
     visit: &mut dyn FnMut(&Visit) -> bool,
 ) -> WalkReport {
+    walk_to_depth(root, top, children, MAX_DEPTH, visit)
+}
+
+/// [`walk`] with another depth limit: the graph's own bookkeeping (marking a branch graph
+/// live, compiled) must reach every node, however deep, and passes `usize::MAX`.
+pub(crate) fn walk_to_depth(
+    root: &Node,
+    top: &Transform3D,
+    children: Children,
+    max_depth: usize,
+    visit: &mut dyn FnMut(&Visit) -> bool,
+) -> WalkReport {
     let mut report = WalkReport::default();
     // (node, its local-to-vworld transform, its depth below the root)
     let mut stack = vec![(root.clone(), *top, 0usize)];
     let mut path: Vec<Node> = Vec::new();
     while let Some((node, m, depth)) = stack.pop() {
         path.truncate(depth);
-        if depth > MAX_DEPTH {
+        if depth > max_depth {
             report.too_deep += 1;
             continue;
         }

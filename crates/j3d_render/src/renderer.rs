@@ -15,7 +15,7 @@ use crate::shading::quantize::pack_rgba;
 use crate::snapshot::Snapshot;
 use crate::snapshot::image_cache::ImageCache;
 use image::RgbaImage;
-use j3d_core::{Locale, ShadeModel, View, run_behaviors};
+use j3d_core::{Budget, Locale, ShadeModel, View, run_behaviors};
 use rayon::prelude::*;
 
 /// The largest canvas edge accepted.
@@ -31,6 +31,10 @@ pub enum RenderError {
         "canvas size {0}x{1} is not allowed: each side must be 1..={MAX_CANVAS_EDGE} and the area at most {MAX_CANVAS_PIXELS} pixels"
     )]
     InvalidSize(u32, u32),
+    /// The frame would instantiate more than its [`Budget`] allows (the message says which
+    /// limit, and how far the frame got).
+    #[error("resource limit: {0}")]
+    OverBudget(String),
 }
 
 /// Renderer switches that go beyond Java 3D (all off by default, which is Java 3D's picture).
@@ -49,6 +53,9 @@ pub struct RenderOptions {
     /// Which span loop draws the common case. Every choice gives the same bytes (the tests
     /// check it); `Scalar` and `Sse2` exist to show that and to compare their speed.
     pub span_loop: SpanLoop,
+    /// The limits of what one frame instantiates ([`Budget::frame_instances`],
+    /// [`Budget::frame_vertices`]); `None` takes [`Budget::global`].
+    pub budget: Option<Budget>,
 }
 
 /// Counts from the last frame.
@@ -114,6 +121,9 @@ impl Renderer {
     /// time `time_ms` (milliseconds since the alphas started): runs the behaviours at that
     /// time ([`run_behaviors`]), takes the snapshot and draws it. Errors of behaviours (a
     /// target without ALLOW_TRANSFORM_WRITE) come first among the frame's warnings.
+    /// [`RenderError::OverBudget`] when the graph instantiates more than the frame budget
+    /// ([`RenderOptions::budget`]): counted while the snapshot walks, before the shapes are
+    /// made.
     pub fn render(
         &mut self,
         locale: &Locale,
@@ -127,6 +137,11 @@ impl Renderer {
         // 3. the rasterizer draws the snapshot.
         let behavior_errors = run_behaviors(locale, view, time_ms);
         let snap = self.snapshot(locale, view, width, height);
+        if snap.over_budget {
+            return Err(RenderError::OverBudget(
+                snap.warnings.last().cloned().unwrap_or_default(),
+            ));
+        }
         let mut frame = self.render_snapshot(&snap);
         frame
             .warnings
@@ -135,10 +150,12 @@ impl Renderer {
     }
 
     /// [`Snapshot::take`], with the textures and background images converted for earlier
-    /// frames kept. It only reads the graph: for an animation frame, run the behaviours
-    /// first ([`run_behaviors`]).
+    /// frames kept and the frame counted against [`RenderOptions::budget`] (a graph over it
+    /// is cut: [`Snapshot::over_budget`]). It only reads the graph: for an animation frame,
+    /// run the behaviours first ([`run_behaviors`]).
     pub fn snapshot(&mut self, locale: &Locale, view: &View, width: u32, height: u32) -> Snapshot {
-        Snapshot::take_with(locale, view, (width, height), &mut self.images)
+        let budget = self.options.budget.unwrap_or_else(Budget::global);
+        Snapshot::take_with(locale, view, (width, height), &mut self.images, budget)
     }
 
     /// The lighting switches the options and the camera give.

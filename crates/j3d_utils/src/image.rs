@@ -4,7 +4,8 @@
 //! A missing or undecodable file is `Err(J3dError::FileLoad)` with the file's name, never a
 //! panic.
 
-use j3d_core::{ImageComponent2D, J3dError, Result, Texture2D};
+use image::{ImageReader, Limits};
+use j3d_core::{Budget, ImageComponent2D, J3dError, Result, Texture2D};
 use std::path::Path;
 
 /// `com.sun.j3d.utils.image.TextureLoader`.
@@ -33,10 +34,31 @@ impl TextureLoader {
     pub const ALLOW_NON_POWER_OF_TWO: i32 = 0x08;
 
     /// `new TextureLoader(String fname, Component observer)` with `flags`.
+    ///
+    /// The image's size is read from the file's header first: an image of more texels than
+    /// [`Budget::texture_texels`] is refused (`ResourceLimit`, naming the file, its size and
+    /// the limit) before any of it is decoded.
     pub fn from_file(path: impl AsRef<Path>, flags: i32) -> Result<Self> {
         let path = path.as_ref();
-        let img = image::open(path)
-            .map_err(|e| J3dError::FileLoad(format!("{}: {e}", path.display())))?;
+        let load_error =
+            |e: &dyn std::fmt::Display| J3dError::FileLoad(format!("{}: {e}", path.display()));
+        let reader = || {
+            ImageReader::open(path)
+                .map_err(|e| load_error(&e))?
+                .with_guessed_format()
+                .map_err(|e| load_error(&e))
+        };
+        let (width, height) = reader()?.into_dimensions().map_err(|e| load_error(&e))?;
+        let budget = Budget::global();
+        budget.check_texels(&path.display().to_string(), width.into(), height.into())?;
+        let mut decoder = reader()?;
+        // The header is checked; the limits also bound what the decoder itself allocates.
+        let mut limits = Limits::default();
+        limits.max_image_width = Some(width);
+        limits.max_image_height = Some(height);
+        limits.max_alloc = Some(budget.texture_texels.saturating_mul(16));
+        decoder.limits(limits);
+        let img = decoder.decode().map_err(|e| load_error(&e))?;
         Ok(Self::from_dynamic(&img, flags))
     }
 
@@ -107,6 +129,7 @@ impl TextureLoader {
                 "getScaledImage: size {width}x{height} is not allowed"
             )));
         }
+        Budget::global().check_texels("getScaledImage", width.into(), height.into())?;
         let out = scale_nearest(self.width, self.height, &self.pixels, width, height);
         self.component(width, height, out)
     }
@@ -130,6 +153,7 @@ impl TextureLoader {
                 nearest_power_of_two(self.height),
             )
         };
+        Budget::global().check_texels("getTexture's image", w.into(), h.into())?;
         let t = Texture2D::new(
             if mipmap {
                 Texture2D::MULTI_LEVEL_MIPMAP
@@ -243,6 +267,76 @@ mod tests {
         std::fs::write(&p, b"\\x89PNG not really").unwrap();
         let err = TextureLoader::from_file(&p, 0).err().unwrap();
         assert!(err.to_string().contains("broken.png"), "{err}");
+    }
+
+    /// A PNG that is only a header: `width × height` RGB, an empty IDAT, no image data.
+    fn png_header(width: u32, height: u32) -> Vec<u8> {
+        fn crc32(bytes: &[u8]) -> u32 {
+            let mut crc = !0u32;
+            for &b in bytes {
+                crc ^= u32::from(b);
+                for _ in 0..8 {
+                    crc = if crc & 1 != 0 {
+                        (crc >> 1) ^ 0xEDB8_8320
+                    } else {
+                        crc >> 1
+                    };
+                }
+            }
+            !crc
+        }
+        let mut ihdr = b"IHDR".to_vec();
+        ihdr.extend(width.to_be_bytes());
+        ihdr.extend(height.to_be_bytes());
+        ihdr.extend([8, 2, 0, 0, 0]);
+        let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+        png.extend(13u32.to_be_bytes());
+        png.extend(&ihdr);
+        png.extend(crc32(&ihdr).to_be_bytes());
+        for chunk in [&b"IDAT"[..], b"IEND"] {
+            png.extend([0, 0, 0, 0]);
+            png.extend(chunk);
+            png.extend(crc32(chunk).to_be_bytes());
+        }
+        png
+    }
+
+    #[test]
+    fn an_image_over_the_texel_budget_is_refused_from_its_header() {
+        let dir = std::env::temp_dir().join(format!("j3d-huge-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        // 13000 × 13000 would take 6.3 GB decoded, scaled and converted.
+        let p = dir.join("huge.png");
+        std::fs::write(&p, png_header(13_000, 13_000)).unwrap();
+        let err = TextureLoader::from_file(&p, TextureLoader::GENERATE_MIPMAP)
+            .err()
+            .unwrap();
+        assert!(matches!(err, J3dError::ResourceLimit(_)), "{err}");
+        let msg = err.to_string();
+        assert!(
+            msg.contains("huge.png is 13000x13000 = 169000000 texels, more than the 67108864"),
+            "{msg}"
+        );
+        // Within the budget the same header is read, and the missing data is the error.
+        let p = dir.join("small.png");
+        std::fs::write(&p, png_header(64, 64)).unwrap();
+        let err = TextureLoader::from_file(&p, 0).err().unwrap();
+        assert!(matches!(err, J3dError::FileLoad(_)), "{err}");
+    }
+
+    #[test]
+    fn a_scaled_image_over_the_budget_is_refused_before_scaling() {
+        // 16384 × 16384 (268 M texels, 1 GB) is checked before a pixel is made.
+        let l = TextureLoader::from_image(
+            &image::DynamicImage::ImageRgba8(image::RgbaImage::new(2, 2)),
+            0,
+        );
+        let err = l.get_scaled_image(16_384, 16_384).err().unwrap();
+        assert!(matches!(err, J3dError::ResourceLimit(_)), "{err}");
+        assert!(
+            err.to_string().contains("getScaledImage is 16384x16384"),
+            "{err}"
+        );
     }
 
     #[test]

@@ -123,3 +123,97 @@ fn a_concave_face_is_split_into_triangles_inside_it() {
         "every triangle inside, none twice: {area}"
     );
 }
+
+fn triangles(scene: &j3d_utils::loaders::Scene) -> Vec<usize> {
+    scene
+        .get_named_objects()
+        .iter()
+        .map(|(_, s)| s.get_geometry().unwrap().unwrap().to_mesh().triangles.len())
+        .collect()
+}
+
+#[test]
+fn a_face_cycling_over_the_same_corners_is_one_triangle_at_once() {
+    // 20 000 corners over the same three vertices: ear clipping took cubic time (20 s at
+    // 4 000); the repeats are dropped, and so are corners at the same position.
+    let cycle = " 1 2 3".repeat(20_000 / 3);
+    let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nf{cycle} 4\n");
+    let start = std::time::Instant::now();
+    let scene = ObjectFile::new(0).load_str(&obj, "", "cycle.obj").unwrap();
+    assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
+    assert_eq!(triangles(&scene), [1]);
+}
+
+#[test]
+fn a_group_without_faces_is_skipped() {
+    // A trailing `g`, `usemtl` or `o` line opened an empty group, and the whole load failed
+    // with "TriangleArray: vertexCount 0".
+    for tail in ["g empty\n", "usemtl red\n", "o nothing\n"] {
+        let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\ng tri\nf 1 2 3\n{tail}");
+        let scene = ObjectFile::new(0).load_str(&obj, "", "t.obj").unwrap();
+        assert_eq!(triangles(&scene), [1], "{tail}");
+        assert_eq!(scene.get_named_objects()[0].0, "tri");
+    }
+}
+
+#[test]
+fn a_face_of_fewer_than_three_corners_is_reported_with_its_line() {
+    let obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\ng short\nf 1 2\n";
+    let e = ObjectFile::new(0)
+        .load_str(obj, "", "short.obj")
+        .err()
+        .unwrap();
+    assert_eq!(
+        e.to_string(),
+        "cannot load short.obj: 5: a face needs at least 3 corners, this one has 2"
+    );
+}
+
+#[test]
+fn errors_name_the_line() {
+    // Not UTF-8 on line 3.
+    let mut bytes = b"v 0 0 0\nv 1 0 0\nv 0 \xff 0\nf 1 2 3\n".to_vec();
+    bytes.push(b'\n');
+    let dir = std::env::temp_dir().join(format!("j3d-obj-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let p = dir.join("latin1.obj");
+    std::fs::write(&p, &bytes).unwrap();
+    let e = ObjectFile::new(0).load(&p).err().unwrap().to_string();
+    assert!(
+        e.ends_with("latin1.obj: 3: not UTF-8 text (byte 20)"),
+        "{e}"
+    );
+    // A vertex that is not a number, on line 2.
+    let e = ObjectFile::new(0)
+        .load_str("v 0 0 0\nv 1 x 0\nv 0 1 0\nf 1 2 3\n", "", "bad.obj")
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.starts_with("cannot load bad.obj: 2: "), "{e}");
+    // A face past the vertices, on line 3.
+    let e = ObjectFile::new(0)
+        .load_str("v 0 0 0\nv 1 0 0\nf 1 2 9\n", "", "broken.obj")
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(e.starts_with("cannot load broken.obj: 3: "), "{e}");
+}
+
+#[test]
+fn resize_copes_with_vertices_at_the_edge_of_float() {
+    // The extent 6e38 overflowed a float: scale 0, the model collapsed to a point.
+    let obj = "v -3e38 -3e38 0\nv 3e38 -3e38 0\nv 0 3e38 0\nf 1 2 3\n";
+    let scene = ObjectFile::new(ObjectFile::RESIZE)
+        .load_str(obj, "", "huge.obj")
+        .unwrap();
+    let mesh = scene.get_named_objects()[0]
+        .1
+        .get_geometry()
+        .unwrap()
+        .unwrap()
+        .to_mesh();
+    let xs: Vec<f32> = mesh.positions.iter().map(|p| p.x).collect();
+    let ys: Vec<f32> = mesh.positions.iter().map(|p| p.y).collect();
+    assert_eq!(xs, [-1.0, 1.0, 0.0]);
+    assert_eq!(ys, [-1.0, -1.0, 1.0]);
+}

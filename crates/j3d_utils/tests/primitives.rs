@@ -410,7 +410,8 @@ fn counts_match_the_java_formulas() -> Result<()> {
 
 #[test]
 fn huge_resolutions_are_refused() {
-    let refused = |r: Result<()>| matches!(r, Err(J3dError::IllegalArgument(_)));
+    // Over the vertex budget: refused before a vertex is computed.
+    let refused = |r: Result<()>| matches!(r, Err(J3dError::ResourceLimit(_)));
     assert!(refused(
         Sphere::with_divisions(1.0, N, 1 << 20, None).map(drop)
     ));
@@ -420,7 +421,10 @@ fn huge_resolutions_are_refused() {
     assert!(refused(
         Cone::with_divisions(1.0, 1.0, N, i32::MAX, 2, None).map(drop)
     ));
-    assert!(refused(ColorCube::with_scale(-1.0).map(drop)));
+    assert!(matches!(
+        ColorCube::with_scale(-1.0),
+        Err(J3dError::IllegalArgument(_))
+    ));
 }
 
 proptest! {

@@ -25,7 +25,7 @@ use glam::{DMat4, Mat3, Mat4, Vec3};
 use image_cache::ImageCache;
 use j3d_core::traverse::{Children, walk_roots};
 use j3d_core::{
-    Background, BoundingBox, Bounds, FogValues, Locale, NodeRef, Shape3D, Transform3D,
+    Background, BoundingBox, Bounds, Budget, FogValues, Locale, NodeRef, Shape3D, Transform3D,
     TriangleMesh, View,
 };
 use light_reach::{LightReach, LightSnapshot, eye_light};
@@ -77,16 +77,21 @@ pub struct Snapshot {
     /// Every light in the graph.
     pub lights: Vec<LightSnapshot>,
     /// Problems met while taking the snapshot (a graph cut short at the depth limit, a Link
-    /// cycle).
+    /// cycle, the frame budget).
     pub warnings: Vec<String>,
+    /// The frame would have drawn more than its [`Budget`] allows: the walk stopped there,
+    /// the shapes after that point are left out and [`Snapshot::warnings`] says which limit.
+    pub over_budget: bool,
 }
 
 /// A Shape3D as the walk found it.
 struct ShapeVisit {
     node: Shape3D,
     local_to_vworld: Transform3D,
-    /// The object ids of the nodes from its branch graph's root down to it.
-    ancestors: Vec<usize>,
+    /// The object ids of the nodes from its branch graph's root down to its parent (the
+    /// groups a scope names), shared by the shapes of one group: a thousand shapes at the
+    /// bottom of a deep chain keep one copy of it.
+    ancestors: Arc<[usize]>,
 }
 
 /// What the walk collects: the leaves a frame needs, in graph order.
@@ -98,18 +103,93 @@ struct Collected {
     backgrounds: Vec<(Background, Transform3D)>,
 }
 
+/// What one frame has instantiated so far, against its budget.
+struct FrameCount {
+    budget: Budget,
+    /// Node instances visited (a node under a SharedGroup once per path to it), a Shape3D
+    /// once per geometry (each becomes a [`ShapeSnapshot`]).
+    instances: u64,
+    /// The vertices of the shapes' geometries.
+    vertices: u64,
+    /// Set once a limit is passed: the message, and the walk enters nothing more.
+    over: Option<String>,
+}
+
+impl FrameCount {
+    /// Counts one more node instance (`shape` for a Shape3D); false, with the message
+    /// kept, when it would pass a limit, before anything of it is made.
+    fn admit(&mut self, shape: Option<&Shape3D>) -> bool {
+        let (mut instances, mut vertices) = (self.instances + 1, self.vertices);
+        if let Some(shape) = shape {
+            let geometries = shape.geometries_unchecked();
+            instances += (geometries.len() as u64).saturating_sub(1);
+            vertices += geometries
+                .iter()
+                .map(|g| g.drawn_vertex_count() as u64)
+                .sum::<u64>();
+        }
+        let b = &self.budget;
+        let over = if instances > b.frame_instances {
+            format!(
+                "{} node instances (Budget::frame_instances)",
+                b.frame_instances
+            )
+        } else if vertices > b.frame_vertices {
+            format!("{} vertices (Budget::frame_vertices)", b.frame_vertices)
+        } else {
+            (self.instances, self.vertices) = (instances, vertices);
+            return true;
+        };
+        self.over = Some(format!(
+            "the frame would make more than {over}: it stops after {} instances of {} vertices, the rest of the scene is left out (a shared subgraph counts once per Link that reaches it)",
+            self.instances, self.vertices
+        ));
+        false
+    }
+}
+
 impl Collected {
-    /// Walks the graphs as they are drawn (a Switch's chosen children, Links followed).
-    fn walk(roots: &[j3d_core::Node]) -> (Collected, Vec<String>) {
+    /// Walks the graphs as they are drawn (a Switch's chosen children, Links followed),
+    /// counting every node instance and the shapes' vertices against `budget`.
+    fn walk(roots: &[j3d_core::Node], budget: Budget) -> (Collected, Vec<String>, bool) {
         let mut out = Collected::default();
+        let mut count = FrameCount {
+            budget,
+            instances: 0,
+            vertices: 0,
+            over: None,
+        };
+        let mut ancestors: Arc<[usize]> = Arc::new([]);
         let report = walk_roots(roots, Children::Shown, &mut |v| {
+            if count.over.is_some() {
+                return false;
+            }
             let m = v.local_to_vworld;
-            match v.node().as_ref_kind() {
-                NodeRef::Shape3D(s) => out.shapes.push(ShapeVisit {
-                    node: s,
-                    local_to_vworld: *m,
-                    ancestors: v.path.iter().map(|n| n.object_id()).collect(),
-                }),
+            let kind = v.node().as_ref_kind();
+            let shape = match &kind {
+                NodeRef::Shape3D(s) => Some(s),
+                _ => None,
+            };
+            if !count.admit(shape) {
+                return false;
+            }
+            match kind {
+                NodeRef::Shape3D(s) => {
+                    let above = &v.path[..v.path.len() - 1];
+                    let same = ancestors.len() == above.len()
+                        && ancestors
+                            .iter()
+                            .zip(above)
+                            .all(|(&a, n)| a == n.object_id());
+                    if !same {
+                        ancestors = above.iter().map(|n| n.object_id()).collect();
+                    }
+                    out.shapes.push(ShapeVisit {
+                        node: s,
+                        local_to_vworld: *m,
+                        ancestors: ancestors.clone(),
+                    })
+                }
                 NodeRef::Light(l) => {
                     let values = l.values();
                     let region = vworld_region(
@@ -138,29 +218,40 @@ impl Collected {
             }
             true
         });
-        (out, report.warnings())
+        let mut warnings = report.warnings();
+        let over = count.over.is_some();
+        warnings.extend(count.over);
+        (out, warnings, over)
     }
 }
 
 impl Snapshot {
     /// Walks `locale`'s live graphs as seen through `view` on a `width × height` canvas.
     /// It only reads the graph: run the behaviours first ([`j3d_core::run_behaviors`]) for
-    /// an animation frame. (Textures and background images are converted afresh; a renderer
+    /// an animation frame. The frame is counted against [`Budget::global`]. (Textures and background images are converted afresh; a renderer
     /// keeps them between frames with [`Snapshot::take_with`], as
     /// [`crate::Renderer::snapshot`] does.)
     pub fn take(locale: &Locale, view: &View, width: u32, height: u32) -> Snapshot {
-        Self::take_with(locale, view, (width, height), &mut ImageCache::default())
+        Self::take_with(
+            locale,
+            view,
+            (width, height),
+            &mut ImageCache::default(),
+            Budget::global(),
+        )
     }
 
     /// [`Snapshot::take`] with the converted textures and background images kept in
-    /// `images`.
+    /// `images`, and what the frame instantiates counted against `budget` (a graph that
+    /// would make more is cut where it passes the limit: [`Snapshot::over_budget`]).
     pub fn take_with(
         locale: &Locale,
         view: &View,
         (width, height): (u32, u32),
         images: &mut ImageCache,
+        budget: Budget,
     ) -> Snapshot {
-        let (c, warnings) = Collected::walk(&locale.roots());
+        let (c, warnings, over_budget) = Collected::walk(&locale.roots(), budget);
         let camera = Camera::new(view, width, height);
         let (clear_color, background_image) =
             active_background(&c.backgrounds, &view.activation_sphere(), images);
@@ -200,6 +291,7 @@ impl Snapshot {
             shapes: opaque,
             lights: c.lights,
             warnings,
+            over_budget,
         }
     }
 }

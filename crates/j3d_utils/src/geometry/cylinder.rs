@@ -203,7 +203,7 @@ mod tests {
                 i32::MAX,
                 None
             ),
-            Err(J3dError::IllegalArgument(_))
+            Err(J3dError::ResourceLimit(_))
         ));
     }
 }

@@ -7,20 +7,13 @@
 
 use super::primitive::Primitive;
 use glam::{DVec2, DVec3, Vec2, Vec3};
-use j3d_core::{GeometryArray, J3dError, Result, TriangleFanArray, TriangleStripArray};
+use j3d_core::{Budget, GeometryArray, J3dError, Result, TriangleFanArray, TriangleStripArray};
 
-/// The largest number of vertices one primitive part may have (about 16.7 million). Larger
-/// requests (absurd divisions) are refused with `IllegalArgument` instead of exhausting memory.
-pub(crate) const MAX_VERTICES: u64 = 1 << 24;
-
-/// Err(IllegalArgument) unless `count` vertices fit into [`MAX_VERTICES`].
-pub(crate) fn check_vertex_budget(class: &str, count: u64) -> Result<()> {
-    if count > MAX_VERTICES {
-        return Err(J3dError::IllegalArgument(format!(
-            "{class}: the requested resolution needs {count} vertices, more than the {MAX_VERTICES} supported"
-        )));
-    }
-    Ok(())
+/// Err([`J3dError::ResourceLimit`]) unless `count` vertices fit into the global
+/// [`Budget::geometry_vertices`]: checked before the vertices are computed, so an absurd
+/// resolution is refused instead of exhausting memory.
+pub(crate) fn check_vertex_budget(what: &str, count: u64) -> Result<()> {
+    Budget::global().check_vertices(what, count)
 }
 
 /// How the collected primitives are connected.
@@ -199,10 +192,11 @@ mod tests {
 
     #[test]
     fn budget_rejects_huge_requests() {
-        assert!(check_vertex_budget("X", MAX_VERTICES).is_ok());
+        let max = Budget::global().geometry_vertices;
+        assert!(check_vertex_budget("X", max).is_ok());
         assert!(matches!(
-            check_vertex_budget("X", MAX_VERTICES + 1),
-            Err(J3dError::IllegalArgument(_))
+            check_vertex_budget("X", max + 1),
+            Err(J3dError::ResourceLimit(_))
         ));
     }
 }

@@ -73,7 +73,10 @@ impl Style {
 /// `Quadrics.disk`: a fan at height `y`, normal ±Y, texture coordinates from the unit circle
 /// centred at (0.5, 0.5). `outside` = the normal is +Y (a top cap); false gives −Y.
 pub(crate) fn disk(style: Style, radius: f64, y: f64, outside: bool) -> Result<BuiltGeometry> {
-    check_vertex_budget("Quadrics", style.ring_len() + 1)?;
+    check_vertex_budget(
+        &format!("a cap of {} divisions", style.xdiv),
+        style.ring_len() + 1,
+    )?;
     let sign = if outside { 1.0 } else { -1.0 };
     let normal = DVec3::new(0.0, sign, 0.0);
     let mut gb = GeomBuffer::new(Topology::Fans, style.ring_len() as usize + 1);
@@ -121,7 +124,10 @@ pub(crate) struct Band {
 /// `dv` per row from 0.
 pub(crate) fn band(style: Style, b: Band) -> Result<BuiltGeometry> {
     let rows = u64::try_from(b.rows).unwrap_or(0);
-    check_vertex_budget("Quadrics", rows.saturating_mul(2 * style.ring_len()))?;
+    check_vertex_budget(
+        &format!("a body of {}x{} divisions", style.xdiv, b.rows),
+        rows.saturating_mul(2 * style.ring_len()),
+    )?;
     let sign = style.sign();
     let dr = (b.top_radius - b.bottom_radius) / f64::from(b.rows);
     let dy = (b.top - b.bottom) / f64::from(b.rows);
@@ -171,7 +177,10 @@ pub(crate) fn cone_top(
     height: f64,
     t: f64,
 ) -> Result<BuiltGeometry> {
-    check_vertex_budget("Quadrics", style.ring_len() + 1)?;
+    check_vertex_budget(
+        &format!("a cap of {} divisions", style.xdiv),
+        style.ring_len() + 1,
+    )?;
     let sign = style.sign();
     let normal_y = side_normal_y(radius, height) * sign;
     let du = 1.0 / f64::from(style.xdiv);

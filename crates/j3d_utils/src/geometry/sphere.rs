@@ -57,8 +57,9 @@ impl Sphere {
     /// `new Sphere(float radius, int primflags, int divisions, Appearance ap)`.
     ///
     /// The divisions (segments around the equator) are rounded up to a multiple of 4; fewer
-    /// than 4 become 4. IllegalArgument for a negative or non-finite radius or a resolution
-    /// too large to allocate.
+    /// than 4 become 4. IllegalArgument for a negative or non-finite radius; ResourceLimit
+    /// for more vertices than [`j3d_core::Budget::geometry_vertices`] (checked before
+    /// anything is allocated).
     pub fn with_divisions(
         radius: f32,
         flags: i32,
@@ -70,7 +71,7 @@ impl Sphere {
         let nstep = n / 4;
         // 8 patches, each with rows of 2i + 1 vertices for i = 1..=nstep.
         let vertex_count = 8 * nstep * (nstep + 2);
-        check_vertex_budget("Sphere", vertex_count)?;
+        check_vertex_budget(&format!("Sphere with {divisions} divisions"), vertex_count)?;
         let mut gb = GeomBuffer::new(Topology::Strips, vertex_count as usize);
         let sign = if flags & Primitive::GENERATE_NORMALS_INWARD != 0 {
             -1.0
@@ -252,7 +253,19 @@ mod tests {
         }
         assert!(matches!(
             Sphere::with_divisions(1.0, Primitive::GENERATE_NORMALS, i32::MAX, None),
-            Err(J3dError::IllegalArgument(_))
+            Err(J3dError::ResourceLimit(_))
         ));
+    }
+
+    #[test]
+    fn a_sphere_over_the_vertex_budget_is_refused_before_it_is_built() {
+        // 5780 divisions: 16.7 million vertices, 3.6 GB while built; refused at once.
+        let e = Sphere::with_divisions(0.5, Primitive::GENERATE_NORMALS, 5780, None).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "resource limit: Sphere with 5780 divisions needs 16727320 vertices, more than the \
+             4194304 one geometry may have (Budget::geometry_vertices)"
+        );
+        assert!(Sphere::with_divisions(0.5, Primitive::GENERATE_NORMALS, 64, None).is_ok());
     }
 }

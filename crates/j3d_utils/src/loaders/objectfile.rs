@@ -10,9 +10,11 @@
 
 use super::Scene;
 use crate::geometry::{GeometryInfo, NormalGenerator};
+use glam::DVec3;
 use j3d_core::{
     Appearance, BranchGroup, Color3f, GroupNode, J3dError, Material, Point3f, Result, Shape3D,
 };
+use std::collections::HashSet;
 use std::path::Path;
 
 /// One index per vertex; faces as they are (split by ear clipping below).
@@ -66,22 +68,36 @@ impl ObjectFile {
     /// `load(String fileName)`: the OBJ file and the MTL files it names (relative to it).
     pub fn load(&self, path: impl AsRef<Path>) -> Result<Scene> {
         let path = path.as_ref();
-        let loaded = tobj::load_obj(path, &OPTIONS);
-        self.build(loaded, &path.display().to_string())
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|e| J3dError::FileLoad(format!("{name}: {e}")))?;
+        let dir = path.parent().unwrap_or(Path::new(""));
+        self.build(&bytes, &name, &|mtl: &Path| tobj::load_mtl(dir.join(mtl)))
     }
 
     /// Loads OBJ text with the MTL text its `mtllib` lines refer to (one material library),
     /// for models kept in memory; `name` names them in errors.
     pub fn load_str(&self, obj: &str, mtl: &str, name: &str) -> Result<Scene> {
-        let loaded = tobj::load_obj_buf(&mut obj.as_bytes(), &OPTIONS, |_| {
+        self.build(obj.as_bytes(), name, &|_: &Path| {
             tobj::load_mtl_buf(&mut mtl.as_bytes())
-        });
-        self.build(loaded, name)
+        })
     }
 
-    fn build(&self, loaded: tobj::LoadResult, name: &str) -> Result<Scene> {
+    /// Parses the OBJ text `bytes` (`name` in errors, with the line where the text is
+    /// wrong) and builds the scene: one Shape3D per group that has faces.
+    fn build(&self, bytes: &[u8], name: &str, mtl: &MtlLoader<'_>) -> Result<Scene> {
         let fail = |what: String| J3dError::FileLoad(format!("{name}: {what}"));
-        let (models, materials) = loaded.map_err(|e| fail(e.to_string()))?;
+        let text = std::str::from_utf8(bytes).map_err(|e| {
+            let line = line_of(&bytes[..e.valid_up_to()]);
+            fail(format!("{line}: not UTF-8 text (byte {})", e.valid_up_to()))
+        })?;
+        check_face_sizes(text).map_err(|(line, what)| fail(format!("{line}: {what}")))?;
+        let (models, materials) =
+            tobj::load_obj_buf(&mut text.as_bytes(), &OPTIONS, mtl).map_err(|e| {
+                match first_failing_line(text, mtl) {
+                    Some(line) => fail(format!("{line}: {e}")),
+                    None => fail(e.to_string()),
+                }
+            })?;
         // A missing MTL file leaves the parts with the default material, as in Java 3D.
         let materials = materials.unwrap_or_default();
         let mut all = Vec::new();
@@ -99,14 +115,18 @@ impl ObjectFile {
         let (centre, scale) = if self.flags & Self::RESIZE != 0 {
             resize_of(&all)
         } else {
-            (Point3f::ZERO, 1.0)
+            (DVec3::ZERO, 1.0)
         };
         let scene_group = BranchGroup::new();
         let mut named_objects = Vec::new();
         for m in &models {
-            let shape = self
+            // A group without faces (a trailing `g`, `o` or `usemtl`) makes no shape.
+            let Some(shape) = self
                 .shape(&m.mesh, &materials, centre, scale)
-                .map_err(|e| fail(e.to_string()))?;
+                .map_err(|e| fail(e.to_string()))?
+            else {
+                continue;
+            };
             scene_group.add_child(&shape)?;
             let name = if m.name.is_empty() || m.name == "unnamed_object" {
                 "default".to_string()
@@ -121,22 +141,29 @@ impl ObjectFile {
         })
     }
 
+    /// The group's Shape3D, `None` when it has no triangles.
     fn shape(
         &self,
         mesh: &tobj::Mesh,
         materials: &[tobj::Material],
-        centre: Point3f,
-        scale: f32,
-    ) -> Result<Shape3D> {
+        centre: DVec3,
+        scale: f64,
+    ) -> Result<Option<Shape3D>> {
+        // In double precision: the extent of a model at ±3e38 overflows a float.
         let coords: Vec<Point3f> = mesh
             .positions
             .chunks_exact(3)
-            .map(|p| (Point3f::new(p[0], p[1], p[2]) - centre) * scale)
+            .map(|p| {
+                ((DVec3::new(p[0].into(), p[1].into(), p[2].into()) - centre) * scale).as_vec3()
+            })
             .collect();
         let mut indices: Vec<i32> = face_triangles(mesh, &coords)
             .into_iter()
             .map(|i| i as i32)
             .collect();
+        if indices.is_empty() {
+            return Ok(None);
+        }
         if self.flags & Self::REVERSE != 0 {
             for t in indices.chunks_exact_mut(3) {
                 t.swap(1, 2);
@@ -158,8 +185,63 @@ impl ObjectFile {
         }
         let ap = Appearance::new();
         ap.set_material(material(mesh.material_id.and_then(|i| materials.get(i)))?)?;
-        Ok(Shape3D::new(Some(gi.get_geometry_array()?), Some(ap)))
+        Ok(Some(Shape3D::new(Some(gi.get_geometry_array()?), Some(ap))))
     }
+}
+
+/// Where an OBJ file's `mtllib` lines are read from.
+type MtlLoader<'a> = dyn Fn(&Path) -> tobj::MTLLoadResult + 'a;
+
+/// The 1-based line on which the text `before` ends.
+fn line_of(before: &[u8]) -> usize {
+    before.iter().filter(|&&b| b == b'\n').count() + 1
+}
+
+/// Err((line, why)) for the first face with fewer than 3 corners (tobj would drop it as a
+/// point or a line, leaving its group silently short of a face).
+fn check_face_sizes(text: &str) -> std::result::Result<(), (usize, String)> {
+    for (i, line) in text.lines().enumerate() {
+        let mut words = line.split_whitespace();
+        if words.next() == Some("f") {
+            let corners = words.take_while(|w| !w.starts_with('#')).count();
+            if corners < 3 {
+                return Err((
+                    i + 1,
+                    format!("a face needs at least 3 corners, this one has {corners}"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The line at which tobj, given the lines of `text` one more at a time, first fails (by
+/// bisection: log₂(lines) parses, only once a load has failed). `None` when every prefix
+/// parses (the fault is in the whole, e.g. a material library).
+fn first_failing_line(text: &str, mtl: &MtlLoader<'_>) -> Option<usize> {
+    let ends: Vec<usize> = text
+        .match_indices('\n')
+        .map(|(i, _)| i + 1)
+        .chain((!text.ends_with('\n')).then_some(text.len()))
+        .collect();
+    let fails = |lines: usize| {
+        let prefix = &text[..ends[lines - 1]];
+        tobj::load_obj_buf(&mut prefix.as_bytes(), &OPTIONS, mtl).is_err()
+    };
+    // The first `lo` lines parse; the first `hi` lines fail.
+    let (mut lo, mut hi) = (0, ends.len());
+    if hi == 0 || !fails(hi) {
+        return None;
+    }
+    while hi - lo > 1 {
+        let mid = (lo + hi) / 2;
+        if fails(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(hi)
 }
 
 /// The mesh's faces as triangles (indices into its vertices), each face split by ear
@@ -176,6 +258,18 @@ fn face_triangles(mesh: &tobj::Mesh, coords: &[Point3f]) -> Vec<u32> {
         let Some(face) = mesh.indices.get(base..base + n) else {
             break;
         };
+        // A corner that repeats an earlier one (its vertex or its position) is left out:
+        // `f 1 2 3 1 2 3 …` is the triangle 1 2 3, not thousands of overlapping corners
+        // that ear clipping takes cubic time over.
+        let mut seen = HashSet::with_capacity(n);
+        let face: Vec<u32> = face
+            .iter()
+            .copied()
+            .filter(|&i| {
+                let p = coords.get(i as usize).copied().unwrap_or(Point3f::NAN);
+                seen.insert(p.to_array().map(f32::to_bits))
+            })
+            .collect();
         let corners: Vec<Point3f> = face
             .iter()
             .map(|&i| coords.get(i as usize).copied().unwrap_or(Point3f::NAN))
@@ -210,17 +304,15 @@ fn material(m: Option<&tobj::Material>) -> Result<Material> {
     Ok(mat)
 }
 
-/// The centre of the bounding box and the factor that maps half its largest extent to 1.
-fn resize_of(points: &[Point3f]) -> (Point3f, f32) {
+/// The centre of the bounding box and the factor that maps half its largest extent to 1,
+/// in double precision (a float extent of ±3e38 would overflow to infinity, the scale to 0).
+fn resize_of(points: &[Point3f]) -> (DVec3, f64) {
     let (lo, hi) = points.iter().fold(
-        (
-            Point3f::splat(f32::INFINITY),
-            Point3f::splat(f32::NEG_INFINITY),
-        ),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(p.as_dvec3()), hi.max(p.as_dvec3())),
     );
     if points.is_empty() {
-        return (Point3f::ZERO, 1.0);
+        return (DVec3::ZERO, 1.0);
     }
     let half = ((hi - lo) * 0.5).max_element();
     ((lo + hi) * 0.5, if half > 0.0 { 1.0 / half } else { 1.0 })

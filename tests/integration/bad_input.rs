@@ -1131,11 +1131,14 @@ fn geometry_constructors_reject_bad_vertex_counts() {
     assert!(is_illegal(&LineStripArray::new(4, c, &[1, 3])));
     // A format without coordinates.
     assert!(is_illegal(&TriangleArray::new(3, GeometryArray::NORMALS)));
-    // Absurd sizes are refused instead of allocated.
-    assert!(is_illegal(&TriangleArray::new(2_147_483_646, c)));
-    assert!(is_illegal(&QuadArray::new(2_147_483_644, c)));
-    assert!(is_illegal(&PointArray::new(i32::MAX, c)));
-    assert!(is_illegal(&IndexedTriangleArray::new(i32::MAX, c, 3)));
+    // Absurd sizes are refused instead of allocated (the vertex budget, docs/limits.md),
+    // index counts too.
+    let over_budget = |r: &Result<GeometryArray>| matches!(r, Err(J3dError::ResourceLimit(_)));
+    assert!(over_budget(&TriangleArray::new(2_147_483_646, c)));
+    assert!(over_budget(&QuadArray::new(2_147_483_644, c)));
+    assert!(over_budget(&PointArray::new(i32::MAX, c)));
+    assert!(over_budget(&IndexedTriangleArray::new(i32::MAX, c, 3)));
+    assert!(over_budget(&IndexedTriangleArray::new(3, c, 2_147_483_646)));
 }
 
 #[test]

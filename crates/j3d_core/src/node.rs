@@ -14,7 +14,7 @@ use crate::error::{J3dError, Result};
 use crate::geometry::GeometryArray;
 use crate::lights::LightData;
 use crate::transform3d::Transform3D;
-use crate::traverse::{Children, walk_to_depth};
+use crate::traverse::{Children, walk_unlimited};
 use crate::vecmath::Color3f;
 use parking_lot::RwLock;
 use std::any::Any;
@@ -369,52 +369,40 @@ impl Node {
     }
 
     /// Marks this node and its whole subgraph (with the node components it uses) live or
-    /// not live. Through the one walk (its own stack: any depth), with no depth limit; a
+    /// not live. Through the one walk (its own stack: any depth), without its limits; a
     /// SharedGroup under several Links is marked once, so a chain of doubly linked
     /// SharedGroups costs its size, not the number of paths through it, and a Link back to
     /// one of its own ancestors (Java 3D's SceneGraphCycleException) is not followed.
     pub(crate) fn set_live_recursive(&self, live: bool) {
         let mut shared = HashSet::new();
         let mark = if live { Mark::Live } else { Mark::NotLive };
-        walk_to_depth(
-            self,
-            &Transform3D::new(),
-            Children::All,
-            usize::MAX,
-            &mut |v| {
-                let n = v.node();
-                if n.is_shared_group() && !shared.insert(n.object_id()) {
-                    return false;
-                }
-                let mut s = n.0.state.write();
-                s.live = live;
-                if let NodeKind::Shape(sh) = &s.kind {
-                    mark_shape_components(sh, mark);
-                }
-                true
-            },
-        );
+        walk_unlimited(self, Children::All, &mut |v| {
+            let n = v.node();
+            if n.is_shared_group() && !shared.insert(n.object_id()) {
+                return false;
+            }
+            let mut s = n.0.state.write();
+            s.live = live;
+            if let NodeKind::Shape(sh) = &s.kind {
+                mark_shape_components(sh, mark);
+            }
+            true
+        });
     }
 
     /// Marks this node and its subgraph compiled (not the SharedGroups its Links lead to:
     /// a SharedGroup is compiled by its own `compile()`).
     pub(crate) fn set_compiled_recursive(&self) {
-        walk_to_depth(
-            self,
-            &Transform3D::new(),
-            Children::All,
-            usize::MAX,
-            &mut |v| {
-                let mut s = v.node().0.state.write();
-                s.compiled = true;
-                match &s.kind {
-                    NodeKind::Shape(sh) => mark_shape_components(sh, Mark::Compiled),
-                    NodeKind::Link(_) => return false,
-                    _ => {}
-                }
-                true
-            },
-        );
+        walk_unlimited(self, Children::All, &mut |v| {
+            let mut s = v.node().0.state.write();
+            s.compiled = true;
+            match &s.kind {
+                NodeKind::Shape(sh) => mark_shape_components(sh, Mark::Compiled),
+                NodeKind::Link(_) => return false,
+                _ => {}
+            }
+            true
+        });
     }
 
     fn is_shared_group(&self) -> bool {

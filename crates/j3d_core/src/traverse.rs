@@ -15,6 +15,10 @@
 //! * **Depth**: a node more than [`MAX_DEPTH`] levels below the root is not visited, and
 //!   the walk reports it. The walk keeps its own stack, so a deep graph never overflows the
 //!   thread's stack.
+//! * **Instances**: a SharedGroup is visited once per path to it, so a chain of SharedGroups
+//!   each linked twice doubles at every level; a walk stops after [`MAX_VISITS`] visits and
+//!   reports it (the renderer's snapshot stops much earlier, at its frame budget:
+//!   [`crate::Budget::frame_instances`]).
 
 use crate::groups::{NodeRef, Switch};
 use crate::node::Node;
@@ -25,6 +29,11 @@ use crate::transform3d::Transform3D;
 /// that was built wrong (a chain thousands of groups long) with a message instead of
 /// endless work.
 pub const MAX_DEPTH: usize = 4096;
+
+/// How many nodes one walk visits at most (about 4 million, a few seconds of walking): a
+/// graph with more paths through its Links than that is cut there, with a report, instead
+/// of being walked for hours.
+pub const MAX_VISITS: usize = 1 << 22;
 
 /// Which children of a Switch a walk enters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -42,6 +51,8 @@ pub struct WalkReport {
     pub too_deep: usize,
     /// Links not followed because their SharedGroup is one of their own ancestors.
     pub cycles: usize,
+    /// The walk stopped after [`MAX_VISITS`] visits.
+    pub too_many: bool,
 }
 
 impl WalkReport {
@@ -49,6 +60,7 @@ impl WalkReport {
     pub fn add(&mut self, other: WalkReport) {
         self.too_deep += other.too_deep;
         self.cycles += other.cycles;
+        self.too_many |= other.too_many;
     }
 
     /// One sentence for each kind of cut, for a user (empty when nothing was cut).
@@ -64,6 +76,11 @@ impl WalkReport {
             out.push(format!(
                 "{} Link(s) point at a SharedGroup above themselves (SceneGraphCycleException): not followed",
                 self.cycles
+            ));
+        }
+        if self.too_many {
+            out.push(format!(
+                "the scene graph has more than {MAX_VISITS} node instances (SharedGroups reached through many Links): the walk stops there"
             ));
         }
         out
@@ -116,19 +133,36 @@ pub fn walk(
     children: Children,
     visit: &mut dyn FnMut(&Visit) -> bool,
 ) -> WalkReport {
-    walk_to_depth(root, top, children, MAX_DEPTH, visit)
+    walk_limited(root, top, children, (MAX_DEPTH, MAX_VISITS), visit)
 }
 
-/// [`walk`] with another depth limit: the graph's own bookkeeping (marking a branch graph
-/// live, compiled) must reach every node, however deep, and passes `usize::MAX`.
-pub(crate) fn walk_to_depth(
+/// [`walk`] without its limits of depth and visits: the graph's own bookkeeping (marking a
+/// branch graph live, compiled) must reach every node, however deep or many (it enters a
+/// SharedGroup once, so its visits are bounded by the graph's size).
+pub(crate) fn walk_unlimited(
+    root: &Node,
+    children: Children,
+    visit: &mut dyn FnMut(&Visit) -> bool,
+) -> WalkReport {
+    walk_limited(
+        root,
+        &Transform3D::new(),
+        children,
+        (usize::MAX, usize::MAX),
+        visit,
+    )
+}
+
+/// [`walk`] with the limits (depth, visits).
+fn walk_limited(
     root: &Node,
     top: &Transform3D,
     children: Children,
-    max_depth: usize,
+    (max_depth, max_visits): (usize, usize),
     visit: &mut dyn FnMut(&Visit) -> bool,
 ) -> WalkReport {
     let mut report = WalkReport::default();
+    let mut visits = 0usize;
     // (node, its local-to-vworld transform, its depth below the root)
     let mut stack = vec![(root.clone(), *top, 0usize)];
     let mut path: Vec<Node> = Vec::new();
@@ -138,6 +172,11 @@ pub(crate) fn walk_to_depth(
             report.too_deep += 1;
             continue;
         }
+        if visits == max_visits {
+            report.too_many = true;
+            break;
+        }
+        visits += 1;
         path.push(node.clone());
         if !visit(&Visit {
             path: &path,
@@ -275,6 +314,33 @@ mod tests {
         assert_eq!(visited, MAX_DEPTH + 1);
         assert_eq!(report.too_deep, 1);
         assert_eq!(report.warnings().len(), 1);
+    }
+
+    #[test]
+    fn a_walk_stops_after_max_visits() {
+        // 24 SharedGroups, each linked twice from the one above: 2^24 paths to the last.
+        let mut next = SharedGroup::new();
+        for _ in 0..24 {
+            let sg = SharedGroup::new();
+            sg.add_child(&Link::new(&next)).unwrap();
+            sg.add_child(&Link::new(&next)).unwrap();
+            next = sg;
+        }
+        let root = BranchGroup::new();
+        root.add_child(&Link::new(&next)).unwrap();
+        let mut visited = 0;
+        let report = walk(
+            root.as_ref(),
+            &Transform3D::new(),
+            Children::All,
+            &mut |_| {
+                visited += 1;
+                true
+            },
+        );
+        assert_eq!(visited, MAX_VISITS);
+        assert!(report.too_many);
+        assert!(report.warnings()[0].contains("more than 4194304 node instances"));
     }
 
     #[test]

@@ -16,6 +16,40 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Option<Command>,
+    #[command(flatten)]
+    budget: BudgetArgs,
+}
+
+/// The resource budget (docs/limits.md): what a scene may ask for before it is refused with
+/// a message. Each flag raises or lowers one limit of `j3d_core::Budget::DEFAULT`.
+#[derive(clap::Args)]
+struct BudgetArgs {
+    /// The most vertices one geometry may have [default: 4194304].
+    #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
+    max_geometry_vertices: Option<u64>,
+    /// The most texels (width × height) one texture or background image may have
+    /// [default: 67108864].
+    #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
+    max_texture_texels: Option<u64>,
+    /// The most vertices one frame may draw, over every shape [default: 16777216].
+    #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
+    max_frame_vertices: Option<u64>,
+    /// The most node instances one frame may make [default: 524288].
+    #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
+    max_frame_instances: Option<u64>,
+}
+
+impl BudgetArgs {
+    /// The default budget with the limits these flags give.
+    fn budget(&self) -> j3d::core::Budget {
+        let d = j3d::core::Budget::DEFAULT;
+        j3d::core::Budget {
+            geometry_vertices: self.max_geometry_vertices.unwrap_or(d.geometry_vertices),
+            texture_texels: self.max_texture_texels.unwrap_or(d.texture_texels),
+            frame_vertices: self.max_frame_vertices.unwrap_or(d.frame_vertices),
+            frame_instances: self.max_frame_instances.unwrap_or(d.frame_instances),
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -111,6 +145,21 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
+/// A limit of the budget: a whole number of 1..=2^48 (a limit of 0 would refuse every
+/// scene; more than 2^48 is no limit at all on any machine).
+fn parse_limit(s: &str) -> Result<u64, String> {
+    const MAX: u64 = 1 << 48;
+    match s.trim().parse::<u64>() {
+        Ok(n) if (1..=MAX).contains(&n) => Ok(n),
+        _ if !s.trim().is_empty() && s.trim().bytes().all(|b| b.is_ascii_digit()) => Err(format!(
+            "the limit {s} is out of range: it must be 1..={MAX}"
+        )),
+        _ => Err(format!(
+            "'{s}' is not a whole number (a limit must be 1..={MAX})"
+        )),
+    }
+}
+
 /// A duration for `--measure-fps`: a finite number of seconds above 0.
 fn parse_seconds(s: &str) -> Result<f64, String> {
     match s.trim().parse::<f64>() {
@@ -120,6 +169,8 @@ fn parse_seconds(s: &str) -> Result<f64, String> {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
+    // Before anything is built: the constructors check the global budget.
+    j3d::core::Budget::set_global(cli.budget.budget());
     let command = cli.command.unwrap_or(Command::View {
         scene: None,
         screenshot: None,

@@ -453,10 +453,90 @@ fn bench_smallest_run_writes_its_picture() {
 }
 
 // ---------------------------------------------------------------------------------------------
+// The resource budget
+
+/// A scene file of the examples folder, as the tests' working directory sees it.
+fn example_scene(name: &str) -> String {
+    format!("{}/examples/scenes/{name}", env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The budget flags lower (and raise) the limits of docs/limits.md: a scene over one is
+/// refused with one line naming what is too big and the limit, and nothing is written.
+#[test]
+fn budget_flags_set_the_limits() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("b.png");
+    let red = example_scene("red_sphere.ron");
+    let textured = example_scene("textured.ron");
+    for (args, says) in [
+        (
+            vec!["render", &red, "--max-geometry-vertices", "100"],
+            "resource limit: Sphere with 48 divisions needs",
+        ),
+        (
+            vec!["--max-geometry-vertices", "100", "render", &red],
+            "more than the 100 one geometry may have (Budget::geometry_vertices)",
+        ),
+        (
+            vec!["render", &textured, "--max-texture-texels", "4095"],
+            "checker.png is 64x64 = 4096 texels, more than the 4095 one image may have (Budget::texture_texels)",
+        ),
+        (
+            vec!["render", &red, "--max-frame-vertices", "1000"],
+            "resource limit: the frame would make more than 1000 vertices (Budget::frame_vertices)",
+        ),
+        (
+            vec!["render", &red, "--max-frame-instances", "2"],
+            "resource limit: the frame would make more than 2 node instances (Budget::frame_instances)",
+        ),
+    ] {
+        let mut args = args;
+        args.extend(["--size", "32x32", "-o", s(&out)]);
+        let r = assert_one_line_failure(&args, says);
+        assert_eq!(r.code, Some(1), "{args:?}");
+        assert!(!out.exists(), "{args:?}");
+    }
+    // At the limit is within it; the largest limit is accepted.
+    let r = j3d(&[
+        "render",
+        &textured,
+        "--max-texture-texels",
+        "4096",
+        "--max-frame-instances",
+        "281474976710656",
+        "--size",
+        "32x32",
+        "-o",
+        s(&out),
+    ]);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(crate::common::load(&out).dimensions(), (32, 32));
+    // Limits that are no number, zero or beyond 2^48 are usage errors.
+    for (value, says) in [
+        (
+            "0",
+            "the limit 0 is out of range: it must be 1..=281474976710656",
+        ),
+        ("281474976710657", "out of range"),
+        ("99999999999999999999999", "out of range"),
+        ("-5", "'-5' is not a whole number"),
+        ("1e6", "'1e6' is not a whole number"),
+    ] {
+        let r = assert_one_line_failure(
+            &["render", &red, "-o", s(&out), "--max-frame-vertices", value],
+            says,
+        );
+        assert_eq!(r.code, Some(2), "{value}");
+        assert!(r.stderr.contains("--max-frame-vertices"), "{:?}", r.stderr);
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
 // Warnings
 
-/// `render` prints the frame's warnings (here: an interpolator whose transform cannot be
-/// written) as "warning: …" lines on stderr, and still writes the picture.
+/// `render` prints the frame's warnings (here: two shininess values OpenGL refuses, in three
+/// Materials, drawn as Java 3D on Mesa draws them) as "warning: …" lines on stderr, one per value, and
+/// still writes the picture.
 #[test]
 fn render_prints_the_renderers_warnings() {
     let dir = tempfile::tempdir().unwrap();
@@ -466,39 +546,36 @@ fn render_prints_the_renderers_warnings() {
     let r = j3d(&["render", s(&scene), "--size", "32x32", "-o", s(&out)]);
     assert_eq!(r.code, Some(0), "{}", r.stderr);
     let lines: Vec<&str> = r.stderr.lines().collect();
+    assert_eq!(lines.len(), 2, "{:?}", r.stderr);
     assert!(
-        !lines.is_empty() && lines.iter().all(|l| l.starts_with("warning: ")),
+        lines[0].starts_with("warning: Material shininess 150 lies outside [1, 128]")
+            && lines[0].ends_with("setShininess would clamp it to 128"),
         "{:?}",
-        r.stderr
+        lines[0]
     );
-    assert!(r.stderr.contains(WARNING_SAYS), "{:?}", r.stderr);
+    assert!(
+        lines[1].starts_with("warning: Material shininess 500 lies outside [1, 128]")
+            && lines[1].ends_with("setShininess would clamp it to 128"),
+        "{:?}",
+        lines[1]
+    );
     assert_eq!(crate::common::load(&out).dimensions(), (32, 32));
 }
 
-/// A scene whose ScaleInterpolator computes a transform its TransformGroup refuses.
+/// Three spheres whose Materials have a shininess outside [1, 128], two of them the same.
 const WARNING_SCENE: &str = r#"Scene(
     branch_graphs: [
         BranchGroup(
             children: [
-                TransformGroup(
-                    interpolators: [
-                        ScaleInterpolator(
-                            alpha: (loop_count: -1, increasing_alpha_duration: 1000),
-                            minimum_scale: NaN,
-                            maximum_scale: NaN,
-                            scheduling_bounds: Everywhere,
-                        ),
-                    ],
-                    children: [ColorCube(scale: 0.4)],
-                ),
+                Sphere(radius: 0.2, appearance: (material: (shininess: 500.0))),
+                Sphere(radius: 0.3, appearance: (material: (shininess: 500.0))),
+                Sphere(radius: 0.4, appearance: (material: (shininess: 150.0))),
+                DirectionalLight(direction: (0.0, 0.0, -1.0)),
             ],
         ),
     ],
 )
 "#;
-
-/// What the warning of [`WARNING_SCENE`] says.
-const WARNING_SAYS: &str = "BadTransformException";
 
 // ---------------------------------------------------------------------------------------------
 // The viewer's --screenshot run

@@ -169,7 +169,7 @@ fn an_exponential_graph_is_stopped_by_the_frame_budget() {
         // its Shape3D, the SharedGroup above it and the Link to that, and the levels above
         // add their Links and SharedGroups (192 triangles fit in 1000 instances).
         let snap = r.snapshot(u.get_locale(), u.get_viewer().get_view(), 32, 32);
-        assert!(snap.over_budget);
+        assert_eq!(snap.over_budget.as_deref(), Some(msg.as_str()));
         assert_eq!(snap.shapes.len(), 192);
         assert_eq!(snap.warnings.len(), 1);
         assert_eq!(&snap.warnings[0], msg);
@@ -215,6 +215,6 @@ fn a_frame_of_too_many_vertices_is_refused_before_its_meshes_are_made() {
     );
     // Snapshot::take counts against the global budget, which this scene is far within.
     let snap = Snapshot::take(u.get_locale(), u.get_viewer().get_view(), 32, 32);
-    assert!(!snap.over_budget);
+    assert_eq!(snap.over_budget, None);
     assert_eq!(snap.shapes.len(), 20);
 }

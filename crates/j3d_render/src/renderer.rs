@@ -137,10 +137,8 @@ impl Renderer {
         // 3. the rasterizer draws the snapshot.
         let behavior_errors = run_behaviors(locale, view, time_ms);
         let snap = self.snapshot(locale, view, width, height);
-        if snap.over_budget {
-            return Err(RenderError::OverBudget(
-                snap.warnings.last().cloned().unwrap_or_default(),
-            ));
+        if let Some(over) = snap.over_budget {
+            return Err(RenderError::OverBudget(over));
         }
         let mut frame = self.render_snapshot(&snap);
         frame

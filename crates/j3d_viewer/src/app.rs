@@ -132,6 +132,9 @@ pub struct ViewerApp {
     automation: Automation,
     /// The status line and how much it matters.
     status: (String, Level),
+    /// The warnings of the last picture, said again only when they change (an animation
+    /// would otherwise repeat them over every other message).
+    frame_warnings: Vec<String>,
     /// Whether the examples panel is open.
     examples_open: bool,
     /// Whether the tools panel is open.
@@ -172,6 +175,7 @@ impl ViewerApp {
             navigation: Navigation::default(),
             automation,
             status: (String::new(), Level::Info),
+            frame_warnings: Vec::new(),
             examples_open: true,
             tools_open: true,
             shortcuts_open: false,
@@ -317,16 +321,20 @@ impl ViewerApp {
                     if kept_view {
                         self.canvas.scene_changed();
                     }
-                    let warnings = scene.warnings();
                     self.scene = Some(scene);
-                    self.say(warnings.join("; "), Level::Warning);
+                    // A new scene's warnings are said even when they match the last one's.
+                    self.frame_warnings.clear();
                 }
                 Err(e) => self.say(e, Level::Error),
             }
         }
-        if !r.warnings.is_empty() {
-            // A behaviour that could not write, a graph cut short: said, not silently lost.
-            self.say(r.warnings.join("; "), Level::Warning);
+        if r.warnings != self.frame_warnings {
+            // A behaviour that could not write, a graph cut short, a shininess drawn
+            // otherwise than written: said, not silently lost.
+            if !r.warnings.is_empty() {
+                self.say(r.warnings.join("; "), Level::Warning);
+            }
+            self.frame_warnings = r.warnings.clone();
         }
         let size = [r.image.width(), r.image.height()];
         self.tools.receive(ctx, r.probe, size);

@@ -82,28 +82,6 @@ impl Scene {
         Ok((scene, kept))
     }
 
-    /// What the scene asks for that the picture does not show as written: a Material
-    /// shininess that OpenGL refuses (see [`j3d_render::gl_shininess`]).
-    pub fn warnings(&self) -> Vec<String> {
-        let mut odd: Vec<f32> = crate::inspector::materials(&self.universe)
-            .iter()
-            .map(|m| m.values().shininess)
-            .filter(|&s| j3d_render::gl_shininess(s) != s)
-            .collect();
-        odd.sort_by(f32::total_cmp);
-        odd.dedup();
-        odd.iter()
-            .map(|s| {
-                format!(
-                    "Material shininess {s} lies outside [1, 128]: drawn as Java 3D on Mesa draws it \
-                     (OpenGL refuses an exponent outside [0, 128] and keeps its previous one, 0: \
-                     full-strength specular on every lit point); setShininess would clamp it to {}",
-                    s.clamp(1.0, 128.0)
-                )
-            })
-            .collect()
-    }
-
     /// Puts the platform back where the example set it ("Reset view").
     pub fn reset_view(&mut self) -> Result<(), String> {
         let home = self.home;

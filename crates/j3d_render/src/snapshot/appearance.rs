@@ -111,6 +111,28 @@ pub fn gl_shininess(s: f32) -> f32 {
     if (0.0..=128.0).contains(&s) { s } else { 0.0 }
 }
 
+/// The warning for the shininess values among `shininess` that [`gl_shininess`] does not
+/// draw as written, one per value, smallest first: the picture is Java 3D's on Mesa, and
+/// the warning says so and what `setShininess` would have made of the value.
+pub fn shininess_warnings(shininess: impl IntoIterator<Item = f32>) -> Vec<String> {
+    let mut odd: Vec<f32> = shininess
+        .into_iter()
+        .filter(|&s| gl_shininess(s) != s)
+        .collect();
+    odd.sort_by(f32::total_cmp);
+    odd.dedup();
+    odd.iter()
+        .map(|s| {
+            format!(
+                "Material shininess {s} lies outside [1, 128]: drawn as Java 3D on Mesa draws it \
+                 (OpenGL refuses an exponent outside [0, 128] and keeps its previous one, 0: \
+                 full-strength specular on every lit point); setShininess would clamp it to {}",
+                s.clamp(1.0, 128.0)
+            )
+        })
+        .collect()
+}
+
 pub fn resolve_appearance(
     app: Option<&Appearance>,
     mesh: &TriangleMesh,

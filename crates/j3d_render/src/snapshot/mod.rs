@@ -19,7 +19,7 @@ pub mod light_reach;
 pub mod regions;
 
 use crate::shading::{BackgroundImage, EyeFog, EyeLight};
-use appearance::{ResolvedAppearance, Transparency, resolve_appearance};
+use appearance::{ResolvedAppearance, Transparency, resolve_appearance, shininess_warnings};
 use camera::Camera;
 use glam::{DMat4, Mat3, Mat4, Vec3};
 use image_cache::ImageCache;
@@ -77,11 +77,13 @@ pub struct Snapshot {
     /// Every light in the graph.
     pub lights: Vec<LightSnapshot>,
     /// Problems met while taking the snapshot (a graph cut short at the depth limit, a Link
-    /// cycle, the frame budget).
+    /// cycle, the frame budget) and what it draws otherwise than written (a Material
+    /// shininess outside [1, 128]).
     pub warnings: Vec<String>,
-    /// The frame would have drawn more than its [`Budget`] allows: the walk stopped there,
-    /// the shapes after that point are left out and [`Snapshot::warnings`] says which limit.
-    pub over_budget: bool,
+    /// Set when the frame would have drawn more than its [`Budget`] allows: the walk
+    /// stopped there and the shapes after that point are left out. The message says which
+    /// limit and how far the walk got (it is among [`Snapshot::warnings`] too).
+    pub over_budget: Option<String>,
 }
 
 /// A Shape3D as the walk found it.
@@ -151,7 +153,7 @@ impl FrameCount {
 impl Collected {
     /// Walks the graphs as they are drawn (a Switch's chosen children, Links followed),
     /// counting every node instance and the shapes' vertices against `budget`.
-    fn walk(roots: &[j3d_core::Node], budget: Budget) -> (Collected, Vec<String>, bool) {
+    fn walk(roots: &[j3d_core::Node], budget: Budget) -> (Collected, Vec<String>, Option<String>) {
         let mut out = Collected::default();
         let mut count = FrameCount {
             budget,
@@ -219,9 +221,8 @@ impl Collected {
             true
         });
         let mut warnings = report.warnings();
-        let over = count.over.is_some();
-        warnings.extend(count.over);
-        (out, warnings, over)
+        warnings.extend(count.over.clone());
+        (out, warnings, count.over)
     }
 }
 
@@ -251,7 +252,11 @@ impl Snapshot {
         images: &mut ImageCache,
         budget: Budget,
     ) -> Snapshot {
-        let (c, warnings, over_budget) = Collected::walk(&locale.roots(), budget);
+        let (c, mut warnings, over_budget) = Collected::walk(&locale.roots(), budget);
+        warnings.extend(shininess_warnings(c.shapes.iter().filter_map(|s| {
+            let material = s.node.appearance_unchecked()?.values().material?;
+            Some(material.values().shininess)
+        })));
         let camera = Camera::new(view, width, height);
         let (clear_color, background_image) =
             active_background(&c.backgrounds, &view.activation_sphere(), images);

@@ -98,3 +98,5 @@ pub fn parse(text: &str, file: &Path, dir: &Path) -> Result<Scene, SceneError> {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_shared;

@@ -1,14 +1,14 @@
 //! Appearances and their node components.
 
 use super::texture::texture_attributes;
-use super::{BuildContext, Built, v3, v4};
+use super::{Builder, Built, v3, v4};
 use crate::format::*;
 use j3d_core::{
     Appearance, ColoringAttributes, LineAttributes, Material, PointAttributes, PolygonAttributes,
     RenderingAttributes, TexCoordGeneration, TransparencyAttributes,
 };
 
-impl BuildContext<'_> {
+impl Builder<'_> {
     /// The Appearance of an entry, with every node component it gives.
     pub(super) fn appearance(&self, d: &AppearanceDesc) -> Built<Appearance> {
         let app = Appearance::new();

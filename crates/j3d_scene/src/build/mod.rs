@@ -6,6 +6,7 @@
 mod appearance;
 mod geometry;
 mod nodes;
+mod shared;
 mod texture;
 mod transform;
 
@@ -18,6 +19,7 @@ use crate::format::{
 use glam::{Vec3, Vec4};
 use j3d_core::{J3dError, Screen3D, View};
 use j3d_utils::universe::SimpleUniverse;
+use shared::SharedGroups;
 use std::path::{Path, PathBuf};
 
 /// What a build needs besides the descriptions. It is passed to every step, so builds of
@@ -33,7 +35,11 @@ pub struct BuildContext<'a> {
 /// Builds the universe a file describes: its View, its view platform and its branch
 /// graphs, every one live.
 pub fn build(scene: &Located<SceneDesc>, ctx: &BuildContext<'_>) -> Result<Scene, SceneError> {
-    scene.build(|d| ctx.scene(d)).map_err(|f| {
+    let builder = Builder {
+        ctx: *ctx,
+        shared: SharedGroups::new(&scene.value.shared_groups),
+    };
+    scene.build(|d| builder.scene(d)).map_err(|f| {
         // `scene.build` has placed every failure.
         let at = f.at.unwrap_or(scene.at);
         SceneError {
@@ -43,6 +49,12 @@ pub fn build(scene: &Located<SceneDesc>, ctx: &BuildContext<'_>) -> Result<Scene
             kind: f.kind,
         }
     })
+}
+
+/// One build of one file: its context and the SharedGroups built so far.
+struct Builder<'a> {
+    ctx: BuildContext<'a>,
+    shared: SharedGroups<'a>,
 }
 
 /// A build error on its way up to the description it is about: the innermost
@@ -103,19 +115,20 @@ impl<T> Located<T> {
     }
 }
 
-impl BuildContext<'_> {
+impl Builder<'_> {
     /// Where a file the scene names in its field `what` is.
     fn resolve(&self, what: &'static str, file: &str) -> Built<PathBuf> {
         if file.is_empty() {
             return Err(invalid(what, "the file name is empty"));
         }
-        Ok(self.base_dir.join(file))
+        Ok(self.ctx.base_dir.join(file))
     }
 
     fn scene(&self, desc: &SceneDesc) -> Built<Scene> {
         desc.window.build(|&(w, h)| {
             j3d_render::check_size(w, h).map_err(|e| invalid("window", e.to_string()))
         })?;
+        self.check_shared_group_names()?;
         let universe = SimpleUniverse::new()?;
         desc.view.build(|v| view(&universe, v))?;
         // Every graph is built before the first goes live, as a program would do it.
@@ -134,6 +147,8 @@ impl BuildContext<'_> {
                 })
             })
             .collect::<Built<Vec<_>>>()?;
+        // A SharedGroup no Link names is built too, so that its mistakes are reported.
+        self.build_unlinked_shared_groups()?;
         for (graph, bg) in desc.branch_graphs.iter().zip(&graphs) {
             graph.build(|_| Ok(universe.add_branch_graph(bg)?))?;
         }

@@ -2,12 +2,13 @@
 
 use super::geometry::geometry;
 use super::transform::{bounds, transform};
-use super::{BuildContext, Built, image_failure, v3};
+use super::{Builder, Built, image_failure, invalid, v3};
 use crate::format::grow;
 use crate::format::*;
 use j3d_core::*;
 use j3d_utils::geometry::{Box as BoxShape, ColorCube, Cone, Cylinder, Primitive, Sphere};
 use j3d_utils::image::TextureLoader;
+use j3d_utils::loaders::objectfile::ObjectFile;
 
 fn flags(f: &[PrimitiveFlag]) -> i32 {
     if f.is_empty() {
@@ -117,8 +118,12 @@ fn light(l: impl Into<Light>, enable: bool, b: &Option<BoundsDesc>) -> Built<Nod
     Ok(l.as_ref().clone())
 }
 
-impl BuildContext<'_> {
-    fn add_children(&self, group: &impl GroupNode, children: &[Located<NodeDesc>]) -> Built<()> {
+impl Builder<'_> {
+    pub(super) fn add_children(
+        &self,
+        group: &impl GroupNode,
+        children: &[Located<NodeDesc>],
+    ) -> Built<()> {
         for c in children {
             group.add_child(&c.build(|c| self.node(c))?)?;
         }
@@ -276,6 +281,38 @@ impl BuildContext<'_> {
                 fog.set_influencing_bounds(bounds(&f.influencing_bounds)?)?;
                 fog.as_ref().clone()
             }
+            NodeDesc::Link(l) => {
+                let link = self.link(&l.shared_group)?;
+                named(&link, &l.name);
+                link.as_ref().clone()
+            }
+            NodeDesc::ObjectFile(o) => self.object_file(o)?.as_ref().clone(),
         })
+    }
+
+    /// The scene group of an OBJ model, loaded as `new ObjectFile(flags, creaseAngle)`
+    /// loads it.
+    fn object_file(&self, o: &ObjectFileDesc) -> Built<BranchGroup> {
+        if !(0.0..=std::f64::consts::PI).contains(&o.crease_angle) {
+            return Err(invalid(
+                "crease_angle",
+                format!("{} is not an angle of 0 to π radians", o.crease_angle),
+            ));
+        }
+        let flags = o
+            .flags
+            .iter()
+            .map(|f| match f {
+                ObjectFileFlag::RESIZE => ObjectFile::RESIZE,
+                ObjectFileFlag::TRIANGULATE => ObjectFile::TRIANGULATE,
+                ObjectFileFlag::REVERSE => ObjectFile::REVERSE,
+                ObjectFileFlag::STRIPIFY => ObjectFile::STRIPIFY,
+            })
+            .fold(0, |a, b| a | b);
+        let path = self.resolve("file", &o.file)?;
+        let model = ObjectFile::with_crease_angle(flags, o.crease_angle).load(path)?;
+        let group = model.get_scene_group().clone();
+        named(&group, &o.name);
+        Ok(group)
     }
 }

@@ -1,12 +1,12 @@
 //! Textures and TextureAttributes.
 
 use super::transform::transform;
-use super::{BuildContext, Built, image_failure, invalid, v4};
+use super::{Builder, Built, image_failure, invalid, v4};
 use crate::format::*;
 use j3d_core::{ImageComponent2D, Texture, Texture2D, TextureAttributes, TextureCubeMap};
 use j3d_utils::image::TextureLoader;
 
-impl BuildContext<'_> {
+impl Builder<'_> {
     /// A TextureLoader for `file` (of the field `what`), with the format string and flags of
     /// `t`.
     fn loader(

@@ -149,6 +149,10 @@ pub struct SceneDesc {
     /// The View and the view platform.
     #[serde(default)]
     pub view: Located<ViewDesc>,
+    /// The SharedGroups the branch graphs' Links (and the shared groups' own) refer to by
+    /// name.
+    #[serde(default)]
+    pub shared_groups: Vec<Located<SharedGroupDesc>>,
     /// The branch graphs, added to the Locale in this order.
     pub branch_graphs: Vec<Located<NodeDesc>>,
 }

@@ -46,6 +46,10 @@ pub enum NodeDesc {
     LinearFog(LinearFogDesc),
     /// `ExponentialFog`.
     ExponentialFog(ExponentialFogDesc),
+    /// `Link`: an instance of one of the file's `shared_groups`.
+    Link(LinkDesc),
+    /// `com.sun.j3d.loaders.objectfile.ObjectFile`: a Wavefront OBJ model, its scene group.
+    ObjectFile(ObjectFileDesc),
 }
 
 impl Drop for NodeDesc {
@@ -72,6 +76,61 @@ pub struct GroupDesc {
     /// The children.
     #[serde(default)]
     pub children: Vec<Located<NodeDesc>>,
+}
+
+/// `SharedGroup`: a subgraph drawn wherever a [`LinkDesc`] names it.
+#[derive(Debug, Deserialize)]
+#[serde(rename = "SharedGroup", deny_unknown_fields)]
+pub struct SharedGroupDesc {
+    /// The name Links refer to it by (also its `setName`).
+    pub name: String,
+    /// The children.
+    #[serde(default)]
+    pub children: Vec<Located<NodeDesc>>,
+}
+
+/// `Link(sharedGroup)`.
+#[derive(Debug, Deserialize)]
+#[serde(rename = "Link", deny_unknown_fields)]
+pub struct LinkDesc {
+    /// `setName`.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// The name of the SharedGroup it instances.
+    pub shared_group: String,
+}
+
+/// `new ObjectFile(flags, creaseAngle).load(file)`.
+#[derive(Debug, Deserialize)]
+#[serde(rename = "ObjectFile", deny_unknown_fields)]
+pub struct ObjectFileDesc {
+    /// `setName` of the model's scene group.
+    #[serde(default)]
+    pub name: Option<String>,
+    /// The OBJ file, relative to the scene file (its MTL files relative to it).
+    pub file: String,
+    /// RESIZE, TRIANGULATE, REVERSE, STRIPIFY (none when empty).
+    #[serde(default)]
+    pub flags: Vec<ObjectFileFlag>,
+    /// The NormalGenerator's crease angle in radians, 0 to π, for groups without normals
+    /// (1, as Java 3D really uses).
+    #[serde(default = "one_f64")]
+    pub crease_angle: f64,
+}
+
+/// The ObjectFile flags.
+#[allow(non_camel_case_types)]
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(rename = "ObjectFile flag")]
+pub enum ObjectFileFlag {
+    /// Centre the model and scale it into [−1, 1]³.
+    RESIZE,
+    /// Split faces into triangles (always done).
+    TRIANGULATE,
+    /// Flip the winding of every face.
+    REVERSE,
+    /// Accepted and ignored.
+    STRIPIFY,
 }
 
 /// `TransformGroup`, with the interpolators that turn it.

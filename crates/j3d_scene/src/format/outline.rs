@@ -479,7 +479,14 @@ impl Locate for SceneDesc {
     fn locate(&mut self, outline: &Outline<'_>) {
         field(&mut self.window, outline, "window");
         field(&mut self.view, outline, "view");
+        field(&mut self.shared_groups, outline, "shared_groups");
         field(&mut self.branch_graphs, outline, "branch_graphs");
+    }
+}
+
+impl Locate for SharedGroupDesc {
+    fn locate(&mut self, outline: &Outline<'_>) {
+        field(&mut self.children, outline, "children");
     }
 }
 
@@ -517,7 +524,9 @@ impl NodeDesc {
             | NodeDesc::SpotLight(_)
             | NodeDesc::Background(_)
             | NodeDesc::LinearFog(_)
-            | NodeDesc::ExponentialFog(_) => {}
+            | NodeDesc::ExponentialFog(_)
+            | NodeDesc::Link(_)
+            | NodeDesc::ObjectFile(_) => {}
         }
     }
 }

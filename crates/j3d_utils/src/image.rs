@@ -40,18 +40,33 @@ impl TextureLoader {
     /// the limit) before any of it is decoded.
     pub fn from_file(path: impl AsRef<Path>, flags: i32) -> Result<Self> {
         let path = path.as_ref();
-        let load_error =
-            |e: &dyn std::fmt::Display| J3dError::FileLoad(format!("{}: {e}", path.display()));
-        let reader = || {
-            ImageReader::open(path)
-                .map_err(|e| load_error(&e))?
-                .with_guessed_format()
-                .map_err(|e| load_error(&e))
-        };
-        let (width, height) = reader()?.into_dimensions().map_err(|e| load_error(&e))?;
+        let name = path.display().to_string();
+        Self::decode(&name, flags, || {
+            ImageReader::open(path).map_err(|e| J3dError::FileLoad(format!("{name}: {e}")))
+        })
+    }
+
+    /// A loader for the bytes of an image file (PNG or JPEG, told by its first bytes);
+    /// `name` names it in errors. The same checks as [`TextureLoader::from_file`].
+    pub fn from_bytes(bytes: &[u8], name: &str, flags: i32) -> Result<Self> {
+        Self::decode(name, flags, || {
+            Ok(ImageReader::new(std::io::Cursor::new(bytes)))
+        })
+    }
+
+    /// Decodes the image `reader` opens (twice: once for the header, once to decode), its
+    /// size checked against the budget between the two.
+    fn decode<R: std::io::BufRead + std::io::Seek>(
+        name: &str,
+        flags: i32,
+        reader: impl Fn() -> Result<ImageReader<R>>,
+    ) -> Result<Self> {
+        let load_error = |e: &dyn std::fmt::Display| J3dError::FileLoad(format!("{name}: {e}"));
+        let guessed = || reader()?.with_guessed_format().map_err(|e| load_error(&e));
+        let (width, height) = guessed()?.into_dimensions().map_err(|e| load_error(&e))?;
         let budget = Budget::global();
-        budget.check_texels(&path.display().to_string(), width.into(), height.into())?;
-        let mut decoder = reader()?;
+        budget.check_texels(name, width.into(), height.into())?;
+        let mut decoder = guessed()?;
         // The header is checked; the limits also bound what the decoder itself allocates.
         let mut limits = Limits::default();
         limits.max_image_width = Some(width);

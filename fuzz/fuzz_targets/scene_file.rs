@@ -1,0 +1,4 @@
+//! Fuzz target: [`j3d_fuzz::scene_file`] on every input libFuzzer makes up.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| j3d_fuzz::scene_file(data));

@@ -550,11 +550,12 @@ impl ViewerApp {
     }
 
     fn canvas(&mut self, ui: &mut egui::Ui) {
-        let [width, height] = Canvas::size_for(ui);
+        let ([width, height], scale) = Canvas::size_for(ui);
         let job = Job {
             source: self.source.clone(),
             width,
             height,
+            scale,
             time_ms: self.playback.time_ms(),
             options: self.settings.left.options(),
             split: self.settings.split.map(|s| s.options()),

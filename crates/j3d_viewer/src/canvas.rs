@@ -46,11 +46,18 @@ impl Shown {
 
     /// The canvas pixel under a screen position, if it is on the picture drawn in `rect`.
     pub fn pixel_at(&self, ui: &egui::Ui, rect: egui::Rect, pos: egui::Pos2) -> Option<[u32; 2]> {
-        let ppp = ui.ctx().pixels_per_point();
-        let d = (pos - rect.min) * ppp;
+        let d = (pos - rect.min) / self.points_per_pixel(ui.ctx().pixels_per_point());
         let (x, y) = (d.x.floor(), d.y.floor());
         (x >= 0.0 && y >= 0.0 && (x as u32) < self.job.width && (y as u32) < self.job.height)
             .then_some([x as u32, y as u32])
+    }
+}
+
+impl Shown {
+    /// How many points of the screen one pixel of the picture covers along each axis, at
+    /// `ppp` pixels per point.
+    pub fn points_per_pixel(&self, ppp: f32) -> f32 {
+        self.job.scale as f32 / ppp
     }
 }
 
@@ -174,12 +181,20 @@ impl Canvas {
         self.presented.len().saturating_sub(1) as f64
     }
 
-    /// The size in pixels of the picture that fills the space `ui` has left.
-    pub fn size_for(ui: &egui::Ui) -> [u32; 2] {
+    /// The size in pixels of the picture that fills the space `ui` has left, and how many
+    /// screen pixels each of its pixels covers along each axis ([`Job::scale`]): 1, unless
+    /// the space is wider or taller than the largest texture the display takes (or
+    /// [`MAX_EDGE`]), when the picture is rendered that many times smaller and drawn
+    /// enlarged.
+    pub fn size_for(ui: &egui::Ui) -> ([u32; 2], u32) {
         let points = ui.available_size();
         let ppp = ui.ctx().pixels_per_point();
-        let px = |v: f32| ((v * ppp).round() as u32).clamp(16, MAX_EDGE);
-        [px(points.x), px(points.y)]
+        let largest = (ui.ctx().input(|i| i.max_texture_side) as u32).clamp(16, MAX_EDGE);
+        let screen = |v: f32| ((v * ppp).round() as u32).max(16);
+        let [w, h] = [screen(points.x), screen(points.y)];
+        let scale = w.max(h).div_ceil(largest).max(1);
+        let px = |v: u32| (v / scale).clamp(16, largest);
+        ([px(w), px(h)], scale)
     }
 
     /// Draws the picture, which senses clicks and drags (a spinner while there is none).
@@ -189,7 +204,11 @@ impl Canvas {
             return None;
         };
         let ppp = ui.ctx().pixels_per_point();
-        let size = t.size_vec2() / ppp;
+        let per_pixel = self
+            .shown
+            .as_ref()
+            .map_or(1.0 / ppp, |s| s.points_per_pixel(ppp));
+        let size = t.size_vec2() * per_pixel;
         let response = ui.add(
             egui::Image::new(t)
                 .fit_to_exact_size(size)
@@ -232,7 +251,7 @@ impl Canvas {
         {
             // Each half says what it shows; a line parts them.
             let painter = ui.painter_at(rect);
-            let mid = rect.min.x + (shown.job.width / 2) as f32 / ppp;
+            let mid = rect.min.x + (shown.job.width / 2) as f32 * shown.points_per_pixel(ppp);
             painter.vline(
                 mid,
                 rect.y_range(),
@@ -262,7 +281,11 @@ impl Canvas {
             let font = egui::FontId::proportional(14.0);
             let mut placed: Vec<egui::Rect> = Vec::new();
             for a in p.arrows.iter().filter(|a| (a.to - a.from).length() > 4.0) {
-                let tip = rect.min + egui::vec2(a.to.x, a.to.y) / ppp;
+                let per_pixel = self
+                    .shown
+                    .as_ref()
+                    .map_or(1.0 / ppp, |s| s.points_per_pixel(ppp));
+                let tip = rect.min + egui::vec2(a.to.x, a.to.y) * per_pixel;
                 let [r, g, b] = a.color;
                 let galley =
                     painter.layout_no_wrap(a.label.clone(), font.clone(), egui::Color32::WHITE);

@@ -100,8 +100,9 @@ impl Navigation {
         if response.dragged()
             && let Some(pos) = response.interact_pointer_pos()
         {
+            // In pixels of the picture, as the press (an enlarged picture counts its own).
             let ppp = ui.ctx().pixels_per_point();
-            let d = (pos - rect.min) * ppp;
+            let d = (pos - rect.min) / shown.map_or(1.0 / ppp, |s| s.points_per_pixel(ppp));
             let button = if response.dragged_by(egui::PointerButton::Secondary) {
                 MouseButton::Right
             } else if response.dragged_by(egui::PointerButton::Middle) {

@@ -21,6 +21,9 @@ pub struct Job {
     pub width: u32,
     /// Canvas height in pixels.
     pub height: u32,
+    /// Screen pixels per picture pixel along each axis: 1, or more where the canvas is
+    /// larger than the largest texture the display takes (the picture is drawn enlarged).
+    pub scale: u32,
     /// Animation time in milliseconds.
     pub time_ms: f64,
     /// Renderer switches (shading override, specular model, …).
@@ -37,7 +40,7 @@ pub struct Job {
 impl PartialEq for Job {
     fn eq(&self, other: &Job) -> bool {
         self.source == other.source
-            && (self.width, self.height) == (other.width, other.height)
+            && (self.width, self.height, self.scale) == (other.width, other.height, other.scale)
             && self.time_ms == other.time_ms
             && self.options == other.options
             && self.split == other.split

@@ -704,11 +704,11 @@ fn an_interactive_examples_clock_runs_on_instead_of_undoing_clicks() {
     );
 }
 
-/// The frame at a small and a large window: the canvas keeps at least 60 % of the width,
-/// and the toolbar is one line whose every control lies inside the window.
+/// The frame at a small, a full HD and a 4K window: the canvas keeps at least 60 % of the
+/// width, and the toolbar is one line whose every control lies inside the window.
 #[test]
-fn the_frame_holds_from_800_by_500_to_full_hd() {
-    for size in [[800.0, 500.0], [1920.0, 1080.0]] {
+fn the_frame_holds_from_800_by_500_to_4k() {
+    for size in [[800.0, 500.0], [1920.0, 1080.0], [3840.0, 2160.0]] {
         let mut h = viewer_sized("lighting_example", size);
         settle(&mut h);
         let canvas = h.get_by_label("canvas").rect();
@@ -744,6 +744,15 @@ fn the_frame_holds_from_800_by_500_to_full_hd() {
             ))
             .rect();
         assert!(timings.min.y > canvas.max.y, "{timings:?} vs {canvas:?}");
+        // Wider than the largest texture the display takes (2048 in the test harness), the
+        // picture is rendered at half the size and drawn enlarged, filling the canvas.
+        let scale = if size[0] > 2048.0 { 2 } else { 1 };
+        assert_eq!(shown.job.scale, scale, "{size:?}");
+        assert!(
+            (shown.job.width * scale) as f32 >= canvas.width() - 1.0,
+            "{size:?}: {} pixels of {scale} for {canvas:?}",
+            shown.job.width
+        );
     }
 }
 

@@ -392,7 +392,7 @@ fn component_and_node_defaults() {
         other => panic!("{other:?}"),
     }
     assert!(r.get_enable());
-    assert!(r.get_target().ptr_eq(&tg));
+    assert!(r.get_target().unwrap().ptr_eq(&tg));
     match PositionInterpolator::new(&Alpha::new(), &tg).interpolator() {
         InterpolatorKind::Position { start, end, .. } => assert_eq!((start, end), (0.0, 1.0)),
         other => panic!("{other:?}"),

@@ -235,7 +235,12 @@ mod collision {
         let mut stack = u.get_locale().roots();
         while let Some(n) = stack.pop() {
             if let NodeRef::Behavior(b) = n.as_ref_kind() {
-                return b.get_target().transform_unchecked().get_translation().x;
+                return b
+                    .get_target()
+                    .unwrap()
+                    .transform_unchecked()
+                    .get_translation()
+                    .x;
             }
             stack.extend(n.children_unchecked());
         }

@@ -11,7 +11,7 @@ use crate::bounds::Bounds;
 use crate::component::{Component, component_capabilities};
 use crate::error::{J3dError, Result};
 use crate::groups::TransformGroup;
-use crate::node::{Node, NodeKind};
+use crate::node::{Node, NodeKind, WeakNode};
 use crate::transform3d::Transform3D;
 use crate::traverse::{Children, walk_roots};
 use crate::universe::Locale;
@@ -442,7 +442,8 @@ pub(crate) struct BehaviorData {
     pub(crate) scheduling_bounds: Option<Bounds>,
     pub(crate) scheduling_leaf: Option<BoundingLeaf>,
     pub(crate) alpha: Alpha,
-    pub(crate) target: TransformGroup,
+    /// Weak: the interpolator is usually a child of its target ([`WeakNode`]).
+    pub(crate) target: WeakNode,
     pub(crate) kind: InterpolatorKind,
 }
 
@@ -476,7 +477,7 @@ impl Behavior {
                 scheduling_bounds: None,
                 scheduling_leaf: None,
                 alpha: alpha.clone(),
-                target: target.clone(),
+                target: WeakNode::new(target),
                 kind,
             }),
             0,
@@ -526,9 +527,10 @@ impl Behavior {
         self.with(|d| d.alpha.clone())
     }
 
-    /// `getTarget()`.
-    pub fn get_target(&self) -> TransformGroup {
-        self.with(|d| d.target.clone())
+    /// `getTarget()`: `None` once the target no longer exists (no graph and no handle
+    /// holds it, so nothing could see what the interpolator writes).
+    pub fn get_target(&self) -> Option<TransformGroup> {
+        self.with(|d| d.target.upgrade().map(TransformGroup))
     }
 
     /// The interpolator's parameters.
@@ -751,8 +753,8 @@ fn check_interpolator(class: &str, axis: &Transform3D, values: [(&str, f32); 2])
 /// reports them on its behaviour thread and goes on.
 pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J3dError> {
     let found = collect_behaviors(roots);
-    // (target id, change time, order, behaviour)
-    let mut winners: Vec<(usize, f64, usize, Behavior)> = Vec::new();
+    // (target, change time, order, behaviour)
+    let mut winners: Vec<(TransformGroup, f64, usize, Behavior)> = Vec::new();
     for (order, b) in found.into_iter().enumerate() {
         if !b.get_enable()
             || !b
@@ -761,12 +763,14 @@ pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J
         {
             continue;
         }
-        let target = b.get_target().object_id();
+        let Some(target) = b.get_target() else {
+            continue;
+        };
         let changed = b
             .get_alpha()
             .last_change_time(t_ms)
             .unwrap_or(f64::NEG_INFINITY);
-        match winners.iter_mut().find(|w| w.0 == target) {
+        match winners.iter_mut().find(|w| w.0.ptr_eq(&target)) {
             Some(w) if changed >= w.1 => *w = (target, changed, order, b),
             Some(_) => {}
             None => winners.push((target, changed, order, b)),
@@ -774,9 +778,9 @@ pub fn update_behaviors(roots: &[Node], t_ms: f64, activation: &Bounds) -> Vec<J
     }
     winners.sort_by_key(|w| w.2);
     let mut errors = Vec::new();
-    for (_, _, _, b) in winners {
+    for (target, _, _, b) in winners {
         let value = b.get_alpha().value_at(t_ms);
-        if let Err(e) = b.get_target().set_transform(&b.compute_transform(value)) {
+        if let Err(e) = target.set_transform(&b.compute_transform(value)) {
             errors.push(e);
         }
     }
@@ -808,4 +812,49 @@ fn collect_behaviors(roots: &[Node]) -> Vec<Behavior> {
 /// activation sphere). Renderers call it before they take their snapshot of the graph.
 pub fn run_behaviors(locale: &Locale, view: &View, t_ms: f64) -> Vec<J3dError> {
     update_behaviors(&locale.roots(), t_ms, &view.activation_sphere())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::GroupNode;
+    use std::sync::Arc;
+
+    fn cell_of(node: &Node) -> std::sync::Weak<crate::node::NodeCell> {
+        Arc::downgrade(&node.0)
+    }
+
+    /// An interpolator below its own target (the lectures' `objSpin.addChild(rotator)`)
+    /// does not keep the graph alive: with the last handle gone, both nodes are freed.
+    /// (A strong target was a reference cycle: every scene with an interpolator leaked,
+    /// once per viewer reload; the fuzzer's leak sanitizer found it.)
+    #[test]
+    fn a_graph_with_an_interpolator_below_its_target_is_freed() {
+        let tg = TransformGroup::new();
+        tg.set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)
+            .unwrap();
+        let spin = RotationInterpolator::new(&Alpha::with_loop(-1, 1000).unwrap(), &tg);
+        tg.add_child(&spin).unwrap();
+        let cells = [cell_of(&tg), cell_of(spin.as_ref())];
+        assert!(spin.get_target().unwrap().ptr_eq(&tg));
+        drop(spin);
+        drop(tg);
+        assert!(cells.iter().all(|c| c.upgrade().is_none()));
+    }
+
+    /// An interpolator whose target exists nowhere any more has no target, and the
+    /// behaviours' run passes over it.
+    #[test]
+    fn an_interpolator_outlives_its_target_harmlessly() {
+        let tg = TransformGroup::new();
+        let spin = RotationInterpolator::new(&Alpha::with_loop(-1, 1000).unwrap(), &tg);
+        spin.set_scheduling_bounds(Bounds::from(crate::BoundingSphere::max()))
+            .unwrap();
+        drop(tg);
+        assert!(spin.get_target().is_none());
+        let root = crate::BranchGroup::new();
+        root.add_child(&spin).unwrap();
+        let everywhere = Bounds::from(crate::BoundingSphere::max());
+        assert!(update_behaviors(&[root.as_ref().clone()], 500.0, &everywhere).is_empty());
+    }
 }

@@ -58,6 +58,34 @@ fn materials_come_from_the_mtl_file() {
     assert_eq!(m.shininess, 40.0);
 }
 
+/// A colour with two numbers made tobj 4.0.5 panic (found by fuzzing): the MTL file is
+/// refused as tobj refuses other malformed ones, and the model keeps the default material,
+/// as with a missing MTL file.
+#[test]
+fn a_short_colour_in_the_mtl_file_leaves_the_default_material() {
+    let obj = "mtllib m.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    let diffuse = |scene: &j3d_utils::loaders::Scene| {
+        let (_, shape) = &scene.get_named_objects()[0];
+        let app = shape.get_appearance().unwrap().unwrap();
+        app.get_material().unwrap().unwrap().values().diffuse
+    };
+    let default = diffuse(&ObjectFile::new(0).load_str(obj, "", "none.obj").unwrap());
+    let red = diffuse(
+        &ObjectFile::new(0)
+            .load_str(obj, "newmtl red\nKd 1 0 0\n", "r.obj")
+            .unwrap(),
+    );
+    assert_eq!(red, Color3f::new(1.0, 0.0, 0.0));
+    for mtl in [
+        "newmtl red\nKd 0.15 0.0\n",
+        "newmtl red\nKa\n",
+        "newmtl red\nKs 1\n",
+    ] {
+        let scene = ObjectFile::new(0).load_str(obj, mtl, "short.obj").unwrap();
+        assert_eq!(diffuse(&scene), default, "{mtl:?}");
+    }
+}
+
 #[test]
 fn boxes_get_facet_normals_at_the_default_crease_angle() {
     // 90° edges are sharper than Java 3D's real default crease angle of 1 rad, so every

@@ -71,15 +71,16 @@ impl ObjectFile {
         let name = path.display().to_string();
         let bytes = std::fs::read(path).map_err(|e| J3dError::FileLoad(format!("{name}: {e}")))?;
         let dir = path.parent().unwrap_or(Path::new(""));
-        self.build(&bytes, &name, &|mtl: &Path| tobj::load_mtl(dir.join(mtl)))
+        self.build(&bytes, &name, &|mtl: &Path| {
+            let text = std::fs::read(dir.join(mtl)).map_err(|_| tobj::LoadError::OpenFileFailed)?;
+            load_mtl(&String::from_utf8_lossy(&text))
+        })
     }
 
     /// Loads OBJ text with the MTL text its `mtllib` lines refer to (one material library),
     /// for models kept in memory; `name` names them in errors.
     pub fn load_str(&self, obj: &str, mtl: &str, name: &str) -> Result<Scene> {
-        self.build(obj.as_bytes(), name, &|_: &Path| {
-            tobj::load_mtl_buf(&mut mtl.as_bytes())
-        })
+        self.build(obj.as_bytes(), name, &|_: &Path| load_mtl(mtl))
     }
 
     /// Parses the OBJ text `bytes` (`name` in errors, with the line where the text is
@@ -191,6 +192,18 @@ impl ObjectFile {
 
 /// Where an OBJ file's `mtllib` lines are read from.
 type MtlLoader<'a> = dyn Fn(&Path) -> tobj::MTLLoadResult + 'a;
+
+/// Parses MTL text with tobj, after refusing what tobj 4.0.5 would panic on: a colour
+/// (`Ka`, `Kd`, `Ks`, `Ke`) with fewer than three numbers.
+fn load_mtl(text: &str) -> tobj::MTLLoadResult {
+    for line in text.lines() {
+        let mut words = line.split_whitespace();
+        if matches!(words.next(), Some("Ka" | "Kd" | "Ks" | "Ke")) && words.count() < 3 {
+            return Err(tobj::LoadError::MaterialParseError);
+        }
+    }
+    tobj::load_mtl_buf(&mut text.as_bytes())
+}
 
 /// The 1-based line on which the text `before` ends.
 fn line_of(before: &[u8]) -> usize {

@@ -31,6 +31,9 @@ struct BudgetArgs {
     /// [default: 67108864].
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
     max_texture_texels: Option<u64>,
+    /// The most vertices all geometry alive may hold together [default: 33554432].
+    #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
+    max_live_vertices: Option<u64>,
     /// The most vertices one frame may draw, over every shape [default: 16777216].
     #[arg(long, global = true, value_name = "N", value_parser = parse_limit, allow_hyphen_values = true)]
     max_frame_vertices: Option<u64>,
@@ -46,6 +49,7 @@ impl BudgetArgs {
         j3d::core::Budget {
             geometry_vertices: self.max_geometry_vertices.unwrap_or(d.geometry_vertices),
             texture_texels: self.max_texture_texels.unwrap_or(d.texture_texels),
+            live_vertices: self.max_live_vertices.unwrap_or(d.live_vertices),
             frame_vertices: self.max_frame_vertices.unwrap_or(d.frame_vertices),
             frame_instances: self.max_frame_instances.unwrap_or(d.frame_instances),
         }

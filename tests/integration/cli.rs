@@ -468,6 +468,17 @@ fn budget_flags_set_the_limits() {
     let out = dir.path().join("b.png");
     let red = example_scene("red_sphere.ron");
     let textured = example_scene("textured.ron");
+    // Thirty spheres of 2304 vertices each, one a line (the first on line 2).
+    let spheres = dir.path().join("spheres.ron");
+    let text: String = std::iter::once("Scene(branch_graphs: [BranchGroup(children: [\n")
+        .chain(std::iter::repeat_n(
+            "    Sphere(radius: 0.1, divisions: 64),\n",
+            30,
+        ))
+        .chain(["])])\n"])
+        .collect();
+    std::fs::write(&spheres, text).unwrap();
+    let spheres = s(&spheres).to_owned();
     for (args, says) in [
         (
             vec!["render", &red, "--max-geometry-vertices", "100"],
@@ -480,6 +491,11 @@ fn budget_flags_set_the_limits() {
         (
             vec!["render", &textured, "--max-texture-texels", "4095"],
             "checker.png is 64x64 = 4096 texels, more than the 4095 one image may have (Budget::texture_texels)",
+        ),
+        (
+            // The 22nd sphere is refused at its line: 21 × 2304 = 48384 are held.
+            vec!["render", &spheres, "--max-live-vertices", "50000"],
+            "spheres.ron:23:5: resource limit: a GeometryArray needs 2304 vertices, but the geometry alive already holds 48384 of the 50000 all geometry may hold together (Budget::live_vertices)",
         ),
         (
             vec!["render", &red, "--max-frame-vertices", "1000"],

@@ -69,6 +69,9 @@ pub struct GeometryData {
     pub(crate) color_indices: Vec<u32>,
     pub(crate) texcoord_indices: Vec<u32>,
     pub(crate) mesh: Option<Arc<TriangleMesh>>,
+    /// The vertices (and index entries) it holds, reserved against
+    /// [`crate::Budget::live_vertices`] and given back with the last copy of the data.
+    pub(crate) reservation: Arc<crate::limits::VertexReservation>,
 }
 
 /// Which primitive a [`TriangleMesh`] draws.
@@ -282,13 +285,16 @@ fn indexed(
         ));
     }
     // Each index is a vertex drawn: the four index lists are as big as a geometry.
-    crate::limits::Budget::global().check_vertices(
+    let indices = crate::limits::Budget::global().reserve_vertices(
         &format!("{class} of indexCount {index_count}"),
         index_count as u64,
     )?;
     let g = GeometryArray::create(kind, vertex_count as usize, format)?;
     {
         let mut d = g.0.write_unchecked();
+        // The vertices' reservation is this new geometry's alone: it takes the indices'.
+        let vertices = Arc::try_unwrap(std::mem::take(&mut d.reservation)).unwrap_or_default();
+        d.reservation = Arc::new(vertices.join(indices));
         let n = index_count as usize;
         d.coord_indices = vec![0; n];
         d.normal_indices = vec![0; n];
@@ -409,9 +415,11 @@ impl GeometryArray {
         if format & Self::COORDINATES == 0 {
             return illegal("GeometryArray: the vertex format must include COORDINATES".into());
         }
-        crate::limits::Budget::global().check_vertices("a GeometryArray", vertex_count as u64)?;
+        let reservation = crate::limits::Budget::global()
+            .reserve_vertices("a GeometryArray", vertex_count as u64)?;
         let mut d = GeometryData {
             format,
+            reservation: Arc::new(reservation),
             coords: vec![Point3f::ZERO; vertex_count],
             ..Default::default()
         };

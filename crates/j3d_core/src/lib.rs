@@ -61,7 +61,7 @@ pub use fog::*;
 pub use geometry::*;
 pub use groups::*;
 pub use lights::*;
-pub use limits::Budget;
+pub use limits::{Budget, VertexReservation};
 pub use line_attributes::*;
 pub use material::*;
 pub use node::Node;

@@ -20,6 +20,7 @@ use std::sync::Once;
 pub const FUZZ_BUDGET: Budget = Budget {
     geometry_vertices: 1 << 16,
     texture_texels: 1 << 20,
+    live_vertices: 1 << 20,
     frame_vertices: 1 << 18,
     frame_instances: 1 << 14,
 };

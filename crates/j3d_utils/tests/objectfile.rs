@@ -58,6 +58,17 @@ fn materials_come_from_the_mtl_file() {
     assert_eq!(m.shininess, 40.0);
 }
 
+/// A UTF-8 byte order mark before the first line is skipped: the vertex on that line
+/// counts (tobj read `\u{FEFF}v` as an unknown statement and the face lost its corner).
+#[test]
+fn a_byte_order_mark_is_skipped() {
+    let obj = "\u{FEFF}v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    let scene = ObjectFile::new(0).load_str(obj, "", "bom.obj").unwrap();
+    let (_, shape) = &scene.get_named_objects()[0];
+    let g = shape.get_geometry().unwrap().unwrap();
+    assert_eq!(g.vertex_count(), 3);
+}
+
 /// A colour with two numbers made tobj 4.0.5 panic (found by fuzzing): the MTL file is
 /// refused as tobj refuses other malformed ones, and the model keeps the default material,
 /// as with a missing MTL file.

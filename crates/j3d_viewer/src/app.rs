@@ -357,7 +357,11 @@ impl ViewerApp {
         ));
         // The full path, so that the file can be found.
         let path = std::path::absolute(&name).unwrap_or(name);
-        match img.save(&path) {
+        // Written beside the target and renamed over it once complete (j3d_output): a
+        // failure leaves an earlier file of the same name as it was.
+        let written = j3d_output::PictureFile::new(&path)
+            .and_then(|file| file.write(&image::DynamicImage::ImageRgba8(img.clone())));
+        match written {
             Ok(()) => self.say(format!("saved {}", path.display()), Level::Info),
             Err(e) => self.say(
                 format!("cannot write {}: {e}", path.display()),

@@ -91,6 +91,8 @@ impl ObjectFile {
             let line = line_of(&bytes[..e.valid_up_to()]);
             fail(format!("{line}: not UTF-8 text (byte {})", e.valid_up_to()))
         })?;
+        // A byte order mark (some Windows editors write one) is not part of the first line.
+        let text = text.strip_prefix('\u{FEFF}').unwrap_or(text);
         check_face_sizes(text).map_err(|(line, what)| fail(format!("{line}: {what}")))?;
         let (models, materials) =
             tobj::load_obj_buf(&mut text.as_bytes(), &OPTIONS, mtl).map_err(|e| {

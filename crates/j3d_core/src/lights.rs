@@ -9,7 +9,8 @@ use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
 use crate::component::check_color;
 use crate::error::{J3dError, Result};
-use crate::node::{Node, NodeKind, check_cap_state};
+use crate::node::{Mark, Node, NodeKind, check_cap_state};
+use crate::shadow_attributes::ShadowAttributes;
 use crate::vecmath::{Color3f, Point3f, Vector3f};
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -60,6 +61,8 @@ pub struct LightValues {
     pub scopes: Vec<Node>,
     /// The type-specific fields.
     pub kind: LightKind,
+    /// How it casts shadows (our extension); `None` casts none.
+    pub shadow: Option<ShadowAttributes>,
 }
 
 pub(crate) struct LightData {
@@ -120,6 +123,10 @@ impl Light {
     pub const ALLOW_SCOPE_READ: u32 = 28;
     /// `ALLOW_SCOPE_WRITE`.
     pub const ALLOW_SCOPE_WRITE: u32 = 29;
+    /// `ALLOW_SHADOW_READ` (our extension; set by default, like Java 3D's READ bits).
+    pub const ALLOW_SHADOW_READ: u32 = 40;
+    /// `ALLOW_SHADOW_WRITE` (our extension): needed for `set_shadow` on a live light.
+    pub const ALLOW_SHADOW_WRITE: u32 = 41;
 
     pub(crate) fn create(
         class: &'static str,
@@ -136,7 +143,8 @@ impl Light {
             | (1 << 23)
             | (1 << 25)
             | (1 << 27)
-            | (1 << 28);
+            | (1 << 28)
+            | (1 << Self::ALLOW_SHADOW_READ);
         Ok(Light(Node::create(
             class,
             NodeKind::Light(LightData {
@@ -147,6 +155,7 @@ impl Light {
                     influencing_bounding_leaf: None,
                     scopes: Vec::new(),
                     kind,
+                    shadow: None,
                 },
             }),
             read,
@@ -263,6 +272,43 @@ impl Light {
     /// The type of light and its own fields.
     pub fn kind(&self) -> LightKind {
         self.values().kind
+    }
+
+    /// `setShadow(ShadowAttributes)` (our extension): the light casts shadows by the
+    /// two-pass z-buffer algorithm with these attributes; `None` (the default) casts none.
+    /// An AmbientLight has no direction to cast along: IllegalArgument.
+    pub fn set_shadow(&self, shadow: Option<&ShadowAttributes>) -> Result<()> {
+        let shadow = shadow.cloned();
+        let mut s = self.0.0.state.write();
+        check_cap_state(&s, self.0.0.class, Self::ALLOW_SHADOW_WRITE, "setShadow")?;
+        let live = s.live;
+        match &mut s.kind {
+            NodeKind::Light(l) if l.values.kind == LightKind::Ambient => {
+                Err(J3dError::IllegalArgument(
+                    "AmbientLight.setShadow: an ambient light casts no shadow".into(),
+                ))
+            }
+            NodeKind::Light(l) => {
+                // A live light stops using its old attributes and starts using the new ones.
+                if live {
+                    if let Some(old) = &l.values.shadow {
+                        Mark::NotLive.apply(&old.0);
+                    }
+                    if let Some(new) = &shadow {
+                        Mark::Live.apply(&new.0);
+                    }
+                }
+                l.values.shadow = shadow;
+                Ok(())
+            }
+            _ => unreachable!("a light handle always holds a light"),
+        }
+    }
+
+    /// `getShadow()` (our extension).
+    pub fn get_shadow(&self) -> Result<Option<ShadowAttributes>> {
+        self.0.check_cap(Self::ALLOW_SHADOW_READ, "getShadow")?;
+        Ok(self.values().shadow)
     }
 }
 

@@ -383,8 +383,10 @@ impl Node {
             }
             let mut s = n.0.state.write();
             s.live = live;
-            if let NodeKind::Shape(sh) = &s.kind {
-                mark_shape_components(sh, mark);
+            match &s.kind {
+                NodeKind::Shape(sh) => mark_shape_components(sh, mark),
+                NodeKind::Light(l) => mark_light_components(l, mark),
+                _ => {}
             }
             true
         });
@@ -398,6 +400,7 @@ impl Node {
             s.compiled = true;
             match &s.kind {
                 NodeKind::Shape(sh) => mark_shape_components(sh, Mark::Compiled),
+                NodeKind::Light(l) => mark_light_components(l, Mark::Compiled),
                 NodeKind::Link(_) => return false,
                 _ => {}
             }
@@ -463,6 +466,13 @@ pub(crate) fn mark_shape_components(sh: &ShapeData, mark: Mark) {
     }
     for g in &sh.geometries {
         mark.apply(&g.0);
+    }
+}
+
+/// The node components a light uses (its ShadowAttributes) follow the light's state.
+pub(crate) fn mark_light_components(l: &crate::lights::LightData, mark: Mark) {
+    if let Some(s) = &l.values.shadow {
+        mark.apply(&s.0);
     }
 }
 

@@ -15,6 +15,10 @@ pub struct RenderingValues {
     pub ignore_vertex_colors: bool,
     /// Whether the geometry is drawn at all (default true).
     pub visible: bool,
+    /// Whether the shape casts shadows (our extension, default true).
+    pub casts_shadows: bool,
+    /// Whether shadows fall on the shape (our extension, default true).
+    pub receives_shadows: bool,
 }
 
 impl Default for RenderingValues {
@@ -24,6 +28,8 @@ impl Default for RenderingValues {
             depth_buffer_write_enable: true,
             ignore_vertex_colors: false,
             visible: true,
+            casts_shadows: true,
+            receives_shadows: true,
         }
     }
 }
@@ -52,13 +58,18 @@ impl RenderingAttributes {
     pub const ALLOW_DEPTH_ENABLE_READ: u32 = 12;
     /// `ALLOW_DEPTH_ENABLE_WRITE`.
     pub const ALLOW_DEPTH_ENABLE_WRITE: u32 = 13;
+    /// `ALLOW_SHADOW_READ` (our extension; set by default).
+    pub const ALLOW_SHADOW_READ: u32 = 40;
+    /// `ALLOW_SHADOW_WRITE` (our extension): needed to change casting or receiving on a
+    /// live shape.
+    pub const ALLOW_SHADOW_WRITE: u32 = 41;
 
     /// `new RenderingAttributes()`: depth test and writes on, vertex colours used.
     pub fn new() -> Self {
         Self(Component::new(
             "RenderingAttributes",
             RenderingValues::default(),
-            bits(&[8, 10, 12]),
+            bits(&[8, 10, 12, Self::ALLOW_SHADOW_READ]),
         ))
     }
 
@@ -100,5 +111,39 @@ impl RenderingAttributes {
             .write_checked(Self::ALLOW_DEPTH_ENABLE_WRITE, "setDepthBufferWriteEnable")?
             .depth_buffer_write_enable = on;
         Ok(())
+    }
+
+    /// `setCastsShadows(boolean)` (our extension): whether the shape blocks the light of
+    /// shadowing lights (default true).
+    pub fn set_casts_shadows(&self, on: bool) -> Result<()> {
+        self.0
+            .write_checked(Self::ALLOW_SHADOW_WRITE, "setCastsShadows")?
+            .casts_shadows = on;
+        Ok(())
+    }
+
+    /// `getCastsShadows()` (our extension).
+    pub fn get_casts_shadows(&self) -> Result<bool> {
+        Ok(self
+            .0
+            .read_checked(Self::ALLOW_SHADOW_READ, "getCastsShadows")?
+            .casts_shadows)
+    }
+
+    /// `setReceivesShadows(boolean)` (our extension): whether shadows fall on the shape
+    /// (default true; false lights it as if nothing were in the way).
+    pub fn set_receives_shadows(&self, on: bool) -> Result<()> {
+        self.0
+            .write_checked(Self::ALLOW_SHADOW_WRITE, "setReceivesShadows")?
+            .receives_shadows = on;
+        Ok(())
+    }
+
+    /// `getReceivesShadows()` (our extension).
+    pub fn get_receives_shadows(&self) -> Result<bool> {
+        Ok(self
+            .0
+            .read_checked(Self::ALLOW_SHADOW_READ, "getReceivesShadows")?
+            .receives_shadows)
     }
 }

@@ -32,6 +32,7 @@
 #![deny(clippy::undocumented_unsafe_blocks)]
 
 mod framebuffer;
+mod passes;
 mod probe;
 mod raster;
 mod renderer;
@@ -47,8 +48,10 @@ pub use renderer::{
 pub use shading::{
     BackgroundImage, BackgroundLayout, BlendFactors, Bump, DEFAULT_FACTORS, EyeFog, EyeLight,
     EyeLightKind, Illumination, LevelChoice, LightTerm, LightingOptions, MipLevel, SpecularModel,
-    SpotCone, SurfaceDerivatives, SurfaceMaterial, Texels, TextureImage, Texturing, illuminate,
+    SpotCone, SurfaceDerivatives, SurfaceMaterial, SurfacePoint, Texels, TextureImage, Texturing,
+    illuminate, illuminate_shadowed,
 };
+pub use shading::{ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, shadow_factor};
 pub use snapshot::appearance::{Cull, ResolvedAppearance, Transparency, gl_shininess};
 pub use snapshot::camera::{Camera, projection_matrix, viewport};
 pub use snapshot::image_cache::ImageCache;

@@ -2,6 +2,7 @@
 //! (behaviours, snapshot, vertex stage and assembly, binning, tiles in parallel, image).
 
 use crate::framebuffer::{Framebuffer, TILE, TILE_PIXELS};
+use crate::passes::shadow_map::ShadowPass;
 use crate::probe::{PixelProbe, probe};
 use crate::raster::assembly::{ShapeBuffers, process_shape};
 use crate::raster::binning::Bins;
@@ -56,6 +57,10 @@ pub struct RenderOptions {
     /// The limits of what one frame instantiates ([`Budget::frame_instances`],
     /// [`Budget::frame_vertices`]); `None` takes [`Budget::global`].
     pub budget: Option<Budget>,
+    /// Shadows on any scene (our extension): every directional, spot and point light
+    /// without ShadowAttributes of its own casts shadows with the defaults
+    /// (`j3d_core::ShadowValues::default`). Lights with ShadowAttributes cast either way.
+    pub shadows: bool,
 }
 
 /// Counts from the last frame.
@@ -67,6 +72,8 @@ pub struct FrameStats {
     pub triangles_drawn: u64,
     /// Fragments that passed the depth test.
     pub fragments: u64,
+    /// Shadow-map faces drawn (one per directional or spot light, six per point light).
+    pub shadow_faces: u32,
 }
 
 /// A finished frame.
@@ -92,6 +99,7 @@ pub struct Renderer {
     framebuffer: Framebuffer,
     image: RgbaImage,
     images: ImageCache,
+    shadow_pass: ShadowPass,
 }
 
 /// Checks a canvas size.
@@ -191,6 +199,11 @@ impl Renderer {
         let (width, height) = (snap.camera.width, snap.camera.height);
         let lighting = self.lighting_options(snap);
         let shade_override = self.options.shade_override;
+        // Pass 1 of the two-pass z-buffer algorithm: each shadowing light's depth map.
+        let shadow_faces =
+            self.shadow_pass
+                .draw(snap, self.options.shadows, self.options.span_loop);
+        let shadows = self.shadow_pass.maps();
         if self.buffers.len() < snap.shapes.len() {
             self.buffers
                 .resize_with(snap.shapes.len(), ShapeBuffers::default);
@@ -213,6 +226,7 @@ impl Renderer {
             } else {
                 1.0
             },
+            shadows,
         };
         self.buffers[..snap.shapes.len()]
             .par_iter_mut()
@@ -225,7 +239,10 @@ impl Renderer {
         let fb = &mut self.framebuffer;
         let tiles_x = fb.tiles_x;
         let buffers = &self.buffers[..snap.shapes.len()];
-        let mut stats = FrameStats::default();
+        let mut stats = FrameStats {
+            shadow_faces,
+            ..FrameStats::default()
+        };
         for (shape, buf) in snap.shapes.iter().zip(buffers) {
             stats.triangles_submitted += shape.mesh.triangles.len() as u64;
             stats.triangles_drawn += buf.tris.len() as u64;
@@ -247,6 +264,7 @@ impl Renderer {
             height,
             lighting,
             span_loop: self.options.span_loop,
+            shadows,
         };
         let bins = &self.bins;
         let background = snap

@@ -8,6 +8,7 @@ use super::state::DrawState;
 use crate::shading::blend::{DEFAULT_FACTORS, blend, blend_with};
 use crate::shading::lighting::LightingOptions;
 use crate::shading::quantize::pack_scaled;
+use crate::shading::shadow::ShadowMap;
 use crate::snapshot::ShapeSnapshot;
 use glam::Vec4;
 
@@ -42,6 +43,9 @@ pub struct RasterInput<'a> {
     pub lighting: LightingOptions,
     /// Which span loop draws the common case.
     pub span_loop: SpanLoop,
+    /// The shadow map of each light of the snapshot (`None`: no shadow), for per-pixel
+    /// lighting.
+    pub shadows: &'a [Option<ShadowMap>],
 }
 
 /// One tile's colour and depth (`TILE × TILE`, row-major) and where it sits.

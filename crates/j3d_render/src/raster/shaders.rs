@@ -5,7 +5,8 @@
 use super::assembly::{ShapeBuffers, Tri};
 use super::vertex::Vertex;
 use crate::shading::bump::{Bump, SurfaceDerivatives};
-use crate::shading::lighting::{LightingOptions, illuminate};
+use crate::shading::lighting::{LightingOptions, SurfacePoint, illuminate_shadowed};
+use crate::shading::shadow::ReceiverShadows;
 use crate::shading::texture_stage::Texturing;
 use crate::snapshot::ShapeSnapshot;
 use glam::{Vec4, Vec4Swizzles};
@@ -66,6 +67,8 @@ pub struct PhongShader<'a> {
     pub lod: f32,
     /// A bump map with the triangle's surface derivatives in eye coordinates.
     pub bump: Option<(&'a Bump, SurfaceDerivatives)>,
+    /// The shadow maps that fall on the shape (S_j per pixel), if any.
+    pub shadows: Option<ReceiverShadows<'a>>,
 }
 
 /// Gouraud or flat colours with a texture: the texture stage applies to the interpolated
@@ -130,13 +133,13 @@ impl Shader for PhongShader<'_> {
         let m = app
             .material
             .with_vertex_color(app.color_target, app.vertex_colors.then_some(base));
-        let c = illuminate(
+        let c = illuminate_shadowed(
             &m,
             self.shape.ambient,
             &self.shape.lights,
-            n,
-            eye,
+            &SurfacePoint::seen(eye, n, &self.lighting),
             &self.lighting,
+            |i, l, _| self.shadows.map_or(1.0, |s| s.factor(i, eye, n, l)),
             |_, _| {},
         );
         match self.texturing {

@@ -49,6 +49,30 @@ fn spans<S: Shader, const BLEND: bool, const PERSP: bool>(
     passed
 }
 
+/// Draws only the depth of the triangle's rows (a shadow map's first pass): the nearer
+/// depth is kept, no colour is computed or written. Returns the number of texels covered.
+pub fn depth_spans(input: &RasterInput, s: &Setup, tile: &mut TileTarget) -> u64 {
+    let mut rows = std::mem::take(tile.rows);
+    rows.clear();
+    collect_rows(input, s, tile, None, &mut rows);
+    let [e1, e2] = [s.edges[1], s.edges[2]];
+    let [z0, z1, z2] = s.z;
+    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
+    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    // Window depth is linear in screen space, with or without perspective.
+    let dz = (z1 - z0) * dl1 + (z2 - z0) * dl2;
+    let mut covered = 0;
+    for r in &rows {
+        let depth = &mut tile.depth[r.base..r.base + r.len];
+        for (k, d) in depth.iter_mut().enumerate() {
+            *d = d.min(r.z + dz * k as f32);
+        }
+        covered += r.len as u64;
+    }
+    *tile.rows = rows;
+    covered
+}
+
 /// The covered span of every row of the triangle in the tile, with the values at its
 /// first pixel.
 fn collect_rows(

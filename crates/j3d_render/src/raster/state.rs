@@ -31,6 +31,8 @@ pub struct DrawState {
     pub line_width: u32,
     /// Point size in pixels.
     pub point_size: u32,
+    /// Only the depth is drawn (a shadow map's first pass): no shading, no colour.
+    pub depth_only: bool,
 }
 
 impl DrawState {
@@ -53,6 +55,7 @@ impl DrawState {
             two_sided: a.two_sided,
             line_width: a.line_width,
             point_size: a.point_size,
+            depth_only: false,
         }
     }
 }

@@ -4,10 +4,11 @@
 use super::assembly::{ShapeBuffers, Tri};
 use super::fragment::{RasterInput, TileTarget};
 use super::shaders::{ColorShader, PhongShader, TextureShader, level_of_detail};
-use super::spans::dispatch;
+use super::spans::{depth_spans, dispatch};
 use super::triangle_setup::{Setup, setup};
 use crate::framebuffer::TILE;
 use crate::shading::bump::surface_derivatives;
+use crate::shading::shadow::ReceiverShadows;
 use glam::Vec4Swizzles;
 use j3d_core::ShadeModel;
 
@@ -31,7 +32,11 @@ pub fn draw_triangle(
     if state.depth_test && z_near > *tile_max_depth {
         return 0;
     }
-    let fragments = shade_triangle(input, shape, buf, tri, &s, tile);
+    let fragments = if state.depth_only {
+        depth_spans(input, &s, tile)
+    } else {
+        shade_triangle(input, shape, buf, tri, &s, tile)
+    };
     // Depths only ever decrease (LESS_OR_EQUAL), so the bound stays valid; a triangle that
     // covers the whole tile lowers it to the triangle's farthest depth.
     let tile_x1 = (tile.x0 as i64 + TILE as i64).min(input.width as i64);
@@ -102,6 +107,11 @@ fn shade_triangle(
                         surface_derivatives(v.map(|x| x.eye), v.map(|x| x.tex_coord.xy()))
                             .map(|d| (b, d))
                     }),
+                shadows: ReceiverShadows::new(
+                    input.shadows,
+                    &input.shapes[shape].light_ids,
+                    input.shapes[shape].appearance.receives_shadows,
+                ),
             };
             dispatch(input, state, s, &sh, tile)
         }

@@ -5,7 +5,8 @@
 //! texture transform) and the fog depth are computed here too.
 
 use super::state::DrawState;
-use crate::shading::lighting::{LightingOptions, illuminate};
+use crate::shading::lighting::{LightingOptions, SurfacePoint, illuminate_shadowed};
+use crate::shading::shadow::{ReceiverShadows, ShadowMap};
 use crate::snapshot::ShapeSnapshot;
 use glam::{Mat4, Vec3, Vec4, Vec4Swizzles};
 use j3d_core::ShadeModel;
@@ -161,7 +162,7 @@ pub fn eye_normal(shape: &ShapeSnapshot, i: usize) -> Vec3 {
 
 /// What the vertex stage needs besides the shape.
 #[derive(Clone, Copy, Debug)]
-pub struct VertexContext {
+pub struct VertexContext<'a> {
     /// Eye to clip space.
     pub projection: Mat4,
     /// Canvas width in pixels.
@@ -172,6 +173,9 @@ pub struct VertexContext {
     pub lighting: LightingOptions,
     /// Fog distance units per virtual-world unit (1, or metres for the older Java 3D fog).
     pub fog_unit: f32,
+    /// The shadow map of each light of the snapshot (`None`: no shadow), for per-vertex
+    /// lighting: S_j is evaluated at the vertices, the coarse result the lecture warns of.
+    pub shadows: &'a [Option<ShadowMap>],
 }
 
 /// Runs the vertex stage over every vertex of `shape`'s mesh, into `verts` (cleared first).
@@ -187,6 +191,20 @@ pub fn shade_vertices(
     let clip_of = ctx.projection * shape.model_view;
     let lit = app.lit;
     let per_pixel = state.shade == ShadeModel::Phong;
+    let shadows = ReceiverShadows::new(ctx.shadows, &shape.light_ids, app.receives_shadows);
+    // The equation at eye-space point `eye` with normal `n`, each light's S_j from the maps.
+    let lit_at = |m: &crate::shading::SurfaceMaterial, n, eye| {
+        illuminate_shadowed(
+            m,
+            shape.ambient,
+            &shape.lights,
+            &SurfacePoint::seen(eye, n, opts),
+            opts,
+            |i, l, _| shadows.map_or(1.0, |s| s.factor(i, eye, n, l)),
+            |_, _| {},
+        )
+        .clamped()
+    };
     verts.clear();
     verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
@@ -216,12 +234,10 @@ pub fn shade_vertices(
                     .with_w(alpha);
             } else {
                 let m = app.material.with_vertex_color(app.color_target, vc);
-                let c =
-                    illuminate(&m, shape.ambient, &shape.lights, n, eye, opts, |_, _| {}).clamped();
+                let c = lit_at(&m, n, eye);
                 v.color = c.primary.extend(alpha.clamp(0.0, 1.0));
                 if app.two_sided {
-                    let b = illuminate(&m, shape.ambient, &shape.lights, -n, eye, opts, |_, _| {})
-                        .clamped();
+                    let b = lit_at(&m, -n, eye);
                     v.back_color = b.primary.extend(alpha.clamp(0.0, 1.0));
                     v.back_specular = b.specular;
                 }

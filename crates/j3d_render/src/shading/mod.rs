@@ -11,6 +11,7 @@
 //! * [`fog`]: the fog factor and the mix towards the fog colour;
 //! * [`blend`]: blending a transparent fragment over the frame;
 //! * [`screen_door`]: screen-door transparency's stipple patterns;
+//! * [`shadow`]: the shadow factor S_j (the two-pass z-buffer algorithm's second pass);
 //! * [`quantize`]: a colour to 8 bits, as OpenGL rounds it;
 //! * [`background`]: a Background's image, scaled as Java 3D scales it.
 //!
@@ -25,6 +26,7 @@ pub mod fog;
 pub mod lighting;
 pub mod quantize;
 pub mod screen_door;
+pub mod shadow;
 pub mod texels;
 pub mod texture_image;
 pub mod texture_stage;
@@ -35,8 +37,9 @@ pub use bump::{Bump, SurfaceDerivatives};
 pub use fog::EyeFog;
 pub use lighting::{
     EyeLight, EyeLightKind, Illumination, LightTerm, LightingOptions, SpecularModel, SpotCone,
-    SurfaceMaterial, illuminate,
+    SurfaceMaterial, SurfacePoint, illuminate, illuminate_shadowed,
 };
+pub use shadow::{ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, shadow_factor};
 pub use texels::Texels;
 pub use texture_image::{LevelChoice, MipLevel, TextureImage};
 pub use texture_stage::Texturing;

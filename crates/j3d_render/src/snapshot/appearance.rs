@@ -78,6 +78,10 @@ pub struct ResolvedAppearance {
     pub line_width: u32,
     /// Point size in whole pixels (PointAttributes, rounded, at least 1).
     pub point_size: u32,
+    /// Casts shadows (RenderingAttributes, our extension; never a BLENDED shape).
+    pub casts_shadows: bool,
+    /// Shadows fall on it (RenderingAttributes, our extension).
+    pub receives_shadows: bool,
 }
 
 /// A width in pixels as OpenGL rasterizes it without antialiasing: rounded, at least 1.
@@ -226,5 +230,8 @@ pub fn resolve_appearance(
             .map(|b| Arc::new(Bump::new(b))),
         line_width: whole_pixels(v.line_attributes.map_or(1.0, |l| l.values().line_width)),
         point_size: whole_pixels(v.point_attributes.map_or(1.0, |p| p.values().point_size)),
+        // A BLENDED shape lets light through: it does not cast (docs/shadows.md).
+        casts_shadows: rendering.casts_shadows && transparency != Transparency::Blended,
+        receives_shadows: rendering.receives_shadows,
     }
 }

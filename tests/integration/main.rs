@@ -18,4 +18,5 @@ mod limits;
 mod probe;
 mod properties;
 mod scene_files;
+mod shadows;
 mod viewer_window;

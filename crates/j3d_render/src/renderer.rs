@@ -194,6 +194,13 @@ impl Renderer {
         )
     }
 
+    /// The shadow map of each light of the snapshot last drawn, by its index in
+    /// [`Snapshot::lights`] (`None`: the light cast no shadow), to read with
+    /// [`crate::shadow_factor`] or to show.
+    pub fn shadow_maps(&self) -> &[Option<crate::ShadowMap>] {
+        self.shadow_pass.maps()
+    }
+
     /// Draws a snapshot.
     pub fn render_snapshot(&mut self, snap: &Snapshot) -> Frame<'_> {
         let (width, height) = (snap.camera.width, snap.camera.height);

@@ -40,6 +40,10 @@ pub struct BenchArgs {
     /// Untimed warm-up frames (0 to 1000000).
     #[arg(short = 'u', default_value_t = 3, value_parser = frames(0))]
     pub warmup: usize,
+    /// The workload's first directional light casts shadows with a SIZE² map (our
+    /// extension; a power of two, 16 to 8192; default: no shadows).
+    #[arg(long, value_name = "SIZE")]
+    pub shadow_map: Option<u32>,
     /// Write the last frame to this file (.png, .jpg or .jpeg).
     #[arg(short = 'o', value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
     pub output: Option<PictureFile>,
@@ -382,7 +386,7 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
 /// Builds the workload as a Java 3D universe: the camera of RESULTS.md (eye at z = 2.414,
 /// 45° vertical field of view, clip planes 0.1 and 10 in virtual units), one Shape3D per
 /// object under its TransformGroup, the lights with unbounded influence.
-fn universe(w: &Workload) -> Result<SimpleUniverse> {
+fn universe(w: &Workload, shadow_map: Option<u32>) -> Result<SimpleUniverse> {
     let u = SimpleUniverse::new()?;
     let view = u.get_viewer().get_view();
     let aspect = w.width as f64 / w.height as f64;
@@ -406,6 +410,17 @@ fn universe(w: &Workload) -> Result<SimpleUniverse> {
     for l in &w.lights {
         l.set_influencing_bounds(bounds.clone())?;
         root.add_child(l)?;
+    }
+    if let Some(size) = shadow_map {
+        let shadow = ShadowAttributes::new();
+        shadow.set_map_size(size)?;
+        let first = w
+            .lights
+            .iter()
+            .find(|l| l.class_name() == "DirectionalLight");
+        if let Some(l) = first {
+            l.set_shadow(Some(&shadow))?;
+        }
     }
     for o in &w.objects {
         let ap = Appearance::new();
@@ -450,7 +465,7 @@ fn median(v: &mut [f64]) -> f64 {
 /// Runs the benchmark and prints its two lines.
 pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     let w = workload(&args.workload)?;
-    let u = universe(&w).map_err(|e| e.to_string())?;
+    let u = universe(&w, args.shadow_map).map_err(|e| e.to_string())?;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
     let mut r = Renderer::default();
     let frame = |r: &mut Renderer| {

@@ -94,11 +94,40 @@ enum Command {
         /// Animation time in milliseconds since the example's alphas started.
         #[arg(long, default_value_t = 0.0)]
         time: f64,
+        /// Shadows on any scene: every directional, spot and point light casts shadows
+        /// (the default ShadowAttributes where a light has none of its own).
+        #[arg(long)]
+        shadows: bool,
+        /// Draw every lit shape flat, Gouraud or per-pixel Phong shaded (the viewer's
+        /// override) instead of as its ColoringAttributes say.
+        #[arg(long, value_enum)]
+        shading: Option<Shading>,
     },
     /// List the lecture examples.
     List,
     /// Benchmark a standard workload (see shared/perf/RESULTS.md); prints RESULT and FRAMES lines.
     Bench(j3d::bench::BenchArgs),
+}
+
+/// The shade models `--shading` chooses from.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+enum Shading {
+    /// One colour per triangle (its last vertex's).
+    Flat,
+    /// Colours lit at the vertices, interpolated.
+    Gouraud,
+    /// The illumination equation at every pixel.
+    Phong,
+}
+
+impl From<Shading> for j3d::core::ShadeModel {
+    fn from(s: Shading) -> Self {
+        match s {
+            Shading::Flat => j3d::core::ShadeModel::Flat,
+            Shading::Gouraud => j3d::core::ShadeModel::Gouraud,
+            Shading::Phong => j3d::core::ShadeModel::Phong,
+        }
+    }
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -215,6 +244,8 @@ fn run(cli: Cli) -> Result<(), String> {
             output,
             size,
             time,
+            shadows,
+            shading,
         } => {
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
@@ -234,7 +265,11 @@ fn run(cli: Cli) -> Result<(), String> {
                 (u, lecture.window)
             };
             let size = size.unwrap_or(window);
-            let mut renderer = j3d::render::Renderer::default();
+            let mut renderer = j3d::render::Renderer::new(j3d::render::RenderOptions {
+                shadows,
+                shade_override: shading.map(Into::into),
+                ..Default::default()
+            });
             let frame = renderer
                 .render(
                     universe.get_locale(),

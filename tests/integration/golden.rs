@@ -29,6 +29,7 @@ const FRAMES: &[(&str, f64)] = &[
     ("environment_map_example", 0.0),
     ("cube_map_example", 0.0),
     ("bump_map_example", 0.0),
+    ("shadow_example", 2000.0),
     ("background_example", 0.0),
     ("interaction_test", 0.0),
     ("interaction_example", 0.0),

@@ -17,6 +17,7 @@ pub mod lighting;
 pub mod models;
 pub mod scene;
 pub mod shading;
+pub mod shadows;
 pub mod sound;
 pub mod texture;
 pub mod transparency;
@@ -263,6 +264,14 @@ pub const LECTURES: &[Lecture] = &[
         Additions,
         false,
         texture::bump_map_example
+    ),
+    lecture!(
+        "shadow_example",
+        "ShadowExample",
+        "Shadows by the two-pass z-buffer algorithm (our addition)",
+        Additions,
+        true,
+        shadows::shadow_example
     ),
     Lecture {
         window: (1000, 700),

@@ -196,6 +196,25 @@ fn mistakes_are_reported_with_line_and_column() {
 }
 
 #[test]
+fn shadow_mistakes_are_reported_at_their_light() {
+    for (shadow, says) in [
+        ("map_size: 1000", "power of two"),
+        ("map_size: 0", "power of two"),
+        ("map_size: 16384", "power of two"),
+        ("constant_bias: -1.0", "negative"),
+        ("slope_bias: inf", "finite"),
+        ("filter: Pcf(4)", "odd"),
+        ("filter: Poisson(0.0)", "radius"),
+    ] {
+        let e = error_of(&with_node(&format!(
+            "DirectionalLight(influencing_bounds: Everywhere, shadow: ShadowAttributes({shadow})),"
+        )));
+        assert_eq!(e.line, 4, "{e}");
+        assert!(e.kind.to_string().contains(says), "{shadow}: {e}");
+    }
+}
+
+#[test]
 fn texture_mistakes_are_reported() {
     let e = error_of(&with_node(
         "Sphere(appearance: (texture: (cube_faces: [\"a.png\", \"b.png\"]))),",

@@ -67,6 +67,8 @@ impl BuildContext<'_> {
             ra.set_depth_buffer_write_enable(r.depth_buffer_write_enable)?;
             ra.set_ignore_vertex_colors(r.ignore_vertex_colors)?;
             ra.set_visible(r.visible)?;
+            ra.set_casts_shadows(r.casts_shadows)?;
+            ra.set_receives_shadows(r.receives_shadows)?;
             app.set_rendering_attributes(ra)?;
         }
         if let Some(t) = &d.texture {

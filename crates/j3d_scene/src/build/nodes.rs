@@ -108,11 +108,28 @@ fn interpolator(desc: &InterpolatorDesc, target: &TransformGroup) -> Built<Node>
     Ok(behavior)
 }
 
-fn light(l: impl Into<Light>, enable: bool, b: &Option<BoundsDesc>) -> Built<Node> {
+fn light(
+    l: impl Into<Light>,
+    enable: bool,
+    b: &Option<BoundsDesc>,
+    shadow: &Option<ShadowDesc>,
+) -> Built<Node> {
     let l: Light = l.into();
     l.set_enable(enable)?;
     if let Some(b) = b {
         l.set_influencing_bounds(bounds(b)?)?;
+    }
+    if let Some(s) = shadow {
+        l.set_shadow(Some(&ShadowAttributes::with_values(ShadowValues {
+            map_size: s.map_size,
+            constant_bias: s.constant_bias,
+            slope_bias: s.slope_bias,
+            filter: match s.filter {
+                ShadowFilterDesc::Hard => ShadowFilter::Hard,
+                ShadowFilterDesc::Pcf(k) => ShadowFilter::Pcf(k),
+                ShadowFilterDesc::Poisson(r) => ShadowFilter::Poisson(r),
+            },
+        })?))?;
     }
     Ok(l.as_ref().clone())
 }
@@ -219,16 +236,19 @@ impl BuildContext<'_> {
                 AmbientLight::with_color(v3(l.color))?,
                 l.enable,
                 &l.influencing_bounds,
+                &None,
             )?,
             NodeDesc::DirectionalLight(l) => light(
                 DirectionalLight::with_direction(v3(l.color), v3(l.direction))?,
                 l.enable,
                 &l.influencing_bounds,
+                &l.shadow,
             )?,
             NodeDesc::PointLight(l) => light(
                 PointLight::with_position(v3(l.color), v3(l.position), v3(l.attenuation))?,
                 l.enable,
                 &l.influencing_bounds,
+                &l.shadow,
             )?,
             NodeDesc::SpotLight(l) => light(
                 SpotLight::with_cone(
@@ -241,6 +261,7 @@ impl BuildContext<'_> {
                 )?,
                 l.enable,
                 &l.influencing_bounds,
+                &l.shadow,
             )?,
             NodeDesc::Background(b) => {
                 let bg = match &b.image {

@@ -202,6 +202,10 @@ pub struct RenderingDesc {
     pub ignore_vertex_colors: bool,
     /// Drawn at all (true).
     pub visible: bool,
+    /// Casts shadows (true; our extension).
+    pub casts_shadows: bool,
+    /// Shadows fall on it (true; our extension).
+    pub receives_shadows: bool,
 }
 
 impl Default for RenderingDesc {
@@ -211,6 +215,8 @@ impl Default for RenderingDesc {
             depth_buffer_write_enable: true,
             ignore_vertex_colors: false,
             visible: true,
+            casts_shadows: true,
+            receives_shadows: true,
         }
     }
 }

@@ -50,6 +50,46 @@ pub struct DirectionalLightDesc {
     /// Where it lights.
     #[serde(default)]
     pub influencing_bounds: Option<BoundsDesc>,
+    /// How it casts shadows (our extension; none by default).
+    #[serde(default)]
+    pub shadow: Option<ShadowDesc>,
+}
+
+/// `ShadowAttributes` (our extension): `ShadowAttributes(map_size: 2048, filter: Pcf(5))`.
+#[derive(Debug, Deserialize)]
+#[serde(rename = "ShadowAttributes", deny_unknown_fields, default)]
+pub struct ShadowDesc {
+    /// The map's edge in texels, a power of two in 16..=8192 (1024).
+    pub map_size: u32,
+    /// Constant depth bias in texels (1.5).
+    pub constant_bias: f32,
+    /// Slope-scaled depth bias in texels per unit of tan θ (1.5).
+    pub slope_bias: f32,
+    /// `Hard`, `Pcf(k)` or `Poisson(radius)` (`Pcf(3)`).
+    pub filter: ShadowFilterDesc,
+}
+
+impl Default for ShadowDesc {
+    fn default() -> ShadowDesc {
+        let v = j3d_core::ShadowValues::default();
+        ShadowDesc {
+            map_size: v.map_size,
+            constant_bias: v.constant_bias,
+            slope_bias: v.slope_bias,
+            filter: ShadowFilterDesc::Pcf(3),
+        }
+    }
+}
+
+/// A shadow map's filter.
+#[derive(Debug, Deserialize)]
+pub enum ShadowFilterDesc {
+    /// One tap.
+    Hard,
+    /// k × k percentage-closer taps (k odd, 1..=9).
+    Pcf(u32),
+    /// 16 Poisson-disk taps over a radius in texels (0, 16].
+    Poisson(f32),
 }
 
 /// `PointLight`.
@@ -71,6 +111,9 @@ pub struct PointLightDesc {
     /// Where it lights.
     #[serde(default)]
     pub influencing_bounds: Option<BoundsDesc>,
+    /// How it casts shadows (our extension; none by default).
+    #[serde(default)]
+    pub shadow: Option<ShadowDesc>,
 }
 
 /// `SpotLight`.
@@ -101,6 +144,9 @@ pub struct SpotLightDesc {
     /// Where it lights.
     #[serde(default)]
     pub influencing_bounds: Option<BoundsDesc>,
+    /// How it casts shadows (our extension; none by default).
+    #[serde(default)]
+    pub shadow: Option<ShadowDesc>,
 }
 
 fn pi() -> f32 {

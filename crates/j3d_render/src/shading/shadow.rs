@@ -57,7 +57,7 @@ pub struct ShadowFace {
 pub struct ShadowMap {
     /// Edge of every face in texels.
     pub size: u32,
-    /// Edge of the rasterizer's tiles the depths are stored in.
+    /// Edge of the rasterizer's tiles the depths are stored in (a power of two).
     pub tile: u32,
     /// One face (directional, spot) or six (point: +x, −x, +y, −y, +z, −z of the world).
     pub faces: Vec<ShadowFace>,
@@ -117,6 +117,16 @@ impl ShadowMap {
         }
     }
 
+    /// The window depth of distance `d` from the light (the inverse of `distance`).
+    #[inline]
+    fn window_depth(&self, d: f32) -> f32 {
+        let (n, f) = (self.near, self.far);
+        match self.projection {
+            ShadowProjection::Orthographic => (d - n) / (f - n),
+            ShadowProjection::Perspective { .. } => f * (d - n) / (d * (f - n)),
+        }
+    }
+
     /// The width of one texel at distance `d` from the light.
     #[inline]
     fn texel(&self, d: f32) -> f32 {
@@ -150,13 +160,14 @@ impl ShadowMap {
     fn stored(&self, face: &ShadowFace, x: i32, y: i32) -> f32 {
         let last = self.size as i32 - 1;
         let (x, y) = (x.clamp(0, last) as u32, y.clamp(0, last) as u32);
+        // The tile edge is a power of two: shifts and masks.
+        let (shift, mask) = (self.tile.trailing_zeros(), self.tile - 1);
         let tiles_x = self.size.div_ceil(self.tile);
-        let t = ((y / self.tile) * tiles_x + x / self.tile) as usize;
+        let t = ((y >> shift) * tiles_x + (x >> shift)) as usize;
         if !face.drawn[t] {
             return 1.0;
         }
-        let i = t * (self.tile * self.tile) as usize
-            + ((y % self.tile) * self.tile + x % self.tile) as usize;
+        let i = (t << (2 * shift)) + (((y & mask) << shift) | (x & mask)) as usize;
         face.depth[i]
     }
 
@@ -194,9 +205,15 @@ pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
     let tan = (1.0 - cos * cos).max(0.0).sqrt() / cos;
     let bias =
         map.texel(d) * (map.constant_bias + map.slope_bias * (1.0 + map.filter_reach()) * tan);
+    // Lit where `d − bias ≤ distance(Z_L)`: compared as window depths, which grow with the
+    // distance, so the division is made once and not per tap. Nearer than the near plane
+    // nothing can be in front.
+    if d - bias <= map.near {
+        return 1.0;
+    }
+    let z_lit = map.window_depth(d - bias);
     let lit_at = |dx: f32, dy: f32| {
-        let z = map.stored(face, (x + dx).round() as i32, (y + dy).round() as i32);
-        z >= 1.0 || d - bias <= map.distance(z)
+        map.stored(face, (x + dx).round() as i32, (y + dy).round() as i32) >= z_lit
     };
     match map.filter {
         ShadowFilter::Hard => f32::from(u8::from(lit_at(0.0, 0.0))),

@@ -235,10 +235,6 @@ fn a_box_over_a_floor_casts_exactly_its_projection_under_a_directional_light() {
     light.set_shadow(None).unwrap();
     let (off, faces) = render(&u, options(false, ShadeModel::Phong));
     assert_eq!(faces, 0);
-    crate::common::save_for_inspection(
-        "shadow_directional",
-        &image::DynamicImage::ImageRgba8(on.clone()).to_rgb8(),
-    );
     let to_light = |_| (-dir.normalize(), f64::INFINITY);
     let (dark, lit) = check_floor(&u, &on, &off, &[(c, h)], to_light, 0.03);
     assert!(
@@ -274,10 +270,6 @@ fn a_spot_light_casts_the_central_projection_of_a_box() {
     assert_eq!(faces, 1);
     light.set_shadow(None).unwrap();
     let (off, _) = render(&u, options(false, ShadeModel::Phong));
-    crate::common::save_for_inspection(
-        "shadow_spot",
-        &image::DynamicImage::ImageRgba8(on.clone()).to_rgb8(),
-    );
     let to_light = |p: DVec3| ((pos - p).normalize(), (pos - p).length());
     let (dark, lit) = check_floor(&u, &on, &off, &[(c, h)], to_light, 0.03);
     assert!(
@@ -515,4 +507,51 @@ fn shadow_capabilities_are_enforced_on_live_lights_and_shapes() {
     assert!(ra.get_receives_shadows().unwrap());
     // An ambient light has nothing to cast along.
     assert!(AmbientLight::new().set_shadow(Some(&attrs)).is_err());
+}
+
+#[test]
+fn the_probe_shows_each_lights_shadow_factor() {
+    let scene = BranchGroup::new();
+    scene.add_child(&floor(1)).unwrap();
+    scene
+        .add_child(&box_at(DVec3::new(0.0, 0.6, 0.0), 0.3))
+        .unwrap();
+    let light =
+        DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.4, -1.0, 0.3)).unwrap();
+    light.set_influencing_bounds(everywhere()).unwrap();
+    light.set_shadow(Some(&ShadowAttributes::new())).unwrap();
+    scene.add_child(&light).unwrap();
+    let u = universe(&scene, DVec3::new(0.5, 4.0, 4.0));
+    let mut r = Renderer::new(options(false, ShadeModel::Phong));
+    let snap = r.snapshot(u.get_locale(), u.get_viewer().get_view(), W, H);
+    let image = r.render_snapshot(&snap).image.clone();
+    let (mut dark, mut lit) = (0, 0);
+    for y in (0..H).step_by(3) {
+        for x in (0..W).step_by(3) {
+            let Some(p) = r.probe(&snap, x, y) else {
+                continue;
+            };
+            // The floor is the first shape; its only light is the directional one.
+            if p.shape != 0 {
+                continue;
+            }
+            let s = p.at_pixel.as_ref().unwrap().lights[0].shadow;
+            let rendered = image.get_pixel(x, y).0;
+            let predicted = (p.predicted().x.clamp(0.0, 1.0) * 255.0).round() as i32;
+            assert!(
+                (predicted - rendered[0] as i32).abs() <= 1,
+                "({x}, {y}): {p:?}"
+            );
+            if s == 0.0 {
+                dark += 1;
+                assert_eq!(rendered[..3], [0, 0, 0]);
+            } else if s == 1.0 {
+                lit += 1;
+            }
+        }
+    }
+    assert!(
+        dark > 50 && lit > 1000,
+        "{dark} shadowed and {lit} lit pixels probed"
+    );
 }

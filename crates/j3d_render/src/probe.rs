@@ -22,10 +22,11 @@ use crate::raster::triangle_setup::fragment_at;
 use crate::raster::vertex::vertex_color;
 use crate::shading::bump::surface_derivatives;
 use crate::shading::lighting::{
-    Illumination, LightTerm, LightingOptions, SurfaceMaterial, illuminate,
+    Illumination, LightTerm, LightingOptions, SurfaceMaterial, SurfacePoint, illuminate_shadowed,
 };
 use crate::shading::quantize::pack_scaled;
 use crate::shading::screen_door::keeps;
+use crate::shading::shadow::{ReceiverShadows, ShadowMap};
 use crate::shading::{Texels, Texturing};
 use crate::snapshot::light_reach::LightReach;
 use crate::snapshot::{ShapeSnapshot, Snapshot};
@@ -46,6 +47,9 @@ pub struct LightShare {
     pub reach: LightReach,
     /// Its diffuse and specular share, for a non-ambient light that reaches the shape.
     pub term: Option<LightTerm>,
+    /// The shadow factor S_j at the point (1 without a shadow map, or where the light does
+    /// not light the point anyway); the term is already multiplied by it.
+    pub shadow: f32,
 }
 
 /// The illumination equation evaluated at one point.
@@ -168,18 +172,23 @@ impl Equation {
         snap: &Snapshot,
         shape: &ShapeSnapshot,
         material: SurfaceMaterial,
-        n: Vec3,
-        p: Vec3,
+        (n, p): (Vec3, Vec3),
         opts: &LightingOptions,
+        shadows: Option<ReceiverShadows>,
     ) -> Equation {
         let mut terms: Vec<Option<LightTerm>> = vec![None; snap.lights.len()];
-        let sum = illuminate(
+        let mut s_j = vec![1.0; snap.lights.len()];
+        let sum = illuminate_shadowed(
             &material,
             shape.ambient,
             &shape.lights,
-            n,
-            p,
+            &SurfacePoint::seen(p, n, opts),
             opts,
+            |i, l, _| {
+                let s = shadows.map_or(1.0, |r| r.factor(i, p, n, l));
+                s_j[shape.light_ids[i]] = s;
+                s
+            },
             |i, t| {
                 terms[shape.light_ids[i]] = Some(*t);
             },
@@ -199,6 +208,7 @@ impl Equation {
                 color: l.values.color,
                 reach: shape.reach.get(i).copied().unwrap_or(LightReach::Disabled),
                 term: terms[i],
+                shadow: s_j[i],
             })
             .collect();
         let ambient_light = shape.ambient.min(Vec3::ONE);
@@ -271,7 +281,7 @@ pub fn probe(
     buffers: &[ShapeBuffers],
     states: &[DrawState],
     opts: &LightingOptions,
-    image: &image::RgbaImage,
+    (image, shadows): (&image::RgbaImage, &[Option<ShadowMap>]),
     (x, y): (u32, u32),
 ) -> Option<PixelProbe> {
     if x >= snap.camera.width || y >= snap.camera.height {
@@ -304,6 +314,7 @@ pub fn probe(
     let tri = buf.tris[t];
     let app = &shape.appearance;
     let verts = tri.v.map(|i| buf.verts[i as usize]);
+    let receiver = ReceiverShadows::new(shadows, &shape.light_ids, app.receives_shadows);
     let mix4 =
         |f: &dyn Fn(usize) -> Vec4| f(0) * weights[0] + f(1) * weights[1] + f(2) * weights[2];
     // The colour the vertices carry into the pixel: flat shading takes the provoking
@@ -328,7 +339,14 @@ pub fn probe(
             let material = app
                 .material
                 .with_vertex_color(app.color_target, vertex_color(shape, m));
-            Equation::evaluate(snap, shape, material, sign * v.normal, v.eye, opts)
+            Equation::evaluate(
+                snap,
+                shape,
+                material,
+                (sign * v.normal, v.eye),
+                opts,
+                receiver,
+            )
         });
         ProbedVertex {
             color: equation.as_ref().map_or(
@@ -366,7 +384,7 @@ pub fn probe(
             }),
         });
         let material = app.material.with_vertex_color(app.color_target, vc);
-        Equation::evaluate(snap, shape, material, n, p, opts)
+        Equation::evaluate(snap, shape, material, (n, p), opts, receiver)
     });
     let shading = match (app.lit, state.shade) {
         (false, _) => Shading::Unlit,

@@ -189,7 +189,7 @@ impl Renderer {
             &self.buffers[..n],
             &self.states,
             &self.lighting_options(snap),
-            &self.image,
+            (&self.image, self.shadow_pass.maps()),
             (x, y),
         )
     }

@@ -423,17 +423,18 @@ fn equation_table(ui: &mut egui::Ui, columns: &[Column]) {
                 grid(
                     ui,
                     ("light", l.light),
-                    &["", "n·l", "att", "spot", "diffuse", "specular"],
+                    &["", "n·l", "att", "spot", "S_j", "diffuse", "specular"],
                     &|ui, c| {
-                        let term = c
+                        let share = c
                             .equation
                             .and_then(|e| e.lights.iter().find(|m| m.light == l.light))
-                            .and_then(|m| m.term);
-                        match term {
-                            Some(t) => {
+                            .and_then(|m| Some((m.term?, m.shadow)));
+                        match share {
+                            Some((t, shadow)) => {
                                 cell(ui, format!("{:.3}", t.n_dot_l));
                                 cell(ui, format!("{:.3}", t.attenuation));
                                 cell(ui, format!("{:.3}", t.spot));
+                                cell(ui, format!("{shadow:.3}"));
                                 cell(ui, short_rgb(t.diffuse));
                                 cell(ui, short_rgb(t.specular));
                             }

@@ -17,7 +17,8 @@
 //! Which shapes take part is the light's reach (influencing bounds, scopes, as the snapshot
 //! found it): a shape the light does not reach neither casts for it nor receives from it.
 //! A caster is a lit shape whose RenderingAttributes let it cast and that is not BLENDED;
-//! its triangles cast (lines and points do not), both faces of them. A light with nothing
+//! its triangles cast (lines and points do not), the faces it shows (culled as its
+//! PolygonAttributes say, from the light's side). A light with nothing
 //! to cast or nothing to receive gets no map, and costs nothing.
 
 use crate::framebuffer::{TILE, TILE_PIXELS};
@@ -30,7 +31,7 @@ use crate::raster::tile::raster_tile;
 use crate::raster::vertex::VertexContext;
 use crate::shading::LightingOptions;
 use crate::shading::shadow::{ShadowFace, ShadowMap, ShadowProjection};
-use crate::snapshot::appearance::{Cull, Transparency};
+use crate::snapshot::appearance::Transparency;
 use crate::snapshot::light_reach::{LightReach, LightSnapshot};
 use crate::snapshot::{ShapeSnapshot, Snapshot};
 use glam::dcamera::rh::proj::opengl;
@@ -335,7 +336,9 @@ impl ShadowPass {
     }
 }
 
-/// A caster as the light sees it: its triangles, both faces, nothing but depth.
+/// A caster as the light sees it: its triangles, culled as its PolygonAttributes say (a
+/// closed shape casts the same shadow from its front faces alone, at half the work),
+/// nothing but depth.
 fn depth_only(s: &ShapeSnapshot, light_view: &DMat4) -> ShapeSnapshot {
     let mut appearance = s.appearance.clone();
     appearance.lit = false;
@@ -343,7 +346,6 @@ fn depth_only(s: &ShapeSnapshot, light_view: &DMat4) -> ShapeSnapshot {
     appearance.texturing = None;
     appearance.tex_coord_generation = None;
     appearance.bump = None;
-    appearance.cull = Cull::None;
     appearance.polygon_mode = PolygonAttributes::POLYGON_FILL;
     appearance.transparency = Transparency::Opaque;
     appearance.depth_test = true;

@@ -62,8 +62,6 @@ pub struct Settings {
     pub specular: SpecularModel,
     /// The lecture's attenuation clamp `min(att, 1)`.
     pub clamp_attenuation: bool,
-    /// Shadows from every light (`RenderOptions::shadows`).
-    pub shadows: bool,
 }
 
 impl Default for Settings {
@@ -72,7 +70,6 @@ impl Default for Settings {
             shading: Shading::AsInScene,
             specular: SpecularModel::HalfVector,
             clamp_attenuation: false,
-            shadows: false,
         }
     }
 }
@@ -87,7 +84,6 @@ impl Settings {
             },
             specular: self.specular,
             clamp_attenuation: self.clamp_attenuation,
-            shadows: self.shadows,
             ..RenderOptions::default()
         }
     }
@@ -95,15 +91,14 @@ impl Settings {
     /// A short description, shown over the picture.
     pub fn label(&self) -> String {
         format!(
-            "{} · {}{}{}",
+            "{} · {}{}",
             self.shading.label(),
             specular_label(self.specular),
             if self.clamp_attenuation {
                 " · min(att, 1)"
             } else {
                 ""
-            },
-            if self.shadows { " · shadows" } else { "" }
+            }
         )
     }
 
@@ -143,10 +138,6 @@ impl Settings {
             );
         ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
             .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
-        ui.checkbox(&mut self.shadows, "shadows").on_hover_text(
-            "shadows from every directional, spot and point light, by the two-pass z-buffer \
-             algorithm (not in Java 3D; lights with their own ShadowAttributes always cast)",
-        );
     }
 }
 

@@ -42,7 +42,7 @@ pub struct BenchArgs {
     pub warmup: usize,
     /// The workload's first directional light casts shadows with a SIZE² map (our
     /// extension; a power of two, 16 to 8192; default: no shadows).
-    #[arg(long, value_name = "SIZE")]
+    #[arg(long, value_name = "SIZE", value_parser = parse_shadow_map)]
     pub shadow_map: Option<u32>,
     /// Write the last frame to this file (.png, .jpg or .jpeg).
     #[arg(short = 'o', value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
@@ -53,6 +53,17 @@ pub struct BenchArgs {
 /// says the range).
 fn frames(least: usize) -> RangedU64ValueParser<usize> {
     RangedU64ValueParser::new().range(least as u64..=MAX_FRAMES as u64)
+}
+
+/// The `--shadow-map` size: a power of two that ShadowAttributes accepts, checked before
+/// anything is built.
+fn parse_shadow_map(s: &str) -> std::result::Result<u32, String> {
+    let size = s
+        .trim()
+        .parse::<u32>()
+        .map_err(|_| format!("'{s}' is not a map size (a power of two, 16 to 8192)"))?;
+    check_map_size(size).map_err(|e| e.to_string())?;
+    Ok(size)
 }
 
 /// The `-t` budget: a finite number of seconds, 0 or more.

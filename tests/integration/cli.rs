@@ -373,6 +373,52 @@ fn render_writes_png_and_jpg_as_before() {
     assert_no_leftovers(dir.path());
 }
 
+/// `--shadows` and `--shading` draw what the renderer draws with those options.
+#[test]
+fn render_with_shadows_and_a_shade_model() {
+    use j3d::render::{RenderOptions, Renderer};
+    let dir = tempfile::tempdir().unwrap();
+    let u = (j3d::lectures::find("shadow_example").unwrap().build)().unwrap();
+    let mut r = Renderer::new(RenderOptions {
+        shadows: true,
+        shade_override: Some(j3d::core::ShadeModel::Gouraud),
+        ..RenderOptions::default()
+    });
+    let want = j3d::render_universe(&mut r, &u, 80, 60, 2000.0).unwrap();
+    let reference = dir.path().join("reference.png");
+    image::DynamicImage::ImageRgba8(want)
+        .to_rgb8()
+        .save(&reference)
+        .unwrap();
+    let path = dir.path().join("out.png");
+    let args = [
+        "render",
+        "shadow_example",
+        "--time",
+        "2000",
+        "--size",
+        "80x60",
+        "--shadows",
+        "--shading",
+        "gouraud",
+        "-o",
+        s(&path),
+    ];
+    let r = j3d(&args);
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert_eq!(
+        std::fs::read(&path).unwrap(),
+        std::fs::read(&reference).unwrap()
+    );
+    let o = dir.path().join("never.png");
+    let r = assert_one_line_failure(
+        &["render", "shadow_example", "--shading", "toon", "-o", s(&o)],
+        "toon",
+    );
+    assert_eq!(r.code, Some(2));
+    assert!(!o.exists());
+}
+
 // ---------------------------------------------------------------------------------------------
 // bench flags
 
@@ -405,6 +451,10 @@ fn bench_flags_are_checked() {
             ["-t", "-1"],
             "'-1' is not a finite number of seconds, 0 or more",
         ),
+        (["--shadow-map", "1000"], "power of two"),
+        (["--shadow-map", "0"], "power of two"),
+        (["--shadow-map", "16384"], "power of two"),
+        (["--shadow-map", "big"], "'big'"),
     ] {
         let all = ["bench", "-w", "W1", args[0], args[1]];
         let start = Instant::now();

@@ -555,3 +555,35 @@ fn the_probe_shows_each_lights_shadow_factor() {
         "{dark} shadowed and {lit} lit pixels probed"
     );
 }
+
+#[test]
+fn a_cube_map_larger_than_2048_is_drawn_at_2048_with_a_warning() {
+    let scene = BranchGroup::new();
+    scene.add_child(&floor(1)).unwrap();
+    scene
+        .add_child(&box_at(DVec3::new(0.0, 0.5, 0.0), 0.2))
+        .unwrap();
+    let light = PointLight::with_position(
+        Color3f::ONE,
+        Point3f::new(0.0, 1.5, 0.0),
+        Point3f::new(1.0, 0.0, 0.0),
+    )
+    .unwrap();
+    light.set_influencing_bounds(everywhere()).unwrap();
+    light
+        .set_shadow(Some(&shadowing(ShadowFilter::Hard, 4096)))
+        .unwrap();
+    scene.add_child(&light).unwrap();
+    let u = universe(&scene, DVec3::new(0.0, 3.0, 3.0));
+    let mut r = Renderer::default();
+    let f = r
+        .render(u.get_locale(), u.get_viewer().get_view(), 64, 64, 0.0)
+        .unwrap();
+    assert_eq!(f.stats.shadow_faces, 6);
+    assert!(
+        f.warnings.iter().any(|w| w.contains("2048")),
+        "{:?}",
+        f.warnings
+    );
+    assert_eq!(r.shadow_maps()[0].as_ref().unwrap().size, 2048);
+}

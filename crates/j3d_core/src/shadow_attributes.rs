@@ -88,8 +88,8 @@ impl ShadowAttributes {
     pub const ALLOW_FILTER_WRITE: u32 = 5;
     /// The smallest map size accepted.
     pub const MIN_MAP_SIZE: u32 = 16;
-    /// The largest map size accepted (a 8192² map of f32 depths is 256 MB; six of them for
-    /// a point light).
+    /// The largest map size accepted (a 8192² map of f32 depths is 256 MB). A point light's
+    /// six cube faces are drawn at most 2048² each (the renderer warns when it reduces them).
     pub const MAX_MAP_SIZE: u32 = 8192;
 
     /// The defaults: a 1024² map, bias 1.5 + 1.5·tan θ texels, PCF 3×3.

@@ -312,9 +312,11 @@ impl Renderer {
             })
             .sum();
         fb.write_image(&mut self.image);
+        let mut warnings = snap.warnings.clone();
+        warnings.extend_from_slice(self.shadow_pass.warnings());
         Frame {
             image: &self.image,
-            warnings: snap.warnings.clone(),
+            warnings,
             stats,
         }
     }

@@ -45,6 +45,10 @@ use rayon::prelude::*;
 /// perspective face; a wider cone gets a point light's cube map.
 pub const MAX_SPOT_SPREAD: f32 = 1.3;
 
+/// The largest face of a cube map: six faces of 8192² depths would be 1.5 GB, six of 2048²
+/// are 96 MB. A larger map size is drawn at this size, with a warning.
+pub const MAX_CUBE_FACE: u32 = 2048;
+
 /// The shadow maps of a frame and the rasterizer's buffers that draw them, kept between
 /// frames so that their memory is reused.
 #[derive(Default)]
@@ -58,6 +62,8 @@ pub struct ShadowPass {
     states: Vec<DrawState>,
     bins: Bins,
     rows: Vec<Vec<Row>>,
+    /// What the last frame's maps were drawn otherwise than asked.
+    warnings: Vec<String>,
 }
 
 /// A light as a viewer: its view matrix (virtual world to the light's eye) and projection.
@@ -74,6 +80,7 @@ impl ShadowPass {
         for face in self.maps.drain(..).flatten().flat_map(|m| m.faces) {
             self.spare.push((face.depth, face.drawn));
         }
+        self.warnings.clear();
         let mut faces = 0;
         for (j, light) in snap.lights.iter().enumerate() {
             let attributes = light
@@ -87,6 +94,12 @@ impl ShadowPass {
             self.maps.push(map);
         }
         faces
+    }
+
+    /// What the last [`ShadowPass::draw`] drew otherwise than asked (a cube map's faces
+    /// reduced to [`MAX_CUBE_FACE`]).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// Each light's map of the last [`ShadowPass::draw`], by the snapshot's light index.
@@ -124,7 +137,21 @@ impl ShadowPass {
         let all = union(snap.shapes.iter().filter(reached).map(|s| s.vworld_bounds))?;
         let cast = union(casters.iter().map(|s| s.vworld_bounds))?;
         let l2w = &light.local_to_vworld;
-        let size = a.map_size;
+        let cube = match light.values.kind {
+            LightKind::Point { .. } => true,
+            LightKind::Spot { spread_angle, .. } => spread_angle > MAX_SPOT_SPREAD,
+            _ => false,
+        };
+        let size = if cube && a.map_size > MAX_CUBE_FACE {
+            self.warnings.push(format!(
+                "light {j}: a cube map of six {0}² faces would need {1} MB; drawn at {MAX_CUBE_FACE}² per face",
+                a.map_size,
+                (6 * 4 * (a.map_size as u64).pow(2)) >> 20
+            ));
+            MAX_CUBE_FACE
+        } else {
+            a.map_size
+        };
         // A cube face is wider than 90° by enough that the filter's taps (16 texels at most,
         // plus rounding) near its edge still read real depths.
         let cube_half_tan = 1.0 + 36.0 / size as f64;

@@ -44,6 +44,9 @@ pub struct AppearanceValues {
     pub line_attributes: Option<LineAttributes>,
     /// Point size.
     pub point_attributes: Option<PointAttributes>,
+    /// Reflectivity, transmissivity and index of refraction for the ray tracer (our
+    /// extension; the rasterizer ignores it).
+    pub optical_attributes: Option<crate::optical_attributes::OpticalAttributes>,
 }
 
 /// `javax.media.j3d.Appearance`: the bundle of node components a Shape3D is drawn with.
@@ -102,13 +105,17 @@ impl Appearance {
     pub const ALLOW_POLYGON_ATTRIBUTES_READ: u32 = 14;
     /// `ALLOW_POLYGON_ATTRIBUTES_WRITE`.
     pub const ALLOW_POLYGON_ATTRIBUTES_WRITE: u32 = 15;
+    /// `ALLOW_OPTICAL_ATTRIBUTES_READ` (our extension).
+    pub const ALLOW_OPTICAL_ATTRIBUTES_READ: u32 = 22;
+    /// `ALLOW_OPTICAL_ATTRIBUTES_WRITE` (our extension).
+    pub const ALLOW_OPTICAL_ATTRIBUTES_WRITE: u32 = 23;
 
     /// `new Appearance()`: every component null.
     pub fn new() -> Self {
         Self(Component::new(
             "Appearance",
             AppearanceValues::default(),
-            bits(&[0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20]),
+            bits(&[0, 2, 4, 6, 8, 10, 12, 14, 16, 18, 20, 22]),
         ))
     }
 
@@ -230,6 +237,17 @@ impl Appearance {
         "getBumpMap"
     );
 
+    appearance_slot!(
+        set_optical_attributes,
+        get_optical_attributes,
+        optical_attributes,
+        crate::optical_attributes::OpticalAttributes,
+        22,
+        23,
+        "setOpticalAttributes",
+        "getOpticalAttributes"
+    );
+
     /// Applies `mark` to the appearance and to every component it holds.
     pub(crate) fn mark(&self, mark: crate::node::Mark) {
         mark.apply(&self.0);
@@ -265,6 +283,9 @@ impl Appearance {
             mark.apply(&c.0)
         }
         if let Some(c) = &v.point_attributes {
+            mark.apply(&c.0)
+        }
+        if let Some(c) = &v.optical_attributes {
             mark.apply(&c.0)
         }
     }

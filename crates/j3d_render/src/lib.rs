@@ -44,10 +44,12 @@ pub use renderer::{
     Frame, FrameStats, MAX_CANVAS_EDGE, MAX_CANVAS_PIXELS, RenderError, RenderOptions, Renderer,
     check_size,
 };
+pub use shading::quantize::unorm8;
 pub use shading::{
     BackgroundImage, BackgroundLayout, BlendFactors, Bump, DEFAULT_FACTORS, EyeFog, EyeLight,
     EyeLightKind, Illumination, LevelChoice, LightTerm, LightingOptions, MipLevel, SpecularModel,
-    SpotCone, SurfaceDerivatives, SurfaceMaterial, Texels, TextureImage, Texturing, illuminate,
+    SpotCone, SurfaceDerivatives, SurfaceMaterial, SurfacePoint, Texels, TextureImage, Texturing,
+    illuminate, illuminate_shadowed,
 };
 pub use snapshot::appearance::{Cull, ResolvedAppearance, Transparency, gl_shininess};
 pub use snapshot::camera::{Camera, projection_matrix, viewport};

@@ -190,20 +190,57 @@ pub fn illuminate(
     n: Vec3,
     p: Vec3,
     opts: &LightingOptions,
-    mut each: impl FnMut(usize, &LightTerm),
+    each: impl FnMut(usize, &LightTerm),
 ) -> Illumination {
-    let mut c = Illumination {
-        primary: m.emissive + m.ambient * ambient_sum.min(Vec3::ONE),
-        specular: Vec3::ZERO,
-    };
     let e = if opts.local_viewer {
         (-p).normalize_or_zero()
     } else {
         Vec3::Z
     };
+    let at = SurfacePoint { p, n, e };
+    illuminate_shadowed(m, ambient_sum, lights, &at, opts, |_, _, _| 1.0, each)
+}
+
+/// A point being lit, as a ray tracer meets it: position, unit normal and the unit vector
+/// `e` towards the viewer (for a reflected or refracted ray, back along that ray).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    /// Eye-space position.
+    pub p: Vec3,
+    /// Unit normal.
+    pub n: Vec3,
+    /// Unit vector towards the viewer.
+    pub e: Vec3,
+}
+
+/// The illumination equation with the lecture's shadow factor `S_j` per light:
+///
+/// ```text
+/// I = Ke + Ka·min(1, ΣAmbient) + Σ_j S_j · att_j · spot_j · Lc_j · (diffuse_j + specular_j)
+/// ```
+///
+/// `shadow(j, l, d)` gives `S_j` for light `j` seen in unit direction `l` at distance `d`
+/// (infinite for a directional light); it is asked only for a light that would light the
+/// point (`n·l > 0` and inside its cone), so a ray tracer casts no shadow ray in vain.
+/// [`illuminate`] is this with `S_j = 1` and the viewer of [`LightingOptions`].
+#[inline]
+pub fn illuminate_shadowed(
+    m: &SurfaceMaterial,
+    ambient_sum: Vec3,
+    lights: &[EyeLight],
+    at: &SurfacePoint,
+    opts: &LightingOptions,
+    mut shadow: impl FnMut(usize, Vec3, f32) -> f32,
+    mut each: impl FnMut(usize, &LightTerm),
+) -> Illumination {
+    let SurfacePoint { p, n, e } = *at;
+    let mut c = Illumination {
+        primary: m.emissive + m.ambient * ambient_sum.min(Vec3::ONE),
+        specular: Vec3::ZERO,
+    };
     for (i, light) in lights.iter().enumerate() {
-        let (l, attenuation, spot) = match light.kind {
-            EyeLightKind::Directional { to_light } => (to_light, 1.0, 1.0),
+        let (l, distance, attenuation, spot) = match light.kind {
+            EyeLightKind::Directional { to_light } => (to_light, f32::INFINITY, 1.0, 1.0),
             EyeLightKind::Positional {
                 position,
                 attenuation: k,
@@ -227,11 +264,16 @@ pub fn illuminate(
                         }
                     }
                 };
-                (l, att, spot)
+                (l, d, att, spot)
             }
         };
         let n_dot_l = n.dot(l);
-        let scale = attenuation * spot;
+        let mut scale = attenuation * spot;
+        let lit = !attenuation.is_finite() || (n_dot_l > 0.0 && scale > 0.0);
+        let s_j = if lit { shadow(i, l, distance) } else { 1.0 };
+        if s_j != 1.0 {
+            scale *= s_j;
+        }
         let mut term = LightTerm {
             l,
             specular_vector: Vec3::ZERO,
@@ -241,7 +283,9 @@ pub fn illuminate(
             diffuse: Vec3::ZERO,
             specular: Vec3::ZERO,
         };
-        if !attenuation.is_finite() {
+        if s_j <= 0.0 {
+            // In the shadow of another surface: the light adds nothing.
+        } else if !attenuation.is_finite() {
             // Attenuation (0, 0, 0), or a denominator that reaches 0: OpenGL multiplies by
             // +∞ (and 0·∞), and real Java 3D on Mesa shows every point the light reaches as
             // white (ZeroAttenuation reference). The saturated term reproduces that.

@@ -35,7 +35,7 @@ pub use bump::{Bump, SurfaceDerivatives};
 pub use fog::EyeFog;
 pub use lighting::{
     EyeLight, EyeLightKind, Illumination, LightTerm, LightingOptions, SpecularModel, SpotCone,
-    SurfaceMaterial, illuminate,
+    SurfaceMaterial, SurfacePoint, illuminate, illuminate_shadowed,
 };
 pub use texels::Texels;
 pub use texture_image::{LevelChoice, MipLevel, TextureImage};

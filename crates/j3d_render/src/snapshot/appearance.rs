@@ -78,6 +78,9 @@ pub struct ResolvedAppearance {
     pub line_width: u32,
     /// Point size in whole pixels (PointAttributes, rounded, at least 1).
     pub point_size: u32,
+    /// Reflectivity, transmissivity and index of refraction for the ray tracer
+    /// (OpticalAttributes; the defaults without one). The rasterizer ignores them.
+    pub optics: j3d_core::OpticalValues,
 }
 
 /// A width in pixels as OpenGL rasterizes it without antialiasing: rounded, at least 1.
@@ -226,5 +229,6 @@ pub fn resolve_appearance(
             .map(|b| Arc::new(Bump::new(b))),
         line_width: whole_pixels(v.line_attributes.map_or(1.0, |l| l.values().line_width)),
         point_size: whole_pixels(v.point_attributes.map_or(1.0, |p| p.values().point_size)),
+        optics: v.optical_attributes.map(|o| o.values()).unwrap_or_default(),
     }
 }

@@ -44,6 +44,7 @@ pub use renderer::{
     Frame, FrameStats, MAX_CANVAS_EDGE, MAX_CANVAS_PIXELS, RenderError, RenderOptions, Renderer,
     check_size,
 };
+pub use shading::bump::surface_derivatives;
 pub use shading::quantize::unorm8;
 pub use shading::{
     BackgroundImage, BackgroundLayout, BlendFactors, Bump, DEFAULT_FACTORS, EyeFog, EyeLight,

@@ -19,7 +19,6 @@ use crate::raster::assembly::ShapeBuffers;
 use crate::raster::shaders::level_of_detail;
 use crate::raster::state::DrawState;
 use crate::raster::triangle_setup::fragment_at;
-use crate::raster::vertex::vertex_color;
 use crate::shading::bump::surface_derivatives;
 use crate::shading::lighting::{
     Illumination, LightTerm, LightingOptions, SurfaceMaterial, illuminate,
@@ -327,7 +326,7 @@ pub fn probe(
         let equation = mesh_vertex(i).map(|m| {
             let material = app
                 .material
-                .with_vertex_color(app.color_target, vertex_color(shape, m));
+                .with_vertex_color(app.color_target, shape.vertex_color(m));
             Equation::evaluate(snap, shape, material, sign * v.normal, v.eye, opts)
         });
         ProbedVertex {
@@ -361,7 +360,7 @@ pub fn probe(
             ShadeModel::Phong => mix4(&|k| verts[k].color),
             _ => mix4(&|k| {
                 mesh_vertex(tri.v[k])
-                    .and_then(|m| vertex_color(shape, m))
+                    .and_then(|m| shape.vertex_color(m))
                     .unwrap_or(verts[k].color)
             }),
         });

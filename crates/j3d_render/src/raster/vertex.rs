@@ -7,7 +7,7 @@
 use super::state::DrawState;
 use crate::shading::lighting::{LightingOptions, illuminate};
 use crate::snapshot::ShapeSnapshot;
-use glam::{Mat4, Vec3, Vec4, Vec4Swizzles};
+use glam::{Mat4, Vec3, Vec4};
 use j3d_core::ShadeModel;
 
 /// A vertex after the vertex stage.
@@ -55,110 +55,6 @@ impl Vertex {
     }
 }
 
-/// The texture coordinates (s, t, r, q) of mesh vertex `i` at local position `p`:
-/// generated (TexCoordGeneration) or from the geometry ((s, t, 0, 1), zero when it has
-/// none), then through the texture transform.
-fn texture_coordinate(shape: &ShapeSnapshot, i: usize, p: Vec3) -> Vec4 {
-    let from_geometry = || {
-        shape
-            .mesh
-            .texcoords
-            .get(i)
-            .map_or(Vec4::new(0.0, 0.0, 0.0, 1.0), |t| t.extend(0.0).extend(1.0))
-    };
-    let c = match &shape.appearance.tex_coord_generation {
-        Some(tcg) => generated_coordinate(shape, tcg, i, p, from_geometry()),
-        None => from_geometry(),
-    };
-    match shape
-        .appearance
-        .texturing
-        .as_ref()
-        .and_then(|t| t.transform)
-    {
-        Some(m) => m * c,
-        None => c,
-    }
-}
-
-/// TexCoordGeneration for mesh vertex `i` at local position `p`: the coordinates the
-/// format asks for (s, t; s, t, r; or all four), the others kept from `given`.
-fn generated_coordinate(
-    shape: &ShapeSnapshot,
-    tcg: &j3d_core::TexCoordGenerationValues,
-    i: usize,
-    p: Vec3,
-    given: Vec4,
-) -> Vec4 {
-    use j3d_core::TexCoordGeneration as G;
-    let planes = |q: Vec4| {
-        Vec4::new(
-            tcg.plane_s.dot(q),
-            tcg.plane_t.dot(q),
-            tcg.plane_r.dot(q),
-            tcg.plane_q.dot(q),
-        )
-    };
-    // The unit eye-space normal and the unit vector from the eye to the vertex.
-    let normal = || {
-        (shape.normal_matrix * shape.mesh.normals.get(i).copied().unwrap_or(Vec3::Z))
-            .normalize_or_zero()
-    };
-    let reflected = || {
-        let n = normal();
-        let u = shape.model_view.transform_point3(p).normalize_or_zero();
-        u - 2.0 * n.dot(u) * n
-    };
-    let g = match tcg.mode {
-        // The planes are fixed in virtual-world coordinates (how Java 3D loads them).
-        G::EYE_LINEAR => planes(
-            shape
-                .local_to_vworld
-                .as_mat4()
-                .transform_point3(p)
-                .extend(1.0),
-        ),
-        G::SPHERE_MAP => {
-            let r = reflected();
-            let m = 2.0 * (r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0)).sqrt();
-            if m > 0.0 {
-                Vec4::new(r.x / m + 0.5, r.y / m + 0.5, 0.0, 1.0)
-            } else {
-                Vec4::new(0.5, 0.5, 0.0, 1.0)
-            }
-        }
-        G::NORMAL_MAP => normal().extend(1.0),
-        G::REFLECTION_MAP => reflected().extend(1.0),
-        _ => planes(p.extend(1.0)),
-    };
-    match tcg.components() {
-        2 => Vec4::new(g.x, g.y, given.z, given.w),
-        3 => g.xyz().extend(given.w),
-        _ => g,
-    }
-}
-
-/// The per-vertex colour of mesh vertex `i`, when the appearance uses vertex colours.
-pub fn vertex_color(shape: &ShapeSnapshot, i: usize) -> Option<Vec4> {
-    if shape.appearance.vertex_colors {
-        shape.mesh.colors.get(i).copied()
-    } else {
-        None
-    }
-}
-
-/// The eye-space normal of mesh vertex `i` (zero when the mesh has none): transformed by the
-/// normal matrix, and renormalized when the model-view scale is not uniform
-/// (GL_NORMALIZE), as OpenGL does.
-pub fn eye_normal(shape: &ShapeSnapshot, i: usize) -> Vec3 {
-    let n = shape.normal_matrix * shape.mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
-    if shape.renormalize {
-        n.normalize_or_zero()
-    } else {
-        n
-    }
-}
-
 /// What the vertex stage needs besides the shape.
 #[derive(Clone, Copy, Debug)]
 pub struct VertexContext {
@@ -191,7 +87,7 @@ pub fn shade_vertices(
     verts.reserve(mesh.positions.len());
     for (i, &p) in mesh.positions.iter().enumerate() {
         let clip = clip_of * p.extend(1.0);
-        let vc = vertex_color(shape, i);
+        let vc = shape.vertex_color(i);
         let mut v = Vertex {
             clip,
             ..Vertex::default()
@@ -200,10 +96,10 @@ pub fn shade_vertices(
             v.fog = -shape.model_view.transform_point3(p).z * fog.per_eye_unit * ctx.fog_unit;
         }
         if app.texturing.is_some() || app.bump.is_some() {
-            v.tex_coord = texture_coordinate(shape, i, p);
+            v.tex_coord = shape.texture_coordinate(i, p);
         }
         if lit {
-            let n = eye_normal(shape, i);
+            let n = shape.eye_normal(i);
             let eye = shape.model_view.transform_point3(p);
             let alpha = vc.map_or(1.0, |c| c.w) * app.alpha;
             // Kept for every lit vertex: per-pixel lighting interpolates them, and the pixel

@@ -17,6 +17,7 @@ pub mod camera;
 pub mod image_cache;
 pub mod light_reach;
 pub mod regions;
+pub mod vertex_attributes;
 
 use crate::shading::{BackgroundImage, EyeFog, EyeLight};
 use appearance::{ResolvedAppearance, Transparency, resolve_appearance, shininess_warnings};
@@ -62,6 +63,20 @@ pub struct ShapeSnapshot {
     pub vworld_bounds: BoundingBox,
     /// The fog that reaches it, if any.
     pub fog: Option<EyeFog>,
+}
+
+impl ShapeSnapshot {
+    /// The eye-space normal of mesh vertex `i` (zero when the mesh has none): transformed by
+    /// the normal matrix, and renormalized when the model-view scale is not uniform
+    /// (GL_NORMALIZE), as OpenGL does.
+    pub fn eye_normal(&self, i: usize) -> Vec3 {
+        let n = self.normal_matrix * self.mesh.normals.get(i).copied().unwrap_or(Vec3::ZERO);
+        if self.renormalize {
+            n.normalize_or_zero()
+        } else {
+            n
+        }
+    }
 }
 
 /// Everything one frame draws.

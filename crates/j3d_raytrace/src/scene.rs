@@ -1,0 +1,207 @@
+//! The scene as the ray tracer sees it: every filled triangle of the [`Snapshot`]'s shapes
+//! in eye coordinates (the frame the snapshot's lights and the illumination equation use),
+//! in one [`Bvh`], with what shading a hit needs (normals, colours, texture coordinates).
+//!
+//! Strips, fans, quads (with Mesa's split) and indexed arrays are already triangles in the
+//! snapshot's meshes. Lines and points, and shapes drawn as lines or points
+//! (PolygonAttributes POLYGON_LINE / POLYGON_POINT), have no area for a ray to meet: they
+//! are left out, with a note.
+
+use crate::bvh::Bvh;
+use crate::ray::{Hit, Ray};
+use crate::triangle::TriangleEdges;
+use glam::{Vec3, Vec4};
+use j3d_core::PolygonAttributes;
+use j3d_render::{Cull, ShapeSnapshot, Snapshot};
+use rayon::prelude::*;
+
+/// The per-vertex data of one shape, in eye coordinates.
+struct ShapeVertices {
+    eye: Vec<Vec3>,
+    normal: Vec<Vec3>,
+    tex_coord: Vec<Vec4>,
+}
+
+/// Which shape a triangle belongs to and its corners (mesh vertex indices).
+#[derive(Clone, Copy)]
+struct TriangleRef {
+    shape: u32,
+    corners: [u32; 3],
+}
+
+/// The triangles of a snapshot in a BVH, ready for rays.
+pub struct TraceScene<'a> {
+    /// The snapshot the scene was built from.
+    pub snapshot: &'a Snapshot,
+    bvh: Bvh,
+    triangles: Vec<TriangleRef>,
+    shapes: Vec<ShapeVertices>,
+    /// What the ray tracer leaves out of the picture (lines, points), one line each.
+    pub notes: Vec<String>,
+}
+
+/// What a ray found where it hit: the shape, the point and the normals.
+#[derive(Clone, Copy, Debug)]
+pub struct SurfaceHit {
+    /// Index into the snapshot's shapes.
+    pub shape: usize,
+    /// Eye-space point.
+    pub p: Vec3,
+    /// Unit geometric normal (the side the corners run counter-clockwise on).
+    pub geometric_normal: Vec3,
+    /// Unit shading normal: the interpolated vertex normal (the geometric one for a shape
+    /// without normals), not flipped.
+    pub normal: Vec3,
+    /// The ray met the back of the triangle.
+    pub back_facing: bool,
+    /// The interpolated vertex colour, when the appearance uses vertex colours.
+    pub vertex_color: Option<Vec4>,
+    /// The interpolated texture coordinates (textured or bump-mapped shapes).
+    pub tex_coord: Vec4,
+    /// The triangle's corners in eye coordinates.
+    pub corners: [Vec3; 3],
+    /// The triangle's texture coordinates at its corners.
+    pub corner_tex_coords: [Vec4; 3],
+}
+
+/// Whether a shape's triangles are traced (filled polygons).
+fn filled(shape: &ShapeSnapshot) -> bool {
+    shape.appearance.polygon_mode == PolygonAttributes::POLYGON_FILL
+}
+
+impl<'a> TraceScene<'a> {
+    /// The scene of `snapshot`: its filled triangles in eye coordinates, in a BVH built with
+    /// the surface area heuristic.
+    pub fn new(snapshot: &'a Snapshot) -> TraceScene<'a> {
+        let shapes: Vec<ShapeVertices> = snapshot
+            .shapes
+            .par_iter()
+            .map(|s| {
+                let textured = s.appearance.texturing.is_some() || s.appearance.bump.is_some();
+                let positions = &s.mesh.positions;
+                ShapeVertices {
+                    eye: positions
+                        .iter()
+                        .map(|&p| s.model_view.transform_point3(p))
+                        .collect(),
+                    normal: (0..positions.len()).map(|i| s.eye_normal(i)).collect(),
+                    tex_coord: if textured {
+                        positions
+                            .iter()
+                            .enumerate()
+                            .map(|(i, &p)| s.texture_coordinate(i, p))
+                            .collect()
+                    } else {
+                        Vec::new()
+                    },
+                }
+            })
+            .collect();
+        let mut triangles = Vec::new();
+        let mut edges = Vec::new();
+        let (mut lines, mut points, mut outlined) = (0usize, 0usize, 0usize);
+        for (k, (s, v)) in snapshot.shapes.iter().zip(&shapes).enumerate() {
+            lines += s.mesh.lines.len();
+            points += s.mesh.points.len();
+            if !filled(s) {
+                outlined += s.mesh.triangles.len();
+                continue;
+            }
+            for t in &s.mesh.triangles {
+                let [a, b, c] = t.map(|i| v.eye.get(i as usize).copied().unwrap_or(Vec3::NAN));
+                triangles.push(TriangleRef {
+                    shape: k as u32,
+                    corners: *t,
+                });
+                edges.push(TriangleEdges::new(a, b, c));
+            }
+        }
+        let mut notes = Vec::new();
+        if lines + points > 0 {
+            notes.push(format!(
+                "the ray tracer leaves out {lines} line segments and {points} points (rays meet surfaces only)"
+            ));
+        }
+        if outlined > 0 {
+            notes.push(format!(
+                "the ray tracer leaves out {outlined} triangles drawn as lines or points (PolygonAttributes POLYGON_LINE / POLYGON_POINT)"
+            ));
+        }
+        TraceScene {
+            snapshot,
+            bvh: Bvh::build(&edges),
+            triangles,
+            shapes,
+            notes,
+        }
+    }
+
+    /// The BVH over the scene's triangles.
+    pub fn bvh(&self) -> &Bvh {
+        &self.bvh
+    }
+
+    /// The closest hit of `ray`. A primary ray (`cull`) does not see the faces its shape's
+    /// PolygonAttributes cull, as the rasterizer does not draw them; secondary and shadow
+    /// rays see both sides (a ray leaving a glass sphere meets its inside).
+    pub fn closest(&self, ray: &Ray, cull: bool) -> Option<Hit> {
+        if !cull {
+            return self.bvh.closest(ray, |_, _| true);
+        }
+        self.bvh.closest(ray, |id, front| {
+            let shape = &self.snapshot.shapes[self.triangles[id as usize].shape as usize];
+            match shape.appearance.cull {
+                Cull::None => true,
+                Cull::Back => front,
+                Cull::Front => !front,
+            }
+        })
+    }
+
+    /// Whether anything lies on `ray` within its range.
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        self.bvh.occluded(ray)
+    }
+
+    /// The surface at `hit` of `ray`: point, normals and interpolated vertex attributes.
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfaceHit {
+        let tri = self.triangles[hit.triangle as usize];
+        let shape = tri.shape as usize;
+        let snap = &self.snapshot.shapes[shape];
+        let v = &self.shapes[shape];
+        let idx = tri.corners.map(|i| i as usize);
+        let (w0, w1, w2) = (1.0 - hit.u - hit.v, hit.u, hit.v);
+        let corners = idx.map(|i| v.eye[i]);
+        let geometric_normal = (corners[1] - corners[0])
+            .cross(corners[2] - corners[0])
+            .normalize_or_zero();
+        let interpolated = v.normal[idx[0]] * w0 + v.normal[idx[1]] * w1 + v.normal[idx[2]] * w2;
+        let normal = if snap.mesh.normals.is_empty() {
+            geometric_normal
+        } else {
+            interpolated.normalize_or_zero()
+        };
+        let vertex_color = snap.appearance.vertex_colors.then(|| {
+            let c = idx.map(|i| snap.vertex_color(i).unwrap_or(Vec4::ONE));
+            c[0] * w0 + c[1] * w1 + c[2] * w2
+        });
+        let corner_tex_coords = if v.tex_coord.is_empty() {
+            [Vec4::W; 3]
+        } else {
+            idx.map(|i| v.tex_coord[i])
+        };
+        SurfaceHit {
+            shape,
+            p: ray.at(hit.t),
+            geometric_normal,
+            normal,
+            back_facing: geometric_normal.dot(ray.dir) > 0.0,
+            vertex_color,
+            tex_coord: corner_tex_coords[0] * w0
+                + corner_tex_coords[1] * w1
+                + corner_tex_coords[2] * w2,
+            corners,
+            corner_tex_coords,
+        }
+    }
+}

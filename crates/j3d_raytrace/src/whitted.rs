@@ -1,0 +1,297 @@
+//! Whitted's recursive ray tracing, as the lecture writes it:
+//!
+//! ```text
+//! I(ray) = I_local(hit) + k_r · I(reflected ray) + k_t · I(refracted ray)
+//! I_local = Ke + Ka·ΣAmbient + Σ_j S_j · att_j · spot_j · Lc_j · (diffuse_j + specular_j)
+//! ```
+//!
+//! * `I_local` is the rasterizer's illumination equation itself
+//!   ([`j3d_render::illuminate_shadowed`], in j3d_render's `shading/lighting.rs`), with the
+//!   lights that reach the shape (bounds, scopes) and the shadow factor `S_j` from a shadow
+//!   ray towards light `j` (1 when nothing lies between, 0 otherwise). Textures, texture
+//!   coordinate generation and bump maps apply at the hit as in the rasterizer's per-pixel
+//!   path; fog applies to what the eye sees directly.
+//! * The reflected and refracted directions, total internal reflection and Schlick's
+//!   Fresnel weight are in [`crate::optics`]. With Fresnel on, the transmitted share `k_t`
+//!   is split into `k_t·F` reflected and `k_t·(1 − F)` refracted; under total internal
+//!   reflection all of it is reflected.
+//! * A BLENDED shape without transmissivity lets the ray go straight on, weighted by its
+//!   transparency: `α·I_local + (1 − α)·I(ray continued)`, which is what blending one layer
+//!   over the frame gives in the rasterizer. It does not count as a bounce.
+//! * The recursion stops at the depth limit (depth 1: primary rays only) and where a ray's
+//!   weight (the product of the `k`s on its way from the eye) falls below the minimum
+//!   contribution. Rays that leave the scene see the Background colour (a primary ray sees
+//!   the Background image too, at its pixel).
+
+use crate::optics::{reflect, refract, schlick};
+use crate::ray::Ray;
+use crate::scene::{SurfaceHit, TraceScene};
+use glam::{Vec3, Vec4, Vec4Swizzles};
+use j3d_render::{
+    LightingOptions, ResolvedAppearance, SurfacePoint, Transparency, illuminate_shadowed,
+    surface_derivatives,
+};
+use std::cell::Cell;
+
+/// How far along the normal a secondary ray starts from its surface, relative to the size
+/// of the coordinates (so that it does not hit the surface it leaves).
+const OFFSET: f32 = 1e-4;
+/// The most straight-through (BLENDED) surfaces one ray passes.
+const MAX_LAYERS: u32 = 64;
+
+/// What the recursion needs besides the ray.
+pub struct Whitted<'s, 'a> {
+    /// The scene.
+    pub scene: &'s TraceScene<'a>,
+    /// The lighting switches (specular model, attenuation clamp, local viewer for primary
+    /// rays).
+    pub lighting: LightingOptions,
+    /// The deepest level of the ray tree (1: the primary ray only).
+    pub max_depth: u32,
+    /// Rays weighing less than this are not cast.
+    pub min_contribution: f32,
+    /// Cast shadow rays (`S_j`); without them every light that reaches a shape lights it.
+    pub shadows: bool,
+    /// Rays cast so far by this task: primary, secondary (reflected, refracted, through),
+    /// shadow.
+    pub counts: Cell<[u64; 3]>,
+}
+
+/// Where a ray is in the ray tree.
+#[derive(Clone, Copy, Debug)]
+pub struct Level {
+    /// 1 for a primary ray, 2 for a ray it spawned, and so on.
+    pub depth: u32,
+    /// The product of the weights on the way from the eye.
+    pub weight: f32,
+    /// Straight-through surfaces left.
+    pub layers: u32,
+}
+
+impl Level {
+    /// The level of a primary ray.
+    pub const PRIMARY: Level = Level {
+        depth: 1,
+        weight: 1.0,
+        layers: MAX_LAYERS,
+    };
+}
+
+/// A small offset for points near `p`.
+fn offset_at(p: Vec3) -> f32 {
+    OFFSET * (1.0 + p.abs().max_element())
+}
+
+impl Whitted<'_, '_> {
+    fn count(&self, k: usize) {
+        let mut c = self.counts.get();
+        c[k] += 1;
+        self.counts.set(c);
+    }
+
+    /// The colour (linear, not clamped) seen along `ray`; `background` is what it sees if
+    /// it leaves the scene. A primary ray culls faces as the rasterizer does and is fogged.
+    pub fn radiance(&self, ray: &Ray, level: Level, background: Vec3) -> Vec3 {
+        let primary = level.depth == 1 && level.layers == MAX_LAYERS;
+        self.count(if primary { 0 } else { 1 });
+        let Some(hit) = self.scene.closest(ray, primary) else {
+            return background;
+        };
+        let s = self.scene.surface(ray, &hit);
+        let shape = &self.scene.snapshot.shapes[s.shape];
+        let app = &shape.appearance;
+        let d = ray.dir.normalize();
+        let local = self.local(&s, d, primary);
+        let mut color = local.xyz().clamp(Vec3::ZERO, Vec3::ONE);
+        if primary && let Some(fog) = &shape.fog {
+            color = fog
+                .apply((color * 255.0).extend(1.0), -s.p.z * fog.per_eye_unit)
+                .xyz()
+                / 255.0;
+        }
+        let optics = app.optics;
+        if app.transparency == Transparency::Blended && optics.transmissivity == 0.0 {
+            let alpha = local.w.clamp(0.0, 1.0);
+            let through = level.weight * (1.0 - alpha);
+            if level.layers > 0 && through >= self.min_contribution {
+                let next = Level {
+                    weight: through,
+                    layers: level.layers - 1,
+                    ..level
+                };
+                let eps = offset_at(s.p);
+                let behind = Ray::new(s.p + d * eps, d, 0.0, f32::INFINITY);
+                let beyond = self.radiance(&behind, next, self.scene.snapshot.clear_color);
+                color = color * alpha + beyond * (1.0 - alpha);
+            } else {
+                color *= alpha;
+            }
+        }
+        if level.depth >= self.max_depth {
+            return color;
+        }
+        color + self.secondary(&s, d, app, level)
+    }
+
+    /// `k_r·I(reflected) + k_t·I(refracted)` at `s` for a ray in unit direction `d`.
+    fn secondary(&self, s: &SurfaceHit, d: Vec3, app: &ResolvedAppearance, level: Level) -> Vec3 {
+        let o = app.optics;
+        if o.reflectivity == 0.0 && o.transmissivity == 0.0 {
+            return Vec3::ZERO;
+        }
+        // The normal on the side the ray comes from, and which way it crosses the surface:
+        // from air into the material on the front (outward) side, back out from behind.
+        let entering = s.geometric_normal.dot(d) <= 0.0;
+        let mut n = if s.normal == Vec3::ZERO {
+            s.geometric_normal
+        } else {
+            s.normal
+        };
+        if n.dot(d) > 0.0 {
+            n = -n;
+        }
+        let (from, to) = if entering {
+            (1.0, o.index_of_refraction)
+        } else {
+            (o.index_of_refraction, 1.0)
+        };
+        let refracted = (o.transmissivity > 0.0)
+            .then(|| refract(d, n, from, to))
+            .flatten();
+        let fresnel = if !o.fresnel {
+            0.0
+        } else {
+            schlick((-d.dot(n)).clamp(0.0, 1.0), from, to)
+        };
+        let (k_r, k_t) = match refracted {
+            None => (o.reflectivity + o.transmissivity, 0.0),
+            Some(_) => (
+                o.reflectivity + o.transmissivity * fresnel,
+                o.transmissivity * (1.0 - fresnel),
+            ),
+        };
+        let eps = offset_at(s.p);
+        let clear = self.scene.snapshot.clear_color;
+        let mut out = Vec3::ZERO;
+        let next = |k: f32| Level {
+            depth: level.depth + 1,
+            weight: level.weight * k,
+            layers: level.layers,
+        };
+        if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
+            let r = Ray::new(s.p + n * eps, reflect(d, n), 0.0, f32::INFINITY);
+            out += k_r * self.radiance(&r, next(k_r), clear);
+        }
+        if let Some(t) = refracted
+            && k_t > 0.0
+            && level.weight * k_t >= self.min_contribution
+        {
+            let r = Ray::new(s.p - n * eps, t, 0.0, f32::INFINITY);
+            out += k_t * self.radiance(&r, next(k_t), clear);
+        }
+        out
+    }
+
+    /// `S_j`: 0 when something lies between `p` and the light in direction `l` at
+    /// `distance`, else 1.
+    fn shadow(&self, s: &SurfaceHit, l: Vec3, distance: f32) -> f32 {
+        if !self.shadows {
+            return 1.0;
+        }
+        self.count(2);
+        let eps = offset_at(s.p);
+        let side = if s.geometric_normal.dot(l) >= 0.0 {
+            s.geometric_normal
+        } else {
+            -s.geometric_normal
+        };
+        let origin = s.p + side * eps;
+        let far = if distance.is_finite() {
+            distance - 2.0 * eps
+        } else {
+            f32::INFINITY
+        };
+        let ray = Ray::new(origin, l, 0.0, far);
+        if self.scene.occluded(&ray) { 0.0 } else { 1.0 }
+    }
+
+    /// The local colour (rgb, alpha) at `s` seen along unit direction `d`: the illumination
+    /// equation of a lit shape, or its unlit colour, with its texture, as the rasterizer's
+    /// per-pixel path computes a fragment.
+    fn local(&self, s: &SurfaceHit, d: Vec3, primary: bool) -> Vec4 {
+        let shape = &self.scene.snapshot.shapes[s.shape];
+        let app = &shape.appearance;
+        let texel = app.texturing.as_ref().map(|t| {
+            let lod = self.level_of_detail(s, t);
+            (t, t.sample(s.tex_coord, lod))
+        });
+        if !app.lit {
+            let base = s.vertex_color.unwrap_or(app.unlit_color.extend(1.0));
+            let base = base
+                .xyz()
+                .clamp(Vec3::ZERO, Vec3::ONE)
+                .extend((base.w * app.alpha).clamp(0.0, 1.0));
+            return match texel {
+                Some((t, texel)) => t.apply(base, Vec3::ZERO, texel),
+                None => base,
+            };
+        }
+        let alpha = s.vertex_color.map_or(1.0, |c| c.w) * app.alpha;
+        let base = s
+            .vertex_color
+            .map_or(Vec4::ONE, |c| c.xyz().extend(alpha))
+            .with_w(alpha);
+        let mut n = s.normal;
+        if app.two_sided && s.back_facing {
+            n = -n;
+        }
+        if let Some(bump) = &app.bump
+            && let Some(deriv) = surface_derivatives(s.corners, s.corner_tex_coords.map(|c| c.xy()))
+        {
+            n = bump.normal(n, &deriv, s.tex_coord.xy());
+        }
+        let m = app
+            .material
+            .with_vertex_color(app.color_target, app.vertex_colors.then_some(base));
+        // The eye of a primary ray is the camera's (Java 3D's infinite viewer unless the
+        // View asks for local eye lighting); a secondary ray's viewer is where it came from.
+        let e = if !primary {
+            -d
+        } else if self.lighting.local_viewer {
+            (-s.p).normalize_or_zero()
+        } else {
+            Vec3::Z
+        };
+        let at = SurfacePoint { p: s.p, n, e };
+        let c = illuminate_shadowed(
+            &m,
+            shape.ambient,
+            &shape.lights,
+            &at,
+            &self.lighting,
+            |_, l, distance| self.shadow(s, l, distance),
+            |_, _| {},
+        );
+        match texel {
+            Some((t, texel)) => t.apply(c.primary.extend(base.w), c.specular, texel),
+            None => c.total().extend(base.w),
+        }
+    }
+
+    /// The triangle's texture level of detail, λ = ½·log2(texel area / pixel area), as the
+    /// rasterizer computes it from the triangle's projection on the canvas.
+    fn level_of_detail(&self, s: &SurfaceHit, t: &j3d_render::Texturing) -> f32 {
+        let cam = &self.scene.snapshot.camera;
+        let texels = t.texels.texel_area(s.corner_tex_coords);
+        let [p, q, r] = s.corners.map(|c| cam.eye_to_window(c));
+        let (Some(p), Some(q), Some(r)) = (p, q, r) else {
+            return 0.0;
+        };
+        let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
+        if pixels > 0.0 && texels > 0.0 {
+            0.5 * (texels / pixels).log2()
+        } else {
+            0.0
+        }
+    }
+}

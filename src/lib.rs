@@ -8,12 +8,15 @@
 //! | `javax.media.j3d`, `javax.vecmath` | [`core`] (`j3d_core`) |
 //! | `com.sun.j3d.utils.*` | [`utils`] (`j3d_utils`) |
 //! | the renderer (no Java equivalent) | [`render`] (`j3d_render`) |
+//! | the ray tracer (no Java equivalent) | [`raytrace`] (`j3d_raytrace`) |
 //! | the lecture examples | [`lectures`] (`j3d_lectures`) |
 
 pub mod bench;
+pub mod ray_tracing;
 
 pub use j3d_core as core;
 pub use j3d_lectures as lectures;
+pub use j3d_raytrace as raytrace;
 pub use j3d_render as render;
 pub use j3d_scene as scene;
 pub use j3d_utils as utils;

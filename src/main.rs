@@ -94,11 +94,31 @@ enum Command {
         /// Animation time in milliseconds since the example's alphas started.
         #[arg(long, default_value_t = 0.0)]
         time: f64,
+        /// Which renderer draws the picture: the rasterizer (Java 3D's picture) or the
+        /// recursive ray tracer (docs/ray-tracing.md).
+        #[arg(long, value_enum, default_value_t = RendererChoice::Raster)]
+        renderer: RendererChoice,
+        /// Ray tracing: the deepest level of the ray tree, 1..=64 (1: primary rays only)
+        /// [default: 5].
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        depth: Option<u32>,
+        /// Ray tracing: N×N stratified samples per pixel, N in 1..=64 [default: 1].
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        samples: Option<u32>,
     },
     /// List the lecture examples.
     List,
     /// Benchmark a standard workload (see shared/perf/RESULTS.md); prints RESULT and FRAMES lines.
     Bench(j3d::bench::BenchArgs),
+}
+
+/// Which renderer `j3d render` uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum RendererChoice {
+    /// The rasterizer (the default): Java 3D's picture.
+    Raster,
+    /// Recursive (Whitted) ray tracing: shadows, reflection, refraction.
+    Raytrace,
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -215,6 +235,9 @@ fn run(cli: Cli) -> Result<(), String> {
             output,
             size,
             time,
+            renderer,
+            depth,
+            samples,
         } => {
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
@@ -234,6 +257,22 @@ fn run(cli: Cli) -> Result<(), String> {
                 (u, lecture.window)
             };
             let size = size.unwrap_or(window);
+            if renderer == RendererChoice::Raytrace {
+                let d = j3d::raytrace::RayTraceOptions::default();
+                let options = j3d::raytrace::RayTraceOptions {
+                    depth: depth.unwrap_or(d.depth),
+                    samples: samples.unwrap_or(d.samples),
+                    ..d
+                };
+                let frame = j3d::ray_tracing::trace_with_progress(&universe, size, time, options)?;
+                for w in &frame.warnings {
+                    eprintln!("warning: {w}");
+                }
+                let rgb = image::DynamicImage::ImageRgba8(frame.image).to_rgb8();
+                return output
+                    .write(&image::DynamicImage::ImageRgb8(rgb))
+                    .map_err(|e| e.to_string());
+            }
             let mut renderer = j3d::render::Renderer::default();
             let frame = renderer
                 .render(
@@ -278,6 +317,18 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // A ray-tracing flag without the ray tracer is a mistake on the command line too.
+    if let Some(Command::Render {
+        renderer: RendererChoice::Raster,
+        depth,
+        samples,
+        ..
+    }) = &cli.command
+        && (depth.is_some() || samples.is_some())
+    {
+        eprintln!("j3d: --depth and --samples need --renderer raytrace (see `j3d --help`)");
+        return ExitCode::from(2);
+    }
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

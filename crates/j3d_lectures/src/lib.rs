@@ -15,6 +15,7 @@ pub mod geometry;
 pub mod interaction;
 pub mod lighting;
 pub mod models;
+pub mod ray_tracing;
 pub mod scene;
 pub mod shading;
 pub mod sound;
@@ -263,6 +264,14 @@ pub const LECTURES: &[Lecture] = &[
         Additions,
         false,
         texture::bump_map_example
+    ),
+    lecture!(
+        "ray_tracing_example",
+        "RayTracingExample",
+        "Mirror and glass spheres over a checkered floor, for the ray tracer (our addition)",
+        Additions,
+        false,
+        ray_tracing::ray_tracing_example
     ),
     Lecture {
         window: (1000, 700),

@@ -4,8 +4,8 @@ use super::texture::texture_attributes;
 use super::{BuildContext, Built, v3, v4};
 use crate::format::*;
 use j3d_core::{
-    Appearance, ColoringAttributes, LineAttributes, Material, PointAttributes, PolygonAttributes,
-    RenderingAttributes, TexCoordGeneration, TransparencyAttributes,
+    Appearance, ColoringAttributes, LineAttributes, Material, OpticalAttributes, PointAttributes,
+    PolygonAttributes, RenderingAttributes, TexCoordGeneration, TransparencyAttributes,
 };
 
 impl BuildContext<'_> {
@@ -100,6 +100,15 @@ impl BuildContext<'_> {
         }
         if let Some(p) = &d.point_attributes {
             app.set_point_attributes(PointAttributes::with_size(p.point_size)?)?;
+        }
+        if let Some(o) = &d.optical_attributes {
+            let optics = OpticalAttributes::with_values(
+                o.reflectivity,
+                o.transmissivity,
+                o.index_of_refraction,
+            )?;
+            optics.set_fresnel_enable(o.fresnel)?;
+            app.set_optical_attributes(optics)?;
         }
         Ok(app)
     }

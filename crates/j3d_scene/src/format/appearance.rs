@@ -28,6 +28,34 @@ pub struct AppearanceDesc {
     pub line_attributes: Option<LineAttributesDesc>,
     /// `PointAttributes`.
     pub point_attributes: Option<PointAttributesDesc>,
+    /// `OpticalAttributes` (our extension, for the ray tracer).
+    pub optical_attributes: Option<OpticalAttributesDesc>,
+}
+
+/// `OpticalAttributes(reflectivity, transmissivity, indexOfRefraction)` and the Fresnel
+/// switch, for the ray tracer; the defaults show the local colour only.
+#[derive(Debug, Deserialize)]
+#[serde(rename = "OpticalAttributes", deny_unknown_fields, default)]
+pub struct OpticalAttributesDesc {
+    /// `k_r` in [0, 1] (0).
+    pub reflectivity: f32,
+    /// `k_t` in [0, 1] (0).
+    pub transmissivity: f32,
+    /// The index of refraction in [1, 10] (1).
+    pub index_of_refraction: f32,
+    /// Schlick's Fresnel weighting (false).
+    pub fresnel: bool,
+}
+
+impl Default for OpticalAttributesDesc {
+    fn default() -> OpticalAttributesDesc {
+        OpticalAttributesDesc {
+            reflectivity: 0.0,
+            transmissivity: 0.0,
+            index_of_refraction: 1.0,
+            fresnel: false,
+        }
+    }
 }
 
 /// `LineAttributes(lineWidth, …)`.

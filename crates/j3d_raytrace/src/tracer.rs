@@ -303,7 +303,7 @@ impl RayTracer {
         for j in 0..n {
             for i in 0..n {
                 let ray = primary_ray(cam, sample_point(x, y, i, j, n));
-                let c = whitted.radiance(&ray, Level::PRIMARY, background);
+                let c = whitted.radiance(&ray, Level::primary((x, y)), background);
                 sum += c.clamp(Vec3::ZERO, Vec3::ONE);
             }
         }

@@ -17,7 +17,9 @@
 //!   reflection all of it is reflected.
 //! * A BLENDED shape without transmissivity lets the ray go straight on, weighted by its
 //!   transparency: `α·I_local + (1 − α)·I(ray continued)`, which is what blending one layer
-//!   over the frame gives in the rasterizer. It does not count as a bounce.
+//!   over the frame gives in the rasterizer. It does not count as a bounce. A SCREEN_DOOR
+//!   shape shows the rasterizer's stipple pattern to the eye (the ray goes on where the
+//!   pattern drops the pixel) and acts as blended with `α = kept/16` for deeper rays.
 //! * The recursion stops at the depth limit (depth 1: primary rays only) and where a ray's
 //!   weight (the product of the `k`s on its way from the eye) falls below the minimum
 //!   contribution. Rays that leave the scene see the Background colour (a primary ray sees
@@ -29,7 +31,7 @@ use crate::scene::{SurfaceHit, TraceScene};
 use glam::{Vec3, Vec4, Vec4Swizzles};
 use j3d_render::{
     LightingOptions, ResolvedAppearance, SurfacePoint, Transparency, illuminate_shadowed,
-    surface_derivatives,
+    screen_door_keeps, surface_derivatives,
 };
 use std::cell::Cell;
 
@@ -66,15 +68,21 @@ pub struct Level {
     pub weight: f32,
     /// Straight-through surfaces left.
     pub layers: u32,
+    /// The pixel (x, y from the top left) the ray tree belongs to, for screen-door
+    /// transparency's stipple pattern.
+    pub pixel: (u32, u32),
 }
 
 impl Level {
-    /// The level of a primary ray.
-    pub const PRIMARY: Level = Level {
-        depth: 1,
-        weight: 1.0,
-        layers: MAX_LAYERS,
-    };
+    /// The level of a primary ray through pixel (x, y).
+    pub fn primary(pixel: (u32, u32)) -> Level {
+        Level {
+            depth: 1,
+            weight: 1.0,
+            layers: MAX_LAYERS,
+            pixel,
+        }
+    }
 }
 
 /// A small offset for points near `p`.
@@ -90,10 +98,17 @@ impl Whitted<'_, '_> {
     }
 
     /// The colour (linear, not clamped) seen along `ray`; `background` is what it sees if
-    /// it leaves the scene. A primary ray culls faces as the rasterizer does and is fogged.
+    /// it leaves the scene. A ray of depth 1 (from the eye, or on through a BLENDED
+    /// surface) culls faces as the rasterizer does and is fogged.
     pub fn radiance(&self, ray: &Ray, level: Level, background: Vec3) -> Vec3 {
-        let primary = level.depth == 1 && level.layers == MAX_LAYERS;
-        self.count(if primary { 0 } else { 1 });
+        // What the eye sees directly, also through BLENDED surfaces: culled and fogged as
+        // the rasterizer draws it.
+        let primary = level.depth == 1;
+        self.count(if primary && level.layers == MAX_LAYERS {
+            0
+        } else {
+            1
+        });
         let Some(hit) = self.scene.closest(ray, primary) else {
             return background;
         };
@@ -101,6 +116,32 @@ impl Whitted<'_, '_> {
         let shape = &self.scene.snapshot.shapes[s.shape];
         let app = &shape.appearance;
         let d = ray.dir.normalize();
+        let eps = offset_at(s.p);
+        let behind = Ray::new(s.p + d * eps, d, 0.0, f32::INFINITY);
+        let mut see_through = app.transparency == Transparency::Blended;
+        if let Transparency::ScreenDoor { level: kept } = app.transparency {
+            // The eye sees the rasterizer's stipple pattern; deeper rays see the surface as
+            // blended with alpha = kept / 16.
+            if primary {
+                let (x, y) = level.pixel;
+                let height = self.scene.snapshot.camera.height;
+                if !screen_door_keeps(kept, x as i64, height as i64 - 1 - y as i64) {
+                    return match level.layers {
+                        0 => background,
+                        n => self.radiance(
+                            &behind,
+                            Level {
+                                layers: n - 1,
+                                ..level
+                            },
+                            background,
+                        ),
+                    };
+                }
+            } else {
+                see_through = true;
+            }
+        }
         let local = self.local(&s, d, primary);
         let mut color = local.xyz().clamp(Vec3::ZERO, Vec3::ONE);
         if primary && let Some(fog) = &shape.fog {
@@ -110,8 +151,11 @@ impl Whitted<'_, '_> {
                 / 255.0;
         }
         let optics = app.optics;
-        if app.transparency == Transparency::Blended && optics.transmissivity == 0.0 {
-            let alpha = local.w.clamp(0.0, 1.0);
+        if see_through && optics.transmissivity == 0.0 {
+            let alpha = match app.transparency {
+                Transparency::ScreenDoor { level } => level as f32 / 16.0,
+                _ => local.w.clamp(0.0, 1.0),
+            };
             let through = level.weight * (1.0 - alpha);
             if level.layers > 0 && through >= self.min_contribution {
                 let next = Level {
@@ -119,9 +163,7 @@ impl Whitted<'_, '_> {
                     layers: level.layers - 1,
                     ..level
                 };
-                let eps = offset_at(s.p);
-                let behind = Ray::new(s.p + d * eps, d, 0.0, f32::INFINITY);
-                let beyond = self.radiance(&behind, next, self.scene.snapshot.clear_color);
+                let beyond = self.radiance(&behind, next, background);
                 color = color * alpha + beyond * (1.0 - alpha);
             } else {
                 color *= alpha;
@@ -176,7 +218,7 @@ impl Whitted<'_, '_> {
         let next = |k: f32| Level {
             depth: level.depth + 1,
             weight: level.weight * k,
-            layers: level.layers,
+            ..level
         };
         if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
             let r = Ray::new(s.p + n * eps, reflect(d, n), 0.0, f32::INFINITY);

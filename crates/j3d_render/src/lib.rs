@@ -46,6 +46,7 @@ pub use renderer::{
 };
 pub use shading::bump::surface_derivatives;
 pub use shading::quantize::unorm8;
+pub use shading::screen_door::keeps as screen_door_keeps;
 pub use shading::{
     BackgroundImage, BackgroundLayout, BlendFactors, Bump, DEFAULT_FACTORS, EyeFog, EyeLight,
     EyeLightKind, Illumination, LevelChoice, LightTerm, LightingOptions, MipLevel, SpecularModel,

@@ -10,13 +10,15 @@
 //!   any number of threads; bad options are refused.
 
 use crate::common::*;
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 use image::RgbImage;
 use j3d::core::*;
 use j3d::raytrace::camera_rays::primary_ray;
-use j3d::raytrace::{Progress, RayTraceOptions, RayTracer, TraceScene};
+use j3d::raytrace::whitted::{Level, Whitted};
+use j3d::raytrace::{Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
 use j3d::render::{RenderOptions, Renderer, Snapshot, Texels, Transparency};
 use j3d::utils::universe::SimpleUniverse;
+use std::cell::Cell;
 
 /// Ray traces `u` with `options`.
 fn trace(u: &SimpleUniverse, (w, h): (u32, u32), t: f64, options: RayTraceOptions) -> RgbImage {
@@ -205,4 +207,515 @@ fn depth_one_equals_per_pixel_phong_off_the_silhouettes() {
         .filter(|r| r.1.inside > r.1.cube_mapped)
         .collect();
     assert!(bad.is_empty(), "differences off the edges: {bad:#?}");
+}
+
+/// An unlit appearance of colour `c` with these optics.
+fn unlit(c: Color3f, optics: Option<OpticalAttributes>) -> Appearance {
+    let a = Appearance::new();
+    a.set_coloring_attributes(
+        ColoringAttributes::with_color(c, ColoringAttributes::SHADE_GOURAUD).unwrap(),
+    )
+    .unwrap();
+    if let Some(o) = optics {
+        a.set_optical_attributes(o).unwrap();
+    }
+    a
+}
+
+/// A quad with corners `p` (counter-clockwise seen from its front), per-vertex colours
+/// `colors` (or none) and an appearance.
+fn quad(p: [Point3f; 4], colors: Option<[Color3f; 4]>, app: Appearance) -> Shape3D {
+    let format = GeometryArray::COORDINATES
+        | if colors.is_some() {
+            GeometryArray::COLOR_3
+        } else {
+            0
+        };
+    let g = QuadArray::new(4, format).unwrap();
+    g.set_coordinates(0, &p).unwrap();
+    if let Some(c) = colors {
+        g.set_colors3(0, &c).unwrap();
+    }
+    Shape3D::new(Some(g), Some(app))
+}
+
+/// A universe in the standard frame (eye at z = 2.414 looking down −z) over `children`, with
+/// a Background of colour `sky`.
+fn universe(children: &[&Node], sky: Color3f) -> SimpleUniverse {
+    let scene = BranchGroup::new();
+    for c in children {
+        scene.add_child(*c).unwrap();
+    }
+    let bg = Background::with_color(sky).unwrap();
+    bg.set_application_bounds(Bounds::from(BoundingSphere::max())).unwrap();
+    scene.add_child(&bg).unwrap();
+    j3d::lectures::frame::standard_universe(&scene, &BranchGroup::new()).unwrap()
+}
+
+/// The snapshot of `u` on a `w × h` canvas.
+fn snapshot(u: &SimpleUniverse, w: u32, h: u32) -> Snapshot {
+    Snapshot::take(u.get_locale(), u.get_viewer().get_view(), w, h)
+}
+
+/// A recursion over `scene` to `max_depth`, every ray cast (minimum contribution 0), no
+/// shadow rays.
+fn whitted<'s, 'a>(scene: &'s TraceScene<'a>, max_depth: u32) -> Whitted<'s, 'a> {
+    Whitted {
+        scene,
+        lighting: Default::default(),
+        max_depth,
+        min_contribution: 0.0,
+        shadows: false,
+        counts: Cell::new([0; 3]),
+    }
+}
+
+/// The standard frame's eye in virtual-world coordinates (nominal viewing transform).
+const EYE_Z: f32 = 2.414_213_6;
+
+/// A glass slab (index 1.5, k_t = 1, black itself) between z = −0.1 and 0.1, and behind it at
+/// z = −1 an unlit plane whose red channel is (x + 4)/8: the radiance of a ray through the
+/// slab says exactly where it lands. Snell: inside, sin θ_t = sin θ / 1.5; the ray leaves
+/// parallel to itself, shifted by 0.2·(tan θ − tan θ_t) along x.
+#[test]
+fn a_glass_slab_shifts_a_ray_by_snells_law() {
+    let glass = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.5).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(3.0, 3.0, 0.1, Some(glass)).unwrap();
+    let red = |x: f32| Color3f::new((x + 4.0) / 8.0, 0.0, 0.0);
+    let plane = quad(
+        [(-4.0, -4.0), (4.0, -4.0), (4.0, 4.0), (-4.0, 4.0)].map(|(x, y)| Point3f::new(x, y, -1.0)),
+        Some([red(-4.0), red(4.0), red(4.0), red(-4.0)]),
+        unlit(Color3f::ONE, None),
+    );
+    let u = universe(&[slab.as_ref(), plane.as_ref()], Color3f::ZERO);
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 3);
+    for degrees in [0.0f32, 10.0, 30.0, 45.0] {
+        let theta = degrees.to_radians();
+        let theta_t = (theta.sin() / 1.5).asin();
+        // From (0, 0, 1) in the world, in eye coordinates.
+        let origin = Vec3::new(0.0, 0.0, 1.0 - EYE_Z);
+        let ray = Ray::new(
+            origin,
+            Vec3::new(theta.sin(), 0.0, -theta.cos()),
+            0.0,
+            f32::INFINITY,
+        );
+        let lands = 0.9 * theta.tan() + 0.2 * theta_t.tan() + 0.9 * theta.tan();
+        let got = w.radiance(&ray, Level::primary((0, 0)), Vec3::ZERO);
+        let x = got.x * 8.0 - 4.0;
+        assert!(
+            (x - lands).abs() < 1e-5,
+            "{degrees}°: lands at {x}, Snell says {lands}"
+        );
+        let straight = 2.0 * theta.tan();
+        if degrees > 0.0 {
+            assert!((straight - x - 0.2 * (theta.tan() - theta_t.tan())).abs() < 1e-5);
+        }
+    }
+}
+
+/// Inside glass (index 1.5) a ray meets the face at θ: below the critical angle
+/// asin(1/1.5) = 41.8° it leaves and sees the green sky; beyond it reflects totally, back
+/// and forth between the faces, until the depth limit ends it in the black glass.
+#[test]
+fn beyond_the_critical_angle_the_ray_reflects_totally() {
+    let glass = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.5).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(10.0, 10.0, 0.1, Some(glass)).unwrap();
+    let u = universe(&[slab.as_ref()], Color3f::new(0.0, 1.0, 0.0));
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 6);
+    let critical = (1.0f32 / 1.5).asin().to_degrees();
+    for (degrees, sky) in [
+        (critical - 1.0, true),
+        (critical + 1.0, false),
+        (70.0, false),
+    ] {
+        let theta = degrees.to_radians();
+        let ray = Ray::new(
+            Vec3::new(0.0, 0.0, -EYE_Z),
+            Vec3::new(theta.sin(), 0.0, theta.cos()),
+            0.0,
+            f32::INFINITY,
+        );
+        // Depth 2: a ray already inside the glass, which sees both sides of every face.
+        let level = Level {
+            depth: 2,
+            ..Level::primary((0, 0))
+        };
+        let got = w.radiance(&ray, level, snap.clear_color);
+        let expected = if sky {
+            Vec3::new(0.0, 1.0, 0.0)
+        } else {
+            Vec3::ZERO
+        };
+        assert!((got - expected).length() < 1e-6, "{degrees}°: {got}");
+    }
+}
+
+/// Two parallel mirrors (k_r = 0.8, each glowing 0.1) facing each other, the eye between
+/// them looking straight at one: the ray bounces back and forth and collects
+/// I_d = 0.1·(1 + 0.8 + … + 0.8^(d−1)) at depth d. What each level adds never grows.
+#[test]
+fn energy_never_grows_with_depth() {
+    let mirror = || Some(OpticalAttributes::with_values(0.8, 0.0, 1.0).unwrap());
+    let glow = Color3f::splat(0.1);
+    let corners = |z: f32| {
+        [(-5.0, -5.0), (5.0, -5.0), (5.0, 5.0), (-5.0, 5.0)].map(|(x, y)| Point3f::new(x, y, z))
+    };
+    let front = quad(corners(0.0), None, unlit(glow, mirror()));
+    let mut back_corners = corners(3.0);
+    back_corners.reverse();
+    let back = quad(back_corners, None, unlit(glow, mirror()));
+    let u = universe(&[front.as_ref(), back.as_ref()], Color3f::ZERO);
+    let snap = snapshot(&u, 1, 1);
+    let scene = TraceScene::new(&snap);
+    let ray = primary_ray(&snap.camera, Vec2::new(0.5, 0.5));
+    let mut previous = (0.0f32, f32::INFINITY);
+    for depth in 1..=30 {
+        let got = whitted(&scene, depth)
+            .radiance(&ray, Level::primary((0, 0)), Vec3::ZERO)
+            .x;
+        let analytic = 0.1 * (1.0 - 0.8f32.powi(depth as i32)) / 0.2;
+        assert!(
+            (got - analytic).abs() < 1e-5,
+            "depth {depth}: {got}, analytic {analytic}"
+        );
+        let added = got - previous.0;
+        assert!(
+            added <= previous.1 + 1e-7,
+            "depth {depth} adds {added} after {}",
+            previous.1
+        );
+        previous = (got, added);
+    }
+}
+
+/// A mirror sphere (k_r = 1, black itself) over an unlit black-and-white checkerboard under
+/// a blue sky, compared with the analytic reflection: the exact sphere, the exact normal,
+/// `r = d − 2(d·n)n`, the plane y = −1. The sphere is tessellated (128 divisions, normals
+/// interpolated), so a pixel whose reflected ray lands within a hair of a checker edge may
+/// fall on the other side: the pixels off the sphere's rim must match exactly except for
+/// those, and the test asserts at least 98% of them do (it prints the count).
+#[test]
+fn a_mirror_sphere_reflects_the_checkerboard_analytically() {
+    let mirror = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(1.0, 0.0, 1.0).unwrap()),
+    );
+    let sphere = j3d::utils::geometry::Sphere::with_divisions(
+        0.5,
+        j3d::utils::geometry::Primitive::GENERATE_NORMALS,
+        128,
+        Some(mirror),
+    )
+    .unwrap();
+    let checker = |x: f32, z: f32| ((x / 0.5).floor() + (z / 0.5).floor()) as i64 % 2 == 0;
+    let (mut coords, mut colors) = (Vec::new(), Vec::new());
+    for i in -8..8 {
+        for k in -12..4 {
+            let (x, z) = (i as f32 * 0.5, k as f32 * 0.5);
+            for (dx, dz) in [(0.0, 0.5), (0.5, 0.5), (0.5, 0.0), (0.0, 0.0)] {
+                coords.push(Point3f::new(x + dx, -1.0, z + dz));
+            }
+            let c = if checker(x + 0.25, z + 0.25) {
+                Color3f::ONE
+            } else {
+                Color3f::ZERO
+            };
+            colors.extend([c; 4]);
+        }
+    }
+    let g = QuadArray::new(
+        coords.len() as i32,
+        GeometryArray::COORDINATES | GeometryArray::COLOR_3,
+    )
+    .unwrap();
+    g.set_coordinates(0, &coords).unwrap();
+    g.set_colors3(0, &colors).unwrap();
+    let floor = Shape3D::new(Some(g), Some(unlit(Color3f::ONE, None)));
+    let sky = Color3f::new(0.0, 0.0, 1.0);
+    let u = universe(&[sphere.as_ref(), floor.as_ref()], sky);
+    let (w, h) = (200, 200);
+    let traced = trace(
+        &u,
+        (w, h),
+        0.0,
+        RayTraceOptions {
+            depth: 2,
+            shadows: false,
+            ..Default::default()
+        },
+    );
+    let snap = snapshot(&u, w, h);
+    let centre = Vec3::new(0.0, 0.0, -EYE_Z);
+    let (mut total, mut same) = (0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let ray = primary_ray(&snap.camera, Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
+            let d = ray.dir.normalize();
+            // The exact sphere: |o + t·d − c| = 0.5.
+            let oc = ray.origin - centre;
+            let b = oc.dot(d);
+            let disc = b * b - (oc.length_squared() - 0.25);
+            if disc <= 0.0 {
+                continue;
+            }
+            let p = ray.origin + d * (-b - disc.sqrt());
+            let n = (p - centre) / 0.5;
+            if n.dot(-d) < 0.3 {
+                continue; // the rim, where the tessellation shows
+            }
+            let r = d - 2.0 * d.dot(n) * n;
+            // The floor y = −1 in eye coordinates (the eye is at y = 0).
+            let expected = if r.y < 0.0 {
+                let t = (-1.0 - p.y) / r.y;
+                let q = p + r * t;
+                let (xw, zw) = (q.x, q.z + EYE_Z);
+                if (-4.0..4.0).contains(&xw) && (-6.0..2.0).contains(&zw) {
+                    if checker(xw, zw) {
+                        [255, 255, 255]
+                    } else {
+                        [0, 0, 0]
+                    }
+                } else {
+                    [0, 0, 255]
+                }
+            } else {
+                [0, 0, 255]
+            };
+            total += 1;
+            same += usize::from(traced.get_pixel(x, y).0 == expected);
+        }
+    }
+    println!("mirror sphere: {same} of {total} pixels as the analytic reflection");
+    assert!(total > 5000);
+    assert!(same * 100 >= total * 98, "{same} of {total}");
+}
+
+/// Zero-area, collinear and needle triangles, and zero normals, on reflective and
+/// refractive surfaces: every radiance is finite and nothing panics.
+#[test]
+fn degenerate_triangles_give_no_nan() {
+    let p = |x: f32, y: f32, z: f32| Point3f::new(x, y, z);
+    let mut coords = vec![
+        p(0.0, 0.0, 0.0),
+        p(0.0, 0.0, 0.0),
+        p(0.0, 0.0, 0.0), // a point
+        p(-1.0, 0.0, 0.0),
+        p(0.0, 0.0, 0.0),
+        p(1.0, 0.0, 0.0), // a line
+        p(-1.0, -0.5, 0.0),
+        p(1.0, -0.5, 1e-7),
+        p(1.0, -0.5, 0.0), // a needle
+        p(-1.0, 0.3, 0.0),
+        p(1.0, 0.3, 0.0),
+        p(1e-6, 0.3 + 1e-7, 0.0), // another needle
+    ];
+    for k in 0..40 {
+        let a = k as f32 * 0.3;
+        let q = p(a.cos() * 0.5, a.sin() * 0.5, -0.2);
+        coords.extend([
+            q,
+            p(q.x + 1e-6, q.y, q.z),
+            p(q.x, q.y + 1e-6 * (k % 2) as f32, q.z),
+        ]);
+    }
+    let g = TriangleArray::new(
+        coords.len() as i32,
+        GeometryArray::COORDINATES | GeometryArray::NORMALS,
+    )
+    .unwrap();
+    g.set_coordinates(0, &coords).unwrap();
+    let normals: Vec<Vector3f> = (0..coords.len())
+        .map(|i| {
+            if i % 3 == 0 {
+                Vector3f::ZERO
+            } else {
+                Vector3f::Z
+            }
+        })
+        .collect();
+    g.set_normals(0, &normals).unwrap();
+    let app = Appearance::new();
+    app.set_material(Material::new()).unwrap();
+    app.set_optical_attributes(OpticalAttributes::with_values(0.5, 0.5, 1.5).unwrap())
+        .unwrap();
+    let pa = PolygonAttributes::new();
+    pa.set_cull_face(PolygonAttributes::CULL_NONE).unwrap();
+    app.set_polygon_attributes(pa).unwrap();
+    let shape = Shape3D::new(Some(g), Some(app));
+    let light =
+        DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
+    light.set_influencing_bounds(Bounds::from(BoundingSphere::max())).unwrap();
+    let u = universe(&[shape.as_ref(), light.as_ref()], Color3f::splat(0.5));
+    let (w, h) = (64, 64);
+    let snap = snapshot(&u, w, h);
+    let scene = TraceScene::new(&snap);
+    let mut tracer = whitted(&scene, 8);
+    tracer.shadows = true;
+    for y in 0..h {
+        for x in 0..w {
+            let ray = primary_ray(&snap.camera, Vec2::new(x as f32 + 0.5, y as f32 + 0.5));
+            let c = tracer.radiance(&ray, Level::primary((x, y)), snap.clear_color);
+            assert!(c.is_finite(), "pixel ({x}, {y}): {c}");
+        }
+    }
+    trace(
+        &u,
+        (w, h),
+        0.0,
+        RayTraceOptions {
+            depth: 8,
+            samples: 3,
+            ..Default::default()
+        },
+    );
+}
+
+/// Each pixel is computed by one task from its own samples: 1 and 3 threads give the same
+/// bytes, with several samples per pixel and deep rays.
+#[test]
+fn ray_traced_pictures_do_not_depend_on_the_thread_count() {
+    let u = (j3d::lectures::find("ray_tracing_example").unwrap().build)().unwrap();
+    let options = RayTraceOptions {
+        depth: 6,
+        samples: 2,
+        ..Default::default()
+    };
+    let in_pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+            .install(|| trace(&u, (97, 75), 0.0, options))
+    };
+    assert_eq!(in_pool(1), in_pool(3));
+}
+
+/// The golden of RayTracingExample ray traced at depth 5 with 2×2 samples (looked at:
+/// the mirror sphere on the left shows the floor below its equator and the glass sphere in
+/// it, the glass sphere on the right shows the floor upside down, both cast hard shadows).
+/// Regenerate on purpose only: `J3D_UPDATE_GOLDEN=1 cargo test --test integration raytrace`.
+#[test]
+fn ray_tracing_example_golden() {
+    let u = (j3d::lectures::find("ray_tracing_example").unwrap().build)().unwrap();
+    let ours = trace(
+        &u,
+        (300, 300),
+        0.0,
+        RayTraceOptions {
+            depth: 5,
+            samples: 2,
+            ..Default::default()
+        },
+    );
+    let path = root().join("tests/golden/raytrace/ray_tracing_example.png");
+    if std::env::var_os("J3D_UPDATE_GOLDEN").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        ours.save(&path).unwrap();
+        return;
+    }
+    let d = diff(&ours, &load(&path));
+    if d.max != 0 {
+        save_for_inspection("raytrace_ray_tracing_example", &ours);
+    }
+    assert_eq!(d.max, 0, "differs from its golden: {d:?}");
+}
+
+#[test]
+fn bad_options_are_refused_and_a_frame_can_be_cancelled() {
+    for (options, message) in [
+        (
+            RayTraceOptions {
+                depth: 0,
+                ..Default::default()
+            },
+            "ray depth 0",
+        ),
+        (
+            RayTraceOptions {
+                depth: 65,
+                ..Default::default()
+            },
+            "ray depth 65",
+        ),
+        (
+            RayTraceOptions {
+                samples: 0,
+                ..Default::default()
+            },
+            "samples 0",
+        ),
+        (
+            RayTraceOptions {
+                samples: 65,
+                ..Default::default()
+            },
+            "samples 65",
+        ),
+        (
+            RayTraceOptions {
+                min_contribution: f32::NAN,
+                ..Default::default()
+            },
+            "minimum contribution NaN",
+        ),
+    ] {
+        let e = RayTracer::new(options).unwrap_err().to_string();
+        assert!(e.starts_with(message), "{e}");
+    }
+    let u = (j3d::lectures::find("ray_tracing_example").unwrap().build)().unwrap();
+    let progress = Progress::default();
+    progress.cancel();
+    let e = RayTracer::default()
+        .render(
+            u.get_locale(),
+            u.get_viewer().get_view(),
+            (64, 64),
+            0.0,
+            &progress,
+        )
+        .err();
+    assert_eq!(e, Some(RayTraceError::Cancelled));
+    let e = RayTracer::default()
+        .render(
+            u.get_locale(),
+            u.get_viewer().get_view(),
+            (0, 64),
+            0.0,
+            &Progress::default(),
+        )
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("canvas size 0x64"), "{e}");
+}
+
+#[test]
+fn the_command_refuses_bad_ray_tracing_flags() {
+    for args in [
+        &["--renderer", "raytrace", "--depth", "0"][..],
+        &["--renderer", "raytrace", "--depth", "65"],
+        &["--renderer", "raytrace", "--samples", "0"],
+        &["--renderer", "raytrace", "--samples", "65"],
+        &["--renderer", "pathtrace"],
+        &["--depth", "3"],
+    ] {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_j3d"))
+            .args(["render", "lighting_example", "-o", "/nonexistent/never.png"])
+            .args(args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    }
 }

@@ -35,8 +35,10 @@ use j3d_render::{
 };
 use std::cell::Cell;
 
-/// How far along the normal a secondary ray starts from its surface, relative to the size
-/// of the coordinates (so that it does not hit the surface it leaves).
+/// How far from its surface a secondary ray starts to look, relative to the size of the
+/// coordinates (so that it does not hit the surface it leaves): reflected, refracted and
+/// straight-through rays start at the hit and ignore hits nearer than this along the ray;
+/// shadow rays start this far off the surface along its geometric normal.
 const OFFSET: f32 = 1e-4;
 /// The most straight-through (BLENDED) surfaces one ray passes.
 const MAX_LAYERS: u32 = 64;
@@ -117,7 +119,7 @@ impl Whitted<'_, '_> {
         let app = &shape.appearance;
         let d = ray.dir.normalize();
         let eps = offset_at(s.p);
-        let behind = Ray::new(s.p + d * eps, d, 0.0, f32::INFINITY);
+        let behind = Ray::new(s.p, d, eps, f32::INFINITY);
         let mut see_through = app.transparency == Transparency::Blended;
         if let Transparency::ScreenDoor { level: kept } = app.transparency {
             // The eye sees the rasterizer's stipple pattern; deeper rays see the surface as
@@ -221,14 +223,14 @@ impl Whitted<'_, '_> {
             ..level
         };
         if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
-            let r = Ray::new(s.p + n * eps, reflect(d, n), 0.0, f32::INFINITY);
+            let r = Ray::new(s.p, reflect(d, n), eps, f32::INFINITY);
             out += k_r * self.radiance(&r, next(k_r), clear);
         }
         if let Some(t) = refracted
             && k_t > 0.0
             && level.weight * k_t >= self.min_contribution
         {
-            let r = Ray::new(s.p - n * eps, t, 0.0, f32::INFINITY);
+            let r = Ray::new(s.p, t, eps, f32::INFINITY);
             out += k_t * self.radiance(&r, next(k_t), clear);
         }
         out

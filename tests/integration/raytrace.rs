@@ -247,7 +247,8 @@ fn universe(children: &[&Node], sky: Color3f) -> SimpleUniverse {
         scene.add_child(*c).unwrap();
     }
     let bg = Background::with_color(sky).unwrap();
-    bg.set_application_bounds(Bounds::from(BoundingSphere::max())).unwrap();
+    bg.set_application_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
     scene.add_child(&bg).unwrap();
     j3d::lectures::frame::standard_universe(&scene, &BranchGroup::new()).unwrap()
 }
@@ -555,7 +556,9 @@ fn degenerate_triangles_give_no_nan() {
     let shape = Shape3D::new(Some(g), Some(app));
     let light =
         DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, 0.0, -1.0)).unwrap();
-    light.set_influencing_bounds(Bounds::from(BoundingSphere::max())).unwrap();
+    light
+        .set_influencing_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
     let u = universe(&[shape.as_ref(), light.as_ref()], Color3f::splat(0.5));
     let (w, h) = (64, 64);
     let snap = snapshot(&u, w, h);

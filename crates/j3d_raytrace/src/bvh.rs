@@ -299,7 +299,8 @@ fn best_split(refs: &[BuildRef], centroids: &Aabb) -> Option<(usize, usize, f32)
     for axis in 0..3 {
         let (lo, hi) = (centroids.min[axis], centroids.max[axis]);
         let extent = hi - lo;
-        if !(extent > 0.0) {
+        // Skips a flat axis (and a NaN extent, which never compares greater).
+        if extent.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             continue;
         }
         let mut boxes = [Aabb::EMPTY; BINS];

@@ -268,6 +268,9 @@ fn run(cli: Cli) -> Result<(), String> {
                 for w in &frame.warnings {
                     eprintln!("warning: {w}");
                 }
+                if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+                    eprintln!("{}", j3d::ray_tracing::summary(&frame.stats));
+                }
                 let rgb = image::DynamicImage::ImageRgba8(frame.image).to_rgb8();
                 return output
                     .write(&image::DynamicImage::ImageRgb8(rgb))

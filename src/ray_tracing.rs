@@ -2,7 +2,7 @@
 //! line shows a progress bar (indicatif; hidden when stderr is not a terminal).
 
 use indicatif::{ProgressBar, ProgressStyle};
-use j3d_raytrace::{Progress, RayTraceOptions, RayTracer, TracedFrame};
+use j3d_raytrace::{Progress, RayTraceOptions, RayTracer, TraceStats, TracedFrame};
 use j3d_utils::universe::SimpleUniverse;
 use std::time::Duration;
 
@@ -45,4 +45,19 @@ pub fn trace_with_progress(
         Ok(frame) => frame.map_err(|e| e.to_string()),
         Err(_) => Err("the ray tracer stopped unexpectedly".into()),
     }
+}
+
+/// One line about a ray-traced frame: the rays by kind, the time and the rate, the BVH.
+pub fn summary(s: &TraceStats) -> String {
+    format!(
+        "ray traced: {} rays ({} primary, {} secondary, {} shadow) in {:.1} ms, {:.2} Mrays/s; BVH of {} triangles built in {:.1} ms",
+        s.rays(),
+        s.primary_rays,
+        s.secondary_rays,
+        s.shadow_rays,
+        s.trace_seconds * 1e3,
+        s.rays() as f64 / s.trace_seconds.max(1e-9) / 1e6,
+        s.triangles,
+        s.build_seconds * 1e3
+    )
 }

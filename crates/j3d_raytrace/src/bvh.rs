@@ -232,7 +232,9 @@ impl Bvh {
             return;
         }
         let inv = ray.dir.recip();
-        let mut stack = [0u32; MAX_DEPTH + 2];
+        // The nodes still to visit with the parameter where the ray enters their box: one
+        // farther than the closest hit found meanwhile is skipped when it comes off the stack.
+        let mut stack = [(0u32, 0.0f32); MAX_DEPTH + 2];
         let mut top = 0;
         let mut node = 0usize;
         loop {
@@ -247,8 +249,12 @@ impl Bvh {
                 let tb = slab(&self.nodes[b].bounds, ray, inv, *t_max);
                 match (ta, tb) {
                     (Some(ta), Some(tb)) => {
-                        let (near, far) = if ta <= tb { (a, b) } else { (b, a) };
-                        stack[top] = far as u32;
+                        let ((near, _), (far, t_far)) = if ta <= tb {
+                            ((a, ta), (b, tb))
+                        } else {
+                            ((b, tb), (a, ta))
+                        };
+                        stack[top] = (far as u32, t_far);
                         top += 1;
                         node = near;
                         continue;
@@ -264,11 +270,17 @@ impl Bvh {
                     (None, None) => {}
                 }
             }
-            if top == 0 {
-                return;
+            loop {
+                if top == 0 {
+                    return;
+                }
+                top -= 1;
+                let (next, t_enter) = stack[top];
+                if t_enter <= *t_max {
+                    node = next as usize;
+                    break;
+                }
             }
-            top -= 1;
-            node = stack[top] as usize;
         }
     }
 }

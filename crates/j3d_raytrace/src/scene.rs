@@ -22,11 +22,14 @@ struct ShapeVertices {
     tex_coord: Vec<Vec4>,
 }
 
-/// Which shape a triangle belongs to and its corners (mesh vertex indices).
+/// Which shape a triangle belongs to, its corners (mesh vertex indices) and which of its
+/// faces a primary ray does not see (kept here so that the BVH's inner loop reads one small
+/// record, not the shape's appearance).
 #[derive(Clone, Copy)]
 struct TriangleRef {
     shape: u32,
     corners: [u32; 3],
+    cull: Cull,
 }
 
 /// The triangles of a snapshot in a BVH, ready for rays.
@@ -112,6 +115,7 @@ impl<'a> TraceScene<'a> {
                 triangles.push(TriangleRef {
                     shape: k as u32,
                     corners: *t,
+                    cull: s.appearance.cull,
                 });
                 edges.push(TriangleEdges::new(a, b, c));
             }
@@ -148,14 +152,12 @@ impl<'a> TraceScene<'a> {
         if !cull {
             return self.bvh.closest(ray, |_, _| true);
         }
-        self.bvh.closest(ray, |id, front| {
-            let shape = &self.snapshot.shapes[self.triangles[id as usize].shape as usize];
-            match shape.appearance.cull {
+        self.bvh
+            .closest(ray, |id, front| match self.triangles[id as usize].cull {
                 Cull::None => true,
                 Cull::Back => front,
                 Cull::Front => !front,
-            }
-        })
+            })
     }
 
     /// Whether anything lies on `ray` within its range.

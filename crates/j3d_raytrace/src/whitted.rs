@@ -322,20 +322,14 @@ impl Whitted<'_, '_> {
         }
     }
 
-    /// The triangle's texture level of detail, λ = ½·log2(texel area / pixel area), as the
-    /// rasterizer computes it from the triangle's projection on the canvas.
+    /// The triangle's texture level of detail, as the rasterizer computes it from the
+    /// triangle's projection on the canvas ([`j3d_render::Texturing::level_of_detail`]).
     fn level_of_detail(&self, s: &SurfaceHit, t: &j3d_render::Texturing) -> f32 {
         let cam = &self.scene.snapshot.camera;
-        let texels = t.texels.texel_area(s.corner_tex_coords);
         let [p, q, r] = s.corners.map(|c| cam.eye_to_window(c));
-        let (Some(p), Some(q), Some(r)) = (p, q, r) else {
-            return 0.0;
-        };
-        let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
-        if pixels > 0.0 && texels > 0.0 {
-            0.5 * (texels / pixels).log2()
-        } else {
-            0.0
+        match (p, q, r) {
+            (Some(p), Some(q), Some(r)) => t.level_of_detail(s.corner_tex_coords, [p, q, r]),
+            _ => 0.0,
         }
     }
 }

@@ -95,20 +95,17 @@ impl Shader for TextureShader<'_> {
     }
 }
 
-/// A triangle's texture level of detail λ = log2(texels per pixel), from the ratio of its
-/// areas in texels (of the base level) and in pixels: above 0 the texture is minified.
+/// A triangle's texture level of detail ([`Texturing::level_of_detail`]) from its texture
+/// coordinates and its screen positions.
 #[inline]
 pub fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
-    let texels = t
-        .texels
-        .texel_area(tri.v.map(|i| buf.verts[i as usize].tex_coord));
-    let [p, q, r] = tri.v.map(|i| buf.screen[i as usize]);
-    let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
-    if pixels > 0.0 && texels > 0.0 {
-        0.5 * (texels / pixels).log2()
-    } else {
-        0.0
-    }
+    t.level_of_detail(
+        tri.v.map(|i| buf.verts[i as usize].tex_coord),
+        tri.v.map(|i| {
+            let s = buf.screen[i as usize];
+            glam::Vec2::new(s.x, s.y)
+        }),
+    )
 }
 
 impl Shader for PhongShader<'_> {

@@ -23,6 +23,20 @@ pub struct Texturing {
 }
 
 impl Texturing {
+    /// A triangle's texture level of detail λ = ½·log2(texel area / pixel area), from its
+    /// texture coordinates `tex` at the corners and the corners' canvas positions `screen`
+    /// (pixels): above 0 the texture is minified. 0 for a triangle without area.
+    pub fn level_of_detail(&self, tex: [Vec4; 3], screen: [glam::Vec2; 3]) -> f32 {
+        let texels = self.texels.texel_area(tex);
+        let [p, q, r] = screen;
+        let pixels = 0.5 * ((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)).abs();
+        if pixels > 0.0 && texels > 0.0 {
+            0.5 * (texels / pixels).log2()
+        } else {
+            0.0
+        }
+    }
+
     /// The filtered texel for interpolated texture coordinates (s, t, r, q) at level of
     /// detail `lod` (the texture transform is already applied per vertex).
     #[inline]

@@ -74,7 +74,8 @@ enum Command {
         /// The window's inner size WxH in points.
         #[arg(long, value_parser = parse_size)]
         window: Option<(u32, u32)>,
-        /// Split the canvas, the right half with this shading: scene, flat, gouraud or phong.
+        /// Split the canvas, the right half with this shading: scene, flat, gouraud, phong or
+        /// raytraced.
         #[arg(long)]
         split: Option<j3d_viewer::app::Shading>,
     },

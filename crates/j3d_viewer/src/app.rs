@@ -558,6 +558,8 @@ impl ViewerApp {
             time_ms: self.playback.time_ms(),
             options: self.settings.left.options(),
             split: self.settings.split.map(|s| s.options()),
+            ray_trace: self.settings.left.ray_trace_options(),
+            split_ray_trace: self.settings.split.and_then(|s| s.ray_trace_options()),
             revision: self.canvas.revision(),
             probe: self.tools.probe_at(),
         };

@@ -1,8 +1,10 @@
-//! The renderer switches the toolbar sets: the shading switch, the specular model and the
-//! lecture's attenuation clamp, for the whole canvas or for each half of a split canvas.
+//! The renderer switches the toolbar sets: the shading switch (which also offers the ray
+//! tracer), the specular model and the lecture's attenuation clamp, for the whole canvas or
+//! for each half of a split canvas.
 
 use eframe::egui;
 use j3d_core::ShadeModel;
+use j3d_raytrace::RayTraceOptions;
 use j3d_render::RenderOptions;
 use j3d_render::SpecularModel;
 
@@ -13,6 +15,9 @@ pub enum Shading {
     AsInScene,
     /// One model for every lit shape.
     Override(ShadeModel),
+    /// Recursive (Whitted) ray tracing of the same scene (j3d_raytrace, its default
+    /// options: depth 5, shadow rays).
+    RayTraced,
 }
 
 impl std::str::FromStr for Shading {
@@ -23,7 +28,10 @@ impl std::str::FromStr for Shading {
             "flat" => Ok(Shading::Override(ShadeModel::Flat)),
             "gouraud" => Ok(Shading::Override(ShadeModel::Gouraud)),
             "phong" => Ok(Shading::Override(ShadeModel::Phong)),
-            _ => Err(format!("no shading '{s}': scene, flat, gouraud or phong")),
+            "raytraced" => Ok(Shading::RayTraced),
+            _ => Err(format!(
+                "no shading '{s}': scene, flat, gouraud, phong or raytraced"
+            )),
         }
     }
 }
@@ -40,6 +48,10 @@ impl Shading {
             Shading::Override(ShadeModel::Phong) => {
                 "normals interpolated, lit at every pixel (not in Java 3D)"
             }
+            Shading::RayTraced => {
+                "recursive ray tracing, depth 5: shadow rays, and reflection and refraction \
+                 by the shapes' OpticalAttributes (not in Java 3D; docs/ray-tracing.md)"
+            }
         }
     }
 
@@ -49,6 +61,7 @@ impl Shading {
             Shading::Override(ShadeModel::Flat) => "flat",
             Shading::Override(ShadeModel::Gouraud) => "Gouraud",
             Shading::Override(ShadeModel::Phong) => "Phong (per pixel)",
+            Shading::RayTraced => "ray traced",
         }
     }
 }
@@ -79,13 +92,22 @@ impl Settings {
     pub fn options(&self) -> RenderOptions {
         RenderOptions {
             shade_override: match self.shading {
-                Shading::AsInScene => None,
+                Shading::AsInScene | Shading::RayTraced => None,
                 Shading::Override(m) => Some(m),
             },
             specular: self.specular,
             clamp_attenuation: self.clamp_attenuation,
             ..RenderOptions::default()
         }
+    }
+
+    /// The ray tracer's options when these settings ray trace.
+    pub fn ray_trace_options(&self) -> Option<RayTraceOptions> {
+        (self.shading == Shading::RayTraced).then(|| RayTraceOptions {
+            specular: self.specular,
+            clamp_attenuation: self.clamp_attenuation,
+            ..RayTraceOptions::default()
+        })
     }
 
     /// A short description, shown over the picture.
@@ -114,6 +136,7 @@ impl Settings {
                     Shading::Override(ShadeModel::Flat),
                     Shading::Override(ShadeModel::Gouraud),
                     Shading::Override(ShadeModel::Phong),
+                    Shading::RayTraced,
                 ] {
                     ui.selectable_value(&mut self.shading, s, s.label())
                         .on_hover_text(s.tooltip());
@@ -121,7 +144,8 @@ impl Settings {
             })
             .response
             .on_hover_text(
-                "shading: the scene's own ColoringAttributes, or one model for every lit shape",
+                "shading: the scene's own ColoringAttributes, one model for every lit shape, \
+                 or the ray tracer",
             );
         egui::ComboBox::from_id_salt(("specular", id))
             .width(105.0)

@@ -7,6 +7,7 @@
 
 use crate::probe_view::{ProbeResult, arrows};
 use crate::source::Source;
+use j3d_raytrace::{Progress, RayTraceOptions, RayTracer};
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
 use std::sync::mpsc::{Receiver, Sender, channel};
@@ -27,6 +28,10 @@ pub struct Job {
     pub options: RenderOptions,
     /// Split the canvas: the right half is drawn with these switches.
     pub split: Option<RenderOptions>,
+    /// Ray trace the picture (or its left half) with these options instead of rasterizing.
+    pub ray_trace: Option<RayTraceOptions>,
+    /// Ray trace the right half of a split canvas with these options.
+    pub split_ray_trace: Option<RayTraceOptions>,
     /// Counts the interface's changes to the scene (navigation, edits): a new revision
     /// asks for a new picture of the same example.
     pub revision: u64,
@@ -41,6 +46,8 @@ impl PartialEq for Job {
             && self.time_ms == other.time_ms
             && self.options == other.options
             && self.split == other.split
+            && self.ray_trace == other.ray_trace
+            && self.split_ray_trace == other.split_ray_trace
             && self.revision == other.revision
             && self.probe == other.probe
     }
@@ -167,12 +174,12 @@ fn render(
     // One half per setting: (options, first column, width). Each half is the middle of a
     // picture of the whole canvas, so that it keeps the scale of the single view.
     let halves = match job.split {
-        None => vec![(job.options, 0, job.width)],
+        None => vec![(job.options, job.ray_trace, 0, job.width)],
         Some(right) => {
             let left = (job.width / 2).max(1);
             vec![
-                (job.options, 0, left),
-                (right, left, (job.width - left).max(1)),
+                (job.options, job.ray_trace, 0, left),
+                (right, job.split_ray_trace, left, (job.width - left).max(1)),
             ]
         }
     };
@@ -193,14 +200,28 @@ fn render(
         job.height,
     );
     warnings.extend(snap.warnings.iter().cloned());
-    for (options, x0, width) in halves {
+    for (options, ray_trace, x0, width) in halves {
         renderer.options = options;
-        let whole = renderer.render_snapshot(&snap).image;
+        let traced;
+        let whole = match ray_trace {
+            Some(o) => {
+                let tracer = RayTracer::new(o).map_err(|e| e.to_string())?;
+                let frame = tracer
+                    .trace(&snap, &Progress::default())
+                    .map_err(|e| e.to_string())?;
+                warnings.extend(frame.warnings.into_iter().skip(snap.warnings.len()));
+                traced = frame.image;
+                &traced
+            }
+            None => renderer.render_snapshot(&snap).image,
+        };
         // The columns of the whole picture this half shows.
         let from = (job.width - width) / 2;
         let half = image::imageops::crop_imm(whole, from, 0, width, job.height);
         image::imageops::replace(&mut image, &*half, x0 as i64, 0);
+        // The probe explains the rasterizer's pixels (a ray tree probe is not there yet).
         if let Some([x, y]) = job.probe
+            && ray_trace.is_none()
             && (x0..x0 + width).contains(&x)
             && let Some(p) = renderer.probe(&snap, x - x0 + from, y)
         {

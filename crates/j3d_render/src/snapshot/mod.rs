@@ -10,7 +10,9 @@
 //! * [`light_reach`]: which lights reach a shape (bounds, scopes) and the lights in eye space;
 //! * [`regions`]: the active Background and the Fog that reaches a shape;
 //! * [`camera`]: the view and projection matrices;
-//! * [`image_cache`]: converted textures and background images kept between frames.
+//! * [`image_cache`]: converted textures and background images kept between frames;
+//! * [`vertex_attributes`]: a shape's per-vertex colours and texture coordinates, for every
+//!   renderer.
 
 pub mod appearance;
 pub mod camera;

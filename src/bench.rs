@@ -24,7 +24,7 @@ pub const MAX_FRAMES: usize = 1_000_000;
 /// The flags of glbench.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// Workload: W1, W2, W3, W3r or W4.
+    /// Workload: W1, W2, W3, W3r or W4; or the ray-casting R1, R2, R3 (`-n` repetitions).
     #[arg(short = 'w', default_value = "W1")]
     pub workload: String,
     /// Most frames to time (1 to 1000000).
@@ -449,6 +449,9 @@ fn median(v: &mut [f64]) -> f64 {
 
 /// Runs the benchmark and prints its two lines.
 pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
+    if args.workload.starts_with('R') {
+        return crate::raycast::run(&args.workload, args.max_frames.min(MAX_FRAMES));
+    }
     let w = workload(&args.workload)?;
     let u = universe(&w).map_err(|e| e.to_string())?;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());

@@ -13,6 +13,7 @@
 
 pub mod bench;
 pub mod ray_tracing;
+pub mod raycast;
 
 pub use j3d_core as core;
 pub use j3d_lectures as lectures;

@@ -722,3 +722,23 @@ fn the_command_refuses_bad_ray_tracing_flags() {
         assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
     }
 }
+
+/// `j3d bench -w R2` casts the rays of shared/perf/raycast on W1's geometry through the
+/// toolkit's BVH: Embree finds 257,735 hits with triangle ids adding up to 420,154,853, and
+/// so must we (to within a ray that grazes an edge two triangles share: one id apart).
+#[test]
+fn the_r2_workload_hits_what_embree_hits() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_j3d"))
+        .args(["bench", "-w", "R2", "-n", "1"])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let line = String::from_utf8_lossy(&out.stdout).into_owned();
+    let field = |k: &str| -> u64 {
+        let v = line.split(' ').find_map(|f| f.strip_prefix(k)).unwrap();
+        v.trim().parse().unwrap()
+    };
+    assert_eq!(field("rays="), 921_600, "{line}");
+    assert_eq!(field("hits="), 257_735, "{line}");
+    assert!(field("checksum=").abs_diff(420_154_853) <= 1, "{line}");
+}

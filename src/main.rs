@@ -78,7 +78,8 @@ enum Command {
         /// The window's inner size WxH in points.
         #[arg(long, value_parser = parse_size)]
         window: Option<(u32, u32)>,
-        /// Split the canvas, the right half with this shading: scene, flat, gouraud or phong.
+        /// Split the canvas, the right half with this shading: scene, flat, gouraud, phong or
+        /// raytraced.
         #[arg(long)]
         split: Option<j3d_viewer::app::Shading>,
     },
@@ -106,6 +107,17 @@ enum Command {
         /// override) instead of as its ColoringAttributes say.
         #[arg(long, value_enum)]
         shading: Option<Shading>,
+        /// Which renderer draws the picture: the rasterizer (Java 3D's picture) or the
+        /// recursive ray tracer (docs/ray-tracing.md).
+        #[arg(long, value_enum, default_value_t = RendererChoice::Raster)]
+        renderer: RendererChoice,
+        /// Ray tracing: the deepest level of the ray tree, 1..=64 (1: primary rays only)
+        /// [default: 5].
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        depth: Option<u32>,
+        /// Ray tracing: N×N stratified samples per pixel, N in 1..=64 [default: 1].
+        #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
+        samples: Option<u32>,
     },
     /// List the lecture examples.
     List,
@@ -132,6 +144,15 @@ impl From<Shading> for j3d::core::ShadeModel {
             Shading::Phong => j3d::core::ShadeModel::Phong,
         }
     }
+}
+
+/// Which renderer `j3d render` uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum RendererChoice {
+    /// The rasterizer (the default): Java 3D's picture.
+    Raster,
+    /// Recursive (Whitted) ray tracing: shadows, reflection, refraction.
+    Raytrace,
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -250,6 +271,9 @@ fn run(cli: Cli) -> Result<(), String> {
             time,
             shadows,
             shading,
+            renderer,
+            depth,
+            samples,
         } => {
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
@@ -269,6 +293,25 @@ fn run(cli: Cli) -> Result<(), String> {
                 (u, lecture.window)
             };
             let size = size.unwrap_or(window);
+            if renderer == RendererChoice::Raytrace {
+                let d = j3d::raytrace::RayTraceOptions::default();
+                let options = j3d::raytrace::RayTraceOptions {
+                    depth: depth.unwrap_or(d.depth),
+                    samples: samples.unwrap_or(d.samples),
+                    ..d
+                };
+                let frame = j3d::ray_tracing::trace_with_progress(&universe, size, time, options)?;
+                for w in &frame.warnings {
+                    eprintln!("warning: {w}");
+                }
+                if std::io::IsTerminal::is_terminal(&std::io::stderr()) {
+                    eprintln!("{}", j3d::ray_tracing::summary(&frame.stats));
+                }
+                let rgb = image::DynamicImage::ImageRgba8(frame.image).to_rgb8();
+                return output
+                    .write(&image::DynamicImage::ImageRgb8(rgb))
+                    .map_err(|e| e.to_string());
+            }
             let mut renderer = j3d::render::Renderer::new(j3d::render::RenderOptions {
                 shadows,
                 shade_override: shading.map(Into::into),
@@ -317,6 +360,18 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
+    // A ray-tracing flag without the ray tracer is a mistake on the command line too.
+    if let Some(Command::Render {
+        renderer: RendererChoice::Raster,
+        depth,
+        samples,
+        ..
+    }) = &cli.command
+        && (depth.is_some() || samples.is_some())
+    {
+        eprintln!("j3d: --depth and --samples need --renderer raytrace (see `j3d --help`)");
+        return ExitCode::from(2);
+    }
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {

@@ -17,6 +17,7 @@ mod interaction;
 mod limits;
 mod probe;
 mod properties;
+mod raytrace;
 mod scene_files;
 mod shadows;
 mod viewer_window;

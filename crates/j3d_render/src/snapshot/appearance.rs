@@ -82,6 +82,9 @@ pub struct ResolvedAppearance {
     pub casts_shadows: bool,
     /// Shadows fall on it (RenderingAttributes, our extension).
     pub receives_shadows: bool,
+    /// Reflectivity, transmissivity and index of refraction for the ray tracer
+    /// (OpticalAttributes; the defaults without one). The rasterizer ignores them.
+    pub optics: j3d_core::OpticalValues,
 }
 
 /// A width in pixels as OpenGL rasterizes it without antialiasing: rounded, at least 1.
@@ -233,5 +236,6 @@ pub fn resolve_appearance(
         // A BLENDED shape lets light through: it does not cast (docs/shadows.md).
         casts_shadows: rendering.casts_shadows && transparency != Transparency::Blended,
         receives_shadows: rendering.receives_shadows,
+        optics: v.optical_attributes.map(|o| o.values()).unwrap_or_default(),
     }
 }

@@ -11,12 +11,14 @@
 //! * [`regions`]: the active Background and the Fog that reaches a shape;
 //! * [`camera`]: the view and projection matrices;
 //! * [`image_cache`]: converted textures and background images kept between frames.
+//! * [`unlit`]: shapes and cameras built by hand (item buffers, precomputed vertex colours).
 
 pub mod appearance;
 pub mod camera;
 pub mod image_cache;
 pub mod light_reach;
 pub mod regions;
+pub mod unlit;
 
 use crate::shading::{BackgroundImage, EyeFog, EyeLight};
 use appearance::{ResolvedAppearance, Transparency, resolve_appearance, shininess_warnings};

@@ -1,0 +1,113 @@
+//! The form factors F_ij from each patch i to the elements j, one hemicube per patch,
+//! computed when first asked for and kept.
+//!
+//! F_ij is the fraction of the power leaving patch i that arrives at element j. Reciprocity,
+//! A_i F_ij = A_j F_ji, gives the factor from element j back to patch i, which gathering
+//! (Gauss–Seidel) needs: F_ji = F_ij A_i / A_j ([`FormFactors::reciprocal`]).
+
+use crate::hemicube::{Hemicube, ItemBuffer};
+use crate::patches::PatchMesh;
+use crate::{Cancel, RadiosityError};
+use rayon::prelude::*;
+use std::sync::Arc;
+
+/// One patch's form factors: (element, F) for every element it sees, in element order.
+pub type Row = Arc<[(u32, f32)]>;
+
+/// The form factors of a meshed scene.
+pub struct FormFactors {
+    mesh: Arc<PatchMesh>,
+    item_buffer: ItemBuffer,
+    rows: Vec<Option<Row>>,
+    scratch: Vec<f32>,
+}
+
+impl FormFactors {
+    /// Form factors of `mesh`'s patches, by hemicubes of `resolution` cells along the top
+    /// face's edge (see [`Hemicube::new`] for the allowed values).
+    pub fn new(mesh: Arc<PatchMesh>, resolution: u32) -> Result<FormFactors, RadiosityError> {
+        let hemicube = Arc::new(Hemicube::new(resolution)?);
+        Ok(FormFactors {
+            item_buffer: ItemBuffer::new(&mesh, hemicube),
+            rows: vec![None; mesh.patches.len()],
+            scratch: vec![0.0; mesh.elements.len()],
+            mesh,
+        })
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &Arc<PatchMesh> {
+        &self.mesh
+    }
+
+    /// Patch `i`'s row: the form factors F_ij to the elements it sees (not its own).
+    pub fn row(&mut self, i: usize) -> Row {
+        if let Some(row) = &self.rows[i] {
+            return row.clone();
+        }
+        let row = compute_row(&mut self.item_buffer, &self.mesh, i, &mut self.scratch);
+        self.rows[i] = Some(row.clone());
+        row
+    }
+
+    /// Whether patch `i`'s row has been computed.
+    pub fn has_row(&self, i: usize) -> bool {
+        self.rows[i].is_some()
+    }
+
+    /// Computes every row not computed yet, in parallel (one item buffer per thread).
+    /// Stops early, with [`RadiosityError::Cancelled`], when `cancel` is set.
+    pub fn compute_all(&mut self, cancel: &Cancel) -> Result<(), RadiosityError> {
+        let mesh = self.mesh.clone();
+        let hemicube = Arc::new(self.item_buffer.hemicube().clone());
+        let missing: Vec<usize> = (0..self.rows.len()).filter(|&i| !self.has_row(i)).collect();
+        let computed: Vec<(usize, Option<Row>)> = missing
+            .into_par_iter()
+            .map_init(
+                || {
+                    (
+                        ItemBuffer::new(&mesh, hemicube.clone()),
+                        vec![0.0; mesh.elements.len()],
+                    )
+                },
+                |(buffer, scratch), i| {
+                    if cancel.is_cancelled() {
+                        (i, None)
+                    } else {
+                        (i, Some(compute_row(buffer, &mesh, i, scratch)))
+                    }
+                },
+            )
+            .collect();
+        for (i, row) in computed {
+            if row.is_some() {
+                self.rows[i] = row;
+            }
+        }
+        if cancel.is_cancelled() {
+            return Err(RadiosityError::Cancelled);
+        }
+        Ok(())
+    }
+
+    /// The reciprocal form factor F_ji = F_ij A_i / A_j from element `j` to patch `i`,
+    /// given F_ij (reciprocity, A_i F_ij = A_j F_ji).
+    pub fn reciprocal(&self, i: usize, j: usize, f_ij: f32) -> f32 {
+        f_ij * self.mesh.patches[i].area / self.mesh.elements[j].area
+    }
+}
+
+/// Patch `i`'s row, drawn into `scratch` (one entry per element, left all zero).
+fn compute_row(buffer: &mut ItemBuffer, mesh: &PatchMesh, i: usize, scratch: &mut [f32]) -> Row {
+    let p = &mesh.patches[i];
+    buffer.gather(p.center, p.normal, mesh, scratch);
+    let own = p.elements.clone();
+    let mut row = Vec::new();
+    for (j, f) in scratch.iter_mut().enumerate() {
+        if *f > 0.0 && !own.contains(&(j as u32)) {
+            row.push((j as u32, *f));
+        }
+        *f = 0.0;
+    }
+    row.into()
+}

@@ -59,12 +59,12 @@ pub fn radiosity_snapshot(
     for surface in mesh.surfaces.iter().filter(|s| s.lit) {
         let old = &base.shapes[surface.shape];
         let mut m = TriangleMesh::default();
-        for j in surface.elements.start as usize..surface.elements.end as usize {
+        let range = surface.elements.start as usize..surface.elements.end as usize;
+        for (e, c) in mesh.elements[range.clone()].iter().zip(&corners[range]) {
             let base_index = m.positions.len() as u32;
-            m.positions.extend(mesh.elements[j].vertices);
-            m.colors.extend(
-                corners[j].map(|c| (c * exposure).clamp(Vec3::ZERO, Vec3::ONE).extend(1.0)),
-            );
+            m.positions.extend(e.vertices);
+            m.colors
+                .extend(c.map(|c| (c * exposure).clamp(Vec3::ZERO, Vec3::ONE).extend(1.0)));
             m.triangles
                 .push([base_index, base_index + 1, base_index + 2]);
         }

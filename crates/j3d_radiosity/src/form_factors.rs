@@ -6,10 +6,13 @@
 //! (Gauss–Seidel) needs: F_ji = F_ij A_i / A_j ([`FormFactors::reciprocal`]).
 
 use crate::hemicube::{Hemicube, ItemBuffer};
-use crate::patches::PatchMesh;
+use crate::patches::{PatchMesh, subdivide};
 use crate::{Cancel, RadiosityError};
 use rayon::prelude::*;
 use std::sync::Arc;
+
+/// The most hemicubes per patch edge ([`FormFactors::with_samples`]).
+pub const MAX_SAMPLES: u32 = 8;
 
 /// One patch's form factors: (element, F) for every element it sees, in element order.
 pub type Row = Arc<[(u32, f32)]>;
@@ -17,6 +20,7 @@ pub type Row = Arc<[(u32, f32)]>;
 /// The form factors of a meshed scene.
 pub struct FormFactors {
     mesh: Arc<PatchMesh>,
+    samples: usize,
     item_buffer: ItemBuffer,
     rows: Vec<Option<Row>>,
     scratch: Vec<f32>,
@@ -26,8 +30,25 @@ impl FormFactors {
     /// Form factors of `mesh`'s patches, by hemicubes of `resolution` cells along the top
     /// face's edge (see [`Hemicube::new`] for the allowed values).
     pub fn new(mesh: Arc<PatchMesh>, resolution: u32) -> Result<FormFactors, RadiosityError> {
+        Self::with_samples(mesh, resolution, 1)
+    }
+
+    /// [`FormFactors::new`] with `samples²` hemicubes per patch, at the centres of the patch
+    /// cut into `samples²` equal triangles, averaged: the outer integral of F_ij over the
+    /// patch by the midpoint rule on finer parts (one hemicube at the centre, the classic
+    /// method, is `samples` = 1). More samples make the factors between neighbouring
+    /// patches, and so reciprocity, more exact at `samples²` times the cost.
+    pub fn with_samples(
+        mesh: Arc<PatchMesh>,
+        resolution: u32,
+        samples: u32,
+    ) -> Result<FormFactors, RadiosityError> {
+        if !(1..=MAX_SAMPLES).contains(&samples) {
+            return Err(RadiosityError::Samples(samples));
+        }
         let hemicube = Arc::new(Hemicube::new(resolution)?);
         Ok(FormFactors {
+            samples: samples as usize,
             item_buffer: ItemBuffer::new(&mesh, hemicube),
             rows: vec![None; mesh.patches.len()],
             scratch: vec![0.0; mesh.elements.len()],
@@ -45,7 +66,12 @@ impl FormFactors {
         if let Some(row) = &self.rows[i] {
             return row.clone();
         }
-        let row = compute_row(&mut self.item_buffer, &self.mesh, i, &mut self.scratch);
+        let row = compute_row(
+            &mut self.item_buffer,
+            &self.mesh,
+            (i, self.samples),
+            &mut self.scratch,
+        );
         self.rows[i] = Some(row.clone());
         row
     }
@@ -59,6 +85,7 @@ impl FormFactors {
     /// Stops early, with [`RadiosityError::Cancelled`], when `cancel` is set.
     pub fn compute_all(&mut self, cancel: &Cancel) -> Result<(), RadiosityError> {
         let mesh = self.mesh.clone();
+        let samples = self.samples;
         let hemicube = Arc::new(self.item_buffer.hemicube().clone());
         let missing: Vec<usize> = (0..self.rows.len()).filter(|&i| !self.has_row(i)).collect();
         let computed: Vec<(usize, Option<Row>)> = missing
@@ -74,7 +101,7 @@ impl FormFactors {
                     if cancel.is_cancelled() {
                         (i, None)
                     } else {
-                        (i, Some(compute_row(buffer, &mesh, i, scratch)))
+                        (i, Some(compute_row(buffer, &mesh, (i, samples), scratch)))
                     }
                 },
             )
@@ -97,10 +124,24 @@ impl FormFactors {
     }
 }
 
-/// Patch `i`'s row, drawn into `scratch` (one entry per element, left all zero).
-fn compute_row(buffer: &mut ItemBuffer, mesh: &PatchMesh, i: usize, scratch: &mut [f32]) -> Row {
+/// Patch `i`'s row from `samples²` hemicubes, drawn into `scratch` (one entry per element,
+/// left all zero).
+fn compute_row(
+    buffer: &mut ItemBuffer,
+    mesh: &PatchMesh,
+    (i, samples): (usize, usize),
+    scratch: &mut [f32],
+) -> Row {
     let p = &mesh.patches[i];
-    buffer.gather(p.center, p.normal, mesh, scratch);
+    if samples == 1 {
+        buffer.gather(p.center, p.normal, 1.0, mesh, scratch);
+    } else {
+        let parts = subdivide(&p.corners, samples);
+        let weight = 1.0 / parts.len() as f32;
+        for t in parts {
+            buffer.gather((t[0] + t[1] + t[2]) / 3.0, p.normal, weight, mesh, scratch);
+        }
+    }
     let own = p.elements.clone();
     let mut row = Vec::new();
     for (j, f) in scratch.iter_mut().enumerate() {

@@ -50,7 +50,7 @@ impl Hemicube {
     /// The hemicube with `resolution` cells along the top face's edge (an even number of
     /// 2..=[`MAX_RESOLUTION`]).
     pub fn new(resolution: u32) -> Result<Hemicube, RadiosityError> {
-        if !(2..=MAX_RESOLUTION).contains(&resolution) || resolution % 2 != 0 {
+        if !(2..=MAX_RESOLUTION).contains(&resolution) || !resolution.is_multiple_of(2) {
             return Err(RadiosityError::HemicubeResolution(resolution));
         }
         let r = resolution as usize;
@@ -174,9 +174,17 @@ impl ItemBuffer {
     }
 
     /// Adds, for each element visible from the hemicube at `center` (normal `normal`), the
-    /// delta form factors of the cells that see it to `row[element]` (`row` has one entry per
-    /// element). Elements whose back faces the centre receive nothing: they only block.
-    pub fn gather(&mut self, center: Vec3, normal: Vec3, elements: &PatchMesh, row: &mut [f32]) {
+    /// delta form factors of the cells that see it, times `weight`, to `row[element]` (`row`
+    /// has one entry per element). Elements whose back faces the centre receive nothing:
+    /// they only block.
+    pub fn gather(
+        &mut self,
+        center: Vec3,
+        normal: Vec3,
+        weight: f32,
+        elements: &PatchMesh,
+        row: &mut [f32],
+    ) {
         for (face, camera) in self.face_cameras(center, normal).into_iter().enumerate() {
             let shape = ShapeSnapshot::unlit(
                 self.node.clone(),
@@ -210,7 +218,7 @@ impl ItemBuffer {
                 if let Some(el) = elements.elements.get(e)
                     && el.normal.dot(center - el.vertices[0]) > 0.0
                 {
-                    row[e] += delta;
+                    row[e] += delta * weight;
                 }
             }
         }

@@ -93,6 +93,12 @@ pub enum RadiosityError {
         max = hemicube::MAX_RESOLUTION
     )]
     HemicubeResolution(u32),
+    /// The hemicubes per patch edge are out of range.
+    #[error(
+        "{0} hemicubes per patch edge is not allowed: it must be 1..={max}",
+        max = form_factors::MAX_SAMPLES
+    )]
+    Samples(u32),
     /// No patch emits light.
     #[error(
         "nothing to shoot: no shape emits light (in radiosity a light source is a shape whose Material has an emissive colour; Java 3D's light nodes are not used)"

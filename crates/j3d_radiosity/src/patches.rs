@@ -49,6 +49,8 @@ impl Default for MeshOptions {
 /// A shooting patch: one hemicube is placed at its centre.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Patch {
+    /// Its corners, counter-clockwise seen from its front.
+    pub corners: [Vec3; 3],
     /// Its centroid, in virtual-world coordinates.
     pub center: Vec3,
     /// Its unit normal (the side its vertices run counter-clockwise on).
@@ -213,6 +215,7 @@ impl PatchMesh {
         }
         let (normal, area) = normal_and_area(corners);
         self.patches.push(Patch {
+            corners: *corners,
             center: (corners[0] + corners[1] + corners[2]) / 3.0,
             normal,
             area,

@@ -1,0 +1,124 @@
+//! Hemicube form factors against the analytic values of the standard catalogue (Howell, A
+//! Catalog of Radiation Heat Transfer Configuration Factors: C-11 parallel directly opposed
+//! rectangles, C-14 perpendicular rectangles with a common edge, C-41 coaxial parallel
+//! discs), reciprocity, and rows summing to 1 in a closed box.
+
+mod common;
+use common::*;
+use glam::Vec3;
+
+/// The hemicube resolution of these tests (cells along the top face's edge).
+const RESOLUTION: u32 = 128;
+
+fn v(x: f32, y: f32, z: f32) -> Vec3 {
+    Vec3::new(x, y, z)
+}
+
+fn close(got: f64, want: f64, relative: f64) {
+    let err = (got - want).abs() / want;
+    assert!(
+        err <= relative,
+        "F = {got:.5}, analytic {want:.5}: error {:.3} %",
+        err * 100.0
+    );
+}
+
+/// Howell C-11: two directly opposed unit squares at distance 1, F = 0.19982.
+#[test]
+fn parallel_unit_squares() {
+    let bottom = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let top = quad(v(0., 0., 1.), v(0., 1., 1.), v(1., 1., 1.), v(1., 0., 1.));
+    let mut ff = form_factors(
+        &[surface(bottom, 0.5, 1.0), surface(top, 0.5, 0.0)],
+        1.0 / 256.0,
+        RESOLUTION,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("parallel unit squares: F = {f:.5} (analytic 0.19982)");
+    close(f, 0.19982, 0.01);
+}
+
+/// Howell C-14: two unit squares at right angles sharing an edge, F = 0.20004.
+#[test]
+fn perpendicular_squares_sharing_an_edge() {
+    let floor = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let wall = quad(v(0., 0., 0.), v(0., 1., 0.), v(0., 1., 1.), v(0., 0., 1.));
+    let mut ff = form_factors(
+        &[surface(floor, 0.5, 1.0), surface(wall, 0.5, 0.0)],
+        1.0 / 256.0,
+        RESOLUTION,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("perpendicular squares: F = {f:.5} (analytic 0.20004)");
+    close(f, 0.20004, 0.01);
+}
+
+/// Howell C-41: coaxial parallel discs of radii r1 = 1 and r2 = 0.5 at distance h = 1:
+/// R = r/h, X = 1 + (1 + R2²)/R1², F = ½(X − sqrt(X² − 4 (R2/R1)²)).
+#[test]
+fn coaxial_parallel_discs() {
+    let (r1, r2) = (1.0f64, 0.5f64);
+    let x = 1.0 + (1.0 + r2 * r2) / (r1 * r1);
+    let want = 0.5 * (x - (x * x - 4.0 * (r2 / r1).powi(2)).sqrt());
+    let lower = disc(r1 as f32, 0.0, true, 128);
+    let upper = disc(r2 as f32, 1.0, false, 128);
+    let mut ff = form_factors(
+        &[surface(lower, 0.5, 1.0), surface(upper, 0.5, 0.0)],
+        0.004,
+        RESOLUTION,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("coaxial discs: F = {f:.5} (analytic {want:.5})");
+    close(f, want, 0.01);
+}
+
+/// Reciprocity A_1 F_12 = A_2 F_21 for surfaces of different sizes (a 2 × 1 floor and a
+/// 1 × 1 wall on its short edge).
+#[test]
+fn reciprocity() {
+    let floor = quad(v(0., 0., 0.), v(2., 0., 0.), v(2., 1., 0.), v(0., 1., 0.));
+    let wall = quad(v(0., 0., 0.), v(0., 1., 0.), v(0., 1., 1.), v(0., 0., 1.));
+    let mut ff = form_factors(
+        &[surface(floor, 0.5, 1.0), surface(wall, 0.5, 1.0)],
+        1.0 / 256.0,
+        RESOLUTION,
+    );
+    let (a1, a2) = (2.0, 1.0);
+    let f12 = surface_factor(&mut ff, 0, 1);
+    let f21 = surface_factor(&mut ff, 1, 0);
+    println!(
+        "reciprocity: A1 F12 = {:.5}, A2 F21 = {:.5}",
+        a1 * f12,
+        a2 * f21
+    );
+    close(a1 * f12, a2 * f21, 0.01);
+}
+
+/// Inside a closed box every patch sees only the box: its row sums to 1.
+#[test]
+fn rows_sum_to_one_in_a_closed_box() {
+    let mut ff = form_factors(&closed_box(0.5, 1.0), 1.0 / 32.0, 64);
+    for i in 0..ff.mesh().patches.len() {
+        let sum: f64 = ff.row(i).iter().map(|&(_, f)| f as f64).sum();
+        assert!((sum - 1.0).abs() < 1e-3, "patch {i}: Σ F = {sum}");
+    }
+}
+
+/// The analytic delta form factors of the hemicube cells (before scaling) sum to 1 as the
+/// resolution grows; the table used is scaled to sum to 1 exactly.
+#[test]
+fn hemicube_delta_form_factors_sum_to_one() {
+    let h = j3d_radiosity::Hemicube::new(64).unwrap();
+    let sum: f64 = h.top().iter().map(|&f| f as f64).sum::<f64>()
+        + 4.0 * h.side().iter().map(|&f| f as f64).sum::<f64>();
+    assert!((sum - 1.0).abs() < 1e-5, "{sum}");
+    // The centre cell of the top face: 1/(π (x² + y² + 1)²) ΔA with x, y = ±1/64.
+    let centre = j3d_radiosity::delta_form_factor(
+        glam::DVec3::new(1.0 / 64.0, 1.0 / 64.0, 1.0),
+        glam::DVec3::Z,
+        glam::DVec3::Z,
+        (2.0f64 / 64.0).powi(2),
+    );
+    let want = (2.0f64 / 64.0).powi(2) / (std::f64::consts::PI * (2.0f64 / 4096.0 + 1.0).powi(2));
+    assert!((centre - want).abs() < 1e-15);
+}

@@ -1,0 +1,434 @@
+//! The solvers: the white furnace (B = E / (1 − ρ) in a closed box), progressive refinement
+//! against Gauss–Seidel on the same form factors, the unshot power falling at every shot,
+//! cancelling, and bad input.
+
+mod common;
+use common::Surface;
+use common::*;
+use glam::Vec3;
+use j3d_radiosity::*;
+use std::sync::Arc;
+
+fn v(x: f32, y: f32, z: f32) -> Vec3 {
+    Vec3::new(x, y, z)
+}
+
+/// The form factors of the closed unit box in 48 patches, `samples²` hemicubes of 128 a patch.
+fn furnace_form_factors(rho: f32, samples: u32) -> FormFactors {
+    let snap = snapshot(&closed_box(rho, 1.0));
+    let mesh = PatchMesh::new(
+        &snap,
+        MeshOptions {
+            patch_area: 1.0 / 8.0,
+            element_subdivision: 1,
+        },
+    )
+    .unwrap();
+    FormFactors::with_samples(Arc::new(mesh), 128, samples).unwrap()
+}
+
+/// The largest relative distance of `values` from `want`.
+fn worst(values: &[Vec3], want: f32) -> f32 {
+    values
+        .iter()
+        .map(|b| (*b - Vec3::splat(want)).abs().max_element() / want)
+        .fold(0.0, f32::max)
+}
+
+/// A closed box whose every patch emits E = 1 and reflects ρ converges to B = E / (1 − ρ)
+/// everywhere, by shooting and by Gauss–Seidel, within 0.5 % with 8 × 8 hemicubes a patch
+/// (shooting uses F_ji = F_ij A_i / A_j, so the answer is exact only as far as the
+/// hemicube factors are reciprocal).
+fn furnace(rho: f32) {
+    let want = 1.0 / (1.0 - rho);
+    let mut ff = furnace_form_factors(rho, 8);
+    let gs = GaussSeidel::solve(
+        &mut ff,
+        GaussSeidelStop {
+            tolerance: 1e-7,
+            max_sweeps: 10_000,
+        },
+        &Cancel::new(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let mut pr = ProgressiveRefinement::new(ff).unwrap();
+    pr.run(Stop::residual(1e-6), &Cancel::new(), &mut |_| {})
+        .unwrap();
+    let (p, g) = (
+        worst(pr.element_radiosity(), want),
+        worst(&gs.element_radiosity, want),
+    );
+    println!(
+        "furnace ρ = {rho}: progressive within {:.3} %, Gauss-Seidel {:.3} %",
+        p * 100.0,
+        g * 100.0
+    );
+    assert!(p < 0.005 && g < 0.005);
+    // Before the first shot, the ambient term alone gives the answer: B = E + ρ·R·E.
+    let start = ProgressiveRefinement::new(furnace_form_factors(rho, 1)).unwrap();
+    assert!(worst(&start.display_radiosity(true), want) < 1e-5);
+}
+
+/// One hemicube at each patch centre (the classic method) is off by several per cent at
+/// the box's edges; more hemicubes a patch bring it closer.
+#[test]
+fn furnace_error_falls_with_hemicubes_per_patch() {
+    let errors: Vec<f32> = [1, 2, 4]
+        .map(|k| {
+            let mut pr = ProgressiveRefinement::new(furnace_form_factors(0.5, k)).unwrap();
+            pr.run(Stop::residual(1e-6), &Cancel::new(), &mut |_| {})
+                .unwrap();
+            worst(pr.element_radiosity(), 2.0)
+        })
+        .to_vec();
+    println!("furnace ρ = 0.5, 1, 2, 4 hemicubes a patch edge: {errors:?}");
+    assert!(errors[0] > errors[1] && errors[1] > errors[2]);
+}
+
+#[test]
+fn white_furnace_half_reflectance() {
+    furnace(0.5);
+}
+
+#[test]
+fn white_furnace_high_reflectance() {
+    furnace(0.9);
+}
+
+/// An open box (a floor, a ceiling light, three coloured walls and a block), as a small
+/// Cornell box; elements finer than patches.
+fn open_box() -> Snapshot {
+    let white = |t| Surface {
+        triangles: t,
+        reflectance: Vec3::splat(0.73),
+        emission: Vec3::ZERO,
+    };
+    let colour = |t, r: Vec3| Surface {
+        triangles: t,
+        reflectance: r,
+        emission: Vec3::ZERO,
+    };
+    snapshot(&[
+        white(quad(
+            v(0., 0., 0.),
+            v(0., 0., 1.),
+            v(1., 0., 1.),
+            v(1., 0., 0.),
+        )),
+        white(quad(
+            v(0., 1., 0.),
+            v(1., 1., 0.),
+            v(1., 1., 1.),
+            v(0., 1., 1.),
+        )),
+        white(quad(
+            v(0., 0., 0.),
+            v(1., 0., 0.),
+            v(1., 1., 0.),
+            v(0., 1., 0.),
+        )),
+        colour(
+            quad(v(0., 0., 0.), v(0., 1., 0.), v(0., 1., 1.), v(0., 0., 1.)),
+            v(0.63, 0.065, 0.05),
+        ),
+        colour(
+            quad(v(1., 0., 0.), v(1., 0., 1.), v(1., 1., 1.), v(1., 1., 0.)),
+            v(0.14, 0.45, 0.091),
+        ),
+        Surface {
+            triangles: quad(
+                v(0.4, 0.999, 0.4),
+                v(0.6, 0.999, 0.4),
+                v(0.6, 0.999, 0.6),
+                v(0.4, 0.999, 0.6),
+            ),
+            reflectance: Vec3::splat(0.78),
+            emission: Vec3::splat(10.0),
+        },
+        white(quad(
+            v(0.3, 0.3, 0.3),
+            v(0.6, 0.3, 0.3),
+            v(0.6, 0.3, 0.6),
+            v(0.3, 0.3, 0.6),
+        )),
+    ])
+}
+
+use j3d_render::Snapshot;
+
+fn open_box_form_factors() -> FormFactors {
+    let mesh = PatchMesh::new(
+        &open_box(),
+        MeshOptions {
+            patch_area: 1.0 / 32.0,
+            element_subdivision: 2,
+        },
+    )
+    .unwrap();
+    FormFactors::new(Arc::new(mesh), 64).unwrap()
+}
+
+/// Progressive refinement at residual 10⁻⁴ is within 0.5 % of Gauss–Seidel everywhere lit,
+/// and its unshot power never rises.
+#[test]
+fn progressive_converges_to_gauss_seidel() {
+    let mut ff = open_box_form_factors();
+    let gs = GaussSeidel::solve(
+        &mut ff,
+        GaussSeidelStop {
+            tolerance: 1e-8,
+            max_sweeps: 10_000,
+        },
+        &Cancel::new(),
+        &mut |_, _| {},
+    )
+    .unwrap();
+    let mut pr = ProgressiveRefinement::new(ff).unwrap();
+    let mut residuals = vec![pr.residual()];
+    let end = pr
+        .run(Stop::residual(1e-4), &Cancel::new(), &mut |p| {
+            residuals.push(p.residual)
+        })
+        .unwrap();
+    assert!(end.residual <= 1e-4);
+    for w in residuals.windows(2) {
+        assert!(w[1] <= w[0], "the unshot power rose: {} -> {}", w[0], w[1]);
+    }
+    let largest = gs
+        .element_radiosity
+        .iter()
+        .fold(0.0f32, |m, b| m.max(b.max_element()));
+    let mut worst = 0.0f32;
+    for (p, g) in pr.element_radiosity().iter().zip(&gs.element_radiosity) {
+        for c in 0..3 {
+            // Relative to the element's own value, where it is at least 1 % of the largest.
+            if g[c] > 0.01 * largest {
+                worst = worst.max((p[c] - g[c]).abs() / g[c]);
+            }
+        }
+    }
+    println!(
+        "{} shots, {} sweeps, worst difference {:.4} %",
+        pr.iterations(),
+        gs.sweeps,
+        worst * 100.0
+    );
+    assert!(
+        worst < 0.005,
+        "progressive differs from Gauss-Seidel by {} %",
+        worst * 100.0
+    );
+}
+
+#[test]
+fn cancelled_solvers_stop() {
+    let cancel = Cancel::new();
+    cancel.cancel();
+    let mut pr = ProgressiveRefinement::new(open_box_form_factors()).unwrap();
+    assert_eq!(
+        pr.run(Stop::iterations(10), &cancel, &mut |_| {}),
+        Err(RadiosityError::Cancelled)
+    );
+    assert_eq!(pr.iterations(), 0);
+    let r = GaussSeidel::solve(
+        &mut open_box_form_factors(),
+        GaussSeidelStop {
+            tolerance: 1e-6,
+            max_sweeps: 100,
+        },
+        &cancel,
+        &mut |_, _| {},
+    );
+    assert_eq!(r, Err(RadiosityError::Cancelled));
+}
+
+/// The solver runs on a background thread and is cancelled from another.
+#[test]
+fn solver_on_a_background_thread() {
+    let cancel = Cancel::new();
+    let flag = cancel.clone();
+    let worker = std::thread::spawn(move || {
+        let mut pr = ProgressiveRefinement::new(open_box_form_factors()).unwrap();
+        pr.run(Stop::residual(0.0), &flag, &mut |p| {
+            if p.iterations == 5 {
+                flag.cancel();
+            }
+        })
+        .map(|p| p.iterations)
+        .unwrap_or_else(|_| pr.iterations())
+    });
+    assert_eq!(worker.join().unwrap(), 5);
+    assert!(cancel.is_cancelled());
+}
+
+#[test]
+fn no_emitter_is_a_clear_error() {
+    let mut ff = form_factors(&closed_box(0.5, 0.0), 1.0 / 2.0, 16);
+    let err = ProgressiveRefinement::new(form_factors(&closed_box(0.5, 0.0), 1.0 / 2.0, 16))
+        .err()
+        .unwrap();
+    assert_eq!(err, RadiosityError::NoEmitter);
+    assert!(err.to_string().starts_with("nothing to shoot"), "{err}");
+    let gs = GaussSeidel::solve(
+        &mut ff,
+        GaussSeidelStop {
+            tolerance: 1e-6,
+            max_sweeps: 10,
+        },
+        &Cancel::new(),
+        &mut |_, _| {},
+    );
+    assert_eq!(gs, Err(RadiosityError::NoEmitter));
+}
+
+#[test]
+fn reflectance_of_one_or_more_is_clamped_with_a_warning() {
+    let snap = snapshot(&closed_box(1.5, 1.0));
+    let mesh = PatchMesh::new(&snap, MeshOptions::default()).unwrap();
+    assert!(
+        mesh.patches
+            .iter()
+            .all(|p| p.reflectance == Vec3::splat(patches::MAX_REFLECTANCE))
+    );
+    assert_eq!(mesh.warnings.len(), 1);
+    assert!(mesh.warnings[0].contains("clamped"), "{}", mesh.warnings[0]);
+    // And it converges.
+    let mut pr = ProgressiveRefinement::new(FormFactors::new(Arc::new(mesh), 16).unwrap()).unwrap();
+    assert!(
+        pr.run(Stop::iterations(50), &Cancel::new(), &mut |_| {})
+            .unwrap()
+            .residual
+            < 1.0
+    );
+}
+
+#[test]
+fn degenerate_triangles_are_skipped_and_counted() {
+    let mut s = closed_box(0.5, 1.0);
+    s[0].triangles
+        .push([v(0., 0., 0.), v(1., 0., 0.), v(2., 0., 0.)]); // collinear
+    s[0].triangles
+        .push([v(0., 0., 0.), v(0., 0., 0.), v(0., 1., 0.)]); // repeated corner
+    s[0].triangles
+        .push([v(f32::NAN, 0., 0.), v(1., 0., 0.), v(0., 1., 0.)]); // not finite
+    let mesh = PatchMesh::new(
+        &snapshot(&s),
+        MeshOptions {
+            patch_area: 1.0,
+            element_subdivision: 1,
+        },
+    )
+    .unwrap();
+    assert_eq!(mesh.degenerate_triangles, 3);
+    assert_eq!(mesh.patches.len(), 12);
+    assert!(
+        mesh.warnings
+            .iter()
+            .any(|w| w.contains("3 triangle(s) without area skipped"))
+    );
+}
+
+#[test]
+fn absurd_sizes_are_refused() {
+    let snap = snapshot(&closed_box(0.5, 1.0));
+    for area in [0.0, -1.0, f32::NAN, f32::INFINITY] {
+        let r = PatchMesh::new(
+            &snap,
+            MeshOptions {
+                patch_area: area,
+                element_subdivision: 1,
+            },
+        );
+        assert!(matches!(r, Err(RadiosityError::PatchArea(_))), "{area}");
+    }
+    let tiny = PatchMesh::new(
+        &snap,
+        MeshOptions {
+            patch_area: 1e-9,
+            element_subdivision: 1,
+        },
+    );
+    assert!(matches!(tiny, Err(RadiosityError::TooManyPatches { .. })));
+    let fine = PatchMesh::new(
+        &snap,
+        MeshOptions {
+            patch_area: 1e-4,
+            element_subdivision: 16,
+        },
+    );
+    assert!(matches!(fine, Err(RadiosityError::TooManyElements { .. })));
+    for m in [0, 17] {
+        let r = PatchMesh::new(
+            &snap,
+            MeshOptions {
+                patch_area: 0.1,
+                element_subdivision: m,
+            },
+        );
+        assert_eq!(r, Err(RadiosityError::ElementSubdivision(m)));
+    }
+    let mesh = Arc::new(PatchMesh::new(&snap, MeshOptions::default()).unwrap());
+    for r in [0, 3, 4096] {
+        assert_eq!(
+            FormFactors::new(mesh.clone(), r).err(),
+            Some(RadiosityError::HemicubeResolution(r))
+        );
+    }
+}
+
+/// The mesh conforms: inside each quad (two triangles cut into patches and elements) every
+/// element edge is shared by two elements, so no vertex of one lies inside the edge of
+/// another (a T-junction would leave an interior edge used once); the edges used once all
+/// lie on the quad's outline, and the elements tile the quad's area.
+#[test]
+fn the_mesh_conforms() {
+    let snap = open_box();
+    let mesh = PatchMesh::new(
+        &snap,
+        MeshOptions {
+            patch_area: 1.0 / 50.0,
+            element_subdivision: 3,
+        },
+    )
+    .unwrap();
+    let key = |p: Vec3| p.to_array().map(f32::to_bits);
+    for s in &mesh.surfaces {
+        let p = &snap.shapes[s.shape].mesh.positions;
+        let outline = [(p[0], p[1]), (p[1], p[2]), (p[4], p[5]), (p[5], p[3])];
+        let quad_area = 0.5
+            * ((p[1] - p[0]).cross(p[2] - p[0]).length()
+                + (p[4] - p[3]).cross(p[5] - p[3]).length());
+        let range = s.elements.start as usize..s.elements.end as usize;
+        let area: f32 = mesh.elements[range.clone()].iter().map(|e| e.area).sum();
+        assert!(
+            (area - quad_area).abs() < 1e-5 * quad_area.max(1.0),
+            "{area} vs {quad_area}"
+        );
+        let mut edges = std::collections::HashMap::new();
+        for e in &mesh.elements[range] {
+            for k in 0..3 {
+                let (a, b) = (e.vertices[k], e.vertices[(k + 1) % 3]);
+                let edge = if key(a) < key(b) {
+                    (key(a), key(b))
+                } else {
+                    (key(b), key(a))
+                };
+                edges.entry(edge).or_insert((0, (a + b) * 0.5)).0 += 1;
+            }
+        }
+        for (count, middle) in edges.values() {
+            assert!(*count <= 2);
+            if *count == 1 {
+                let on_outline = outline.iter().any(|&(a, b)| {
+                    let t = (middle - a).dot(b - a) / (b - a).length_squared();
+                    (a + (b - a) * t - middle).length() < 1e-6
+                });
+                assert!(
+                    on_outline,
+                    "an edge used once inside the quad at {middle}: a T-junction"
+                );
+            }
+        }
+    }
+}

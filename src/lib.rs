@@ -11,9 +11,11 @@
 //! | the lecture examples | [`lectures`] (`j3d_lectures`) |
 
 pub mod bench;
+pub mod render_radiosity;
 
 pub use j3d_core as core;
 pub use j3d_lectures as lectures;
+pub use j3d_radiosity as radiosity;
 pub use j3d_render as render;
 pub use j3d_scene as scene;
 pub use j3d_utils as utils;

@@ -94,11 +94,57 @@ enum Command {
         /// Animation time in milliseconds since the example's alphas started.
         #[arg(long, default_value_t = 0.0)]
         time: f64,
+        /// The renderer: raster (Java 3D's picture) or radiosity (docs/radiosity.md).
+        #[arg(long, value_enum, default_value_t = RendererChoice::Raster)]
+        renderer: RendererChoice,
+        #[command(flatten)]
+        radiosity: j3d::render_radiosity::RadiosityArgs,
     },
     /// List the lecture examples.
     List,
     /// Benchmark a standard workload (see shared/perf/RESULTS.md); prints RESULT and FRAMES lines.
     Bench(j3d::bench::BenchArgs),
+}
+
+/// Which renderer `j3d render` draws with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+enum RendererChoice {
+    /// The rasterizer: Java 3D's picture.
+    Raster,
+    /// Radiosity by progressive refinement, drawn by the rasterizer.
+    Radiosity,
+}
+
+/// `j3d render --renderer radiosity`: solves with a progress bar on stderr, then draws.
+fn render_radiosity(
+    universe: &j3d::utils::universe::SimpleUniverse,
+    size: (u32, u32),
+    time: f64,
+    args: &j3d::render_radiosity::RadiosityArgs,
+) -> Result<image::RgbaImage, String> {
+    let bar = indicatif::ProgressBar::new(1000);
+    let style = indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {msg}")
+        .map_err(|e| e.to_string())?;
+    bar.set_style(style.progress_chars("=> "));
+    let goal = args.stop().residual.max(1e-12).ln();
+    let solved = j3d::render_radiosity::render(universe, size, time, args, &mut |p| {
+        // The bar fills as the residual falls (logarithmically) towards --until.
+        bar.set_position((p.residual.ln() / goal * 1000.0).clamp(0.0, 1000.0) as u64);
+        bar.set_message(format!(
+            "shot {}, residual {:.2e}",
+            p.iterations, p.residual
+        ));
+    });
+    bar.finish_and_clear();
+    let solved = solved?;
+    for w in &solved.warnings {
+        eprintln!("warning: {w}");
+    }
+    eprintln!(
+        "radiosity: {} patches, {} elements, {} shots, residual {:.2e}",
+        solved.counts.0, solved.counts.1, solved.progress.iterations, solved.progress.residual
+    );
+    Ok(solved.image)
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -215,6 +261,8 @@ fn run(cli: Cli) -> Result<(), String> {
             output,
             size,
             time,
+            renderer,
+            radiosity,
         } => {
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
@@ -234,6 +282,13 @@ fn run(cli: Cli) -> Result<(), String> {
                 (u, lecture.window)
             };
             let size = size.unwrap_or(window);
+            if renderer == RendererChoice::Radiosity {
+                let image = render_radiosity(&universe, size, time, &radiosity)?;
+                let rgb = image::DynamicImage::ImageRgba8(image).to_rgb8();
+                return output
+                    .write(&image::DynamicImage::ImageRgb8(rgb))
+                    .map_err(|e| e.to_string());
+            }
             let mut renderer = j3d::render::Renderer::default();
             let frame = renderer
                 .render(

@@ -17,5 +17,6 @@ mod interaction;
 mod limits;
 mod probe;
 mod properties;
+mod radiosity;
 mod scene_files;
 mod viewer_window;

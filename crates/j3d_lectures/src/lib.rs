@@ -15,6 +15,7 @@ pub mod geometry;
 pub mod interaction;
 pub mod lighting;
 pub mod models;
+pub mod radiosity;
 pub mod scene;
 pub mod shading;
 pub mod sound;
@@ -263,6 +264,14 @@ pub const LECTURES: &[Lecture] = &[
         Additions,
         false,
         texture::bump_map_example
+    ),
+    lecture!(
+        "radiosity_example",
+        "RadiosityExample",
+        "The Cornell box for radiosity (our addition)",
+        Additions,
+        false,
+        radiosity::radiosity_example
     ),
     Lecture {
         window: (1000, 700),

@@ -1,0 +1,139 @@
+//! `j3d render … --renderer radiosity`: the scene's snapshot solved by progressive
+//! refinement ([`j3d_radiosity`]) and drawn by the rasterizer with the vertex radiosities as
+//! Gouraud colours (docs/radiosity.md).
+
+use j3d_radiosity::{
+    Cancel, FormFactors, MeshOptions, PatchMesh, Progress, ProgressiveRefinement, Stop,
+    ignored_lights, radiosity_snapshot,
+};
+use j3d_render::Renderer;
+use j3d_utils::universe::SimpleUniverse;
+use std::sync::Arc;
+
+/// The radiosity flags of `j3d render` (used with `--renderer radiosity`).
+#[derive(clap::Args, Clone, Debug, PartialEq)]
+pub struct RadiosityArgs {
+    /// Radiosity: stop shooting once the unshot power is at most this fraction of the
+    /// emitted power, in (0, 1) [default: 0.01, or none with --iterations].
+    #[arg(long, value_name = "RESIDUAL", value_parser = parse_residual)]
+    pub until: Option<f64>,
+    /// Radiosity: stop after this many shots (1..=10000000).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    pub iterations: Option<u64>,
+    /// Radiosity: the largest patch area, in virtual-world units squared.
+    #[arg(long, value_name = "AREA", default_value_t = 0.01, value_parser = parse_area)]
+    pub patch_area: f32,
+    /// Radiosity: elements along each patch edge (1..=16; 1 makes the elements the patches).
+    #[arg(long, value_name = "N", default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
+    pub elements: u32,
+    /// Radiosity: hemicube cells along the top face's edge (an even number of 2..=2048).
+    #[arg(long, value_name = "N", default_value_t = 128, value_parser = parse_resolution)]
+    pub hemicube: u32,
+    /// Radiosity: the factor radiosities are multiplied by before they are shown (above 0).
+    #[arg(long, default_value_t = 1.0, value_parser = parse_exposure)]
+    pub exposure: f32,
+}
+
+impl RadiosityArgs {
+    /// When shooting stops: `--until` and `--iterations`, whichever comes first.
+    pub fn stop(&self) -> Stop {
+        let residual = match (self.until, self.iterations) {
+            (Some(r), _) => r,
+            (None, Some(_)) => 0.0,
+            (None, None) => 0.01,
+        };
+        Stop {
+            residual,
+            max_iterations: self.iterations.map_or(usize::MAX, |n| n as usize),
+        }
+    }
+}
+
+fn parse_residual(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(r) if r > 0.0 && r < 1.0 => Ok(r),
+        _ => Err(format!("'{s}' is not a residual in (0, 1)")),
+    }
+}
+
+fn parse_area(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(a) if a.is_finite() && a > 0.0 => Ok(a),
+        _ => Err(format!("'{s}' is not a patch area above 0")),
+    }
+}
+
+fn parse_resolution(s: &str) -> Result<u32, String> {
+    match s.trim().parse::<u32>() {
+        Ok(n) if (2..=j3d_radiosity::hemicube::MAX_RESOLUTION).contains(&n) && n % 2 == 0 => Ok(n),
+        _ => Err(format!(
+            "'{s}' is not a hemicube resolution (an even number of 2..={})",
+            j3d_radiosity::hemicube::MAX_RESOLUTION
+        )),
+    }
+}
+
+fn parse_exposure(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(e) if e.is_finite() && e > 0.0 => Ok(e),
+        _ => Err(format!("'{s}' is not an exposure above 0")),
+    }
+}
+
+/// What a radiosity render made.
+pub struct Solved {
+    /// The picture.
+    pub image: image::RgbaImage,
+    /// What the snapshot and the solver had to say (lights ignored, reflectances clamped,
+    /// degenerate triangles skipped).
+    pub warnings: Vec<String>,
+    /// Where the solver stopped.
+    pub progress: Progress,
+    /// Patches and elements.
+    pub counts: (usize, usize),
+}
+
+/// Solves `universe` at animation time `time_ms` and draws it on a `width × height` canvas,
+/// calling `progress` after every shot.
+pub fn render(
+    universe: &SimpleUniverse,
+    (width, height): (u32, u32),
+    time_ms: f64,
+    args: &RadiosityArgs,
+    progress: &mut dyn FnMut(&Progress),
+) -> Result<Solved, String> {
+    j3d_render::check_size(width, height).map_err(|e| e.to_string())?;
+    let (locale, view) = (universe.get_locale(), universe.get_viewer().get_view());
+    let mut warnings: Vec<String> = j3d_core::run_behaviors(locale, view, time_ms)
+        .iter()
+        .map(|e| e.to_string())
+        .collect();
+    let mut renderer = Renderer::default();
+    let snap = renderer.snapshot(locale, view, width, height);
+    if let Some(over) = &snap.over_budget {
+        return Err(format!("resource limit: {over}"));
+    }
+    warnings.extend(snap.warnings.iter().cloned());
+    warnings.extend(ignored_lights(&snap));
+    let options = MeshOptions {
+        patch_area: args.patch_area,
+        element_subdivision: args.elements,
+    };
+    let mesh = PatchMesh::new(&snap, options).map_err(|e| e.to_string())?;
+    warnings.extend(mesh.warnings.iter().cloned());
+    let counts = (mesh.patches.len(), mesh.elements.len());
+    let ff = FormFactors::new(Arc::new(mesh), args.hemicube).map_err(|e| e.to_string())?;
+    let mut solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let done = solver
+        .run(args.stop(), &Cancel::new(), progress)
+        .map_err(|e| e.to_string())?;
+    let values = solver.display_radiosity(true);
+    let solved = radiosity_snapshot(snap, solver.mesh(), &values, args.exposure);
+    let image = renderer.render_snapshot(&solved).image.clone();
+    Ok(Solved {
+        image,
+        warnings,
+        progress: done,
+        counts,
+    })
+}

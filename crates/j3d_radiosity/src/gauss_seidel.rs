@@ -13,11 +13,12 @@ use crate::form_factors::FormFactors;
 use crate::{Cancel, RadiosityError};
 use glam::Vec3;
 
-/// When Gauss–Seidel stops: once a sweep changes no element by more than `tolerance` times
-/// the largest radiosity, or after `max_sweeps` sweeps.
+/// When Gauss–Seidel stops: once a sweep changes the radiosities by at most `tolerance`
+/// of the emitted power (Σ_j A_j |ΔB_j| over elements and channels, over Σ_i A_i E_i: the
+/// same units as progressive refinement's residual), or after `max_sweeps` sweeps.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaussSeidelStop {
-    /// The largest change of a sweep, relative to the largest radiosity.
+    /// The power a sweep may change, as a fraction of the emitted power.
     pub tolerance: f64,
     /// The most sweeps.
     pub max_sweeps: usize,
@@ -30,7 +31,7 @@ pub struct GaussSeidel {
     pub element_radiosity: Vec<Vec3>,
     /// Sweeps done.
     pub sweeps: usize,
-    /// The largest relative change of the last sweep.
+    /// The power the last sweep changed, as a fraction of the emitted power.
     pub change: f64,
 }
 
@@ -46,7 +47,8 @@ impl GaussSeidel {
     ) -> Result<GaussSeidel, RadiosityError> {
         form_factors.compute_all(cancel)?;
         let mesh = form_factors.mesh().clone();
-        if mesh.patches.iter().all(|p| p.emission == Vec3::ZERO) {
+        let emitted = mesh.emitted_power().element_sum();
+        if !(emitted > 0.0 && emitted.is_finite()) {
             return Err(RadiosityError::NoEmitter);
         }
         // Columns: for each element j, (i, F_ji) over the patches i that see it.
@@ -67,8 +69,7 @@ impl GaussSeidel {
             if cancel.is_cancelled() {
                 return Err(RadiosityError::Cancelled);
             }
-            let mut largest_change = 0.0f32;
-            let mut largest = 0.0f32;
+            let mut changed = 0.0f64;
             for (j, e) in mesh.elements.iter().enumerate() {
                 let p = e.patch as usize;
                 let incoming: Vec3 = gather[j]
@@ -79,11 +80,10 @@ impl GaussSeidel {
                 let delta = b - element_b[j];
                 element_b[j] = b;
                 patch_b[p] += delta * (e.area / mesh.patches[p].area);
-                largest_change = largest_change.max(delta.abs().max_element());
-                largest = largest.max(b.max_element());
+                changed += (delta.abs().as_dvec3() * e.area as f64).element_sum();
             }
             sweeps += 1;
-            change = (largest_change / largest.max(f32::MIN_POSITIVE)) as f64;
+            change = changed / emitted;
             progress(sweeps, change);
         }
         Ok(GaussSeidel {

@@ -246,6 +246,9 @@ fn cancelled_solvers_stop() {
 /// The solver runs on a background thread and is cancelled from another.
 #[test]
 fn solver_on_a_background_thread() {
+    fn send<T: Send>(_: &T) {}
+    let solver = ProgressiveRefinement::new(open_box_form_factors()).unwrap();
+    send(&solver);
     let cancel = Cancel::new();
     let flag = cancel.clone();
     let worker = std::thread::spawn(move || {

@@ -108,6 +108,13 @@ pub struct ItemBuffer {
     renderer: Renderer,
 }
 
+/// The element an item-buffer pixel shows (its colour is the index + 1), `None` for the
+/// clear colour.
+fn element_id([r, g, b, _]: [u8; 4]) -> Option<u32> {
+    let id = u32::from(r) | u32::from(g) << 8 | u32::from(b) << 16;
+    id.checked_sub(1)
+}
+
 /// An element index + 1 as an RGB colour (8 bits a channel).
 fn id_color(id: u32) -> Vec4 {
     let byte = |s: u32| ((id >> s) & 0xff) as f32 / 255.0;
@@ -173,6 +180,41 @@ impl ItemBuffer {
         [top, side(t), side(b), side(-t), side(-b)]
     }
 
+    /// Draws one face into the item buffer: each pixel holds the index + 1 of the element it
+    /// sees in its red, green and blue bytes (0: nothing).
+    fn draw_face(&mut self, camera: Camera) -> &image::RgbaImage {
+        let shape = ShapeSnapshot::unlit(
+            self.node.clone(),
+            self.mesh.clone(),
+            &camera,
+            ShadeModel::Flat,
+            PolygonAttributes::CULL_NONE,
+        );
+        let snap = Snapshot {
+            camera,
+            clear_color: Vec3::ZERO,
+            background_image: None,
+            shapes: vec![shape],
+            lights: Vec::new(),
+            warnings: Vec::new(),
+            over_budget: None,
+        };
+        self.renderer.render_snapshot(&snap).image
+    }
+
+    /// The element index seen in each cell of the five faces of the hemicube at `center`
+    /// (normal `normal`), `None` where nothing is seen: the top face (`resolution²` cells),
+    /// then the four side faces (`resolution × resolution/2` each), row by row from the top
+    /// of each face's picture (a side face's top row touches the top face).
+    pub fn faces(&mut self, center: Vec3, normal: Vec3) -> [Vec<Option<u32>>; 5] {
+        self.face_cameras(center, normal).map(|camera| {
+            self.draw_face(camera)
+                .pixels()
+                .map(|p| element_id(p.0))
+                .collect()
+        })
+    }
+
     /// Adds, for each element visible from the hemicube at `center` (normal `normal`), the
     /// delta form factors of the cells that see it, times `weight`, to `row[element]` (`row`
     /// has one entry per element). Elements whose back faces the centre receive nothing:
@@ -185,36 +227,18 @@ impl ItemBuffer {
         elements: &PatchMesh,
         row: &mut [f32],
     ) {
+        let hemicube = self.hemicube.clone();
         for (face, camera) in self.face_cameras(center, normal).into_iter().enumerate() {
-            let shape = ShapeSnapshot::unlit(
-                self.node.clone(),
-                self.mesh.clone(),
-                &camera,
-                ShadeModel::Flat,
-                PolygonAttributes::CULL_NONE,
-            );
-            let snap = Snapshot {
-                camera,
-                clear_color: Vec3::ZERO,
-                background_image: None,
-                shapes: vec![shape],
-                lights: Vec::new(),
-                warnings: Vec::new(),
-                over_budget: None,
-            };
-            let frame = self.renderer.render_snapshot(&snap);
             let deltas = if face == 0 {
-                &self.hemicube.top
+                &hemicube.top
             } else {
-                &self.hemicube.side
+                &hemicube.side
             };
-            for (pixel, delta) in frame.image.pixels().zip(deltas) {
-                let [r, g, b, _] = pixel.0;
-                let id = u32::from(r) | u32::from(g) << 8 | u32::from(b) << 16;
-                if id == 0 {
+            for (pixel, delta) in self.draw_face(camera).pixels().zip(deltas) {
+                let Some(e) = element_id(pixel.0) else {
                     continue;
-                }
-                let e = (id - 1) as usize;
+                };
+                let e = e as usize;
                 if let Some(el) = elements.elements.get(e)
                     && el.normal.dot(center - el.vertices[0]) > 0.0
                 {

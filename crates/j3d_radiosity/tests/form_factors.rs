@@ -122,3 +122,41 @@ fn hemicube_delta_form_factors_sum_to_one() {
     let want = (2.0f64 / 64.0).powi(2) / (std::f64::consts::PI * (2.0f64 / 4096.0 + 1.0).powi(2));
     assert!((centre - want).abs() < 1e-15);
 }
+
+/// The item buffer of a hemicube on the floor of a closed box: every cell of the five faces
+/// sees an element, none sees the floor itself (it lies in the hemicube's base plane), and
+/// the top face's centre cell sees the ceiling element straight above the patch.
+#[test]
+fn the_item_buffer_sees_the_closed_box() {
+    use j3d_radiosity::{Hemicube, ItemBuffer, MeshOptions, PatchMesh};
+    let snap = snapshot(&closed_box(0.5, 1.0));
+    let options = MeshOptions {
+        patch_area: 1.0 / 8.0,
+        element_subdivision: 1,
+    };
+    let mesh = PatchMesh::new(&snap, options).unwrap();
+    let mut buffer = ItemBuffer::new(&mesh, std::sync::Arc::new(Hemicube::new(32).unwrap()));
+    let (floor, ceiling) = (&mesh.surfaces[0].elements, &mesh.surfaces[1].elements);
+    let patch = &mesh.patches[floor.start as usize];
+    let faces = buffer.faces(patch.center, patch.normal);
+    assert_eq!(faces[0].len(), 32 * 32);
+    for face in &faces[1..] {
+        assert_eq!(face.len(), 32 * 16);
+    }
+    for face in &faces {
+        for id in face {
+            let e = id.expect("a closed box fills every cell");
+            assert!(!floor.contains(&e), "the floor sees itself");
+        }
+    }
+    // The four cells around the top face's centre: the point straight above the patch.
+    let above = patch.center + Vec3::Z;
+    for cell in [15 * 32 + 15, 15 * 32 + 16, 16 * 32 + 15, 16 * 32 + 16] {
+        let e = faces[0][cell].unwrap();
+        assert!(ceiling.contains(&e));
+        let el = &mesh.elements[e as usize];
+        // Within the ceiling element's patch neighbourhood (half a patch edge).
+        let centre = (el.vertices[0] + el.vertices[1] + el.vertices[2]) / 3.0;
+        assert!((centre - above).length() < 0.6, "{centre} vs {above}");
+    }
+}

@@ -126,10 +126,18 @@ fn render_radiosity(
     let style = indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {msg}")
         .map_err(|e| e.to_string())?;
     bar.set_style(style.progress_chars("=> "));
-    let goal = args.stop().residual.max(1e-12).ln();
+    let stop = args.stop();
     let solved = j3d::render_radiosity::render(universe, size, time, args, &mut |p| {
-        // The bar fills as the residual falls (logarithmically) towards --until.
-        bar.set_position((p.residual.ln() / goal * 1000.0).clamp(0.0, 1000.0) as u64);
+        // The bar fills as the residual falls (logarithmically) towards --until, or as the
+        // shots add up to --iterations, whichever is further.
+        let by_residual = if stop.residual > 0.0 {
+            p.residual.ln() / stop.residual.ln()
+        } else {
+            0.0
+        };
+        let by_shots = p.iterations as f64 / stop.max_iterations as f64;
+        let done = by_residual.max(by_shots).clamp(0.0, 1.0);
+        bar.set_position((done * 1000.0) as u64);
         bar.set_message(format!(
             "shot {}, residual {:.2e}",
             p.iterations, p.residual

@@ -5,7 +5,7 @@
 //! A_i F_ij = A_j F_ji, gives the factor from element j back to patch i, which gathering
 //! (Gauss–Seidel) needs: F_ji = F_ij A_i / A_j ([`FormFactors::reciprocal`]).
 
-use crate::hemicube::{Hemicube, ItemBuffer};
+use crate::hemicube::{Hemicube, ItemBuffer, Placement};
 use crate::patches::{PatchMesh, subdivide};
 use crate::{Cancel, RadiosityError};
 use rayon::prelude::*;
@@ -133,14 +133,15 @@ fn compute_row(
     scratch: &mut [f32],
 ) -> Row {
     let p = &mesh.patches[i];
-    if samples == 1 {
-        buffer.gather(p.center, p.normal, 1.0, mesh, scratch);
-    } else {
-        let parts = subdivide(&p.corners, samples);
-        let weight = 1.0 / parts.len() as f32;
-        for t in parts {
-            buffer.gather((t[0] + t[1] + t[2]) / 3.0, p.normal, weight, mesh, scratch);
-        }
+    let parts = subdivide(&p.corners, samples);
+    let weight = 1.0 / parts.len() as f32;
+    for t in parts {
+        let at = Placement {
+            center: (t[0] + t[1] + t[2]) / 3.0,
+            normal: p.normal,
+            area: p.area * weight,
+        };
+        buffer.gather(&at, weight, mesh, scratch);
     }
     let own = p.elements.clone();
     let mut row = Vec::new();

@@ -97,14 +97,26 @@ impl Hemicube {
     }
 }
 
+/// Where a hemicube stands: the centre and normal of the patch (or part of a patch) it
+/// belongs to, and that part's area, which bounds the near plane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Placement {
+    /// The centre, in virtual-world coordinates.
+    pub center: Vec3,
+    /// The unit normal: the top face's direction.
+    pub normal: Vec3,
+    /// The area of the part of the patch the hemicube stands for.
+    pub area: f32,
+}
+
 /// The item buffer: the elements as one world-space mesh, each triangle flat in the colour
 /// of its index + 1 (0, the clear colour, is "nothing"), drawn through the public Renderer.
 pub struct ItemBuffer {
     hemicube: Arc<Hemicube>,
     mesh: Arc<TriangleMesh>,
     node: Shape3D,
-    near: f64,
-    far: f64,
+    /// The scene's bounding-box diagonal.
+    diagonal: f64,
     renderer: Renderer,
 }
 
@@ -144,8 +156,7 @@ impl ItemBuffer {
             hemicube,
             mesh: Arc::new(items),
             node: Shape3D::new(None, None),
-            near: diagonal * 1e-5,
-            far: diagonal * 2.0,
+            diagonal,
             renderer: Renderer::new(RenderOptions::default()),
         }
     }
@@ -155,28 +166,25 @@ impl ItemBuffer {
         &self.hemicube
     }
 
-    /// The five faces seen from `center` with normal `normal`, as (camera, picture) pairs:
-    /// the top face, then the four sides.
-    fn face_cameras(&self, center: Vec3, normal: Vec3) -> [Camera; 5] {
+    /// The cameras of the five faces of the hemicube at `at`: the top face, then the four
+    /// sides. The near plane is 10⁻³ of the scene's size (the f32 depth buffer then tells
+    /// apart surfaces 10⁻⁴ of the scene's size apart at its far end, such as a lamp under a
+    /// ceiling), but no more than a tenth of the patch part's edge, so that nothing next to
+    /// the patch is clipped away.
+    fn face_cameras(&self, at: &Placement) -> [Camera; 5] {
+        let d = self.diagonal;
+        let near = (0.1 * f64::from(at.area).sqrt()).clamp(d * 1e-7, d * 1e-3);
+        let far = d * 2.0;
+        let (center, normal) = (at.center, at.normal);
         let n = normal.as_dvec3().normalize();
         let helper = if n.x.abs() < 0.6 { DVec3::X } else { DVec3::Y };
         let t = n.cross(helper).normalize();
         let b = n.cross(t);
         let eye = center.as_dvec3();
         let r = self.hemicube.resolution;
-        let top = Camera::looking(eye, n, b, [-1.0, 1.0, -1.0, 1.0], self.near, self.far, r, r);
-        let side = |f: DVec3| {
-            Camera::looking(
-                eye,
-                f,
-                n,
-                [-1.0, 1.0, 0.0, 1.0],
-                self.near,
-                self.far,
-                r,
-                r / 2,
-            )
-        };
+        let top = Camera::looking(eye, n, b, [-1.0, 1.0, -1.0, 1.0], near, far, r, r);
+        let side =
+            |f: DVec3| Camera::looking(eye, f, n, [-1.0, 1.0, 0.0, 1.0], near, far, r, r / 2);
         [top, side(t), side(b), side(-t), side(-b)]
     }
 
@@ -202,12 +210,12 @@ impl ItemBuffer {
         self.renderer.render_snapshot(&snap).image
     }
 
-    /// The element index seen in each cell of the five faces of the hemicube at `center`
-    /// (normal `normal`), `None` where nothing is seen: the top face (`resolution²` cells),
+    /// The element index seen in each cell of the five faces of the hemicube at `at`, `None`
+    /// where nothing is seen: the top face (`resolution²` cells),
     /// then the four side faces (`resolution × resolution/2` each), row by row from the top
     /// of each face's picture (a side face's top row touches the top face).
-    pub fn faces(&mut self, center: Vec3, normal: Vec3) -> [Vec<Option<u32>>; 5] {
-        self.face_cameras(center, normal).map(|camera| {
+    pub fn faces(&mut self, at: &Placement) -> [Vec<Option<u32>>; 5] {
+        self.face_cameras(at).map(|camera| {
             self.draw_face(camera)
                 .pixels()
                 .map(|p| element_id(p.0))
@@ -215,20 +223,13 @@ impl ItemBuffer {
         })
     }
 
-    /// Adds, for each element visible from the hemicube at `center` (normal `normal`), the
-    /// delta form factors of the cells that see it, times `weight`, to `row[element]` (`row`
-    /// has one entry per element). Elements whose back faces the centre receive nothing:
-    /// they only block.
-    pub fn gather(
-        &mut self,
-        center: Vec3,
-        normal: Vec3,
-        weight: f32,
-        elements: &PatchMesh,
-        row: &mut [f32],
-    ) {
+    /// Adds, for each element visible from the hemicube at `at`, the delta form factors of
+    /// the cells that see it, times `weight`, to `row[element]` (`row` has one entry per
+    /// element). Elements whose back faces the centre receive nothing: they only block.
+    pub fn gather(&mut self, at: &Placement, weight: f32, elements: &PatchMesh, row: &mut [f32]) {
         let hemicube = self.hemicube.clone();
-        for (face, camera) in self.face_cameras(center, normal).into_iter().enumerate() {
+        let center = at.center;
+        for (face, camera) in self.face_cameras(at).into_iter().enumerate() {
             let deltas = if face == 0 {
                 &hemicube.top
             } else {

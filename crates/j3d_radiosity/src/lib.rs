@@ -46,7 +46,7 @@ pub mod progressive;
 pub use display::{radiosity_snapshot, vertex_radiosity};
 pub use form_factors::{FormFactors, Row};
 pub use gauss_seidel::{GaussSeidel, GaussSeidelStop};
-pub use hemicube::{Hemicube, ItemBuffer, delta_form_factor};
+pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor};
 pub use patches::{Element, MeshOptions, Patch, PatchMesh, Surface};
 pub use progressive::{Progress, ProgressiveRefinement, Stop};
 

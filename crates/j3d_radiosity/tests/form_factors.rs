@@ -128,7 +128,7 @@ fn hemicube_delta_form_factors_sum_to_one() {
 /// the top face's centre cell sees the ceiling element straight above the patch.
 #[test]
 fn the_item_buffer_sees_the_closed_box() {
-    use j3d_radiosity::{Hemicube, ItemBuffer, MeshOptions, PatchMesh};
+    use j3d_radiosity::{Hemicube, ItemBuffer, MeshOptions, PatchMesh, Placement};
     let snap = snapshot(&closed_box(0.5, 1.0));
     let options = MeshOptions {
         patch_area: 1.0 / 8.0,
@@ -138,7 +138,11 @@ fn the_item_buffer_sees_the_closed_box() {
     let mut buffer = ItemBuffer::new(&mesh, std::sync::Arc::new(Hemicube::new(32).unwrap()));
     let (floor, ceiling) = (&mesh.surfaces[0].elements, &mesh.surfaces[1].elements);
     let patch = &mesh.patches[floor.start as usize];
-    let faces = buffer.faces(patch.center, patch.normal);
+    let faces = buffer.faces(&Placement {
+        center: patch.center,
+        normal: patch.normal,
+        area: patch.area,
+    });
     assert_eq!(faces[0].len(), 32 * 32);
     for face in &faces[1..] {
         assert_eq!(face.len(), 32 * 16);

@@ -10,8 +10,9 @@
 //! for bit.
 //!
 //! Reflectance ρ is the Material's diffuse colour, emission E its emissive colour: an
-//! emissive shape is a light source. A shape without lighting (no Material) is an occluder
-//! that absorbs everything (ρ = 0, E = 0) and is drawn as it was.
+//! emissive shape is a light source. A shape without lighting (no Material, or no normals)
+//! is an occluder that absorbs everything (ρ = 0, E = 0) and is drawn as it was.
+//! Transparent shapes count as opaque; lines and points are left out.
 
 use crate::RadiosityError;
 use glam::{DVec3, Vec3};

@@ -10,6 +10,9 @@ use j3d_render::Renderer;
 use j3d_utils::universe::SimpleUniverse;
 use std::sync::Arc;
 
+/// The most shots a solve makes (the largest `--iterations`, and the bound without it).
+pub const MAX_SHOTS: usize = 10_000_000;
+
 /// The radiosity flags of `j3d render` (used with `--renderer radiosity`).
 #[derive(clap::Args, Clone, Debug, PartialEq)]
 pub struct RadiosityArgs {
@@ -35,7 +38,8 @@ pub struct RadiosityArgs {
 }
 
 impl RadiosityArgs {
-    /// When shooting stops: `--until` and `--iterations`, whichever comes first.
+    /// When shooting stops: `--until` and `--iterations`, whichever comes first; without
+    /// `--iterations`, after [`MAX_SHOTS`] shots at most.
     pub fn stop(&self) -> Stop {
         let residual = match (self.until, self.iterations) {
             (Some(r), _) => r,
@@ -44,7 +48,7 @@ impl RadiosityArgs {
         };
         Stop {
             residual,
-            max_iterations: self.iterations.map_or(usize::MAX, |n| n as usize),
+            max_iterations: self.iterations.map_or(MAX_SHOTS, |n| n as usize),
         }
     }
 }

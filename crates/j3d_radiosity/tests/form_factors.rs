@@ -50,6 +50,7 @@ fn perpendicular_squares_sharing_an_edge() {
     );
     let f = surface_factor(&mut ff, 0, 1);
     println!("perpendicular squares: F = {f:.5} (analytic 0.20004)");
+    assert!((perpendicular_rectangles(1.0, 1.0) - 0.20004).abs() < 1e-5);
     close(f, 0.20004, 0.01);
 }
 
@@ -72,8 +73,20 @@ fn coaxial_parallel_discs() {
     close(f, want, 0.01);
 }
 
+/// Howell C-14: from a rectangle of width w to a rectangle of height h at right angles to
+/// it, sharing an edge of length l; W = w/l, H = h/l.
+fn perpendicular_rectangles(w: f64, h: f64) -> f64 {
+    let s = (h * h + w * w).sqrt();
+    let a = w * (1.0 / w).atan() + h * (1.0 / h).atan() - s * (1.0 / s).atan();
+    let (w2, h2) = (w * w, h * h);
+    let t1 = (1.0 + w2) * (1.0 + h2) / (1.0 + w2 + h2);
+    let t2 = (w2 * (1.0 + w2 + h2) / ((1.0 + w2) * (w2 + h2))).powf(w2);
+    let t3 = (h2 * (1.0 + h2 + w2) / ((1.0 + h2) * (h2 + w2))).powf(h2);
+    (a + 0.25 * (t1 * t2 * t3).ln()) / (std::f64::consts::PI * w)
+}
+
 /// Reciprocity A_1 F_12 = A_2 F_21 for surfaces of different sizes (a 2 × 1 floor and a
-/// 1 × 1 wall on its short edge).
+/// 1 × 1 wall on its short edge), and both against Howell C-14 (W = 2, H = 1).
 #[test]
 fn reciprocity() {
     let floor = quad(v(0., 0., 0.), v(2., 0., 0.), v(2., 1., 0.), v(0., 1., 0.));
@@ -92,6 +105,9 @@ fn reciprocity() {
         a2 * f21
     );
     close(a1 * f12, a2 * f21, 0.01);
+    let want = a1 * perpendicular_rectangles(2.0, 1.0);
+    close(a1 * f12, want, 0.01);
+    close(a2 * f21, want, 0.01);
 }
 
 /// Inside a closed box every patch sees only the box: its row sums to 1.

@@ -175,3 +175,84 @@ fn the_command_refuses_bad_input() {
     assert!(stderr.contains("choose a larger one"), "{stderr}");
     assert!(!out.exists());
 }
+
+/// The hemicube at the centre of the Cornell box's back wall, unfolded (the top face in the
+/// middle, the four half faces folded out around it), each cell in the colour of the
+/// element it sees (its reflectance, white for the lamp, shaded by element so the mesh
+/// shows). Its top face looks out of the open front (past the tall block); its side faces
+/// see the lamp and both coloured walls. The picture goes to
+/// target/test-output/hemicube.png (docs/images/hemicube.png).
+#[test]
+fn the_hemicube_on_the_back_wall() {
+    use j3d::radiosity::{Hemicube, ItemBuffer, MeshOptions, PatchMesh, Placement};
+    let lecture = j3d::lectures::find("radiosity_example").unwrap();
+    let u = (lecture.build)().unwrap();
+    let snap = j3d::render::Renderer::default().snapshot(
+        u.get_locale(),
+        u.get_viewer().get_view(),
+        400,
+        400,
+    );
+    let options = MeshOptions {
+        patch_area: 0.04,
+        element_subdivision: 2,
+    };
+    let mesh = PatchMesh::new(&snap, options).unwrap();
+    let back = glam::Vec3::new(0.0, 0.0, -2.011);
+    let patch = mesh
+        .patches
+        .iter()
+        .filter(|p| p.normal.z > 0.99)
+        .min_by(|a, b| {
+            let d = |p: &j3d::radiosity::Patch| (p.center - back).length();
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap();
+    let r = 128u32;
+    let mut buffer = ItemBuffer::new(&mesh, std::sync::Arc::new(Hemicube::new(r).unwrap()));
+    let at = Placement {
+        center: patch.center,
+        normal: patch.normal,
+        area: patch.area,
+    };
+    let faces = buffer.faces(&at);
+    let patch_of = |e: u32| &mesh.patches[mesh.elements[e as usize].patch as usize];
+    // The open front: the top face sees out of the box around the tall block.
+    assert!(faces[0].iter().any(Option::is_none));
+    let sides: Vec<u32> = faces[1..].iter().flatten().flatten().copied().collect();
+    let red = |e: &u32| patch_of(*e).reflectance.x > 0.5 && patch_of(*e).reflectance.y < 0.1;
+    let green = |e: &u32| patch_of(*e).reflectance.y > 0.4 && patch_of(*e).reflectance.x < 0.2;
+    let lamp = |e: &u32| patch_of(*e).emission.x > 0.0;
+    assert!(sides.iter().any(red) && sides.iter().any(green) && sides.iter().any(lamp));
+
+    // Unfolded: side(b) above (turned 180°), side(−b) below, side(t) left, side(−t) right.
+    let (h, n) = (r / 2, 2 * r);
+    let mut img = image::RgbImage::from_pixel(n, n, image::Rgb([24, 24, 24]));
+    let colour = |id: Option<u32>| {
+        id.map_or([24, 24, 24], |e| {
+            let p = patch_of(e);
+            let base = if p.emission.x > 0.0 {
+                glam::Vec3::ONE
+            } else {
+                p.reflectance
+            };
+            let shade = 0.6 + 0.4 * ((e.wrapping_mul(2_654_435_761) >> 24) as f32 / 255.0);
+            (base * shade * 255.0).to_array().map(|c| c.round() as u8)
+        })
+    };
+    for (face, cells) in faces.iter().enumerate() {
+        for (k, id) in cells.iter().enumerate() {
+            let (c, row) = (k as u32 % r, k as u32 / r);
+            let (x, y) = match face {
+                0 => (h + c, h + row),
+                1 => (h - 1 - row, h + c),
+                2 => (3 * h - 1 - c, h - 1 - row),
+                3 => (3 * h + row, 3 * h - 1 - c),
+                _ => (h + c, 3 * h + row),
+            };
+            img.put_pixel(x, y, image::Rgb(colour(*id)));
+        }
+    }
+    let img = image::imageops::resize(&img, 2 * n, 2 * n, image::imageops::FilterType::Nearest);
+    save_for_inspection("hemicube", &img);
+}

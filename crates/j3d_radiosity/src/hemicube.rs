@@ -14,8 +14,9 @@
 //! with p the cell's centre seen from the patch centre, n the patch normal, f the face's
 //! outward normal and ΔA = (2/resolution)² the cell's area: 1 / (π (x² + y² + 1)²) · ΔA on the
 //! top face, z / (π (x² + z² + 1)²) · ΔA on a side face ([`delta_form_factor`]). The cells'
-//! analytic values sum to 1 only up to the discretisation (0.3 % short at resolution 64); the
-//! table is scaled so they sum to 1 exactly, so that a closed scene loses no energy.
+//! values at the cell centres sum to 1 only up to the discretisation (1.00013 at resolution
+//! 64, 1.00003 at 128); the table is scaled so they sum to 1 exactly, so that a closed scene
+//! neither gains nor loses energy.
 
 use crate::RadiosityError;
 use crate::patches::PatchMesh;

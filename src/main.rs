@@ -277,6 +277,9 @@ fn run(cli: Cli) -> Result<(), String> {
                     "--time {time} must be a non-negative number of milliseconds"
                 ));
             }
+            if renderer != RendererChoice::Radiosity && radiosity.given() {
+                return Err("--until, --iterations, --patch-area, --elements, --hemicube and --exposure need --renderer radiosity".into());
+            }
             let (universe, window) = if scene.ends_with(".ron") {
                 let s =
                     j3d::scene::load(std::path::Path::new(&scene)).map_err(|e| e.to_string())?;

@@ -13,6 +13,15 @@ use std::sync::Arc;
 /// The most shots a solve makes (the largest `--iterations`, and the bound without it).
 pub const MAX_SHOTS: usize = 10_000_000;
 
+/// `--patch-area`'s default.
+pub const DEFAULT_PATCH_AREA: f32 = 0.01;
+/// `--elements`' default.
+pub const DEFAULT_ELEMENTS: u32 = 2;
+/// `--hemicube`'s default.
+pub const DEFAULT_HEMICUBE: u32 = 128;
+/// `--exposure`'s default.
+pub const DEFAULT_EXPOSURE: f32 = 1.0;
+
 /// The radiosity flags of `j3d render` (used with `--renderer radiosity`).
 #[derive(clap::Args, Clone, Debug, PartialEq)]
 pub struct RadiosityArgs {
@@ -24,20 +33,38 @@ pub struct RadiosityArgs {
     #[arg(long, value_name = "N", value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
     pub iterations: Option<u64>,
     /// Radiosity: the largest patch area, in virtual-world units squared.
-    #[arg(long, value_name = "AREA", default_value_t = 0.01, value_parser = parse_area)]
+    #[arg(long, value_name = "AREA", default_value_t = DEFAULT_PATCH_AREA, value_parser = parse_area)]
     pub patch_area: f32,
     /// Radiosity: elements along each patch edge (1..=16; 1 makes the elements the patches).
-    #[arg(long, value_name = "N", default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=16))]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_ELEMENTS, value_parser = clap::value_parser!(u32).range(1..=16))]
     pub elements: u32,
     /// Radiosity: hemicube cells along the top face's edge (an even number of 2..=2048).
-    #[arg(long, value_name = "N", default_value_t = 128, value_parser = parse_resolution)]
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_HEMICUBE, value_parser = parse_resolution)]
     pub hemicube: u32,
     /// Radiosity: the factor radiosities are multiplied by before they are shown (above 0).
-    #[arg(long, default_value_t = 1.0, value_parser = parse_exposure)]
+    #[arg(long, default_value_t = DEFAULT_EXPOSURE, value_parser = parse_exposure)]
     pub exposure: f32,
 }
 
+impl Default for RadiosityArgs {
+    fn default() -> Self {
+        RadiosityArgs {
+            until: None,
+            iterations: None,
+            patch_area: DEFAULT_PATCH_AREA,
+            elements: DEFAULT_ELEMENTS,
+            hemicube: DEFAULT_HEMICUBE,
+            exposure: DEFAULT_EXPOSURE,
+        }
+    }
+}
+
 impl RadiosityArgs {
+    /// Whether any flag differs from its default (they mean nothing to the rasterizer).
+    pub fn given(&self) -> bool {
+        *self != RadiosityArgs::default()
+    }
+
     /// When shooting stops: `--until` and `--iterations`, whichever comes first; without
     /// `--iterations`, after [`MAX_SHOTS`] shots at most.
     pub fn stop(&self) -> Stop {

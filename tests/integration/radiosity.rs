@@ -144,6 +144,10 @@ fn the_command_refuses_bad_input() {
         assert_eq!(code, Some(2), "{flag} {value}: {stderr}");
         assert_eq!(stderr.lines().count(), 1, "{stderr}");
     }
+    // The radiosity flags mean nothing to the rasterizer.
+    let (code, stderr) = j3d(&["render", "radiosity_example", "--until", "0.1"]);
+    assert_eq!(code, Some(1), "{stderr}");
+    assert!(stderr.contains("need --renderer radiosity"), "{stderr}");
     // A lecture lit by light nodes only has nothing to shoot.
     let (code, stderr) = j3d(&[
         "render",

@@ -14,9 +14,11 @@
 pub mod bench;
 pub mod ray_tracing;
 pub mod raycast;
+pub mod render_radiosity;
 
 pub use j3d_core as core;
 pub use j3d_lectures as lectures;
+pub use j3d_radiosity as radiosity;
 pub use j3d_raytrace as raytrace;
 pub use j3d_render as render;
 pub use j3d_scene as scene;

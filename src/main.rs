@@ -107,8 +107,8 @@ enum Command {
         /// override) instead of as its ColoringAttributes say.
         #[arg(long, value_enum)]
         shading: Option<Shading>,
-        /// Which renderer draws the picture: the rasterizer (Java 3D's picture) or the
-        /// recursive ray tracer (docs/ray-tracing.md).
+        /// Which renderer draws the picture: the rasterizer (Java 3D's picture), the
+        /// recursive ray tracer (docs/ray-tracing.md) or radiosity (docs/radiosity.md).
         #[arg(long, value_enum, default_value_t = RendererChoice::Raster)]
         renderer: RendererChoice,
         /// Ray tracing: the deepest level of the ray tree, 1..=64 (1: primary rays only)
@@ -118,6 +118,8 @@ enum Command {
         /// Ray tracing: N×N stratified samples per pixel, N in 1..=64 [default: 1].
         #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=64))]
         samples: Option<u32>,
+        #[command(flatten)]
+        radiosity: j3d::render_radiosity::RadiosityArgs,
     },
     /// List the lecture examples.
     List,
@@ -153,6 +155,48 @@ enum RendererChoice {
     Raster,
     /// Recursive (Whitted) ray tracing: shadows, reflection, refraction.
     Raytrace,
+    /// Radiosity by progressive refinement, drawn by the rasterizer.
+    Radiosity,
+}
+
+/// `j3d render --renderer radiosity`: solves with a progress bar on stderr, then draws.
+fn render_radiosity(
+    universe: &j3d::utils::universe::SimpleUniverse,
+    size: (u32, u32),
+    time: f64,
+    args: &j3d::render_radiosity::RadiosityArgs,
+) -> Result<image::RgbaImage, String> {
+    let bar = indicatif::ProgressBar::new(1000);
+    let style = indicatif::ProgressStyle::with_template("{elapsed_precise} [{bar:40}] {msg}")
+        .map_err(|e| e.to_string())?;
+    bar.set_style(style.progress_chars("=> "));
+    let stop = args.stop();
+    let solved = j3d::render_radiosity::render(universe, size, time, args, &mut |p| {
+        // The bar fills as the residual falls (logarithmically) towards --until, or as the
+        // shots add up to --iterations, whichever is further.
+        let by_residual = if stop.residual > 0.0 {
+            p.residual.ln() / stop.residual.ln()
+        } else {
+            0.0
+        };
+        let by_shots = p.iterations as f64 / stop.max_iterations as f64;
+        let done = by_residual.max(by_shots).clamp(0.0, 1.0);
+        bar.set_position((done * 1000.0) as u64);
+        bar.set_message(format!(
+            "shot {}, residual {:.2e}",
+            p.iterations, p.residual
+        ));
+    });
+    bar.finish_and_clear();
+    let solved = solved?;
+    for w in &solved.warnings {
+        eprintln!("warning: {w}");
+    }
+    eprintln!(
+        "radiosity: {} patches, {} elements, {} shots, residual {:.2e}",
+        solved.counts.0, solved.counts.1, solved.progress.iterations, solved.progress.residual
+    );
+    Ok(solved.image)
 }
 
 fn parse_pixel(s: &str) -> Result<[u32; 2], String> {
@@ -274,11 +318,15 @@ fn run(cli: Cli) -> Result<(), String> {
             renderer,
             depth,
             samples,
+            radiosity,
         } => {
             if !time.is_finite() || time < 0.0 {
                 return Err(format!(
                     "--time {time} must be a non-negative number of milliseconds"
                 ));
+            }
+            if renderer != RendererChoice::Radiosity && radiosity.given() {
+                return Err("--until, --iterations, --patch-area, --elements, --hemicube and --exposure need --renderer radiosity".into());
             }
             let (universe, window) = if scene.ends_with(".ron") {
                 let s =
@@ -308,6 +356,13 @@ fn run(cli: Cli) -> Result<(), String> {
                     eprintln!("{}", j3d::ray_tracing::summary(&frame.stats));
                 }
                 let rgb = image::DynamicImage::ImageRgba8(frame.image).to_rgb8();
+                return output
+                    .write(&image::DynamicImage::ImageRgb8(rgb))
+                    .map_err(|e| e.to_string());
+            }
+            if renderer == RendererChoice::Radiosity {
+                let image = render_radiosity(&universe, size, time, &radiosity)?;
+                let rgb = image::DynamicImage::ImageRgba8(image).to_rgb8();
                 return output
                     .write(&image::DynamicImage::ImageRgb8(rgb))
                     .map_err(|e| e.to_string());

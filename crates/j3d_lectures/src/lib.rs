@@ -15,6 +15,7 @@ pub mod geometry;
 pub mod interaction;
 pub mod lighting;
 pub mod models;
+pub mod radiosity;
 pub mod ray_tracing;
 pub mod scene;
 pub mod shading;
@@ -281,6 +282,14 @@ pub const LECTURES: &[Lecture] = &[
         Additions,
         false,
         ray_tracing::ray_tracing_example
+    ),
+    lecture!(
+        "radiosity_example",
+        "RadiosityExample",
+        "The Cornell box for radiosity (our addition)",
+        Additions,
+        false,
+        radiosity::radiosity_example
     ),
     Lecture {
         window: (1000, 700),

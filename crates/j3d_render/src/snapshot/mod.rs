@@ -12,13 +12,15 @@
 //! * [`camera`]: the view and projection matrices;
 //! * [`image_cache`]: converted textures and background images kept between frames;
 //! * [`vertex_attributes`]: a shape's per-vertex colours and texture coordinates, for every
-//!   renderer.
+//!   renderer;
+//! * [`unlit`]: shapes and cameras built by hand (item buffers, precomputed vertex colours).
 
 pub mod appearance;
 pub mod camera;
 pub mod image_cache;
 pub mod light_reach;
 pub mod regions;
+pub mod unlit;
 pub mod vertex_attributes;
 
 use crate::shading::{BackgroundImage, EyeFog, EyeLight};

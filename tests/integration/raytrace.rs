@@ -101,13 +101,17 @@ fn edges(ids: &[Vec<(usize, u32)>], w: u32, h: u32) -> Vec<bool> {
 
 /// The frame of `u` at `t` as the ray tracer sees it: the snapshot without what it leaves
 /// out (lines, points, shapes drawn as lines or points), so that the rasterizer draws the
-/// same triangles.
+/// same triangles, and without the lights' shadow maps (the depth-1 tracer casts no shadow
+/// rays).
 fn triangles_only(u: &SimpleUniverse, (w, h): (u32, u32), t: f64) -> Snapshot {
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
     run_behaviors(locale, view, t);
     let mut snap = Snapshot::take(locale, view, w, h);
     snap.shapes
         .retain(|s| s.appearance.polygon_mode == PolygonAttributes::POLYGON_FILL);
+    for light in &mut snap.lights {
+        light.values.shadow = None;
+    }
     for s in &mut snap.shapes {
         if !s.mesh.lines.is_empty() || !s.mesh.points.is_empty() {
             let mut mesh = (*s.mesh).clone();

@@ -3,6 +3,7 @@
 //!
 //! Expected values are written from the reference, not from the implementation.
 
+use crate::common::universe;
 use glam::{DMat4, DVec3};
 use j3d::core::*;
 use j3d::render::Renderer;
@@ -23,15 +24,6 @@ fn config(cases: u32) -> ProptestConfig {
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
-
-fn universe(root: &BranchGroup) -> SimpleUniverse {
-    let u = SimpleUniverse::new().unwrap();
-    u.get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    u.add_branch_graph(root).unwrap();
-    u
-}
 
 struct Shot {
     image: image::RgbaImage,

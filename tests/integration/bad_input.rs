@@ -4,6 +4,8 @@
 //! Each render runs on its own thread with a time limit, so a hang fails the test instead
 //! of stopping the suite.
 
+use crate::common::universe;
+use crate::common::within;
 use glam::DVec3;
 use j3d::core::*;
 use j3d::render::{FrameStats, RenderError, Renderer, check_size};
@@ -11,27 +13,10 @@ use j3d::utils::geometry::{Primitive, Sphere};
 use j3d::utils::universe::SimpleUniverse;
 use std::f32::consts::{FRAC_PI_2, PI};
 use std::process::Command;
-use std::sync::mpsc;
 use std::time::Duration;
 
 // ---------------------------------------------------------------------------------------------
 // Helpers
-
-/// Runs `f` on its own thread; fails if it panics or takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
-    let (tx, rx) = mpsc::channel();
-    let handle = std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    match rx.recv_timeout(Duration::from_secs(secs)) {
-        Ok(v) => {
-            handle.join().ok();
-            v
-        }
-        Err(mpsc::RecvTimeoutError::Timeout) => panic!("{what}: still running after {secs} s"),
-        Err(mpsc::RecvTimeoutError::Disconnected) => panic!("{what}: panicked"),
-    }
-}
 
 struct Frame {
     image: image::RgbaImage,
@@ -53,15 +38,6 @@ fn render(u: &SimpleUniverse, w: u32, h: u32, what: &str) -> Frame {
             warnings: f.warnings.clone(),
         }
     })
-}
-
-fn universe(root: &BranchGroup) -> SimpleUniverse {
-    let u = SimpleUniverse::new().unwrap();
-    u.get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    u.add_branch_graph(root).unwrap();
-    u
 }
 
 fn rgb(img: &image::RgbaImage, x: u32, y: u32) -> [u8; 3] {

@@ -3,8 +3,11 @@
 #![allow(dead_code)]
 
 use image::RgbImage;
+use j3d::core::BranchGroup;
 use j3d::utils::universe::SimpleUniverse;
 use std::path::{Path, PathBuf};
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::Duration;
 
 /// The repository root.
 pub fn root() -> PathBuf {
@@ -114,4 +117,34 @@ pub fn diff_image(a: &RgbImage, b: &RgbImage) -> RgbImage {
             _ => image::Rgb([255, 0, 0]),
         }
     })
+}
+
+/// A universe with the nominal viewing transform and `root` as its one branch graph.
+pub fn universe(root: &BranchGroup) -> SimpleUniverse {
+    let u = SimpleUniverse::new().unwrap();
+    u.get_viewing_platform()
+        .set_nominal_viewing_transform()
+        .unwrap();
+    u.add_branch_graph(root).unwrap();
+    u
+}
+
+/// Runs `f` on its own thread; fails if it panics or takes longer than `secs`.
+pub fn within<T: Send + 'static>(
+    secs: u64,
+    what: &str,
+    f: impl FnOnce() -> T + Send + 'static,
+) -> T {
+    let (tx, rx) = mpsc::channel();
+    let handle = std::thread::spawn(move || {
+        let _ = tx.send(f());
+    });
+    match rx.recv_timeout(Duration::from_secs(secs)) {
+        Ok(v) => {
+            handle.join().ok();
+            v
+        }
+        Err(RecvTimeoutError::Timeout) => panic!("{what}: still running after {secs} s"),
+        Err(RecvTimeoutError::Disconnected) => panic!("{what}: panicked"),
+    }
 }

@@ -29,15 +29,6 @@ fn material(a: [f32; 3], d: [f32; 3], s: [f32; 3], shininess: f32) -> Appearance
     ap
 }
 
-fn universe(root: &BranchGroup) -> SimpleUniverse {
-    let u = SimpleUniverse::new().unwrap();
-    u.get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    u.add_branch_graph(root).unwrap();
-    u
-}
-
 fn ambient(c: f32) -> AmbientLight {
     let a = AmbientLight::with_color(Color3f::splat(c)).unwrap();
     a.set_influencing_bounds(bounds100()).unwrap();

@@ -5,36 +5,11 @@
 //! Each case runs on a thread of its own (2 MB of stack, so a recursion over a deep graph
 //! would overflow it) with a time limit.
 
+use crate::common::universe;
+use crate::common::within;
 use j3d::core::*;
 use j3d::render::{RenderError, RenderOptions, Renderer, Snapshot};
 use j3d::utils::geometry::{Primitive, Sphere};
-use j3d::utils::universe::SimpleUniverse;
-use std::sync::mpsc;
-use std::time::Duration;
-
-/// Runs `f` on its own thread; fails if it panics or takes longer than `secs`.
-fn within<T: Send + 'static>(secs: u64, what: &str, f: impl FnOnce() -> T + Send + 'static) -> T {
-    let (tx, rx) = mpsc::channel();
-    let handle = std::thread::spawn(move || {
-        let _ = tx.send(f());
-    });
-    match rx.recv_timeout(Duration::from_secs(secs)) {
-        Ok(v) => {
-            handle.join().ok();
-            v
-        }
-        Err(_) => panic!("{what}: no result within {secs} s (a hang, a panic or a stack overflow)"),
-    }
-}
-
-fn universe(root: &BranchGroup) -> SimpleUniverse {
-    let u = SimpleUniverse::new().unwrap();
-    u.get_viewing_platform()
-        .set_nominal_viewing_transform()
-        .unwrap();
-    u.add_branch_graph(root).unwrap();
-    u
-}
 
 fn triangle() -> Shape3D {
     let g = TriangleArray::new(3, GeometryArray::COORDINATES).unwrap();

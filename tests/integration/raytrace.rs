@@ -101,17 +101,13 @@ fn edges(ids: &[Vec<(usize, u32)>], w: u32, h: u32) -> Vec<bool> {
 
 /// The frame of `u` at `t` as the ray tracer sees it: the snapshot without what it leaves
 /// out (lines, points, shapes drawn as lines or points), so that the rasterizer draws the
-/// same triangles, and without the lights' shadow maps (the depth-1 tracer casts no shadow
-/// rays).
+/// same triangles.
 fn triangles_only(u: &SimpleUniverse, (w, h): (u32, u32), t: f64) -> Snapshot {
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
     run_behaviors(locale, view, t);
     let mut snap = Snapshot::take(locale, view, w, h);
     snap.shapes
         .retain(|s| s.appearance.polygon_mode == PolygonAttributes::POLYGON_FILL);
-    for light in &mut snap.lights {
-        light.values.shadow = None;
-    }
     for s in &mut snap.shapes {
         if !s.mesh.lines.is_empty() || !s.mesh.points.is_empty() {
             let mut mesh = (*s.mesh).clone();
@@ -139,7 +135,11 @@ struct Mismatch {
 }
 
 fn compare(u: &SimpleUniverse, size: (u32, u32), t: f64) -> Mismatch {
-    let snap = triangles_only(u, size, t);
+    let mut snap = triangles_only(u, size, t);
+    // The depth-1 tracer here casts no shadow rays: the rasterizer draws no shadow maps.
+    for light in &mut snap.lights {
+        light.values.shadow = None;
+    }
     let mut raster = Renderer::new(RenderOptions {
         shade_override: Some(ShadeModel::Phong),
         ..Default::default()
@@ -745,4 +745,100 @@ fn the_r2_workload_hits_what_embree_hits() {
     assert_eq!(field("rays="), 921_600, "{line}");
     assert_eq!(field("hits="), 257_735, "{line}");
     assert!(field("checksum=").abs_diff(420_154_853) <= 1, "{line}");
+}
+
+/// Issue 12's cross-check: the rasterizer's shadow maps (one-tap, hard) against the ray
+/// tracer's shadow rays (depth 1), per-pixel Phong, on the scenes that cast shadows. Off the
+/// silhouettes and more than a pixel from any shadow edge (where either renderer's shadow
+/// starts or ends), the pictures agree within one level on nearly every pixel; the share is
+/// printed for the record.
+#[test]
+fn shadow_maps_agree_with_ray_traced_shadows_off_their_edges() {
+    let size = (320, 240);
+    let scenes: Vec<(&str, SimpleUniverse, f64)> = vec![
+        (
+            "shadow_example",
+            (j3d::lectures::find("shadow_example").unwrap().build)().unwrap(),
+            2000.0,
+        ),
+        (
+            "shadows.ron",
+            j3d::scene::load(&root().join("examples/scenes/shadows.ron"))
+                .unwrap()
+                .universe,
+            0.0,
+        ),
+    ];
+    for (name, u, t) in &scenes {
+        let mut snap = triangles_only(u, size, *t);
+        let mut unshadowed = triangles_only(u, size, *t);
+        for light in &mut unshadowed.lights {
+            light.values.shadow = None;
+        }
+        for light in &mut snap.lights {
+            if let Some(a) = &light.values.shadow {
+                let hard = ShadowValues {
+                    filter: ShadowFilter::Hard,
+                    ..a.values()
+                };
+                light.values.shadow = Some(ShadowAttributes::with_values(hard).unwrap());
+            }
+        }
+        let phong = RenderOptions {
+            shade_override: Some(ShadeModel::Phong),
+            ..Default::default()
+        };
+        let raster = |s: &Snapshot| {
+            let image = Renderer::new(phong).render_snapshot(s).image.clone();
+            image::DynamicImage::ImageRgba8(image).to_rgb8()
+        };
+        let trace = |s: &Snapshot, shadows: bool| {
+            let options = RayTraceOptions {
+                shadows,
+                ..local_only()
+            };
+            let image = RayTracer::new(options).unwrap();
+            let image = image.trace(s, &Progress::default()).unwrap().image;
+            image::DynamicImage::ImageRgba8(image).to_rgb8()
+        };
+        let (mapped, lit) = (raster(&snap), raster(&unshadowed));
+        let (rayed, unrayed) = (trace(&snap, true), trace(&snap, false));
+        // Where each renderer darkens a pixel by a shadow, and the pixels within one of a
+        // change of either.
+        let dark = |a: &RgbImage, b: &RgbImage| -> Vec<bool> {
+            a.pixels().zip(b.pixels()).map(|(p, q)| p != q).collect()
+        };
+        let (by_map, by_ray) = (dark(&mapped, &lit), dark(&rayed, &unrayed));
+        let (w, h) = (size.0 as i64, size.1 as i64);
+        let near_edge = |k: usize| {
+            let (x, y) = (k as i64 % w, k as i64 / w);
+            let at = |dx: i64, dy: i64| {
+                ((y + dy).clamp(0, h - 1) * w + (x + dx).clamp(0, w - 1)) as usize
+            };
+            (-1..=1).any(|dy| {
+                (-1..=1)
+                    .any(|dx| by_map[at(dx, dy)] != by_map[k] || by_ray[at(dx, dy)] != by_ray[k])
+            })
+        };
+        let silhouette = edges(&seen(&snap), size.0, size.1);
+        let (mut compared, mut agree, mut shadowed) = (0u32, 0u32, 0u32);
+        for (k, (p, q)) in mapped.pixels().zip(rayed.pixels()).enumerate() {
+            if silhouette[k] || near_edge(k) {
+                continue;
+            }
+            compared += 1;
+            shadowed += u32::from(by_ray[k]);
+            let d = (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap();
+            agree += u32::from(d <= 1);
+        }
+        let share = 100.0 * agree as f64 / compared as f64;
+        println!(
+            "{name}: {agree} of {compared} pixels agree ({share:.2} %), {shadowed} of them in a ray-traced shadow"
+        );
+        assert!(
+            shadowed > 1000,
+            "{name}: the scene casts too little shadow to compare"
+        );
+        assert!(share >= 99.0, "{name}: only {share:.2} % agree");
+    }
 }

@@ -1,6 +1,7 @@
 //! The renderer switches the toolbar sets: the shading switch (which also offers the ray
-//! tracer), the specular model and the lecture's attenuation clamp, for the whole canvas or
-//! for each half of a split canvas.
+//! tracer), the specular model and the renderer menu (the lecture's attenuation clamp,
+//! shadow maps, the ray tracer's depth and samples), for the whole canvas or for each half
+//! of a split canvas.
 
 use eframe::egui;
 use j3d_core::ShadeModel;
@@ -15,8 +16,8 @@ pub enum Shading {
     AsInScene,
     /// One model for every lit shape.
     Override(ShadeModel),
-    /// Recursive (Whitted) ray tracing of the same scene (j3d_raytrace, its default
-    /// options: depth 5, shadow rays).
+    /// Recursive (Whitted) ray tracing of the same scene (j3d_raytrace, with shadow rays,
+    /// at the depth and samples of [`Settings`]).
     RayTraced,
 }
 
@@ -49,8 +50,9 @@ impl Shading {
                 "normals interpolated, lit at every pixel (not in Java 3D)"
             }
             Shading::RayTraced => {
-                "recursive ray tracing, depth 5: shadow rays, and reflection and refraction \
-                 by the shapes' OpticalAttributes (not in Java 3D; docs/ray-tracing.md)"
+                "recursive ray tracing (depth and samples in the renderer menu): shadow rays, and \
+                 reflection and refraction by the shapes' OpticalAttributes (not in Java 3D; \
+                 docs/ray-tracing.md)"
             }
         }
     }
@@ -75,7 +77,18 @@ pub struct Settings {
     pub specular: SpecularModel,
     /// The lecture's attenuation clamp `min(att, 1)`.
     pub clamp_attenuation: bool,
+    /// Shadow maps in the rasterizer ([`RenderOptions::shadows`]).
+    pub shadows: bool,
+    /// The ray tracer's depth, [`DEPTHS`] ([`RayTraceOptions::depth`]).
+    pub depth: u32,
+    /// The ray tracer's `n × n` samples per pixel, [`SAMPLES`] ([`RayTraceOptions::samples`]).
+    pub samples: u32,
 }
+
+/// The ray tracer's depths the renderer menu offers.
+pub const DEPTHS: std::ops::RangeInclusive<u32> = 1..=64;
+/// The ray tracer's samples per pixel (`n` of `n × n`) the renderer menu offers.
+pub const SAMPLES: std::ops::RangeInclusive<u32> = 1..=8;
 
 impl Default for Settings {
     fn default() -> Settings {
@@ -83,6 +96,9 @@ impl Default for Settings {
             shading: Shading::AsInScene,
             specular: SpecularModel::HalfVector,
             clamp_attenuation: false,
+            shadows: false,
+            depth: RayTraceOptions::default().depth,
+            samples: RayTraceOptions::default().samples,
         }
     }
 }
@@ -97,6 +113,7 @@ impl Settings {
             },
             specular: self.specular,
             clamp_attenuation: self.clamp_attenuation,
+            shadows: self.shadows,
             ..RenderOptions::default()
         }
     }
@@ -106,14 +123,23 @@ impl Settings {
         (self.shading == Shading::RayTraced).then(|| RayTraceOptions {
             specular: self.specular,
             clamp_attenuation: self.clamp_attenuation,
+            depth: self.depth.clamp(*DEPTHS.start(), *DEPTHS.end()),
+            samples: self.samples.clamp(*SAMPLES.start(), *SAMPLES.end()),
             ..RayTraceOptions::default()
         })
     }
 
     /// A short description, shown over the picture.
     pub fn label(&self) -> String {
+        let renderer = if self.shading == Shading::RayTraced {
+            format!(" · depth {}, {n}×{n} samples", self.depth, n = self.samples)
+        } else if self.shadows {
+            " · shadows".to_string()
+        } else {
+            String::new()
+        };
         format!(
-            "{} · {}{}",
+            "{} · {}{}{renderer}",
             self.shading.label(),
             specular_label(self.specular),
             if self.clamp_attenuation {
@@ -160,8 +186,46 @@ impl Settings {
                 "specular: Blinn's (n·h)^n with the halfway vector h (Java 3D), \
                  or Phong's (r·v)^n with the reflection vector r",
             );
+        ui.menu_button("renderer", |ui| self.renderer_ui(ui))
+            .response
+            .on_hover_text(
+                "the lecture's attenuation clamp, shadow maps, and the ray tracer's depth and \
+                 samples",
+            );
+    }
+
+    /// The renderer menu: the attenuation clamp, the shadow maps switch and the ray
+    /// tracer's depth and samples (disabled unless the shading switch says "ray traced").
+    fn renderer_ui(&mut self, ui: &mut egui::Ui) {
         ui.checkbox(&mut self.clamp_attenuation, "min(att, 1)")
             .on_hover_text("the lecture's attenuation clamp (Java 3D does not clamp)");
+        ui.checkbox(&mut self.shadows, "shadows").on_hover_text(
+            "shadow maps: every directional, spot and point light casts (default \
+             ShadowAttributes; not in Java 3D; the ray tracer always casts shadow rays)",
+        );
+        let ray_traced = self.shading == Shading::RayTraced;
+        ui.add_enabled_ui(ray_traced, |ui| {
+            ui.horizontal(|ui| {
+                let label = ui.label("depth");
+                ui.add(egui::DragValue::new(&mut self.depth).range(DEPTHS))
+                    .labelled_by(label.id)
+                    .on_hover_text(
+                        "the ray tracer's depth: the deepest level of the ray tree \
+                         (1: primary rays only, no reflection or refraction)",
+                    )
+                    .on_disabled_hover_text("choose \"ray traced\" shading to set its depth");
+            });
+            ui.horizontal(|ui| {
+                let label = ui.label("samples");
+                ui.add(egui::DragValue::new(&mut self.samples).range(SAMPLES))
+                    .labelled_by(label.id)
+                    .on_hover_text(
+                        "the ray tracer's n × n stratified samples per pixel (1: the pixel \
+                         centre; more smooths the edges, n² times slower)",
+                    )
+                    .on_disabled_hover_text("choose \"ray traced\" shading to set its samples");
+            });
+        });
     }
 }
 

@@ -718,11 +718,12 @@ fn the_frame_holds_from_800_by_500_to_4k() {
         );
         let toolbar = h.state().toolbar_rect().unwrap();
         let first = h.get_by_label("Examples").rect();
+        let renderer = h.get_by_label("renderer").rect();
         let save = h.get_by_label("Save PNG").rect();
         let last = h.get_by_label("Tools").rect();
         // One row: every control at the height of the first, the bar no taller than one
         // control and its margins, and the last control inside the window.
-        for r in [save, last] {
+        for r in [renderer, save, last] {
             assert!(
                 (r.center().y - first.center().y).abs() < 1.0,
                 "{size:?}: {r:?}"
@@ -982,4 +983,85 @@ fn the_opened_scene_file_stays_listed_and_saved_says_the_full_path() {
     std::fs::remove_file(&saved).ok();
     assert!(&png == h.state().picture().unwrap());
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The renderer menu's shadows switch: the picture becomes the renderer's own with shadow
+/// maps, and differs from the one without.
+#[test]
+fn the_renderer_menus_shadows_switch_draws_the_renderers_shadow_maps() {
+    let mut h = viewer_sized("ray_tracing_example", [800.0, 500.0]);
+    settle(&mut h);
+    let before = h.state().picture().unwrap().clone();
+    let off = h.state().shown().unwrap().job.clone();
+    assert!(!off.options.shadows);
+    h.get_by_label("renderer").click();
+    h.step();
+    h.step();
+    h.get_by_label("shadows").click();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let on = RenderOptions {
+        shadows: true,
+        ..off.options
+    };
+    assert_eq!(job.options, on);
+    let u = (job.source.lecture().unwrap().build)().unwrap();
+    let expected = draw(&u, on, job.width, &job);
+    let shown = h.state().picture().unwrap();
+    assert!(shown == &expected);
+    assert!(shown != &before, "the shadows show");
+}
+
+/// "ray traced" shading and a depth of 1 in the renderer menu: the picture is the ray
+/// tracer's own at depth 1 (no reflections nor refractions), not the default depth 5's.
+#[test]
+fn the_renderer_menus_depth_reaches_the_ray_tracer() {
+    let mut h = viewer_sized("ray_tracing_example", [800.0, 500.0]);
+    settle(&mut h);
+    h.get_all_by_role(eframe::egui::Role::ComboBox)
+        .next()
+        .unwrap()
+        .click();
+    h.step();
+    h.step();
+    h.get_by_label("ray traced").click();
+    h.step();
+    settle(&mut h);
+    let depth5 = h.state().picture().unwrap().clone();
+    assert_eq!(
+        h.state().shown().unwrap().job.ray_trace.map(|o| o.depth),
+        Some(5)
+    );
+    h.get_by_label("renderer").click();
+    h.step();
+    h.step();
+    h.get_by_label("depth").set_value_accesskit(1.0);
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    let options = job.ray_trace.expect("ray traced");
+    assert_eq!(
+        options,
+        j3d_raytrace::RayTraceOptions {
+            depth: 1,
+            ..j3d_raytrace::RayTraceOptions::default()
+        }
+    );
+    let u = (job.source.lecture().unwrap().build)().unwrap();
+    j3d_core::run_behaviors(u.get_locale(), u.get_viewer().get_view(), job.time_ms);
+    let snap = Renderer::new(job.options).snapshot(
+        u.get_locale(),
+        u.get_viewer().get_view(),
+        job.width,
+        job.height,
+    );
+    let expected = j3d_raytrace::RayTracer::new(options)
+        .unwrap()
+        .trace(&snap, &j3d_raytrace::Progress::default())
+        .unwrap()
+        .image;
+    let shown = h.state().picture().unwrap();
+    assert!(shown == &expected);
+    assert!(shown != &depth5, "depth 1 shows no mirror nor glass");
 }

@@ -1065,3 +1065,45 @@ fn the_renderer_menus_depth_reaches_the_ray_tracer() {
     assert!(shown == &expected);
     assert!(shown != &depth5, "depth 1 shows no mirror nor glass");
 }
+
+/// The right half's menu holds the renderer menu too: its shadows switch sets the right
+/// half's options only, and the right half shows the renderer's shadows picture.
+#[test]
+fn the_right_halfs_renderer_menu_switches_its_shadows_alone() {
+    let mut h = viewer_sized("ray_tracing_example", [800.0, 500.0]);
+    settle(&mut h);
+    h.get_by_label("split").click();
+    h.step();
+    settle(&mut h);
+    let before = h.state().shown().unwrap().job.clone();
+    h.get_by_label("right half").click();
+    h.step();
+    h.step();
+    // The toolbar's renderer menu, then the right half's submenu.
+    let renderers: Vec<_> = h.get_all_by_label("renderer").map(|n| n.rect()).collect();
+    assert_eq!(renderers.len(), 2);
+    h.hover_at(renderers[1].center());
+    h.step();
+    h.step();
+    h.get_by_label("shadows").click();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    assert_eq!(job.options, before.options);
+    let right = RenderOptions {
+        shadows: true,
+        ..before.split.expect("split on")
+    };
+    assert_eq!(job.split, Some(right));
+    let u = (job.source.lecture().unwrap().build)().unwrap();
+    let left_w = job.width / 2;
+    let right_w = job.width - left_w;
+    let whole = draw(&u, right, job.width, &job);
+    let expected =
+        image::imageops::crop_imm(&whole, (job.width - right_w) / 2, 0, right_w, job.height)
+            .to_image();
+    let shown = h.state().picture().unwrap();
+    assert!(
+        image::imageops::crop_imm(shown, left_w, 0, right_w, job.height).to_image() == expected
+    );
+}

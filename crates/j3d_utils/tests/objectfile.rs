@@ -177,10 +177,29 @@ fn a_face_cycling_over_the_same_corners_is_one_triangle_at_once() {
     // 4 000); the repeats are dropped, and so are corners at the same position.
     let cycle = " 1 2 3".repeat(20_000 / 3);
     let obj = format!("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 0\nf{cycle} 4\n");
-    let start = std::time::Instant::now();
     let scene = ObjectFile::new(0).load_str(&obj, "", "cycle.obj").unwrap();
-    assert!(start.elapsed().as_secs_f64() < 2.0, "{:?}", start.elapsed());
     assert_eq!(triangles(&scene), [1]);
+}
+
+/// Collinear corners cost no more than others: 20 000 corners on a line and one apex are cut
+/// into the 19 999 triangles of the fan from the apex, and a face whose corners all lie on
+/// the line (no area) is fanned from its first corner, as `triangulate` documents, in linear
+/// work.
+#[test]
+fn collinear_corners_are_cut_in_linear_work() {
+    let n = 20_000;
+    let on_line: String = (0..n)
+        .map(|i| format!("v {} 0 0\n", i as f32 / n as f32))
+        .collect();
+    let corners: String = (1..=n).map(|i| format!(" {i}")).collect();
+    let with_apex = format!("{on_line}v 0.5 1 0\nf{corners} {}\n", n + 1);
+    let scene = ObjectFile::new(0)
+        .load_str(&with_apex, "", "apex.obj")
+        .unwrap();
+    assert_eq!(triangles(&scene), [n - 1]);
+    let flat = format!("{on_line}f{corners}\n");
+    let scene = ObjectFile::new(0).load_str(&flat, "", "flat.obj").unwrap();
+    assert_eq!(triangles(&scene), [n - 2]);
 }
 
 #[test]

@@ -6,7 +6,8 @@ use crate::passes::shadow_map::ShadowPass;
 use crate::probe::{PixelProbe, probe};
 use crate::raster::assembly::{ShapeBuffers, process_shape};
 use crate::raster::binning::Bins;
-use crate::raster::fragment::{RasterInput, TileTarget};
+use crate::passes::deferred::shade_tile;
+use crate::raster::fragment::{GSample, RasterInput, TilePass, TileTarget};
 use crate::raster::span_simd::{Row, SpanLoop};
 use crate::raster::state::DrawState;
 use crate::raster::tile::raster_tile;
@@ -61,6 +62,11 @@ pub struct RenderOptions {
     /// without ShadowAttributes of its own casts shadows with the defaults
     /// (`j3d_core::ShadowValues::default`). Lights with ShadowAttributes cast either way.
     pub shadows: bool,
+    /// Deferred shading (our extension, [docs/deferred.md]): the opaque shapes are
+    /// rasterized into a G-buffer and every lit shape is shaded per pixel (Phong, whatever
+    /// [`RenderOptions::shade_override`] says) once per visible pixel; BLENDED shapes are
+    /// drawn forward afterwards. The picture equals forward per-pixel Phong's.
+    pub deferred: bool,
 }
 
 /// Counts from the last frame.
@@ -74,6 +80,10 @@ pub struct FrameStats {
     pub fragments: u64,
     /// Shadow-map faces drawn (one per directional or spot light, six per point light).
     pub shadow_faces: u32,
+    /// Fragments whose colour was computed (shaded): with forward shading every fragment
+    /// that passed the depth test; with deferred shading the G-buffer's visible pixels plus
+    /// the fragments shaded at once (unlit, flat or Gouraud, lines, points, BLENDED shapes).
+    pub fragments_shaded: u64,
 }
 
 /// A finished frame.
@@ -100,6 +110,7 @@ pub struct Renderer {
     image: RgbaImage,
     images: ImageCache,
     shadow_pass: ShadowPass,
+    gbuffers: Vec<Vec<GSample>>,
 }
 
 /// Checks a canvas size.
@@ -205,7 +216,12 @@ impl Renderer {
     pub fn render_snapshot(&mut self, snap: &Snapshot) -> Frame<'_> {
         let (width, height) = (snap.camera.width, snap.camera.height);
         let lighting = self.lighting_options(snap);
-        let shade_override = self.options.shade_override;
+        let deferred = self.options.deferred;
+        let shade_override = if deferred {
+            Some(ShadeModel::Phong)
+        } else {
+            self.options.shade_override
+        };
         // Pass 1 of the two-pass z-buffer algorithm: each shadowing light's depth map.
         let shadow_faces =
             self.shadow_pass
@@ -257,6 +273,10 @@ impl Renderer {
         self.bins.fill(buffers, &self.states, width, height);
         self.rows
             .resize_with(fb.tile_count(), || Vec::with_capacity(TILE));
+        if deferred {
+            self.gbuffers
+                .resize_with(fb.tile_count(), || vec![GSample::EMPTY; TILE_PIXELS]);
+        }
         let clear = pack_rgba(
             snap.clear_color.x,
             snap.clear_color.y,
@@ -279,20 +299,27 @@ impl Renderer {
             .as_deref()
             .map(|img| (img, img.layout(width, height)));
         fb.clear_color = clear;
-        stats.fragments = fb
+        let tiles = fb.tile_count();
+        let mut gbuffers: Vec<Option<&mut Vec<GSample>>> = if deferred {
+            self.gbuffers[..tiles].iter_mut().map(Some).collect()
+        } else {
+            (0..tiles).map(|_| None).collect()
+        };
+        let counts: (u64, u64) = fb
             .color
             .par_chunks_mut(TILE_PIXELS)
             .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
             .zip(fb.drawn.par_iter_mut())
             .zip(self.rows.par_iter_mut())
+            .zip(gbuffers.par_iter_mut())
             .enumerate()
-            .map(|(t, (((color, depth), drawn), rows))| {
+            .map(|(t, ((((color, depth), drawn), rows), gbuffer))| {
                 let lists = bins.tile(t);
                 // A tile no triangle touches is only ever the clear colour: it is written
                 // straight into the image, without clearing its buffers.
                 *drawn = background.is_some() || lists.iter().any(|l| !l.is_empty());
                 if !*drawn {
-                    return 0;
+                    return (0, 0);
                 }
                 let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
                 match &background {
@@ -300,17 +327,55 @@ impl Renderer {
                     None => color.fill(clear),
                 }
                 depth.fill(1.0);
-                let mut tile = TileTarget {
-                    x0: ((t % tiles_x) * TILE) as u32,
-                    y0: ((t / tiles_x) * TILE) as u32,
+                let mut max_depth = 1.0;
+                let Some(samples) = gbuffer.take() else {
+                    let mut tile = TileTarget {
+                        x0,
+                        y0,
+                        color,
+                        depth,
+                        rows,
+                        pass: TilePass::Forward,
+                    };
+                    let n = raster_tile(&input, &lists, &mut tile, &mut max_depth);
+                    return (n, n);
+                };
+                samples.fill(GSample::EMPTY);
+                // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
+                // shapes are drawn forward over the result.
+                let mut opaque = TileTarget {
+                    x0,
+                    y0,
+                    color: &mut *color,
+                    depth: &mut *depth,
+                    rows: &mut *rows,
+                    pass: TilePass::GBuffer {
+                        samples: &mut samples[..],
+                        stored: 0,
+                    },
+                };
+                let drawn_opaque = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                let stored = match opaque.pass {
+                    TilePass::GBuffer { stored, .. } => stored,
+                    _ => 0,
+                };
+                let resolved = shade_tile(&input, samples, color);
+                let mut blended = TileTarget {
+                    x0,
+                    y0,
                     color,
                     depth,
                     rows,
+                    pass: TilePass::Blended,
                 };
-                let mut max_depth = 1.0;
-                raster_tile(&input, &lists, &mut tile, &mut max_depth)
+                let drawn_blended = raster_tile(&input, &lists, &mut blended, &mut max_depth);
+                (
+                    drawn_opaque + drawn_blended,
+                    drawn_opaque - stored + resolved + drawn_blended,
+                )
             })
-            .sum();
+            .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
+        (stats.fragments, stats.fragments_shaded) = counts;
         fb.write_image(&mut self.image);
         let mut warnings = snap.warnings.clone();
         warnings.extend_from_slice(self.shadow_pass.warnings());

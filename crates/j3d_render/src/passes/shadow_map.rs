@@ -24,7 +24,7 @@
 use crate::framebuffer::{TILE, TILE_PIXELS};
 use crate::raster::assembly::{ShapeBuffers, process_shape};
 use crate::raster::binning::Bins;
-use crate::raster::fragment::{RasterInput, TileTarget};
+use crate::raster::fragment::{RasterInput, TilePass, TileTarget};
 use crate::raster::span_simd::{Row, SpanLoop};
 use crate::raster::state::DrawState;
 use crate::raster::tile::raster_tile;
@@ -356,6 +356,7 @@ impl ShadowPass {
                     color: &mut [],
                     depth,
                     rows,
+                    pass: TilePass::Forward,
                 };
                 raster_tile(&input, &lists, &mut tile, &mut 1.0);
             });

@@ -10,7 +10,8 @@ use crate::shading::lighting::LightingOptions;
 use crate::shading::quantize::pack_scaled;
 use crate::shading::shadow::ShadowMap;
 use crate::snapshot::ShapeSnapshot;
-use glam::Vec4;
+use super::shaders::Surface;
+use glam::{Vec3, Vec4};
 
 /// The last stages of every fragment: fog on the colour (scaled to 0..255) at fog depth
 /// `fog_depth`, `f·C + (1 − f)·fog`, then quantisation and blending over `dst`.
@@ -60,4 +61,72 @@ pub struct TileTarget<'a> {
     pub depth: &'a mut [f32],
     /// Scratch for the rows of the triangle being drawn (kept between frames).
     pub rows: &'a mut Vec<Row>,
+    /// Which shapes this pass draws, and where per-pixel shading goes.
+    pub pass: TilePass<'a>,
+}
+
+/// What a pass over a tile draws.
+pub enum TilePass<'a> {
+    /// Every shape, each fragment shaded at once (forward shading).
+    Forward,
+    /// Deferred shading's first pass: the opaque shapes only; a per-pixel lit fragment
+    /// leaves its surface in the tile's G-buffer instead of a colour.
+    GBuffer {
+        /// The tile's G-buffer (`TILE × TILE`, row-major, like the colours).
+        samples: &'a mut [GSample],
+        /// How many fragments were stored (not shaded) in this pass.
+        stored: u64,
+    },
+    /// Deferred shading's last pass: the BLENDED shapes only, shaded at once.
+    Blended,
+}
+
+impl TilePass<'_> {
+    /// Whether this pass draws a shape drawn with `state`.
+    #[inline]
+    pub fn draws(&self, state: &DrawState) -> bool {
+        match self {
+            TilePass::Forward => true,
+            TilePass::GBuffer { .. } => !state.blend,
+            TilePass::Blended => state.blend,
+        }
+    }
+
+    /// Marks pixel `k` as shaded already (its colour written by this pass), so deferred
+    /// shading's second pass leaves it alone.
+    #[inline]
+    pub fn shaded_at(&mut self, k: usize) {
+        if let TilePass::GBuffer { samples, .. } = self {
+            samples[k].shape = GSample::NONE;
+        }
+    }
+}
+
+/// One pixel of the G-buffer: the surface of the nearest per-pixel lit fragment, still to
+/// be shaded, with its shape and fog depth.
+#[derive(Clone, Copy, Debug)]
+pub struct GSample {
+    /// The shape's index in the frame, or [`GSample::NONE`] when the pixel holds a colour
+    /// already (the clear colour, or an unlit, flat or Gouraud fragment).
+    pub shape: u32,
+    /// The fragment's fog depth.
+    pub fog_depth: f32,
+    /// What the illumination equation needs at the pixel.
+    pub surface: Surface,
+}
+
+impl GSample {
+    /// The shape index of a pixel with nothing to shade.
+    pub const NONE: u32 = u32::MAX;
+    /// An empty sample.
+    pub const EMPTY: GSample = GSample {
+        shape: GSample::NONE,
+        fog_depth: 0.0,
+        surface: Surface {
+            eye: Vec3::ZERO,
+            normal: Vec3::ZERO,
+            base: Vec4::ZERO,
+            texel: None,
+        },
+    };
 }

@@ -9,7 +9,7 @@ use crate::shading::lighting::{LightingOptions, SurfacePoint, illuminate_shadowe
 use crate::shading::shadow::ReceiverShadows;
 use crate::shading::texture_stage::Texturing;
 use crate::snapshot::ShapeSnapshot;
-use glam::{Vec4, Vec4Swizzles};
+use glam::{Vec3, Vec4, Vec4Swizzles};
 
 /// What a fragment gets: its perspective-correct barycentric weights of vertices 1 and 2.
 pub trait Shader {
@@ -17,6 +17,11 @@ pub trait Shader {
     /// The colour planes when the colour is linear in the barycentrics (then the SIMD span
     /// loop can draw it).
     fn color_planes(&self) -> Option<[Vec4; 3]> {
+        None
+    }
+    /// What deferred shading keeps of the fragment instead of shading it: the shape's index
+    /// and its surface (`None`: the fragment is shaded at once, as forward).
+    fn deferred(&self, _p1: f32, _p2: f32) -> Option<(u32, Surface)> {
         None
     }
 }
@@ -57,6 +62,8 @@ impl Shader for ColorShader {
 pub struct PhongShader<'a> {
     /// The shape (its material, lights and ambient sum).
     pub shape: &'a ShapeSnapshot,
+    /// Its index among the frame's shapes.
+    pub shape_index: u32,
     /// The triangle's vertices (normal, eye position, base colour, texture coordinates).
     pub v: [Vertex; 3],
     /// The lighting switches.
@@ -111,9 +118,57 @@ pub fn level_of_detail(buf: &ShapeBuffers, tri: &Tri, t: &Texturing) -> f32 {
     )
 }
 
-impl Shader for PhongShader<'_> {
+/// What per-pixel shading needs at one visible point, once the raster stages have
+/// interpolated it: the eye-space position and normal (bump map applied), the interpolated
+/// base colour (vertex colours and alpha) and the texel (the texture lookup done). Forward
+/// shading evaluates it at once; deferred shading keeps it in the G-buffer for pass 2.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Surface {
+    /// Eye-space position.
+    pub eye: Vec3,
+    /// Eye-space unit normal (zero when it degenerates).
+    pub normal: Vec3,
+    /// Interpolated base colour (the material's colour target when vertex colours are on;
+    /// its alpha is the fragment's).
+    pub base: Vec4,
+    /// The texel the texture stage applies, when the shape is textured.
+    pub texel: Option<Vec4>,
+}
+
+/// The illumination equation per pixel: `shape`'s material (with the vertex colour) lit at
+/// `s` by every light reaching the shape, `S_j` from `shadows`, then the texture stage.
+/// The one per-pixel shading function of forward and deferred shading.
+#[inline]
+pub fn shade_surface(
+    shape: &ShapeSnapshot,
+    lighting: &LightingOptions,
+    shadows: Option<ReceiverShadows>,
+    s: &Surface,
+) -> Vec4 {
+    let app = &shape.appearance;
+    let m = app
+        .material
+        .with_vertex_color(app.color_target, app.vertex_colors.then_some(s.base));
+    let (eye, n) = (s.eye, s.normal);
+    let c = illuminate_shadowed(
+        &m,
+        shape.ambient,
+        &shape.lights,
+        &SurfacePoint::seen(eye, n, lighting),
+        lighting,
+        |i, l, _| shadows.map_or(1.0, |sh| sh.factor(i, eye, n, l)),
+        |_, _| {},
+    );
+    match (&app.texturing, s.texel) {
+        (Some(t), Some(texel)) => t.apply(c.primary.extend(s.base.w), c.specular, texel),
+        _ => c.total().extend(s.base.w),
+    }
+}
+
+impl PhongShader<'_> {
+    /// The interpolated surface at the fragment with weights `p1`, `p2`.
     #[inline(always)]
-    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+    pub fn surface_at(&self, p1: f32, p2: f32) -> Surface {
         let p0 = 1.0 - p1 - p2;
         let [a, b, c] = &self.v;
         let mut n = (a.normal * p0 + b.normal * p1 + c.normal * p2).normalize_or_zero();
@@ -124,28 +179,31 @@ impl Shader for PhongShader<'_> {
                 (a.tex_coord * p0 + b.tex_coord * p1 + c.tex_coord * p2).xy(),
             );
         }
-        let eye = a.eye * p0 + b.eye * p1 + c.eye * p2;
-        let base = a.color * p0 + b.color * p1 + c.color * p2;
-        let app = &self.shape.appearance;
-        let m = app
-            .material
-            .with_vertex_color(app.color_target, app.vertex_colors.then_some(base));
-        let c = illuminate_shadowed(
-            &m,
-            self.shape.ambient,
-            &self.shape.lights,
-            &SurfacePoint::seen(eye, n, &self.lighting),
-            &self.lighting,
-            |i, l, _| self.shadows.map_or(1.0, |s| s.factor(i, eye, n, l)),
-            |_, _| {},
-        );
-        match self.texturing {
-            Some(t) => {
-                let tc = a.tex_coord * p0 + b.tex_coord * p1 + self.v[2].tex_coord * p2;
-                let texel = t.sample(tc, self.lod);
-                t.apply(c.primary.extend(base.w), c.specular, texel)
-            }
-            None => c.total().extend(base.w),
+        let texel = self.texturing.map(|t| {
+            let tc = a.tex_coord * p0 + b.tex_coord * p1 + c.tex_coord * p2;
+            t.sample(tc, self.lod)
+        });
+        Surface {
+            eye: a.eye * p0 + b.eye * p1 + c.eye * p2,
+            normal: n,
+            base: a.color * p0 + b.color * p1 + c.color * p2,
+            texel,
         }
+    }
+}
+
+impl Shader for PhongShader<'_> {
+    #[inline(always)]
+    fn shade(&self, p1: f32, p2: f32) -> Vec4 {
+        shade_surface(
+            self.shape,
+            &self.lighting,
+            self.shadows,
+            &self.surface_at(p1, p2),
+        )
+    }
+
+    fn deferred(&self, p1: f32, p2: f32) -> Option<(u32, Surface)> {
+        Some((self.shape_index, self.surface_at(p1, p2)))
     }
 }

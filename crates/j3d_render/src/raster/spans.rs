@@ -4,7 +4,7 @@
 //! LESS_OR_EQUAL, screen door, fog and blending included.
 
 use super::coverage::SUBPIXEL;
-use super::fragment::{RasterInput, TileTarget, finish_fragment};
+use super::fragment::{GSample, RasterInput, TilePass, TileTarget, finish_fragment};
 use super::shaders::Shader;
 use super::span_simd::{Row, SpanLoop, TriangleParams, span_rows};
 use super::state::DrawState;
@@ -159,7 +159,8 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
         state.screen_door,
         state.fog,
         simd_blend,
-        span_loop == SpanLoop::Scalar,
+        // Deferred shading's first pass goes pixel by pixel (it keeps surfaces, not colours).
+        span_loop == SpanLoop::Scalar || matches!(tile.pass, TilePass::GBuffer { .. }),
     ) {
         let params = if PERSP {
             TriangleParams::Perspective {
@@ -211,17 +212,31 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             } else {
                 (l1, l2)
             };
+            let [f0, f1, f2] = s.fog;
+            let fog_depth = f0 + (f1 - f0) * p1 + (f2 - f0) * p2;
+            if state.depth_write {
+                depth[k] = z;
+            }
+            if let TilePass::GBuffer { samples, stored } = &mut tile.pass {
+                let g = &mut samples[r.base + k];
+                if let Some((shape, surface)) = sh.deferred(p1, p2) {
+                    *g = GSample {
+                        shape,
+                        fog_depth,
+                        surface,
+                    };
+                    *stored += 1;
+                    continue;
+                }
+                g.shape = GSample::NONE;
+            }
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
             let c = if let (false, Some(_)) = (PERSP, planes) {
                 r.color + dcolor * kf
             } else {
                 sh.shade(p1, p2) * 255.0
             };
-            let [f0, f1, f2] = s.fog;
-            color[k] = finish_fragment(state, c, f0 + (f1 - f0) * p1 + (f2 - f0) * p2, color[k]);
-            if state.depth_write {
-                depth[k] = z;
-            }
+            color[k] = finish_fragment(state, c, fog_depth, color[k]);
         }
     }
     passed

@@ -18,6 +18,9 @@ pub fn raster_tile(
     for bin in bins {
         for e in bin.iter() {
             let shape = e.shape as usize;
+            if !tile.pass.draws(&input.states[shape]) {
+                continue;
+            }
             let buf = &input.buffers[shape];
             if e.tri & POINT != 0 {
                 let p = buf.points[(e.tri & !POINT) as usize];

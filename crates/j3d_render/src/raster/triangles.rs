@@ -95,6 +95,7 @@ fn shade_triangle(
         ShadeModel::Phong => {
             let sh = PhongShader {
                 shape: &input.shapes[shape],
+                shape_index: shape as u32,
                 v,
                 lighting: input.lighting,
                 texturing,

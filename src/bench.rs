@@ -12,7 +12,7 @@ use clap::Args;
 use clap::builder::{PathBufValueParser, RangedU64ValueParser, TypedValueParser};
 use j3d_core::*;
 use j3d_output::PictureFile;
-use j3d_render::Renderer;
+use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
 use std::f32::consts::{PI, TAU};
 use std::time::Instant;
@@ -44,6 +44,12 @@ pub struct BenchArgs {
     /// extension; a power of two, 16 to 8192; default: no shadows).
     #[arg(long, value_name = "SIZE", value_parser = parse_shadow_map)]
     pub shadow_map: Option<u32>,
+    /// Draw every lit shape per pixel (forward Phong, `RenderOptions::shade_override`).
+    #[arg(long)]
+    pub phong: bool,
+    /// Deferred shading (per-pixel Phong once per visible pixel, `RenderOptions::deferred`).
+    #[arg(long)]
+    pub deferred: bool,
     /// Write the last frame to this file (.png, .jpg or .jpeg).
     #[arg(short = 'o', value_parser = PathBufValueParser::new().try_map(PictureFile::new))]
     pub output: Option<PictureFile>,
@@ -473,17 +479,31 @@ fn median(v: &mut [f64]) -> f64 {
     }
 }
 
+/// The universe of workload `name` (W1, W2, W3, W3r or W4), its first directional light
+/// casting shadows with a `shadow_map`² map if given, and its canvas size.
+pub fn workload_universe(
+    name: &str,
+    shadow_map: Option<u32>,
+) -> std::result::Result<(SimpleUniverse, (u32, u32)), String> {
+    let w = workload(name)?;
+    let u = universe(&w, shadow_map).map_err(|e| e.to_string())?;
+    Ok((u, (w.width, w.height)))
+}
+
 /// Runs the benchmark and prints its two lines.
 pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     if args.workload.starts_with('R') {
         return crate::raycast::run(&args.workload, args.max_frames.min(MAX_FRAMES));
     }
-    let w = workload(&args.workload)?;
-    let u = universe(&w, args.shadow_map).map_err(|e| e.to_string())?;
+    let (u, (width, height)) = workload_universe(&args.workload, args.shadow_map)?;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
-    let mut r = Renderer::default();
+    let mut r = Renderer::new(RenderOptions {
+        shade_override: args.phong.then_some(ShadeModel::Phong),
+        deferred: args.deferred,
+        ..RenderOptions::default()
+    });
     let frame = |r: &mut Renderer| {
-        r.render(locale, view, w.width, w.height, 0.0)
+        r.render(locale, view, width, height, 0.0)
             .map(|f| f.stats)
             .map_err(|e| e.to_string())
     };
@@ -504,7 +524,7 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     let stats = frame(&mut r)?;
     if let Some(out) = &args.output {
         let img = r
-            .render(locale, view, w.width, w.height, 0.0)
+            .render(locale, view, width, height, 0.0)
             .map_err(|e| e.to_string())?
             .image
             .clone();
@@ -518,14 +538,15 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
         .fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
     let med = median(&mut times.clone());
     println!(
-        "RESULT workload={} frames={} median_ms={med:.4} min_ms={min:.4} max_ms={max:.4} tris={} frags={} width={} height={} threads={}",
+        "RESULT workload={} frames={} median_ms={med:.4} min_ms={min:.4} max_ms={max:.4} tris={} frags={} width={} height={} threads={} shaded={}",
         args.workload,
         times.len(),
         stats.triangles_submitted,
         stats.fragments,
-        w.width,
-        w.height,
-        rayon::current_num_threads()
+        width,
+        height,
+        rayon::current_num_threads(),
+        stats.fragments_shaded
     );
     println!("FRAMES {}", frames.join(" "));
     Ok(())

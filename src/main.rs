@@ -107,6 +107,11 @@ enum Command {
         /// override) instead of as its ColoringAttributes say.
         #[arg(long, value_enum)]
         shading: Option<Shading>,
+        /// Deferred shading (docs/deferred.md): the opaque shapes go into a G-buffer and
+        /// every lit shape is shaded per pixel (Phong, whatever --shading says) once per
+        /// visible pixel; BLENDED shapes are drawn forward afterwards. Rasterizer only.
+        #[arg(long)]
+        deferred: bool,
         /// Which renderer draws the picture: the rasterizer (Java 3D's picture), the
         /// recursive ray tracer (docs/ray-tracing.md) or radiosity (docs/radiosity.md).
         #[arg(long, value_enum, default_value_t = RendererChoice::Raster)]
@@ -315,6 +320,7 @@ fn run(cli: Cli) -> Result<(), String> {
             time,
             shadows,
             shading,
+            deferred,
             renderer,
             depth,
             samples,
@@ -370,6 +376,7 @@ fn run(cli: Cli) -> Result<(), String> {
             let mut renderer = j3d::render::Renderer::new(j3d::render::RenderOptions {
                 shadows,
                 shade_override: shading.map(Into::into),
+                deferred,
                 ..Default::default()
             });
             let frame = renderer

@@ -10,6 +10,7 @@ mod api;
 mod bad_input;
 mod cli;
 mod common;
+mod deferred;
 mod environment;
 mod fidelity;
 mod golden;

@@ -2,11 +2,11 @@
 //! (behaviours, snapshot, vertex stage and assembly, binning, tiles in parallel, image).
 
 use crate::framebuffer::{Framebuffer, TILE, TILE_PIXELS};
+use crate::passes::deferred::shade_tile;
 use crate::passes::shadow_map::ShadowPass;
 use crate::probe::{PixelProbe, probe};
 use crate::raster::assembly::{ShapeBuffers, process_shape};
 use crate::raster::binning::Bins;
-use crate::passes::deferred::shade_tile;
 use crate::raster::fragment::{GSample, RasterInput, TilePass, TileTarget};
 use crate::raster::span_simd::{Row, SpanLoop};
 use crate::raster::state::DrawState;

@@ -3,6 +3,7 @@
 //! point.
 
 use super::assembly::ShapeBuffers;
+use super::shaders::Surface;
 use super::span_simd::{Row, SpanLoop};
 use super::state::DrawState;
 use crate::shading::blend::{DEFAULT_FACTORS, blend, blend_with};
@@ -10,7 +11,6 @@ use crate::shading::lighting::LightingOptions;
 use crate::shading::quantize::pack_scaled;
 use crate::shading::shadow::ShadowMap;
 use crate::snapshot::ShapeSnapshot;
-use super::shaders::Surface;
 use glam::{Vec3, Vec4};
 
 /// The last stages of every fragment: fog on the colour (scaled to 0..255) at fog depth

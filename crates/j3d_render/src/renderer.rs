@@ -273,9 +273,15 @@ impl Renderer {
         self.bins.fill(buffers, &self.states, width, height);
         self.rows
             .resize_with(fb.tile_count(), || Vec::with_capacity(TILE));
+        // One G-buffer a tile, sized only when deferred shading uses it: the forward path
+        // passes over empty ones, and a warm frame allocates nothing either way.
+        if self.gbuffers.len() < fb.tile_count() {
+            self.gbuffers.resize_with(fb.tile_count(), Vec::new);
+        }
         if deferred {
-            self.gbuffers
-                .resize_with(fb.tile_count(), || vec![GSample::EMPTY; TILE_PIXELS]);
+            for g in &mut self.gbuffers[..fb.tile_count()] {
+                g.resize(TILE_PIXELS, GSample::EMPTY);
+            }
         }
         let clear = pack_rgba(
             snap.clear_color.x,
@@ -300,18 +306,13 @@ impl Renderer {
             .map(|img| (img, img.layout(width, height)));
         fb.clear_color = clear;
         let tiles = fb.tile_count();
-        let mut gbuffers: Vec<Option<&mut Vec<GSample>>> = if deferred {
-            self.gbuffers[..tiles].iter_mut().map(Some).collect()
-        } else {
-            (0..tiles).map(|_| None).collect()
-        };
         let counts: (u64, u64) = fb
             .color
             .par_chunks_mut(TILE_PIXELS)
             .zip(fb.depth.par_chunks_mut(TILE_PIXELS))
             .zip(fb.drawn.par_iter_mut())
             .zip(self.rows.par_iter_mut())
-            .zip(gbuffers.par_iter_mut())
+            .zip(self.gbuffers[..tiles].par_iter_mut())
             .enumerate()
             .map(|(t, ((((color, depth), drawn), rows), gbuffer))| {
                 let lists = bins.tile(t);
@@ -328,7 +329,7 @@ impl Renderer {
                 }
                 depth.fill(1.0);
                 let mut max_depth = 1.0;
-                let Some(samples) = gbuffer.take() else {
+                if !deferred {
                     let mut tile = TileTarget {
                         x0,
                         y0,
@@ -339,7 +340,8 @@ impl Renderer {
                     };
                     let n = raster_tile(&input, &lists, &mut tile, &mut max_depth);
                     return (n, n);
-                };
+                }
+                let samples = gbuffer;
                 samples.fill(GSample::EMPTY);
                 // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
                 // shapes are drawn forward over the result.

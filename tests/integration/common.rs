@@ -148,3 +148,22 @@ pub fn within<T: Send + 'static>(
         Err(RecvTimeoutError::Disconnected) => panic!("{what}: panicked"),
     }
 }
+
+/// Every lecture example (animated ones at 1234.5 ms) and every scene file.
+pub fn every_scene() -> Vec<(String, SimpleUniverse, f64)> {
+    let mut frames: Vec<(String, SimpleUniverse, f64)> = j3d::lectures::LECTURES
+        .iter()
+        .map(|l| {
+            let t = if l.animated { 1234.5 } else { 0.0 };
+            (l.id.to_string(), (l.build)().unwrap(), t)
+        })
+        .collect();
+    for entry in std::fs::read_dir(root().join("examples/scenes")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "ron") {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            frames.push((name, j3d::scene::load(&path).unwrap().universe, 0.0));
+        }
+    }
+    frames
+}

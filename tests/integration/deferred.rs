@@ -2,7 +2,7 @@
 //! byte, on every opaque lecture example and scene file, with and without shadows; and the
 //! count of what it saves on W3's 64 full-screen layers.
 
-use crate::common::root;
+use crate::common::every_scene;
 use j3d::core::ShadeModel;
 use j3d::render::{FrameStats, RenderOptions, Renderer, Transparency};
 use j3d::utils::universe::SimpleUniverse;
@@ -27,30 +27,11 @@ fn draw(
     (image, stats, blended)
 }
 
-/// Every lecture example (animated ones at 1234.5 ms) and every scene file.
-fn scenes() -> Vec<(String, SimpleUniverse, f64)> {
-    let mut frames: Vec<(String, SimpleUniverse, f64)> = j3d::lectures::LECTURES
-        .iter()
-        .map(|l| {
-            let t = if l.animated { 1234.5 } else { 0.0 };
-            (l.id.to_string(), (l.build)().unwrap(), t)
-        })
-        .collect();
-    for entry in std::fs::read_dir(root().join("examples/scenes")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "ron") {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            frames.push((name, j3d::scene::load(&path).unwrap().universe, 0.0));
-        }
-    }
-    frames
-}
-
 #[test]
 fn deferred_equals_forward_per_pixel_phong_on_every_opaque_scene() {
     let size = (200, 150);
     let mut compared = Vec::new();
-    for (name, u, t) in &scenes() {
+    for (name, u, t) in &every_scene() {
         for shadows in [false, true] {
             let forward = RenderOptions {
                 shade_override: Some(ShadeModel::Phong),

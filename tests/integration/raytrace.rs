@@ -184,20 +184,7 @@ fn compare(u: &SimpleUniverse, size: (u32, u32), t: f64) -> Mismatch {
 fn depth_one_equals_per_pixel_phong_off_the_silhouettes() {
     let size = (160, 120);
     let mut report = Vec::new();
-    let mut frames: Vec<(String, SimpleUniverse, f64)> = j3d::lectures::LECTURES
-        .iter()
-        .map(|l| {
-            let t = if l.animated { 1234.5 } else { 0.0 };
-            (l.id.to_string(), (l.build)().unwrap(), t)
-        })
-        .collect();
-    for entry in std::fs::read_dir(root().join("examples/scenes")).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "ron") {
-            let name = path.file_name().unwrap().to_string_lossy().into_owned();
-            frames.push((name, j3d::scene::load(&path).unwrap().universe, 0.0));
-        }
-    }
+    let frames = every_scene();
     for (name, u, t) in &frames {
         let m = compare(u, size, *t);
         println!(

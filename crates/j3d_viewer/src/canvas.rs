@@ -184,7 +184,7 @@ impl Canvas {
     /// The size in pixels of the picture that fills the space `ui` has left, and how many
     /// screen pixels each of its pixels covers along each axis ([`Job::scale`]): 1, unless
     /// the space is wider or taller than the largest texture the display takes (or
-    /// [`MAX_EDGE`]), when the picture is rendered that many times smaller and drawn
+    /// 4096 pixels), when the picture is rendered that many times smaller and drawn
     /// enlarged.
     pub fn size_for(ui: &egui::Ui) -> ([u32; 2], u32) {
         let points = ui.available_size();

@@ -33,7 +33,7 @@ pub fn blend(src: u32, dst: u32) -> u32 {
 /// The blend factors of TransparencyAttributes (`src·Fs + dst·Fd`).
 pub type BlendFactors = (i32, i32);
 
-/// Java 3D's default blend factors (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): what [`blend`] and the
+/// Java 3D's default blend factors (SRC_ALPHA, ONE_MINUS_SRC_ALPHA): what the scalar `blend` and the
 /// SIMD span loop compute.
 pub const DEFAULT_FACTORS: BlendFactors = (
     j3d_core::TransparencyAttributes::BLEND_SRC_ALPHA,

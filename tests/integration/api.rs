@@ -1506,3 +1506,23 @@ fn combine_settings_are_checked_as_java_3d_checks_them() {
     assert_eq!(c.rgb_source[2], TextureAttributes::COMBINE_OBJECT_COLOR);
     assert_eq!(c.alpha_scale, 4);
 }
+
+#[test]
+fn a_light_or_fog_scoped_to_its_own_group_does_not_keep_the_group_alive() {
+    // A scope is a reference, not a parent–child link: a strong one from a child back to its
+    // own group would be a cycle that Rust's reference counts never free.
+    let group = BranchGroup::new();
+    let light = DirectionalLight::new();
+    let fog = LinearFog::new();
+    group.add_child(&light).unwrap();
+    group.add_child(&fog).unwrap();
+    light.add_scope(&group).unwrap();
+    fog.add_scope(&group).unwrap();
+    assert_eq!((light.num_scopes(), fog.num_scopes()), (1, 1));
+    let weak = WeakNode::new(group.as_ref());
+    drop((group, light, fog));
+    assert!(
+        weak.upgrade().is_none(),
+        "the group outlives every handle to it"
+    );
+}

@@ -14,7 +14,7 @@ use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
 use crate::component::check_color;
 use crate::error::{J3dError, Result};
-use crate::node::{Node, NodeKind, check_cap_state, node_handle};
+use crate::node::{Node, NodeKind, WeakNode, check_cap_state, node_handle};
 use crate::vecmath::Color3f;
 
 /// The two fog laws.
@@ -64,7 +64,10 @@ pub struct FogValues {
     /// Influencing bounding leaf (overrides the bounds).
     pub influencing_bounding_leaf: Option<BoundingLeaf>,
     /// Scoped groups; empty means every shape in the bounds.
-    pub scopes: Vec<Node>,
+    /// Weak, as Java's garbage collector would have it: a light is often a child of the very
+    /// group it is scoped to, and a strong reference would keep that subgraph alive forever;
+    /// a scoped group that no longer exists reaches no shape.
+    pub scopes: Vec<WeakNode>,
 }
 
 node_handle!(
@@ -141,7 +144,7 @@ impl Fog {
     /// `addScope(Group)`: limits the fog to shapes under the scoped groups (and in its
     /// bounds).
     pub fn add_scope(&self, g: &impl AsRef<Node>) -> Result<()> {
-        let g = g.as_ref().clone();
+        let g = WeakNode::new(g.as_ref());
         self.update(Self::ALLOW_SCOPE_WRITE, "addScope", |v| v.scopes.push(g))
     }
 

@@ -66,7 +66,7 @@ pub use lights::*;
 pub use limits::{Budget, VertexReservation};
 pub use line_attributes::*;
 pub use material::*;
-pub use node::Node;
+pub use node::{Node, WeakNode};
 pub use optical_attributes::*;
 pub use point_attributes::*;
 pub use polygon_attributes::*;

@@ -9,7 +9,7 @@ use crate::background::BoundingLeaf;
 use crate::bounds::Bounds;
 use crate::component::check_color;
 use crate::error::{J3dError, Result};
-use crate::node::{Mark, Node, NodeKind, check_cap_state};
+use crate::node::{Mark, Node, NodeKind, WeakNode, check_cap_state};
 use crate::shadow_attributes::ShadowAttributes;
 use crate::vecmath::{Color3f, Point3f, Vector3f};
 use std::f32::consts::{FRAC_PI_2, PI};
@@ -58,7 +58,10 @@ pub struct LightValues {
     /// Its influencing bounding leaf (overrides the bounds when set).
     pub influencing_bounding_leaf: Option<BoundingLeaf>,
     /// Scoped groups; empty means "the whole universe".
-    pub scopes: Vec<Node>,
+    /// Weak, as Java's garbage collector would have it: a light is often a child of the very
+    /// group it is scoped to, and a strong reference would keep that subgraph alive forever;
+    /// a scoped group that no longer exists reaches no shape.
+    pub scopes: Vec<WeakNode>,
     /// The type-specific fields.
     pub kind: LightKind,
     /// How it casts shadows (our extension); `None` casts none.
@@ -249,7 +252,7 @@ impl Light {
 
     /// `addScope(Group)`: limits the light to shapes under the scoped groups.
     pub fn add_scope(&self, g: &impl AsRef<Node>) -> Result<()> {
-        let g = g.as_ref().clone();
+        let g = WeakNode::new(g.as_ref());
         self.update(Self::ALLOW_SCOPE_WRITE, "addScope", |v| {
             v.scopes.push(g);
             Ok(())

@@ -156,21 +156,22 @@ impl AsRef<Node> for Node {
 }
 
 /// A reference from one node to another that is not a parent–child link, such as an
-/// interpolator's target. It is weak: an interpolator is usually a child of its own target,
+/// interpolator's target or a light's scoped group. It is weak: an interpolator is usually a child of its own target,
 /// and a strong reference back up would be a cycle that keeps the whole graph alive after
 /// the last handle to it is dropped (Java's garbage collector frees such cycles; Rust's
 /// reference counts do not). The node it names lives as long as the graph or a handle holds
 /// it.
 #[derive(Clone, Debug)]
-pub(crate) struct WeakNode(Weak<NodeCell>);
+pub struct WeakNode(Weak<NodeCell>);
 
 impl WeakNode {
-    pub(crate) fn new(node: &Node) -> WeakNode {
+    /// A weak reference to `node`.
+    pub fn new(node: &Node) -> WeakNode {
         WeakNode(Arc::downgrade(&node.0))
     }
 
     /// The node, if it still exists.
-    pub(crate) fn upgrade(&self) -> Option<Node> {
+    pub fn upgrade(&self) -> Option<Node> {
         self.0.upgrade().map(Node)
     }
 }

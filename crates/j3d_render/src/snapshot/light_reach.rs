@@ -8,7 +8,7 @@ use super::camera::Camera;
 use crate::shading::{EyeLight, EyeLightKind, SpotCone};
 use glam::Vec3;
 use j3d_core::lights::{LightKind, LightValues};
-use j3d_core::{Bounds, Node, Transform3D};
+use j3d_core::{Bounds, Transform3D, WeakNode};
 use std::f32::consts::PI;
 
 /// A light as the snapshot found it.
@@ -57,9 +57,14 @@ impl LightReach {
 }
 
 /// Whether a shape below the groups `ancestors` (object ids) is in the scope of a light or
-/// fog with these scoped groups (no scopes: every shape is).
-pub fn in_scope(scopes: &[Node], ancestors: &[usize]) -> bool {
-    scopes.is_empty() || scopes.iter().any(|g| ancestors.contains(&g.object_id()))
+/// fog with these scoped groups (no scopes: every shape is; a scoped group that no longer
+/// exists holds no shape).
+pub fn in_scope(scopes: &[WeakNode], ancestors: &[usize]) -> bool {
+    scopes.is_empty()
+        || scopes
+            .iter()
+            .filter_map(WeakNode::upgrade)
+            .any(|g| ancestors.contains(&g.object_id()))
 }
 
 /// A light in eye coordinates (`None` for an ambient light).

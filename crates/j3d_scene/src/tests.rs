@@ -535,3 +535,25 @@ fn values_that_would_draw_nothing_are_refused_with_their_field_and_line() {
     );
     assert!(m.contains("setTextureTransform: the entry 1e300"), "{m}");
 }
+
+#[test]
+fn invert_after_look_at_places_the_view_platform_at_the_eye() {
+    // Java's idiom: t.lookAt(eye, center, up); t.invert(); vpTransform.setTransform(t).
+    let text = "Scene(\n  view: (view_platform_transform: [LookAt(eye: (1, 2, 5), center: (1, 2, 0), up: (0, 1, 0)), Invert]),\n  branch_graphs: [])";
+    let scene = parse(text, Path::new("t.ron"), Path::new(".")).unwrap();
+    let t = scene
+        .universe
+        .get_viewing_platform()
+        .get_view_platform_transform()
+        .get_transform()
+        .unwrap();
+    // Looking down −z from (1, 2, 5): the platform is that translation and no rotation.
+    let expected = glam::DMat4::from_translation(glam::DVec3::new(1.0, 2.0, 5.0));
+    assert!(t.matrix().abs_diff_eq(expected, 1e-12), "{:?}", t.matrix());
+    // A step list with no inverse is refused, naming the step.
+    let m = message_at(
+        "Scene(\n  view: (view_platform_transform: [Scale(0), Invert]),\n  branch_graphs: [])",
+        2,
+    );
+    assert!(m.contains("Invert") && m.contains("no inverse"), "{m}");
+}

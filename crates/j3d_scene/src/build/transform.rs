@@ -42,6 +42,17 @@ pub(super) fn transform(steps: &[Step]) -> Built<Transform3D> {
                     .map_err(|_| invalid("Matrix", format!("needs 16 numbers, got {}", v.len())))?;
                 Transform3D::from_row_major(v).matrix()
             }
+            Step::Invert => {
+                let det = m.determinant();
+                if det == 0.0 || !det.is_finite() {
+                    return Err(invalid(
+                        "Invert",
+                        "the steps before it have no inverse (a zero scale?)",
+                    ));
+                }
+                m = m.inverse();
+                continue;
+            }
         };
         m *= step;
     }

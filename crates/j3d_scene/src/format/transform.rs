@@ -32,4 +32,7 @@ pub enum Step {
     },
     /// A whole matrix, 16 numbers row by row.
     Matrix(Vec<f64>),
+    /// `invert()`: the inverse of the steps before it. `[LookAt(…), Invert]` is Java's idiom
+    /// for placing a view platform: lookAt gives the view matrix, its inverse the platform.
+    Invert,
 }

@@ -1,5 +1,6 @@
-//! `j3d bench`: the standard workloads of shared/perf/RESULTS.md (W1 lecture, W2 dense,
-//! W3 fill, W3r fill depth-rejected, W4 blend), built through the toolkit's own scene graph
+//! `j3d bench`: the standard workloads of shared/perf/RESULTS.md (W1 lecture, W1p lecture
+//! per pixel, W2 dense, W3 fill, W3r fill depth-rejected, W4 blend, W5 many lights per
+//! pixel), built through the toolkit's own scene graph
 //! and drawn through the full pipeline (snapshot included) every frame. The output lines
 //! are the ones `shared/perf/run_all.sh` reads from glbench:
 //!
@@ -24,7 +25,8 @@ pub const MAX_FRAMES: usize = 1_000_000;
 /// The flags of glbench.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// Workload: W1, W2, W3, W3r or W4; or the ray-casting R1, R2, R3 (`-n` repetitions).
+    /// Workload: W1, W1p, W2, W3, W3r, W4 or W5; or the ray-casting R1, R2, R3 (`-n`
+    /// repetitions).
     #[arg(short = 'w', default_value = "W1")]
     pub workload: String,
     /// Most frames to time (1 to 1000000).
@@ -195,6 +197,8 @@ struct Workload {
     objects: Vec<Object>,
     ambient: Color3f,
     lights: Vec<Light>,
+    /// Lit per pixel (W1p, W5: RESULTS.md's GLSL programs) instead of per vertex.
+    per_pixel: bool,
 }
 
 fn point(color: Color3f, at: Point3f, atten: Point3f) -> Result<Light> {
@@ -219,7 +223,7 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
             alpha: 1.0,
         };
     Ok(match name {
-        "W1" => {
+        "W1" | "W1p" => {
             let s = Mesh::uv_sphere(0.28, 15, 16).geometry().map_err(e)?;
             let b = Mesh::cube(0.25).geometry().map_err(e)?;
             let centres = [
@@ -279,6 +283,7 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                     .map_err(e)?,
                     spot.into(),
                 ],
+                per_pixel: name == "W1p",
             }
         }
         "W2" => {
@@ -317,10 +322,14 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                     )
                     .map_err(e)?,
                 ],
+                per_pixel: false,
             }
         }
-        "W3" | "W3r" => {
+        "W3" | "W3r" | "W5" => {
             let q = Mesh::quad(5.0, 3.0).geometry().map_err(e)?;
+            // W5 "many lights": W3's quads, with a highlight, under 16 point lights.
+            let many = name == "W5";
+            let (specular, shininess) = if many { (0.5, 30.0) } else { (0.0, 1.0) };
             let mut objects: Vec<Object> = (0..64)
                 .map(|k| {
                     let h = TAU * k as f32 / 64.0;
@@ -332,21 +341,30 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                     obj(
                         &q,
                         color,
-                        0.0,
-                        1.0,
+                        specular,
+                        shininess,
                         Vector3f::new(0.0, 0.0, -0.05 * k as f32),
                     )
                 })
                 .collect();
-            if name == "W3" {
+            if name != "W3r" {
                 objects.reverse();
             }
-            Workload {
-                width: 1920,
-                height: 1080,
-                objects,
-                ambient: Color3f::splat(0.2),
-                lights: vec![
+            let lights = if many {
+                // Light i = 4·a + b: a = 0..3 along x (outer), b = 0..3 along y (inner).
+                (0..16)
+                    .map(|i| {
+                        let (a, b) = ((i / 4) as f32, (i % 4) as f32);
+                        point(
+                            Color3f::splat(0.2),
+                            Point3f::new(-1.5 + a, -0.75 + 0.5 * b, 0.5),
+                            Point3f::new(1.0, 0.0, 1.0),
+                        )
+                    })
+                    .collect::<Result<Vec<_>>>()
+                    .map_err(e)?
+            } else {
+                vec![
                     directional(Color3f::splat(0.5), Vector3f::new(0.0, 0.0, -1.0)).map_err(e)?,
                     point(
                         Color3f::splat(0.5),
@@ -354,7 +372,15 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                         Point3f::new(1.0, 0.0, 0.0),
                     )
                     .map_err(e)?,
-                ],
+                ]
+            };
+            Workload {
+                width: 1920,
+                height: 1080,
+                objects,
+                ambient: Color3f::splat(0.2),
+                lights,
+                per_pixel: many,
             }
         }
         "W4" => {
@@ -390,11 +416,12 @@ fn workload(name: &str) -> std::result::Result<Workload, String> {
                 lights: vec![
                     directional(Color3f::splat(0.8), Vector3f::new(-0.4, -0.6, -1.0)).map_err(e)?,
                 ],
+                per_pixel: false,
             }
         }
         other => {
             return Err(format!(
-                "unknown workload '{other}' (W1, W2, W3, W3r or W4)"
+                "unknown workload '{other}' (W1, W1p, W2, W3, W3r, W4 or W5)"
             ));
         }
     })
@@ -479,15 +506,41 @@ fn median(v: &mut [f64]) -> f64 {
     }
 }
 
-/// The universe of workload `name` (W1, W2, W3, W3r or W4), its first directional light
-/// casting shadows with a `shadow_map`² map if given, and its canvas size.
+/// A workload built as a Java 3D universe, ready to draw.
+pub struct BenchScene {
+    /// The scene.
+    pub universe: SimpleUniverse,
+    /// The canvas size (width, height).
+    pub size: (u32, u32),
+    /// Whether the workload is defined lit per pixel (W1p, W5).
+    pub per_pixel: bool,
+}
+
+impl BenchScene {
+    /// The render options of the workload: per-pixel Phong for W1p and W5 or when `phong`
+    /// asks for it, deferred shading when `deferred` does.
+    pub fn options(&self, phong: bool, deferred: bool) -> RenderOptions {
+        RenderOptions {
+            shade_override: (phong || self.per_pixel).then_some(ShadeModel::Phong),
+            deferred,
+            ..RenderOptions::default()
+        }
+    }
+}
+
+/// Workload `name` (W1, W1p, W2, W3, W3r, W4 or W5), its first directional light casting
+/// shadows with a `shadow_map`² map if given.
 pub fn workload_universe(
     name: &str,
     shadow_map: Option<u32>,
-) -> std::result::Result<(SimpleUniverse, (u32, u32)), String> {
+) -> std::result::Result<BenchScene, String> {
     let w = workload(name)?;
-    let u = universe(&w, shadow_map).map_err(|e| e.to_string())?;
-    Ok((u, (w.width, w.height)))
+    let universe = universe(&w, shadow_map).map_err(|e| e.to_string())?;
+    Ok(BenchScene {
+        universe,
+        size: (w.width, w.height),
+        per_pixel: w.per_pixel,
+    })
 }
 
 /// Runs the benchmark and prints its two lines.
@@ -495,13 +548,11 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     if args.workload.starts_with('R') {
         return crate::raycast::run(&args.workload, args.max_frames.min(MAX_FRAMES));
     }
-    let (u, (width, height)) = workload_universe(&args.workload, args.shadow_map)?;
+    let scene = workload_universe(&args.workload, args.shadow_map)?;
+    let u = &scene.universe;
+    let (width, height) = scene.size;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
-    let mut r = Renderer::new(RenderOptions {
-        shade_override: args.phong.then_some(ShadeModel::Phong),
-        deferred: args.deferred,
-        ..RenderOptions::default()
-    });
+    let mut r = Renderer::new(scene.options(args.phong, args.deferred));
     let frame = |r: &mut Renderer| {
         r.render(locale, view, width, height, 0.0)
             .map(|f| f.stats)

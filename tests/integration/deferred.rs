@@ -71,7 +71,7 @@ fn deferred_equals_forward_per_pixel_phong_on_every_opaque_scene() {
 
 #[test]
 fn deferred_shades_each_pixel_of_w3_once() {
-    let (u, _) = j3d::bench::workload_universe("W3", None).unwrap();
+    let u = j3d::bench::workload_universe("W3", None).unwrap().universe;
     // W3's 64 full-screen layers, drawn back to front, on a smaller canvas.
     let size = (240, 135);
     let pixels = (size.0 * size.1) as u64;

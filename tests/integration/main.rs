@@ -23,3 +23,4 @@ mod raytrace;
 mod scene_files;
 mod shadows;
 mod viewer_window;
+mod workloads;

@@ -343,8 +343,20 @@ impl Renderer {
                 }
                 let samples = gbuffer;
                 samples.fill(GSample::EMPTY);
-                // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
-                // shapes are drawn forward over the result.
+                // Deferred: the z pre-pass (where it applies) settles every pixel's depth,
+                // pass 1 fills the G-buffer with the visible surfaces, pass 2 shades it,
+                // then the BLENDED shapes are drawn forward over the result.
+                let prepass = TilePass::prepass_applies(&input, &lists).then(|| {
+                    let mut tile = TileTarget {
+                        x0,
+                        y0,
+                        color: &mut *color,
+                        depth: &mut *depth,
+                        rows: &mut *rows,
+                        pass: TilePass::DepthPrepass,
+                    };
+                    raster_tile(&input, &lists, &mut tile, &mut max_depth)
+                });
                 let mut opaque = TileTarget {
                     x0,
                     y0,
@@ -356,7 +368,10 @@ impl Renderer {
                         stored: 0,
                     },
                 };
-                let drawn_opaque = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                let drawn_gbuffer = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                // The pre-pass counted the fragments passing the depth test as forward does;
+                // after it, the G-buffer pass meets only the nearest ones.
+                let drawn_opaque = prepass.unwrap_or(drawn_gbuffer);
                 let stored = match opaque.pass {
                     TilePass::GBuffer { stored, .. } => stored,
                     _ => 0,
@@ -373,7 +388,7 @@ impl Renderer {
                 let drawn_blended = raster_tile(&input, &lists, &mut blended, &mut max_depth);
                 (
                     drawn_opaque + drawn_blended,
-                    drawn_opaque - stored + resolved + drawn_blended,
+                    drawn_gbuffer - stored + resolved + drawn_blended,
                 )
             })
             .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));

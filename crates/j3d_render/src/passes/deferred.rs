@@ -7,27 +7,49 @@
 //! still to be shaded. BLENDED shapes are drawn forward afterwards ([`crate::raster::fragment::TilePass::Blended`]).
 
 use crate::raster::fragment::{GSample, RasterInput, finish_fragment};
-use crate::raster::shaders::shade_surface;
+use crate::raster::shade_batch::ShadeBatch;
+use crate::raster::shaders::{lane_lighting, shade_surface};
+use crate::raster::state::DrawState;
+use crate::shading::lighting_lanes::LaneLighting;
 use crate::shading::shadow::ReceiverShadows;
 
 /// Pass 2 over one tile: every pixel of `samples` holding a surface gets its colour in
-/// `color` (same index), shaded, fogged and quantised as the forward pass would. Returns
-/// the number of pixels shaded.
+/// `color` (same index), shaded, fogged and quantised as the forward pass would; the
+/// pixels of one shape eight at a time where the lane-wise equation applies
+/// ([`lane_lighting`]). Returns the number of pixels shaded.
 pub fn shade_tile(input: &RasterInput, samples: &[GSample], color: &mut [u32]) -> u64 {
     let mut shaded = 0;
-    for (g, dst) in samples.iter().zip(color.iter_mut()) {
+    let mut batch = ShadeBatch::default();
+    // The shape whose pixels the batch gathers, with its lane-wise equation.
+    let mut batching: Option<(u32, &DrawState, LaneLighting)> = None;
+    for (k, g) in samples.iter().enumerate() {
         let i = g.shape as usize;
         let (Some(shape), Some(state)) = (input.shapes.get(i), input.states.get(i)) else {
             continue;
         };
+        shaded += 1;
         let shadows = ReceiverShadows::new(
             input.shadows,
             &shape.light_ids,
             shape.appearance.receives_shadows,
         );
+        if batching.as_ref().is_none_or(|(b, ..)| *b != g.shape) {
+            if let Some((_, state, lanes)) = &batching {
+                batch.flush(lanes, state, color);
+            }
+            batching = lane_lighting(shape, &input.lighting, shadows).map(|l| (g.shape, state, l));
+        }
+        if let Some((_, state, lanes)) = &batching {
+            if batch.push(k, &g.surface, g.fog_depth) {
+                batch.flush(lanes, state, color);
+            }
+            continue;
+        }
         let c = shade_surface(shape, &input.lighting, shadows, &g.surface) * 255.0;
-        *dst = finish_fragment(state, c, g.fog_depth, *dst);
-        shaded += 1;
+        color[k] = finish_fragment(state, c, g.fog_depth, color[k]);
+    }
+    if let Some((_, state, lanes)) = &batching {
+        batch.flush(lanes, state, color);
     }
     shaded
 }

@@ -3,6 +3,7 @@
 //! point.
 
 use super::assembly::ShapeBuffers;
+use super::binning::{BinEntry, LINE, POINT};
 use super::shaders::Surface;
 use super::span_simd::{Row, SpanLoop};
 use super::state::DrawState;
@@ -69,6 +70,11 @@ pub struct TileTarget<'a> {
 pub enum TilePass<'a> {
     /// Every shape, each fragment shaded at once (forward shading).
     Forward,
+    /// Deferred shading's z pre-pass ("z pass first"): the opaque triangles' depth tests
+    /// and writes only, so that the G-buffer pass after it keeps just the visible surfaces
+    /// and the tile's depth bound rejects whole hidden triangles. Tiles with opaque lines
+    /// or points skip it ([`TilePass::prepass_applies`]).
+    DepthPrepass,
     /// Deferred shading's first pass: the opaque shapes only; a per-pixel lit fragment
     /// leaves its surface in the tile's G-buffer instead of a colour.
     GBuffer {
@@ -87,9 +93,17 @@ impl TilePass<'_> {
     pub fn draws(&self, state: &DrawState) -> bool {
         match self {
             TilePass::Forward => true,
-            TilePass::GBuffer { .. } => !state.blend,
+            TilePass::GBuffer { .. } | TilePass::DepthPrepass => !state.blend,
             TilePass::Blended => state.blend,
         }
+    }
+
+    /// Whether a tile whose bins are `bins` can take the z pre-pass: it has no opaque lines
+    /// or points (the pre-pass draws triangles only).
+    pub fn prepass_applies(input: &RasterInput, bins: &[&[BinEntry]]) -> bool {
+        bins.iter()
+            .flat_map(|b| b.iter())
+            .all(|e| e.tri & (LINE | POINT) == 0 || input.states[e.shape as usize].blend)
     }
 
     /// Marks pixel `k` as shaded already (its colour written by this pass), so deferred

@@ -30,6 +30,7 @@ pub mod clip;
 pub mod coverage;
 pub mod fragment;
 pub mod lines;
+pub mod shade_batch;
 pub mod shaders;
 pub mod span_simd;
 pub mod spans;

@@ -6,6 +6,7 @@ use super::assembly::{ShapeBuffers, Tri};
 use super::vertex::Vertex;
 use crate::shading::bump::{Bump, SurfaceDerivatives};
 use crate::shading::lighting::{LightingOptions, SurfacePoint, illuminate_shadowed};
+use crate::shading::lighting_lanes::LaneLighting;
 use crate::shading::shadow::ReceiverShadows;
 use crate::shading::texture_stage::Texturing;
 use crate::snapshot::ShapeSnapshot;
@@ -22,6 +23,12 @@ pub trait Shader {
     /// What deferred shading keeps of the fragment instead of shading it: the shape's index
     /// and its surface (`None`: the fragment is shaded at once, as forward).
     fn deferred(&self, _p1: f32, _p2: f32) -> Option<(u32, Surface)> {
+        None
+    }
+    /// Per-pixel shading in batches: the lane-wise equation to evaluate the surfaces that
+    /// [`Shader::deferred`] gives with, eight at a time (`None`: one fragment at a time
+    /// through [`Shader::shade`]).
+    fn batched(&self) -> Option<LaneLighting<'_>> {
         None
     }
 }
@@ -165,6 +172,21 @@ pub fn shade_surface(
     }
 }
 
+/// [`shade_surface`] for eight surfaces of `shape` at once, when the lane-wise equation
+/// computes the same colours: the shape receives no shadow, has no texture and no vertex
+/// colours, and the options are Java 3D's (halfway vector, infinite viewer).
+pub fn lane_lighting<'a>(
+    shape: &'a ShapeSnapshot,
+    lighting: &LightingOptions,
+    shadows: Option<ReceiverShadows>,
+) -> Option<LaneLighting<'a>> {
+    let app = &shape.appearance;
+    if shadows.is_some() || app.texturing.is_some() || app.vertex_colors {
+        return None;
+    }
+    LaneLighting::new(app.material, shape.ambient, &shape.lights, lighting)
+}
+
 impl PhongShader<'_> {
     /// The interpolated surface at the fragment with weights `p1`, `p2`.
     #[inline(always)]
@@ -205,5 +227,9 @@ impl Shader for PhongShader<'_> {
 
     fn deferred(&self, p1: f32, p2: f32) -> Option<(u32, Surface)> {
         Some((self.shape_index, self.surface_at(p1, p2)))
+    }
+
+    fn batched(&self) -> Option<LaneLighting<'_>> {
+        lane_lighting(self.shape, &self.lighting, self.shadows)
     }
 }

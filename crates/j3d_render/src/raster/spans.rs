@@ -5,6 +5,7 @@
 
 use super::coverage::SUBPIXEL;
 use super::fragment::{GSample, RasterInput, TilePass, TileTarget, finish_fragment};
+use super::shade_batch::ShadeBatch;
 use super::shaders::Shader;
 use super::span_simd::{Row, SpanLoop, TriangleParams, span_rows};
 use super::state::DrawState;
@@ -71,6 +72,76 @@ pub fn depth_spans(input: &RasterInput, s: &Setup, tile: &mut TileTarget) -> u64
     }
     *tile.rows = rows;
     covered
+}
+
+/// Deferred shading's z pre-pass over the triangle's rows: the depth test, screen door and
+/// depth writes of the pixel loop of [`dispatch`], with its exact depth arithmetic (so the
+/// G-buffer pass after it meets the very same depths), and no colour. Returns the number
+/// of fragments that passed, as the forward pass counts them.
+pub fn prepass_spans(
+    input: &RasterInput,
+    state: &DrawState,
+    s: &Setup,
+    tile: &mut TileTarget,
+) -> u64 {
+    let mut rows = std::mem::take(tile.rows);
+    rows.clear();
+    collect_rows(input, s, tile, None, &mut rows);
+    let passed = if s.perspective {
+        prepass_rows::<true>(state, s, &rows, tile.depth)
+    } else {
+        prepass_rows::<false>(state, s, &rows, tile.depth)
+    };
+    *tile.rows = rows;
+    passed
+}
+
+fn prepass_rows<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
+    let [e1, e2] = [s.edges[1], s.edges[2]];
+    let [z0, z1, z2] = s.z;
+    let (dz1, dz2) = (z1 - z0, z2 - z0);
+    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
+    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    let dzk = dz1 * dl1 + dz2 * dl2;
+    let (test, write) = (state.depth_test, state.depth_write);
+    let mut passed = 0;
+    for r in rows {
+        let depth = &mut depth[r.base..r.base + r.len];
+        let z_at = |k: usize| {
+            let kf = k as f32;
+            if PERSP {
+                z0 + dz1 * (r.l1 + dl1 * kf) + dz2 * (r.l2 + dl2 * kf)
+            } else {
+                r.z + dzk * kf
+            }
+        };
+        if state.screen_door == 16 {
+            // The common case, branch free (it vectorises).
+            for (k, d) in depth.iter_mut().enumerate() {
+                let z = z_at(k);
+                let pass = !(test && z > *d);
+                passed += pass as u64;
+                *d = if pass && write { z } else { *d };
+            }
+        } else {
+            for (k, d) in depth.iter_mut().enumerate() {
+                let z = z_at(k);
+                if (test && z > *d) || !keeps(state.screen_door, r.x + k as i64, r.y_gl) {
+                    continue;
+                }
+                passed += 1;
+                if write {
+                    *d = z;
+                }
+            }
+        }
+    }
+    passed
 }
 
 /// The covered span of every row of the triangle in the tile, with the values at its
@@ -183,7 +254,9 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             tile.color,
         );
     }
-    // 3. Everything else, pixel by pixel.
+    // 3. Everything else, pixel by pixel; per-pixel lighting in batches of eight.
+    let lanes = sh.batched();
+    let mut batch = ShadeBatch::default();
     for r in rows.iter() {
         let (depth, color) = (
             &mut tile.depth[r.base..r.base + r.len],
@@ -230,6 +303,14 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 }
                 g.shape = GSample::NONE;
             }
+            if let Some(lanes) = &lanes {
+                if let Some((_, surface)) = sh.deferred(p1, p2) {
+                    if batch.push(k, &surface, fog_depth) {
+                        batch.flush(lanes, state, color);
+                    }
+                    continue;
+                }
+            }
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
             let c = if let (false, Some(_)) = (PERSP, planes) {
                 r.color + dcolor * kf
@@ -237,6 +318,9 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 sh.shade(p1, p2) * 255.0
             };
             color[k] = finish_fragment(state, c, fog_depth, color[k]);
+        }
+        if let Some(lanes) = &lanes {
+            batch.flush(lanes, state, color);
         }
     }
     passed

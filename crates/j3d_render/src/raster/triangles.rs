@@ -2,9 +2,9 @@
 //! two-sided lighting's choice of colours, and the choice of shader.
 
 use super::assembly::{ShapeBuffers, Tri};
-use super::fragment::{RasterInput, TileTarget};
+use super::fragment::{RasterInput, TilePass, TileTarget};
 use super::shaders::{ColorShader, PhongShader, TextureShader, level_of_detail};
-use super::spans::{depth_spans, dispatch};
+use super::spans::{depth_spans, dispatch, prepass_spans};
 use super::triangle_setup::{Setup, setup};
 use crate::framebuffer::TILE;
 use crate::shading::bump::surface_derivatives;
@@ -34,6 +34,8 @@ pub fn draw_triangle(
     }
     let fragments = if state.depth_only {
         depth_spans(input, &s, tile)
+    } else if let TilePass::DepthPrepass = tile.pass {
+        prepass_spans(input, state, &s, tile)
     } else {
         shade_triangle(input, shape, buf, tri, &s, tile)
     };

@@ -3,7 +3,7 @@
 //!
 //! * [`lighting`]: the illumination equation (emissive, ambient, diffuse and specular terms
 //!   of every light, attenuation, spot cone), Blinn's halfway vector or Phong's reflection
-//!   vector;
+//!   vector; [`lighting_lanes`]: the same equation for eight points at once (SIMD);
 //! * [`texture_image`]: texel lookup in one image (filters, boundary modes, mipmap levels);
 //! * [`texels`]: 2D textures and cube maps (environment mapping);
 //! * [`texture_stage`]: the texture modes that combine a texel with the lit colour;
@@ -24,6 +24,7 @@ pub mod blend;
 pub mod bump;
 pub mod fog;
 pub mod lighting;
+pub mod lighting_lanes;
 pub mod quantize;
 pub mod screen_door;
 pub mod shadow;

@@ -342,7 +342,8 @@ impl Renderer {
                     return (n, n);
                 }
                 let samples = gbuffer;
-                samples.fill(GSample::EMPTY);
+                // Only the shape says whether a sample holds a surface of this frame.
+                samples.iter_mut().for_each(|g| g.shape = GSample::NONE);
                 // Deferred: the z pre-pass (where it applies) settles every pixel's depth,
                 // pass 1 fills the G-buffer with the visible surfaces, pass 2 shades it,
                 // then the BLENDED shapes are drawn forward over the result.

@@ -20,26 +20,40 @@ use crate::shading::shadow::ReceiverShadows;
 pub fn shade_tile(input: &RasterInput, samples: &[GSample], color: &mut [u32]) -> u64 {
     let mut shaded = 0;
     let mut batch = ShadeBatch::default();
-    // The shape whose pixels the batch gathers, with its lane-wise equation.
-    let mut batching: Option<(u32, &DrawState, LaneLighting)> = None;
+    // The shape of the last pixel: its index, state, shadows and lane-wise equation.
+    let mut current: Option<(
+        u32,
+        &DrawState,
+        Option<ReceiverShadows>,
+        Option<LaneLighting>,
+    )> = None;
     for (k, g) in samples.iter().enumerate() {
         let i = g.shape as usize;
         let (Some(shape), Some(state)) = (input.shapes.get(i), input.states.get(i)) else {
             continue;
         };
         shaded += 1;
-        let shadows = ReceiverShadows::new(
-            input.shadows,
-            &shape.light_ids,
-            shape.appearance.receives_shadows,
-        );
-        if batching.as_ref().is_none_or(|(b, ..)| *b != g.shape) {
-            if let Some((_, state, lanes)) = &batching {
-                batch.flush(lanes, state, color);
+        let (_, state, shadows, lanes) = match current {
+            Some(c) if c.0 == g.shape => c,
+            _ => {
+                if let Some((_, state, _, Some(lanes))) = &current {
+                    batch.flush(lanes, state, color);
+                }
+                let shadows = ReceiverShadows::new(
+                    input.shadows,
+                    &shape.light_ids,
+                    shape.appearance.receives_shadows,
+                );
+                let c = (
+                    g.shape,
+                    state,
+                    shadows,
+                    lane_lighting(shape, &input.lighting, shadows),
+                );
+                *current.insert(c)
             }
-            batching = lane_lighting(shape, &input.lighting, shadows).map(|l| (g.shape, state, l));
-        }
-        if let Some((_, state, lanes)) = &batching {
+        };
+        if let Some(lanes) = &lanes {
             if batch.push(k, &g.surface, g.fog_depth) {
                 batch.flush(lanes, state, color);
             }
@@ -48,7 +62,7 @@ pub fn shade_tile(input: &RasterInput, samples: &[GSample], color: &mut [u32]) -
         let c = shade_surface(shape, &input.lighting, shadows, &g.surface) * 255.0;
         color[k] = finish_fragment(state, c, g.fog_depth, color[k]);
     }
-    if let Some((_, state, lanes)) = &batching {
+    if let Some((_, state, _, Some(lanes))) = &current {
         batch.flush(lanes, state, color);
     }
     shaded

@@ -102,6 +102,33 @@ fn prepass_rows<const PERSP: bool>(
     rows: &[Row],
     depth: &mut [f32],
 ) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, what prepass_rows_avx2 is compiled for.
+        return unsafe { prepass_rows_avx2::<PERSP>(state, s, rows, depth) };
+    }
+    prepass_rows_lanes::<PERSP>(state, s, rows, depth)
+}
+
+/// [`prepass_rows_lanes`] compiled for AVX2 (without FMA: the same roundings).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn prepass_rows_avx2<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
+    prepass_rows_lanes::<PERSP>(state, s, rows, depth)
+}
+
+#[inline(always)]
+fn prepass_rows_lanes<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
     let [e1, e2] = [s.edges[1], s.edges[2]];
     let [z0, z1, z2] = s.z;
     let (dz1, dz2) = (z1 - z0, z2 - z0);
@@ -112,8 +139,10 @@ fn prepass_rows<const PERSP: bool>(
     let mut passed = 0;
     for r in rows {
         let depth = &mut depth[r.base..r.base + r.len];
+        // `k as f32` through i32 (a row is at most a tile wide): the same value, and a
+        // conversion the vector units have.
         let z_at = |k: usize| {
-            let kf = k as f32;
+            let kf = k as i32 as f32;
             if PERSP {
                 z0 + dz1 * (r.l1 + dl1 * kf) + dz2 * (r.l2 + dl2 * kf)
             } else {
@@ -122,12 +151,14 @@ fn prepass_rows<const PERSP: bool>(
         };
         if state.screen_door == 16 {
             // The common case, branch free (it vectorises).
+            let mut row_passed = 0u32;
             for (k, d) in depth.iter_mut().enumerate() {
                 let z = z_at(k);
                 let pass = !(test && z > *d);
-                passed += pass as u64;
+                row_passed += pass as u32;
                 *d = if pass && write { z } else { *d };
             }
+            passed += row_passed as u64;
         } else {
             for (k, d) in depth.iter_mut().enumerate() {
                 let z = z_at(k);

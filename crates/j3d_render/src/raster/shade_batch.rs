@@ -8,11 +8,12 @@
 use super::fragment::finish_fragment;
 use super::shaders::Surface;
 use super::state::DrawState;
+use super::vertex::Vertex;
 use crate::shading::lighting_lanes::{LANES, LaneLighting, LanePoints};
 use glam::Vec4;
 
 /// Up to [`LANES`] fragments of one shape: where each goes, its fog depth and alpha, and
-/// its surface point.
+/// its surface point (or, until [`ShadeBatch::interpolate`], its barycentric weights).
 #[derive(Default)]
 pub struct ShadeBatch {
     len: usize,
@@ -20,6 +21,7 @@ pub struct ShadeBatch {
     fog_depth: [f32; LANES],
     alpha: [f32; LANES],
     points: LanePoints,
+    weights: [[f32; LANES]; 2],
 }
 
 impl ShadeBatch {
@@ -34,6 +36,48 @@ impl ShadeBatch {
         self.points.set(j, s.eye, s.normal);
         self.len += 1;
         self.len == LANES
+    }
+
+    /// Adds the fragment of pixel `k` with perspective-correct weights `p1`, `p2` of
+    /// vertices 1 and 2; [`ShadeBatch::interpolate`] makes its surface. Returns whether the
+    /// batch is full.
+    #[inline]
+    pub fn push_weights(&mut self, k: usize, p1: f32, p2: f32, fog_depth: f32) -> bool {
+        let j = self.len;
+        self.at[j] = k;
+        self.fog_depth[j] = fog_depth;
+        self.weights[0][j] = p1;
+        self.weights[1][j] = p2;
+        self.len += 1;
+        self.len == LANES
+    }
+
+    /// The surfaces of the fragments added with [`ShadeBatch::push_weights`], interpolated
+    /// from the triangle's vertices `v` lane by lane with the arithmetic of
+    /// [`PhongShader::surface_at`](super::shaders::PhongShader::surface_at) (no bump map):
+    /// eye position, renormalised normal, alpha.
+    #[inline]
+    pub fn interpolate(&mut self, v: &[Vertex; 3]) {
+        let [a, b, c] = v;
+        let [w1, w2] = &self.weights;
+        let mut n = [[0.0; LANES]; 3];
+        for j in 0..LANES {
+            let (p1, p2) = (w1[j], w2[j]);
+            let p0 = 1.0 - p1 - p2;
+            for i in 0..3 {
+                self.points.p[i][j] = a.eye[i] * p0 + b.eye[i] * p1 + c.eye[i] * p2;
+                n[i][j] = a.normal[i] * p0 + b.normal[i] * p1 + c.normal[i] * p2;
+            }
+            self.alpha[j] = a.color.w * p0 + b.color.w * p1 + c.color.w * p2;
+        }
+        for j in 0..LANES {
+            let (x, y, z) = (n[0][j], n[1][j], n[2][j]);
+            let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
+            let ok = rcp.is_finite() && rcp > 0.0;
+            self.points.n[0][j] = if ok { x * rcp } else { 0.0 };
+            self.points.n[1][j] = if ok { y * rcp } else { 0.0 };
+            self.points.n[2][j] = if ok { z * rcp } else { 0.0 };
+        }
     }
 
     /// Shades the waiting fragments with `lanes` and writes them into `color` through the

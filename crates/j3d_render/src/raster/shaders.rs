@@ -25,10 +25,9 @@ pub trait Shader {
     fn deferred(&self, _p1: f32, _p2: f32) -> Option<(u32, Surface)> {
         None
     }
-    /// Per-pixel shading in batches: the lane-wise equation to evaluate the surfaces that
-    /// [`Shader::deferred`] gives with, eight at a time (`None`: one fragment at a time
-    /// through [`Shader::shade`]).
-    fn batched(&self) -> Option<LaneLighting<'_>> {
+    /// Per-pixel shading in batches, eight fragments at a time (`None`: one fragment at a
+    /// time through [`Shader::shade`]).
+    fn batched(&self) -> Option<Batched<'_>> {
         None
     }
 }
@@ -172,6 +171,16 @@ pub fn shade_surface(
     }
 }
 
+/// How a shader's fragments are shaded in batches.
+pub struct Batched<'a> {
+    /// The lane-wise illumination equation.
+    pub lanes: LaneLighting<'a>,
+    /// The triangle's vertices, when the batch interpolates the surfaces itself
+    /// ([`crate::raster::shade_batch::ShadeBatch::interpolate`]; no bump map); otherwise
+    /// each fragment's surface comes from [`Shader::deferred`].
+    pub vertices: Option<&'a [Vertex; 3]>,
+}
+
 /// [`shade_surface`] for eight surfaces of `shape` at once, when the lane-wise equation
 /// computes the same colours: the shape receives no shadow, has no texture and no vertex
 /// colours, and the options are Java 3D's (halfway vector, infinite viewer).
@@ -229,7 +238,11 @@ impl Shader for PhongShader<'_> {
         Some((self.shape_index, self.surface_at(p1, p2)))
     }
 
-    fn batched(&self) -> Option<LaneLighting<'_>> {
-        lane_lighting(self.shape, &self.lighting, self.shadows)
+    fn batched(&self) -> Option<Batched<'_>> {
+        let lanes = lane_lighting(self.shape, &self.lighting, self.shadows)?;
+        Some(Batched {
+            lanes,
+            vertices: self.bump.is_none().then_some(&self.v),
+        })
     }
 }

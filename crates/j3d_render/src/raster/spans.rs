@@ -6,7 +6,7 @@
 use super::coverage::SUBPIXEL;
 use super::fragment::{GSample, RasterInput, TilePass, TileTarget, finish_fragment};
 use super::shade_batch::ShadeBatch;
-use super::shaders::Shader;
+use super::shaders::{Batched, Shader};
 use super::span_simd::{Row, SpanLoop, TriangleParams, span_rows};
 use super::state::DrawState;
 use super::triangle_setup::{EdgeWalk, Setup};
@@ -285,15 +285,13 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             tile.color,
         );
     }
-    // 3. Everything else, pixel by pixel; per-pixel lighting in batches of eight.
-    let lanes = sh.batched();
+    // 3. Everything else, pixel by pixel; per-pixel lighting in batches of eight (the
+    // triangle's fragments are distinct pixels, so their colours may wait for the batch).
+    let batched = sh.batched();
     let mut batch = ShadeBatch::default();
     for r in rows.iter() {
-        let (depth, color) = (
-            &mut tile.depth[r.base..r.base + r.len],
-            &mut tile.color[r.base..r.base + r.len],
-        );
         for k in r.done..r.len {
+            let at = r.base + k;
             let kf = k as f32;
             let l1 = r.l1 + dl1 * kf;
             let l2 = r.l2 + dl2 * kf;
@@ -302,7 +300,7 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             } else {
                 r.z + dzk * kf
             };
-            if state.depth_test && z > depth[k] {
+            if state.depth_test && z > tile.depth[at] {
                 continue;
             }
             if state.screen_door < 16 && !keeps(state.screen_door, r.x + k as i64, r.y_gl) {
@@ -319,10 +317,10 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             let [f0, f1, f2] = s.fog;
             let fog_depth = f0 + (f1 - f0) * p1 + (f2 - f0) * p2;
             if state.depth_write {
-                depth[k] = z;
+                tile.depth[at] = z;
             }
             if let TilePass::GBuffer { samples, stored } = &mut tile.pass {
-                let g = &mut samples[r.base + k];
+                let g = &mut samples[at];
                 if let Some((shape, surface)) = sh.deferred(p1, p2) {
                     *g = GSample {
                         shape,
@@ -334,13 +332,27 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 }
                 g.shape = GSample::NONE;
             }
-            if let Some(lanes) = &lanes {
-                if let Some((_, surface)) = sh.deferred(p1, p2) {
-                    if batch.push(k, &surface, fog_depth) {
-                        batch.flush(lanes, state, color);
+            match &batched {
+                Some(
+                    b @ Batched {
+                        vertices: Some(v), ..
+                    },
+                ) => {
+                    if batch.push_weights(at, p1, p2, fog_depth) {
+                        batch.interpolate(v);
+                        batch.flush(&b.lanes, state, tile.color);
                     }
                     continue;
                 }
+                Some(b) => {
+                    if let Some((_, surface)) = sh.deferred(p1, p2) {
+                        if batch.push(at, &surface, fog_depth) {
+                            batch.flush(&b.lanes, state, tile.color);
+                        }
+                        continue;
+                    }
+                }
+                None => {}
             }
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
             let c = if let (false, Some(_)) = (PERSP, planes) {
@@ -348,11 +360,14 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             } else {
                 sh.shade(p1, p2) * 255.0
             };
-            color[k] = finish_fragment(state, c, fog_depth, color[k]);
+            tile.color[at] = finish_fragment(state, c, fog_depth, tile.color[at]);
         }
-        if let Some(lanes) = &lanes {
-            batch.flush(lanes, state, color);
+    }
+    if let Some(b) = &batched {
+        if let Some(v) = b.vertices {
+            batch.interpolate(v);
         }
+        batch.flush(&b.lanes, state, tile.color);
     }
     passed
 }

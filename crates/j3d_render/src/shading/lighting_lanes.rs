@@ -131,12 +131,15 @@ impl<'a> LaneLighting<'a> {
                         };
                     }
                     if let Some(cone) = cone {
-                        // The cone's power is a call to powf, lane by lane.
+                        // The cone's power is a call to powf, lane by lane; a lane facing
+                        // away from the light (n·l ≤ 0, unlit whatever the spot factor)
+                        // skips it.
                         for j in 0..LANES {
                             let cos = (-lx[j] * cone.direction.x)
                                 + (-ly[j] * cone.direction.y)
                                 + (-lz[j] * cone.direction.z);
-                            spot[j] = if cos >= cone.cos_cutoff {
+                            let faces = (nx[j] * lx[j]) + (ny[j] * ly[j]) + (nz[j] * lz[j]) > 0.0;
+                            spot[j] = if faces && cos >= cone.cos_cutoff {
                                 cos.max(0.0).powf(cone.exponent)
                             } else {
                                 0.0

@@ -46,6 +46,11 @@ pub struct BenchArgs {
     /// extension; a power of two, 16 to 8192; default: no shadows).
     #[arg(long, value_name = "SIZE", value_parser = parse_shadow_map)]
     pub shadow_map: Option<u32>,
+    /// Keep a shadow map from frame to frame while its light and casters do not change
+    /// (`RenderOptions::reuse_shadow_maps`; the workloads are static, so every timed frame
+    /// reuses it).
+    #[arg(long)]
+    pub reuse_shadow_maps: bool,
     /// Draw every lit shape per pixel (forward Phong, `RenderOptions::shade_override`).
     #[arg(long)]
     pub phong: bool,
@@ -552,7 +557,10 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
     let u = &scene.universe;
     let (width, height) = scene.size;
     let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
-    let mut r = Renderer::new(scene.options(args.phong, args.deferred));
+    let mut r = Renderer::new(RenderOptions {
+        reuse_shadow_maps: args.reuse_shadow_maps,
+        ..scene.options(args.phong, args.deferred)
+    });
     let frame = |r: &mut Renderer| {
         r.render(locale, view, width, height, 0.0)
             .map(|f| f.stats)

@@ -587,3 +587,107 @@ fn a_cube_map_larger_than_2048_is_drawn_at_2048_with_a_warning() {
     );
     assert_eq!(r.shadow_maps()[0].as_ref().unwrap().size, 2048);
 }
+
+/// Draws `u` at `time_ms` with `r`: the picture and (faces in use, faces reused).
+fn frame(r: &mut Renderer, u: &SimpleUniverse, time_ms: f64) -> (image::RgbaImage, (u32, u32)) {
+    let f = r
+        .render(u.get_locale(), u.get_viewer().get_view(), W, H, time_ms)
+        .unwrap();
+    let s = f.stats;
+    (f.image.clone(), (s.shadow_faces, s.shadow_faces_reused))
+}
+
+#[test]
+fn a_reused_map_is_redrawn_when_its_light_or_a_caster_changes() {
+    let scene = BranchGroup::new();
+    scene.add_child(&floor(4)).unwrap();
+    let caster = box_at(DVec3::new(0.0, 0.6, 0.0), 0.3);
+    caster
+        .set_capability(TransformGroup::ALLOW_TRANSFORM_WRITE)
+        .unwrap();
+    scene.add_child(&caster).unwrap();
+    let sun = DirectionalLight::with_direction(Color3f::splat(0.6), Vector3f::new(0.4, -1.0, 0.3))
+        .unwrap();
+    sun.set_influencing_bounds(everywhere()).unwrap();
+    sun.set_capability(DirectionalLight::ALLOW_DIRECTION_WRITE)
+        .unwrap();
+    sun.set_shadow(Some(&shadowing(ShadowFilter::Hard, 512)))
+        .unwrap();
+    scene.add_child(&sun).unwrap();
+    let lamp = PointLight::with_position(
+        Color3f::splat(0.6),
+        Point3f::new(-0.8, 1.5, 0.5),
+        Point3f::new(1.0, 0.0, 0.0),
+    )
+    .unwrap();
+    lamp.set_influencing_bounds(everywhere()).unwrap();
+    lamp.set_shadow(Some(&shadowing(ShadowFilter::Hard, 256)))
+        .unwrap();
+    scene.add_child(&lamp).unwrap();
+    let u = universe(&scene, DVec3::new(0.5, 4.0, 4.0));
+    let reusing = RenderOptions {
+        reuse_shadow_maps: true,
+        ..options(false, ShadeModel::Phong)
+    };
+    let mut r = Renderer::new(reusing);
+    // What a renderer without reuse draws of the scene as it is now.
+    let fresh = |u: &SimpleUniverse| {
+        let mut r = Renderer::new(options(false, ShadeModel::Phong));
+        frame(&mut r, u, 0.0).0
+    };
+    // One face for the directional light, six for the point light.
+    let (first, faces) = frame(&mut r, &u, 0.0);
+    assert_eq!(faces, (7, 0));
+    let (again, faces) = frame(&mut r, &u, 0.0);
+    assert_eq!(faces, (7, 7));
+    assert_eq!(again, first);
+    // A caster moves: both maps are drawn again.
+    let mut t = Transform3D::new();
+    t.set_translation(DVec3::new(0.5, 0.6, -0.2));
+    caster.set_transform(&t).unwrap();
+    let (moved, faces) = frame(&mut r, &u, 0.0);
+    assert_eq!(faces, (7, 0));
+    assert_ne!(moved, first);
+    assert_eq!(moved, fresh(&u));
+    assert_eq!(frame(&mut r, &u, 0.0).1, (7, 7));
+    // The directional light turns: its map is drawn again, the point light's is kept.
+    sun.set_direction(Vector3f::new(-0.5, -1.0, 0.2)).unwrap();
+    let (turned, faces) = frame(&mut r, &u, 0.0);
+    assert_eq!(faces, (7, 6));
+    assert_ne!(turned, moved);
+    assert_eq!(turned, fresh(&u));
+    // Without reuse every frame draws every face.
+    let mut plain = Renderer::new(options(false, ShadeModel::Phong));
+    frame(&mut plain, &u, 0.0);
+    assert_eq!(frame(&mut plain, &u, 0.0).1, (7, 0));
+}
+
+#[test]
+fn a_reused_map_follows_an_animated_light() {
+    // ShadowExample's light orbits: every new time draws its map again, the same time
+    // reuses it, and each picture is the one a fresh renderer draws.
+    let u = (j3d::lectures::find("shadow_example").unwrap().build)().unwrap();
+    let reusing = RenderOptions {
+        reuse_shadow_maps: true,
+        ..RenderOptions::default()
+    };
+    let mut r = Renderer::new(reusing);
+    let mut last = None;
+    for (t, reused) in [
+        (0.0, false),
+        (0.0, true),
+        (700.0, false),
+        (1400.0, false),
+        (1400.0, true),
+    ] {
+        let (img, (faces, kept)) = frame(&mut r, &u, t);
+        assert!(faces > 0, "ShadowExample casts shadows");
+        assert_eq!(kept, if reused { faces } else { 0 }, "t = {t}");
+        let mut fresh = Renderer::default();
+        assert_eq!(img, frame(&mut fresh, &u, t).0, "t = {t}");
+        if !reused {
+            assert_ne!(Some(&img), last.as_ref(), "t = {t}: the shadow moves");
+        }
+        last = Some(img);
+    }
+}

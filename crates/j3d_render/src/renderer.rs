@@ -67,6 +67,10 @@ pub struct RenderOptions {
     /// [`RenderOptions::shade_override`] says) once per visible pixel; BLENDED shapes are
     /// drawn forward afterwards. The picture equals forward per-pixel Phong's.
     pub deferred: bool,
+    /// Keep a shadow map's depths from one frame to the next when its light views, size and
+    /// casters (meshes, transforms, culling) are unchanged, as engines cache the maps of
+    /// static lights; any change draws it anew. The pictures are the same either way.
+    pub reuse_shadow_maps: bool,
 }
 
 /// Counts from the last frame.
@@ -78,8 +82,11 @@ pub struct FrameStats {
     pub triangles_drawn: u64,
     /// Fragments that passed the depth test.
     pub fragments: u64,
-    /// Shadow-map faces drawn (one per directional or spot light, six per point light).
+    /// Shadow-map faces in use (one per directional or spot light, six per point light).
     pub shadow_faces: u32,
+    /// Of [`FrameStats::shadow_faces`], those that kept the last frame's depths
+    /// ([`RenderOptions::reuse_shadow_maps`]) instead of being drawn.
+    pub shadow_faces_reused: u32,
     /// Fragments whose colour was computed (shaded): with forward shading every fragment
     /// that passed the depth test; with deferred shading the G-buffer's visible pixels plus
     /// the fragments shaded at once (unlit, flat or Gouraud, lines, points, BLENDED shapes).
@@ -223,9 +230,12 @@ impl Renderer {
             self.options.shade_override
         };
         // Pass 1 of the two-pass z-buffer algorithm: each shadowing light's depth map.
-        let shadow_faces =
-            self.shadow_pass
-                .draw(snap, self.options.shadows, self.options.span_loop);
+        let shadow_faces = self.shadow_pass.draw(
+            snap,
+            self.options.shadows,
+            self.options.span_loop,
+            self.options.reuse_shadow_maps,
+        );
         let shadows = self.shadow_pass.maps();
         if self.buffers.len() < snap.shapes.len() {
             self.buffers
@@ -263,7 +273,8 @@ impl Renderer {
         let tiles_x = fb.tiles_x;
         let buffers = &self.buffers[..snap.shapes.len()];
         let mut stats = FrameStats {
-            shadow_faces,
+            shadow_faces: shadow_faces.total,
+            shadow_faces_reused: shadow_faces.reused,
             ..FrameStats::default()
         };
         for (shape, buf) in snap.shapes.iter().zip(buffers) {

@@ -20,6 +20,12 @@
 //! its triangles cast (lines and points do not), the faces it shows (culled as its
 //! PolygonAttributes say, from the light's side). A light with nothing
 //! to cast or nothing to receive gets no map, and costs nothing.
+//!
+//! With reuse on ([`ShadowPass::draw`]), a face whose light view, size and casters (their
+//! meshes, transforms and culling) are exactly those of the last frame keeps its depths
+//! instead of being drawn again, as real-time engines cache the maps of static lights:
+//! any change (the light or a caster moves, a geometry is edited, a shape is added or
+//! removed) draws it anew.
 
 use crate::framebuffer::{TILE, TILE_PIXELS};
 use crate::raster::assembly::{ShapeBuffers, process_shape};
@@ -31,15 +37,16 @@ use crate::raster::tile::raster_tile;
 use crate::raster::vertex::VertexContext;
 use crate::shading::LightingOptions;
 use crate::shading::shadow::{ShadowFace, ShadowMap, ShadowProjection};
-use crate::snapshot::appearance::Transparency;
+use crate::snapshot::appearance::{Cull, Transparency};
 use crate::snapshot::light_reach::{LightReach, LightSnapshot};
 use crate::snapshot::{ShapeSnapshot, Snapshot};
 use glam::dcamera::rh::proj::opengl;
 use glam::dcamera::rh::view::look_to_mat4;
 use glam::{DMat4, DVec3, Mat3, Vec3};
 use j3d_core::lights::LightKind;
-use j3d_core::{BoundingBox, PolygonAttributes, ShadowValues};
+use j3d_core::{BoundingBox, PolygonAttributes, ShadowValues, TriangleMesh};
 use rayon::prelude::*;
+use std::sync::Arc;
 
 /// The widest spread angle (half-angle, radians) a SpotLight's map covers with one
 /// perspective face; a wider cone gets a point light's cube map.
@@ -64,6 +71,46 @@ pub struct ShadowPass {
     rows: Vec<Vec<Row>>,
     /// What the last frame's maps were drawn otherwise than asked.
     warnings: Vec<String>,
+    /// What each light's map of the last frame was drawn from, by the snapshot's light
+    /// index.
+    keys: Vec<Option<MapKey>>,
+}
+
+/// What a shadow map's depths depend on: the light's views, the map size and the casters.
+#[derive(Clone, PartialEq)]
+struct MapKey {
+    /// View and projection of every face.
+    views: Vec<(DMat4, DMat4)>,
+    size: u32,
+    casters: Vec<CasterKey>,
+}
+
+/// A caster as its depths depend on it. The mesh is held, so that its address cannot be
+/// reused by another mesh while the key lives.
+#[derive(Clone)]
+struct CasterKey {
+    mesh: Arc<TriangleMesh>,
+    local_to_vworld: DMat4,
+    cull: Cull,
+}
+
+impl PartialEq for CasterKey {
+    fn eq(&self, other: &CasterKey) -> bool {
+        Arc::ptr_eq(&self.mesh, &other.mesh)
+            && self.local_to_vworld == other.local_to_vworld
+            && self.cull == other.cull
+    }
+}
+
+/// How many shadow-map faces a frame uses, and how many of them kept the last frame's
+/// depths.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ShadowFaces {
+    /// Faces of every map of the frame (one per directional or spot light, six per point
+    /// light).
+    pub total: u32,
+    /// Of those, the faces reused from the last frame instead of drawn.
+    pub reused: u32,
 }
 
 /// A light as a viewer: its view matrix (virtual world to the light's eye) and projection.
@@ -75,13 +122,22 @@ struct LightView {
 impl ShadowPass {
     /// Draws the map of every shadowing light of `snap`: each light with ShadowAttributes,
     /// and with `every_light` each other directional, spot or point light too (with the
-    /// default attributes). Returns the number of faces drawn.
-    pub fn draw(&mut self, snap: &Snapshot, every_light: bool, span_loop: SpanLoop) -> u32 {
-        for face in self.maps.drain(..).flatten().flat_map(|m| m.faces) {
-            self.spare.push((face.depth, face.drawn));
+    /// default attributes). With `reuse`, a map whose light views, size and casters equal
+    /// the last frame's keeps its depths.
+    pub fn draw(
+        &mut self,
+        snap: &Snapshot,
+        every_light: bool,
+        span_loop: SpanLoop,
+        reuse: bool,
+    ) -> ShadowFaces {
+        let mut previous = std::mem::take(&mut self.maps);
+        let mut keys = std::mem::take(&mut self.keys);
+        if !reuse {
+            keys.clear();
         }
         self.warnings.clear();
-        let mut faces = 0;
+        let mut faces = ShadowFaces::default();
         for (j, light) in snap.lights.iter().enumerate() {
             let attributes = light
                 .values
@@ -89,11 +145,37 @@ impl ShadowPass {
                 .as_ref()
                 .map(|s| s.values())
                 .or(every_light.then(ShadowValues::default));
-            let map = attributes.and_then(|a| self.light_map(snap, j, light, a, span_loop));
-            faces += map.as_ref().map_or(0, |m| m.faces.len() as u32);
+            let last = previous.get_mut(j).and_then(Option::take);
+            let last_key = keys.get_mut(j).and_then(Option::take);
+            let cached = match (last, last_key) {
+                (Some(map), Some(key)) if attributes.is_some() => Some((map, key)),
+                (map, _) => {
+                    map.into_iter().for_each(|m| self.retire(m));
+                    None
+                }
+            };
+            let drawn =
+                attributes.and_then(|a| self.light_map(snap, j, light, a, span_loop, cached));
+            let (map, key, reused) = match drawn {
+                Some((map, key, reused)) => (Some(map), Some(key), reused),
+                None => (None, None, false),
+            };
+            let n = map.as_ref().map_or(0, |m| m.faces.len() as u32);
+            faces.total += n;
+            faces.reused += if reused { n } else { 0 };
             self.maps.push(map);
+            self.keys.push(reuse.then_some(key).flatten());
         }
+        // The depths of maps no longer in use go to the spares.
+        previous.into_iter().flatten().for_each(|m| self.retire(m));
         faces
+    }
+
+    /// Keeps the depth buffers of a map no longer in use for the next maps.
+    fn retire(&mut self, map: ShadowMap) {
+        for face in map.faces {
+            self.spare.push((face.depth, face.drawn));
+        }
     }
 
     /// What the last [`ShadowPass::draw`] drew otherwise than asked (a cube map's faces
@@ -107,7 +189,9 @@ impl ShadowPass {
         &self.maps
     }
 
-    /// The map of light `j`, or `None` when it casts nothing onto anything.
+    /// The map of light `j` with what it was drawn from and whether it kept the depths of
+    /// `last` (the light's map of the last frame and its key), or `None` when it casts
+    /// nothing onto anything. A `last` not reused goes to the spares.
     fn light_map(
         &mut self,
         snap: &Snapshot,
@@ -115,7 +199,26 @@ impl ShadowPass {
         light: &LightSnapshot,
         a: ShadowValues,
         span_loop: SpanLoop,
-    ) -> Option<ShadowMap> {
+        last: Option<(ShadowMap, MapKey)>,
+    ) -> Option<(ShadowMap, MapKey, bool)> {
+        let mut last = last;
+        let map = self.light_map_reusing(snap, j, light, a, span_loop, &mut last);
+        if let Some((old, _)) = last {
+            self.retire(old);
+        }
+        map
+    }
+
+    /// [`ShadowPass::light_map`]; takes `last` when its depths are reused.
+    fn light_map_reusing(
+        &mut self,
+        snap: &Snapshot,
+        j: usize,
+        light: &LightSnapshot,
+        a: ShadowValues,
+        span_loop: SpanLoop,
+        last: &mut Option<(ShadowMap, MapKey)>,
+    ) -> Option<(ShadowMap, MapKey, bool)> {
         if !light.values.enable {
             return None;
         }
@@ -248,10 +351,33 @@ impl ShadowPass {
             }
             _ => DVec3::ZERO,
         };
+        let key = MapKey {
+            views: views.iter().map(|v| (v.view, v.projection)).collect(),
+            size,
+            casters: casters
+                .iter()
+                .map(|s| CasterKey {
+                    mesh: s.mesh.clone(),
+                    local_to_vworld: s.local_to_vworld,
+                    cull: s.appearance.cull,
+                })
+                .collect(),
+        };
+        let mut kept = match last.take() {
+            Some((old, old_key)) if old_key == key => Some(old.faces.into_iter()),
+            other => {
+                *last = other;
+                None
+            }
+        };
+        let reused = kept.is_some();
         let faces = views
             .iter()
             .map(|v| {
-                let (depth, drawn) = self.depth_face(&casters, v, size, span_loop);
+                let (depth, drawn) = match kept.as_mut().and_then(Iterator::next) {
+                    Some(face) => (face.depth, face.drawn),
+                    None => self.depth_face(&casters, v, size, span_loop),
+                };
                 // The view axis (−z of the light's eye) in the viewer's eye space.
                 let axis = v.view.inverse().transform_vector3(DVec3::NEG_Z);
                 ShadowFace {
@@ -263,7 +389,7 @@ impl ShadowPass {
                 }
             })
             .collect();
-        Some(ShadowMap {
+        let map = ShadowMap {
             size,
             tile: TILE as u32,
             faces,
@@ -275,7 +401,8 @@ impl ShadowPass {
             constant_bias: a.constant_bias,
             slope_bias: a.slope_bias,
             filter: a.filter,
-        })
+        };
+        Some((map, key, reused))
     }
 
     /// Rasterizes the depth of `casters` seen by the light through `v` into a

@@ -334,6 +334,9 @@ fn run(cli: Cli) -> Result<(), String> {
             if renderer != RendererChoice::Radiosity && radiosity.given() {
                 return Err("--until, --iterations, --patch-area, --elements, --hemicube and --exposure need --renderer radiosity".into());
             }
+            if deferred && renderer != RendererChoice::Raster {
+                return Err("--deferred is the rasterizer's (--renderer raster); the ray tracer and radiosity shade each visible point once anyway".into());
+            }
             let (universe, window) = if scene.ends_with(".ron") {
                 let s =
                     j3d::scene::load(std::path::Path::new(&scene)).map_err(|e| e.to_string())?;

@@ -747,3 +747,105 @@ const ZERO_ALPHA_SCENE: &str = r#"Scene(
     ],
 )
 "#;
+
+// ---------------------------------------------------------------------------------------------
+// Deferred shading and per-pixel lighting (docs/deferred.md)
+
+/// `j3d render --deferred` draws forward per-pixel Phong's picture, with or without
+/// `--shading phong`; `--deferred` with the ray tracer or radiosity is refused before any
+/// work, the output file left alone.
+#[test]
+fn render_deferred_draws_forward_phongs_picture_and_only_with_the_rasterizer() {
+    let dir = tempfile::tempdir().unwrap();
+    let picture = |name: &str, extra: &[&str]| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "render",
+            "shading_example",
+            "--size",
+            "160x120",
+            "-o",
+            s(&out),
+        ];
+        args.extend_from_slice(extra);
+        let r = j3d(&args);
+        assert_eq!(r.code, Some(0), "{extra:?}: {}", r.stderr);
+        crate::common::load(&out)
+    };
+    let phong = picture("phong.png", &["--shading", "phong"]);
+    let deferred = picture("deferred.png", &["--deferred"]);
+    let both = picture("both.png", &["--shading", "phong", "--deferred"]);
+    let gouraud = picture("gouraud.png", &[]);
+    assert_eq!(deferred, phong);
+    assert_eq!(both, phong);
+    assert_ne!(
+        gouraud, phong,
+        "ShadingExample is Gouraud shaded by default"
+    );
+    for renderer in ["raytrace", "radiosity"] {
+        let out = existing(dir.path(), &format!("{renderer}.png"));
+        let args = [
+            "render",
+            "shading_example",
+            "--renderer",
+            renderer,
+            "--deferred",
+            "-o",
+            s(&out),
+        ];
+        let started = Instant::now();
+        let r = assert_one_line_failure(&args, "--deferred");
+        assert_eq!(r.code, Some(1), "{renderer}");
+        assert!(
+            started.elapsed() < Duration::from_secs(10),
+            "refused before any work"
+        );
+        assert_eq!(std::fs::read(&out).unwrap(), OLD, "{renderer}: output kept");
+    }
+    assert_no_leftovers(dir.path());
+}
+
+/// `j3d bench --phong` and `--deferred` shade per pixel: the same picture, which is W1p's
+/// (W1 lit per pixel); the RESULT line counts the fragments and those shaded.
+#[test]
+fn bench_phong_and_deferred_shade_per_pixel() {
+    let dir = tempfile::tempdir().unwrap();
+    let bench = |workload: &str, flag: Option<&str>, name: &str| {
+        let out = dir.path().join(name);
+        let mut args = vec![
+            "bench", "-w", workload, "-n", "1", "-m", "0", "-t", "0", "-u", "0",
+        ];
+        args.extend(flag);
+        args.extend(["-o", s(&out)]);
+        let r = j3d(&args);
+        assert_eq!(r.code, Some(0), "{args:?}: {}", r.stderr);
+        let result = r.stdout.lines().next().unwrap_or_default().to_string();
+        assert!(
+            result.starts_with(&format!("RESULT workload={workload} frames=1 ")),
+            "{result}"
+        );
+        let field = |key: &str| {
+            result
+                .split_whitespace()
+                .find_map(|f| f.strip_prefix(&format!("{key}=")))
+                .and_then(|v| v.parse::<u64>().ok())
+                .unwrap_or_else(|| panic!("no {key} in {result}"))
+        };
+        (crate::common::load(&out), (field("frags"), field("shaded")))
+    };
+    let (gouraud, counts) = bench("W1", None, "w1.png");
+    assert_eq!(counts, (257_737, 257_737));
+    let (phong, counts) = bench("W1", Some("--phong"), "w1-phong.png");
+    assert_eq!(counts, (257_737, 257_737));
+    let (deferred, counts) = bench("W1", Some("--deferred"), "w1-deferred.png");
+    // W1 has no overdraw: every fragment that passes is visible.
+    assert_eq!(counts, (257_737, 257_737));
+    let (w1p, counts) = bench("W1p", None, "w1p.png");
+    assert_eq!(counts, (257_737, 257_737));
+    let (w1p_deferred, _) = bench("W1p", Some("--deferred"), "w1p-deferred.png");
+    assert_ne!(phong, gouraud);
+    assert_eq!(deferred, phong);
+    assert_eq!(w1p, phong);
+    assert_eq!(w1p_deferred, phong);
+    assert_no_leftovers(dir.path());
+}

@@ -691,3 +691,55 @@ fn a_reused_map_follows_an_animated_light() {
         last = Some(img);
     }
 }
+
+#[test]
+fn unlit_shapes_cast_shadows_but_receive_none() {
+    // A box without a Material, and one whose Material has lighting off: both are unlit
+    // and opaque, so both block the light; the floor under them is exactly as dark as
+    // under a lit box.
+    let dir = DVec3::new(0.4, -1.0, 0.3);
+    let (c, h) = (DVec3::new(0.0, 0.6, 0.0), 0.3);
+    let no_material = Appearance::new();
+    let lighting_off = matte();
+    let m = Material::new();
+    m.set_lighting_enable(false).unwrap();
+    lighting_off.set_material(m).unwrap();
+    for (what, app) in [("no Material", no_material), ("lighting off", lighting_off)] {
+        let mut t = Transform3D::new();
+        t.set_translation(c);
+        let tg = TransformGroup::with_transform(&t).unwrap();
+        tg.add_child(&Box::with_size(h as f32, h as f32, h as f32, Some(app)).unwrap())
+            .unwrap();
+        let scene = BranchGroup::new();
+        scene.add_child(&floor(1)).unwrap();
+        scene.add_child(&tg).unwrap();
+        let light = DirectionalLight::with_direction(Color3f::ONE, dir.as_vec3()).unwrap();
+        light.set_influencing_bounds(everywhere()).unwrap();
+        light.set_capability(Light::ALLOW_SHADOW_WRITE).unwrap();
+        light
+            .set_shadow(Some(&shadowing(ShadowFilter::Hard, 2048)))
+            .unwrap();
+        scene.add_child(&light).unwrap();
+        let u = universe(&scene, DVec3::new(0.5, 4.0, 4.0));
+        let (on, faces) = render(&u, options(false, ShadeModel::Phong));
+        assert_eq!(faces, 1, "{what}");
+        light.set_shadow(None).unwrap();
+        let (off, _) = render(&u, options(false, ShadeModel::Phong));
+        let to_light = |_| (-dir.normalize(), f64::INFINITY);
+        let (dark, lit) = check_floor(&u, &on, &off, &[(c, h)], to_light, 0.03);
+        assert!(
+            dark > 500 && lit > 20_000,
+            "{what}: {dark} shadow and {lit} lit pixels"
+        );
+    }
+    // An unlit shape alone has nothing to receive its shadow: no map, no work.
+    let unlit = Box::with_size(0.2, 0.2, 0.2, Some(Appearance::new())).unwrap();
+    let lonely = BranchGroup::new();
+    lonely.add_child(&unlit).unwrap();
+    let light = DirectionalLight::with_direction(Color3f::ONE, dir.as_vec3()).unwrap();
+    light.set_influencing_bounds(everywhere()).unwrap();
+    light.set_shadow(Some(&ShadowAttributes::new())).unwrap();
+    lonely.add_child(&light).unwrap();
+    let u = universe(&lonely, DVec3::new(0.5, 4.0, 4.0));
+    assert_eq!(render(&u, options(false, ShadeModel::Phong)).1, 0);
+}

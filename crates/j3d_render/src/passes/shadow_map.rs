@@ -16,7 +16,8 @@
 //!
 //! Which shapes take part is the light's reach (influencing bounds, scopes, as the snapshot
 //! found it): a shape the light does not reach neither casts for it nor receives from it.
-//! A caster is a lit shape whose RenderingAttributes let it cast and that is not BLENDED;
+//! A caster is a shape, lit or unlit, whose RenderingAttributes let it cast and that is not
+//! BLENDED (an unlit shape receives no shadow: nothing lights it);
 //! its triangles cast (lines and points do not), the faces it shows (culled as its
 //! PolygonAttributes say, from the light's side). A light with nothing
 //! to cast or nothing to receive gets no map, and costs nothing.
@@ -229,11 +230,12 @@ impl ShadowPass {
             .filter(reached)
             .filter(|s| s.appearance.casts_shadows)
             .collect();
+        // Unlit shapes cast (opaque geometry blocks light) but receive nothing.
         let receives = snap
             .shapes
             .iter()
             .filter(reached)
-            .any(|s| s.appearance.receives_shadows);
+            .any(|s| s.appearance.lit && s.appearance.receives_shadows);
         if casters.is_empty() || !receives {
             return None;
         }

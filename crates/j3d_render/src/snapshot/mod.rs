@@ -58,8 +58,8 @@ pub struct ShapeSnapshot {
     pub lights: Vec<EyeLight>,
     /// Index into [`Snapshot::lights`] for each of `lights`.
     pub light_ids: Vec<usize>,
-    /// For a lit shape, whether each light of [`Snapshot::lights`] reaches it, and why not
-    /// (empty for an unlit shape).
+    /// Whether each light of [`Snapshot::lights`] reaches it, and why not. For an unlit
+    /// shape this decides only which lights it casts shadows for.
     pub reach: Vec<LightReach>,
     /// The clamped sum of the ambient lights that reach it.
     pub ambient: Vec3,
@@ -351,13 +351,13 @@ fn shape_snapshot(
     let mut eye_lights = Vec::new();
     let mut light_ids = Vec::new();
     let mut ambient = Vec3::ZERO;
-    let mut reach = Vec::new();
+    // Every shape, lit or not, has a reach: an unlit one still casts shadows for the
+    // lights that reach it (opaque geometry blocks light whether or not it is lit).
+    let reach: Vec<LightReach> = lights
+        .iter()
+        .map(|l| LightReach::of(l, &shape_box, &s.ancestors))
+        .collect();
     if appearance.lit {
-        reach.extend(
-            lights
-                .iter()
-                .map(|l| LightReach::of(l, &shape_box, &s.ancestors)),
-        );
         for (i, l) in lights.iter().enumerate() {
             if reach[i] != LightReach::Reaches {
                 continue;

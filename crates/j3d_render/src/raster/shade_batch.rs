@@ -57,6 +57,8 @@ impl ShadeBatch {
     /// [`PhongShader::surface_at`](super::shaders::PhongShader::surface_at) (no bump map):
     /// eye position, renormalised normal, alpha.
     #[inline]
+    // Lane loops index several arrays by the lane (that is what vectorises).
+    #[allow(clippy::needless_range_loop)]
     pub fn interpolate(&mut self, v: &[Vertex; 3]) {
         let [a, b, c] = v;
         let [w1, w2] = &self.weights;

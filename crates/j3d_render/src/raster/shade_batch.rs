@@ -62,23 +62,24 @@ impl ShadeBatch {
     pub fn interpolate(&mut self, v: &[Vertex; 3]) {
         let [a, b, c] = v;
         let [w1, w2] = &self.weights;
-        let mut n = [[0.0; LANES]; 3];
+        let [px, py, pz] = &mut self.points.p;
+        let [nx, ny, nz] = &mut self.points.n;
         for j in 0..LANES {
             let (p1, p2) = (w1[j], w2[j]);
             let p0 = 1.0 - p1 - p2;
-            for i in 0..3 {
-                self.points.p[i][j] = a.eye[i] * p0 + b.eye[i] * p1 + c.eye[i] * p2;
-                n[i][j] = a.normal[i] * p0 + b.normal[i] * p1 + c.normal[i] * p2;
-            }
+            px[j] = a.eye.x * p0 + b.eye.x * p1 + c.eye.x * p2;
+            py[j] = a.eye.y * p0 + b.eye.y * p1 + c.eye.y * p2;
+            pz[j] = a.eye.z * p0 + b.eye.z * p1 + c.eye.z * p2;
+            let x = a.normal.x * p0 + b.normal.x * p1 + c.normal.x * p2;
+            let y = a.normal.y * p0 + b.normal.y * p1 + c.normal.y * p2;
+            let z = a.normal.z * p0 + b.normal.z * p1 + c.normal.z * p2;
             self.alpha[j] = a.color.w * p0 + b.color.w * p1 + c.color.w * p2;
-        }
-        for j in 0..LANES {
-            let (x, y, z) = (n[0][j], n[1][j], n[2][j]);
+            // normalize_or_zero: times the reciprocal length, when it is finite and positive.
             let rcp = 1.0 / ((x * x) + (y * y) + (z * z)).sqrt();
             let ok = rcp.is_finite() && rcp > 0.0;
-            self.points.n[0][j] = if ok { x * rcp } else { 0.0 };
-            self.points.n[1][j] = if ok { y * rcp } else { 0.0 };
-            self.points.n[2][j] = if ok { z * rcp } else { 0.0 };
+            nx[j] = if ok { x * rcp } else { 0.0 };
+            ny[j] = if ok { y * rcp } else { 0.0 };
+            nz[j] = if ok { z * rcp } else { 0.0 };
         }
     }
 

@@ -6,6 +6,7 @@ use super::assembly::{ShapeBuffers, Tri};
 use super::vertex::Vertex;
 use crate::shading::bump::{Bump, SurfaceDerivatives};
 use crate::shading::lighting::{LightingOptions, SurfacePoint, illuminate_shadowed};
+use crate::shading::lighting_lanes::LaneLighting;
 use crate::shading::shadow::ReceiverShadows;
 use crate::shading::texture_stage::Texturing;
 use crate::snapshot::ShapeSnapshot;
@@ -22,6 +23,11 @@ pub trait Shader {
     /// What deferred shading keeps of the fragment instead of shading it: the shape's index
     /// and its surface (`None`: the fragment is shaded at once, as forward).
     fn deferred(&self, _p1: f32, _p2: f32) -> Option<(u32, Surface)> {
+        None
+    }
+    /// Per-pixel shading in batches, eight fragments at a time (`None`: one fragment at a
+    /// time through [`Shader::shade`]).
+    fn batched(&self) -> Option<Batched<'_>> {
         None
     }
 }
@@ -165,6 +171,31 @@ pub fn shade_surface(
     }
 }
 
+/// How a shader's fragments are shaded in batches.
+pub struct Batched<'a> {
+    /// The lane-wise illumination equation.
+    pub lanes: LaneLighting<'a>,
+    /// The triangle's vertices, when the batch interpolates the surfaces itself
+    /// ([`crate::raster::shade_batch::ShadeBatch::interpolate`]; no bump map); otherwise
+    /// each fragment's surface comes from [`Shader::deferred`].
+    pub vertices: Option<&'a [Vertex; 3]>,
+}
+
+/// [`shade_surface`] for eight surfaces of `shape` at once, when the lane-wise equation
+/// computes the same colours: the shape receives no shadow, has no texture and no vertex
+/// colours, and the options are Java 3D's (halfway vector, infinite viewer).
+pub fn lane_lighting<'a>(
+    shape: &'a ShapeSnapshot,
+    lighting: &LightingOptions,
+    shadows: Option<ReceiverShadows>,
+) -> Option<LaneLighting<'a>> {
+    let app = &shape.appearance;
+    if shadows.is_some() || app.texturing.is_some() || app.vertex_colors {
+        return None;
+    }
+    LaneLighting::new(app.material, shape.ambient, &shape.lights, lighting)
+}
+
 impl PhongShader<'_> {
     /// The interpolated surface at the fragment with weights `p1`, `p2`.
     #[inline(always)]
@@ -205,5 +236,13 @@ impl Shader for PhongShader<'_> {
 
     fn deferred(&self, p1: f32, p2: f32) -> Option<(u32, Surface)> {
         Some((self.shape_index, self.surface_at(p1, p2)))
+    }
+
+    fn batched(&self) -> Option<Batched<'_>> {
+        let lanes = lane_lighting(self.shape, &self.lighting, self.shadows)?;
+        Some(Batched {
+            lanes,
+            vertices: self.bump.is_none().then_some(&self.v),
+        })
     }
 }

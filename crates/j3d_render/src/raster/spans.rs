@@ -5,7 +5,8 @@
 
 use super::coverage::SUBPIXEL;
 use super::fragment::{GSample, RasterInput, TilePass, TileTarget, finish_fragment};
-use super::shaders::Shader;
+use super::shade_batch::ShadeBatch;
+use super::shaders::{Batched, Shader};
 use super::span_simd::{Row, SpanLoop, TriangleParams, span_rows};
 use super::state::DrawState;
 use super::triangle_setup::{EdgeWalk, Setup};
@@ -71,6 +72,107 @@ pub fn depth_spans(input: &RasterInput, s: &Setup, tile: &mut TileTarget) -> u64
     }
     *tile.rows = rows;
     covered
+}
+
+/// Deferred shading's z pre-pass over the triangle's rows: the depth test, screen door and
+/// depth writes of the pixel loop of [`dispatch`], with its exact depth arithmetic (so the
+/// G-buffer pass after it meets the very same depths), and no colour. Returns the number
+/// of fragments that passed, as the forward pass counts them.
+pub fn prepass_spans(
+    input: &RasterInput,
+    state: &DrawState,
+    s: &Setup,
+    tile: &mut TileTarget,
+) -> u64 {
+    let mut rows = std::mem::take(tile.rows);
+    rows.clear();
+    collect_rows(input, s, tile, None, &mut rows);
+    let passed = if s.perspective {
+        prepass_rows::<true>(state, s, &rows, tile.depth)
+    } else {
+        prepass_rows::<false>(state, s, &rows, tile.depth)
+    };
+    *tile.rows = rows;
+    passed
+}
+
+fn prepass_rows<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, what prepass_rows_avx2 is compiled for.
+        return unsafe { prepass_rows_avx2::<PERSP>(state, s, rows, depth) };
+    }
+    prepass_rows_lanes::<PERSP>(state, s, rows, depth)
+}
+
+/// [`prepass_rows_lanes`] compiled for AVX2 (without FMA: the same roundings).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn prepass_rows_avx2<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
+    prepass_rows_lanes::<PERSP>(state, s, rows, depth)
+}
+
+#[inline(always)]
+fn prepass_rows_lanes<const PERSP: bool>(
+    state: &DrawState,
+    s: &Setup,
+    rows: &[Row],
+    depth: &mut [f32],
+) -> u64 {
+    let [e1, e2] = [s.edges[1], s.edges[2]];
+    let [z0, z1, z2] = s.z;
+    let (dz1, dz2) = (z1 - z0, z2 - z0);
+    let dl1 = (e1.a * SUBPIXEL) as f32 * s.inv_area;
+    let dl2 = (e2.a * SUBPIXEL) as f32 * s.inv_area;
+    let dzk = dz1 * dl1 + dz2 * dl2;
+    let (test, write) = (state.depth_test, state.depth_write);
+    let mut passed = 0;
+    for r in rows {
+        let depth = &mut depth[r.base..r.base + r.len];
+        // `k as f32` through i32 (a row is at most a tile wide): the same value, and a
+        // conversion the vector units have.
+        let z_at = |k: usize| {
+            let kf = k as i32 as f32;
+            if PERSP {
+                z0 + dz1 * (r.l1 + dl1 * kf) + dz2 * (r.l2 + dl2 * kf)
+            } else {
+                r.z + dzk * kf
+            }
+        };
+        if state.screen_door == 16 {
+            // The common case, branch free (it vectorises).
+            let mut row_passed = 0u32;
+            for (k, d) in depth.iter_mut().enumerate() {
+                let z = z_at(k);
+                let pass = !(test && z > *d);
+                row_passed += pass as u32;
+                *d = if pass && write { z } else { *d };
+            }
+            passed += row_passed as u64;
+        } else {
+            for (k, d) in depth.iter_mut().enumerate() {
+                let z = z_at(k);
+                if (test && z > *d) || !keeps(state.screen_door, r.x + k as i64, r.y_gl) {
+                    continue;
+                }
+                passed += 1;
+                if write {
+                    *d = z;
+                }
+            }
+        }
+    }
+    passed
 }
 
 /// The covered span of every row of the triangle in the tile, with the values at its
@@ -183,13 +285,13 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             tile.color,
         );
     }
-    // 3. Everything else, pixel by pixel.
+    // 3. Everything else, pixel by pixel; per-pixel lighting in batches of eight (the
+    // triangle's fragments are distinct pixels, so their colours may wait for the batch).
+    let batched = sh.batched();
+    let mut batch = ShadeBatch::default();
     for r in rows.iter() {
-        let (depth, color) = (
-            &mut tile.depth[r.base..r.base + r.len],
-            &mut tile.color[r.base..r.base + r.len],
-        );
         for k in r.done..r.len {
+            let at = r.base + k;
             let kf = k as f32;
             let l1 = r.l1 + dl1 * kf;
             let l2 = r.l2 + dl2 * kf;
@@ -198,7 +300,7 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             } else {
                 r.z + dzk * kf
             };
-            if state.depth_test && z > depth[k] {
+            if state.depth_test && z > tile.depth[at] {
                 continue;
             }
             if state.screen_door < 16 && !keeps(state.screen_door, r.x + k as i64, r.y_gl) {
@@ -215,10 +317,10 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             let [f0, f1, f2] = s.fog;
             let fog_depth = f0 + (f1 - f0) * p1 + (f2 - f0) * p2;
             if state.depth_write {
-                depth[k] = z;
+                tile.depth[at] = z;
             }
             if let TilePass::GBuffer { samples, stored } = &mut tile.pass {
-                let g = &mut samples[r.base + k];
+                let g = &mut samples[at];
                 if let Some((shape, surface)) = sh.deferred(p1, p2) {
                     *g = GSample {
                         shape,
@@ -230,14 +332,42 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 }
                 g.shape = GSample::NONE;
             }
+            match &batched {
+                Some(
+                    b @ Batched {
+                        vertices: Some(v), ..
+                    },
+                ) => {
+                    if batch.push_weights(at, p1, p2, fog_depth) {
+                        batch.interpolate(v);
+                        batch.flush(&b.lanes, state, tile.color);
+                    }
+                    continue;
+                }
+                Some(b) => {
+                    if let Some((_, surface)) = sh.deferred(p1, p2) {
+                        if batch.push(at, &surface, fog_depth) {
+                            batch.flush(&b.lanes, state, tile.color);
+                        }
+                        continue;
+                    }
+                }
+                None => {}
+            }
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
             let c = if let (false, Some(_)) = (PERSP, planes) {
                 r.color + dcolor * kf
             } else {
                 sh.shade(p1, p2) * 255.0
             };
-            color[k] = finish_fragment(state, c, fog_depth, color[k]);
+            tile.color[at] = finish_fragment(state, c, fog_depth, tile.color[at]);
         }
+    }
+    if let Some(b) = &batched {
+        if let Some(v) = b.vertices {
+            batch.interpolate(v);
+        }
+        batch.flush(&b.lanes, state, tile.color);
     }
     passed
 }

@@ -75,6 +75,9 @@ pub struct ShadowPass {
     /// What each light's map of the last frame was drawn from, by the snapshot's light
     /// index.
     keys: Vec<Option<MapKey>>,
+    /// The lists the last frame's maps and keys move to while a frame is drawn (kept, so
+    /// that a frame allocates no new list).
+    last: (Vec<Option<ShadowMap>>, Vec<Option<MapKey>>),
 }
 
 /// What a shadow map's depths depend on: the light's views, the map size and the casters.
@@ -132,8 +135,13 @@ impl ShadowPass {
         span_loop: SpanLoop,
         reuse: bool,
     ) -> ShadowFaces {
-        let mut previous = std::mem::take(&mut self.maps);
-        let mut keys = std::mem::take(&mut self.keys);
+        // The last frame's maps and keys move to `previous` and `keys`; the lists they
+        // leave are the emptied ones of the frame before.
+        let (mut previous, mut keys) = std::mem::take(&mut self.last);
+        std::mem::swap(&mut previous, &mut self.maps);
+        std::mem::swap(&mut keys, &mut self.keys);
+        self.maps.clear();
+        self.keys.clear();
         if !reuse {
             keys.clear();
         }
@@ -168,7 +176,9 @@ impl ShadowPass {
             self.keys.push(reuse.then_some(key).flatten());
         }
         // The depths of maps no longer in use go to the spares.
-        previous.into_iter().flatten().for_each(|m| self.retire(m));
+        previous.drain(..).flatten().for_each(|m| self.retire(m));
+        keys.clear();
+        self.last = (previous, keys);
         faces
     }
 

@@ -596,7 +596,7 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
         .iter()
         .fold((f64::INFINITY, 0.0f64), |(a, b), &t| (a.min(t), b.max(t)));
     let med = median(&mut times.clone());
-    println!(
+    let result = format!(
         "RESULT workload={} frames={} median_ms={med:.4} min_ms={min:.4} max_ms={max:.4} tris={} frags={} width={} height={} threads={} shaded={}",
         args.workload,
         times.len(),
@@ -607,6 +607,18 @@ pub fn run(args: &BenchArgs) -> std::result::Result<(), String> {
         rayon::current_num_threads(),
         stats.fragments_shaded
     );
-    println!("FRAMES {}", frames.join(" "));
-    Ok(())
+    print_lines(&[&result, &format!("FRAMES {}", frames.join(" "))])
+}
+
+/// Prints the result lines; a reader that stopped reading (`j3d bench | head -1`) is not an
+/// error, any other failure to write is.
+fn print_lines(lines: &[&str]) -> std::result::Result<(), String> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match lines.iter().try_for_each(|l| writeln!(out, "{l}")) {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+            Err(format!("writing the results: {e}"))
+        }
+        _ => Ok(()),
+    }
 }

@@ -230,8 +230,7 @@ fn the_hemicube_on_the_back_wall() {
     assert!(sides.iter().any(red) && sides.iter().any(green) && sides.iter().any(lamp));
 
     // Unfolded: side(b) above (turned 180°), side(−b) below, side(t) left, side(−t) right.
-    let (h, n) = (r / 2, 2 * r);
-    let mut img = image::RgbImage::from_pixel(n, n, image::Rgb([24, 24, 24]));
+    let n = 2 * r;
     let colour = |id: Option<u32>| {
         id.map_or([24, 24, 24], |e| {
             let p = patch_of(e);
@@ -244,19 +243,7 @@ fn the_hemicube_on_the_back_wall() {
             (base * shade * 255.0).to_array().map(|c| c.round() as u8)
         })
     };
-    for (face, cells) in faces.iter().enumerate() {
-        for (k, id) in cells.iter().enumerate() {
-            let (c, row) = (k as u32 % r, k as u32 / r);
-            let (x, y) = match face {
-                0 => (h + c, h + row),
-                1 => (h - 1 - row, h + c),
-                2 => (3 * h - 1 - c, h - 1 - row),
-                3 => (3 * h + row, 3 * h - 1 - c),
-                _ => (h + c, 3 * h + row),
-            };
-            img.put_pixel(x, y, image::Rgb(colour(*id)));
-        }
-    }
+    let img = j3d::radiosity::hemicube::unfold(&faces, r, colour);
     let img = image::imageops::resize(&img, 2 * n, 2 * n, image::imageops::FilterType::Nearest);
     save_for_inspection("hemicube", &img);
 }

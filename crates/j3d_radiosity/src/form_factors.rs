@@ -84,10 +84,21 @@ impl FormFactors {
     /// Computes every row not computed yet, in parallel (one item buffer per thread).
     /// Stops early, with [`RadiosityError::Cancelled`], when `cancel` is set.
     pub fn compute_all(&mut self, cancel: &Cancel) -> Result<(), RadiosityError> {
+        let all: Vec<usize> = (0..self.rows.len()).collect();
+        self.compute(&all, cancel)
+    }
+
+    /// Computes the rows of `patches` not computed yet, in parallel (one item buffer per
+    /// thread). Stops early, with [`RadiosityError::Cancelled`], when `cancel` is set.
+    pub fn compute(&mut self, patches: &[usize], cancel: &Cancel) -> Result<(), RadiosityError> {
         let mesh = self.mesh.clone();
         let samples = self.samples;
         let hemicube = Arc::new(self.item_buffer.hemicube().clone());
-        let missing: Vec<usize> = (0..self.rows.len()).filter(|&i| !self.has_row(i)).collect();
+        let missing: Vec<usize> = patches
+            .iter()
+            .copied()
+            .filter(|&i| !self.has_row(i))
+            .collect();
         let computed: Vec<(usize, Option<Row>)> = missing
             .into_par_iter()
             .map_init(
@@ -115,6 +126,17 @@ impl FormFactors {
             return Err(RadiosityError::Cancelled);
         }
         Ok(())
+    }
+
+    /// The element ids the five faces of the hemicube at patch `i`'s centre see
+    /// ([`ItemBuffer::faces`]): what the shooter sees, to show.
+    pub fn hemicube_faces(&mut self, i: usize) -> [Vec<Option<u32>>; 5] {
+        let p = &self.mesh.patches[i];
+        self.item_buffer.faces(&Placement {
+            center: p.center,
+            normal: p.normal,
+            area: p.area,
+        })
     }
 
     /// The reciprocal form factor F_ji = F_ij A_i / A_j from element `j` to patch `i`,

@@ -250,3 +250,32 @@ impl ItemBuffer {
         }
     }
 }
+
+/// The five faces of [`ItemBuffer::faces`] unfolded into a cross on a `2r × 2r` picture
+/// (r the resolution): the top face in the middle, the four half faces folded out around
+/// it (side(b) above, turned 180°; side(−b) below; side(t) left; side(−t) right), each cell
+/// in `colour(id)`. The corners, outside every face, are in `colour(None)`.
+pub fn unfold(
+    faces: &[Vec<Option<u32>>; 5],
+    resolution: u32,
+    colour: impl Fn(Option<u32>) -> [u8; 3],
+) -> image::RgbImage {
+    let (r, h) = (resolution, resolution / 2);
+    let mut img = image::RgbImage::from_pixel(2 * r, 2 * r, image::Rgb(colour(None)));
+    for (face, cells) in faces.iter().enumerate() {
+        for (k, id) in cells.iter().enumerate() {
+            let (c, row) = (k as u32 % r, k as u32 / r);
+            let (x, y) = match face {
+                0 => (h + c, h + row),
+                1 => (h - 1 - row, h + c),
+                2 => (3 * h - 1 - c, h - 1 - row),
+                3 => (3 * h + row, 3 * h - 1 - c),
+                _ => (h + c, 3 * h + row),
+            };
+            if x < 2 * r && y < 2 * r {
+                img.put_pixel(x, y, image::Rgb(colour(*id)));
+            }
+        }
+    }
+    img
+}

@@ -17,7 +17,8 @@
 //! 3. [`form_factors`]: F_ij from each patch to every element, one hemicube per patch;
 //! 4. [`progressive`]: progressive refinement (shooting), with the ambient term for display;
 //! 5. [`gauss_seidel`]: the whole system solved by gathering, to compare;
-//! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours.
+//! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours;
+//! 7. [`gathered`]: where an element's radiosity came from, patch by patch (the probe).
 //!
 //! Java 3D's light nodes are not part of the radiosity solution: light comes only from
 //! emissive shapes ([`ignored_lights`] says so).
@@ -38,6 +39,7 @@
 
 pub mod display;
 pub mod form_factors;
+pub mod gathered;
 pub mod gauss_seidel;
 pub mod hemicube;
 pub mod patches;
@@ -45,8 +47,9 @@ pub mod progressive;
 
 pub use display::{radiosity_snapshot, vertex_radiosity};
 pub use form_factors::{FormFactors, Row};
+pub use gathered::{Contribution, Gathered};
 pub use gauss_seidel::{GaussSeidel, GaussSeidelStop};
-pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor};
+pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor, unfold};
 pub use patches::{Element, MeshOptions, Patch, PatchMesh, Surface};
 pub use progressive::{Progress, ProgressiveRefinement, Stop};
 

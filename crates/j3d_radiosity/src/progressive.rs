@@ -64,6 +64,9 @@ pub struct ProgressiveRefinement {
     element_b: Vec<Vec3>,
     /// Unshot radiosity ΔB of each patch.
     unshot: Vec<Vec3>,
+    /// The radiosity each patch has shot so far, Σ ΔB over its shots (what its row of form
+    /// factors carried to the others: [`crate::gathered`]).
+    shot: Vec<Vec3>,
     /// Σ E_i A_i over patches and channels.
     emitted: f64,
     iterations: usize,
@@ -90,11 +93,26 @@ impl ProgressiveRefinement {
                 .map(|e| mesh.patches[e.patch as usize].emission)
                 .collect(),
             unshot: mesh.patches.iter().map(|p| p.emission).collect(),
+            shot: vec![Vec3::ZERO; mesh.patches.len()],
             emitted,
             iterations: 0,
             last_shooter: None,
             form_factors,
         })
+    }
+
+    /// Back to the start, B = ΔB = E, keeping the form factors computed so far.
+    pub fn reset(&mut self) {
+        let mesh = self.form_factors.mesh().clone();
+        self.element_b = mesh
+            .elements
+            .iter()
+            .map(|e| mesh.patches[e.patch as usize].emission)
+            .collect();
+        self.unshot = mesh.patches.iter().map(|p| p.emission).collect();
+        self.shot = vec![Vec3::ZERO; mesh.patches.len()];
+        self.iterations = 0;
+        self.last_shooter = None;
     }
 
     /// The mesh.
@@ -154,6 +172,7 @@ impl ProgressiveRefinement {
         let row = self.form_factors.row(i);
         let mesh = self.form_factors.mesh().clone();
         let shot = std::mem::take(&mut self.unshot[i]);
+        self.shot[i] += shot;
         let power = shot * mesh.patches[i].area;
         for &(j, f) in row.iter() {
             let e = &mesh.elements[j as usize];
@@ -195,6 +214,16 @@ impl ProgressiveRefinement {
     /// The radiosity B of each element (what has arrived so far).
     pub fn element_radiosity(&self) -> &[Vec3] {
         &self.element_b
+    }
+
+    /// The unshot radiosity ΔB of each patch.
+    pub fn unshot(&self) -> &[Vec3] {
+        &self.unshot
+    }
+
+    /// The radiosity each patch has shot so far, Σ ΔB over its shots.
+    pub fn shot(&self) -> &[Vec3] {
+        &self.shot
     }
 
     /// The ambient term of Cohen et al. (1988), per channel: the unshot radiosity averaged

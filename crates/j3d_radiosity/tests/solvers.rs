@@ -435,3 +435,45 @@ fn the_mesh_conforms() {
         }
     }
 }
+
+/// The probe's breakdown: on every element of the small Cornell box after 60 shots, the
+/// contributions ρ_j S_i F_ji of the patches that shot add up to the gathered radiosity
+/// B_j − E_j within 10⁻⁴ of B_j (the shots add the same terms in f32, in another order).
+/// Reset goes back to B = E with nothing shot, keeping the rows.
+#[test]
+fn contributions_add_up_to_the_gathered_radiosity() {
+    let mut pr = ProgressiveRefinement::new(open_box_form_factors()).unwrap();
+    pr.run(Stop::iterations(60), &Cancel::new(), &mut |_| {})
+        .unwrap();
+    let elements = pr.mesh().elements.len();
+    let mut with_light = 0;
+    for j in 0..elements {
+        let g = pr.gathered(j, &Cancel::new()).unwrap().unwrap();
+        let scale = g.radiosity.max_element().max(1e-6);
+        let error = (g.total() - g.gathered()).abs().max_element() / scale;
+        assert!(
+            error < 1e-4,
+            "element {j}: {:?} against {:?}",
+            g.total(),
+            g.gathered()
+        );
+        if g.gathered().max_element() > 0.0 {
+            with_light += 1;
+            assert!(!g.contributions.is_empty());
+            let shares: Vec<f32> = g
+                .contributions
+                .iter()
+                .map(|c| c.radiosity.element_sum())
+                .collect();
+            assert!(shares.windows(2).all(|w| w[0] >= w[1]), "largest first");
+        }
+    }
+    assert!(with_light > elements / 2, "{with_light} of {elements} lit");
+    assert!(pr.gathered(elements, &Cancel::new()).unwrap().is_none());
+    pr.reset();
+    assert_eq!(pr.iterations(), 0);
+    assert_eq!(pr.residual(), 1.0);
+    assert!(pr.shot().iter().all(|s| *s == Vec3::ZERO));
+    let first = pr.next_shooter().unwrap();
+    assert!(pr.form_factors().has_row(first));
+}

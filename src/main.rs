@@ -69,7 +69,8 @@ enum Command {
         /// Probe this canvas pixel X,Y (from the top left) once the picture shows.
         #[arg(long, value_parser = parse_pixel)]
         probe: Option<[u32; 2]>,
-        /// The tool the right-hand panel shows first: probe, scene or plots.
+        /// The tool the right-hand panel shows first: probe, scene, plots or radiosity (which
+        /// also draws the radiosity solution, solving to residual 10⁻³ from the start).
         #[arg(long, default_value = "probe")]
         tool: j3d_viewer::app::Tool,
         /// Play for this many seconds, print the frames per second shown, then close.

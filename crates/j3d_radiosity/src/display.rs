@@ -46,31 +46,47 @@ pub fn vertex_radiosity(mesh: &PatchMesh, b: &[Vec3]) -> Vec<[Vec3; 3]> {
     out
 }
 
-/// `base` with every lit shape that was meshed into `mesh` replaced by its elements, drawn
-/// unlit in the vertex radiosities of `b` (times `exposure`, clamped to [0, 1]) with Gouraud
-/// interpolation and the shape's own face culling. Shapes without lighting stay as they were.
-pub fn radiosity_snapshot(
-    mut base: Snapshot,
+/// Each lit shape's elements as a world-space mesh in the vertex radiosities of `b` (times
+/// `exposure`, clamped to [0, 1]): for each lit surface of `mesh`, its snapshot shape index
+/// and the mesh, one triangle per element in element order.
+pub fn radiosity_meshes(
     mesh: &PatchMesh,
     b: &[Vec3],
     exposure: f32,
-) -> Snapshot {
+) -> Vec<(usize, Arc<TriangleMesh>)> {
     let corners = vertex_radiosity(mesh, b);
-    for surface in mesh.surfaces.iter().filter(|s| s.lit) {
-        let old = &base.shapes[surface.shape];
-        let mut m = TriangleMesh::default();
-        let range = surface.elements.start as usize..surface.elements.end as usize;
-        for (e, c) in mesh.elements[range.clone()].iter().zip(&corners[range]) {
-            let base_index = m.positions.len() as u32;
-            m.positions.extend(e.vertices);
-            m.colors
-                .extend(c.map(|c| (c * exposure).clamp(Vec3::ZERO, Vec3::ONE).extend(1.0)));
-            m.triangles
-                .push([base_index, base_index + 1, base_index + 2]);
-        }
+    mesh.surfaces
+        .iter()
+        .filter(|s| s.lit)
+        .map(|surface| {
+            let mut m = TriangleMesh::default();
+            let range = surface.elements.start as usize..surface.elements.end as usize;
+            for (e, c) in mesh.elements[range.clone()].iter().zip(&corners[range]) {
+                let base_index = m.positions.len() as u32;
+                m.positions.extend(e.vertices);
+                m.colors
+                    .extend(c.map(|c| (c * exposure).clamp(Vec3::ZERO, Vec3::ONE).extend(1.0)));
+                m.triangles
+                    .push([base_index, base_index + 1, base_index + 2]);
+            }
+            (surface.shape, Arc::new(m))
+        })
+        .collect()
+}
+
+/// `base` with the shapes named in `meshes` ([`radiosity_meshes`]) replaced by their
+/// meshes, drawn unlit with Gouraud interpolation and the shape's own face culling.
+pub fn with_radiosity_meshes(
+    mut base: Snapshot,
+    meshes: &[(usize, Arc<TriangleMesh>)],
+) -> Snapshot {
+    for (index, m) in meshes {
+        let Some(old) = base.shapes.get(*index) else {
+            continue;
+        };
         let mut shape = ShapeSnapshot::unlit(
             old.node.clone(),
-            Arc::new(m),
+            m.clone(),
             &base.camera,
             ShadeModel::Gouraud,
             PolygonAttributes::CULL_BACK,
@@ -78,7 +94,14 @@ pub fn radiosity_snapshot(
         shape.appearance.cull = old.appearance.cull;
         shape.appearance.transparency = old.appearance.transparency;
         shape.appearance.alpha = old.appearance.alpha;
-        base.shapes[surface.shape] = shape;
+        base.shapes[*index] = shape;
     }
     base
+}
+
+/// `base` with every lit shape that was meshed into `mesh` replaced by its elements, drawn
+/// unlit in the vertex radiosities of `b` (times `exposure`, clamped to [0, 1]) with Gouraud
+/// interpolation and the shape's own face culling. Shapes without lighting stay as they were.
+pub fn radiosity_snapshot(base: Snapshot, mesh: &PatchMesh, b: &[Vec3], exposure: f32) -> Snapshot {
+    with_radiosity_meshes(base, &radiosity_meshes(mesh, b, exposure))
 }

@@ -76,6 +76,11 @@ impl FormFactors {
         row
     }
 
+    /// The hemicube resolution.
+    pub fn resolution(&self) -> u32 {
+        self.item_buffer.hemicube().resolution()
+    }
+
     /// Whether patch `i`'s row has been computed.
     pub fn has_row(&self, i: usize) -> bool {
         self.rows[i].is_some()

@@ -38,20 +38,24 @@
 //! ```
 
 pub mod display;
+pub mod element_rays;
 pub mod form_factors;
 pub mod gathered;
 pub mod gauss_seidel;
 pub mod hemicube;
 pub mod patches;
 pub mod progressive;
+pub mod scene_key;
 
-pub use display::{radiosity_snapshot, vertex_radiosity};
+pub use display::{radiosity_meshes, radiosity_snapshot, vertex_radiosity, with_radiosity_meshes};
+pub use element_rays::ElementRays;
 pub use form_factors::{FormFactors, Row};
 pub use gathered::{Contribution, Gathered};
 pub use gauss_seidel::{GaussSeidel, GaussSeidelStop};
 pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor, unfold};
 pub use patches::{Element, MeshOptions, Patch, PatchMesh, Surface};
 pub use progressive::{Progress, ProgressiveRefinement, Stop};
+pub use scene_key::{SolveSettings, scene_key};
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};

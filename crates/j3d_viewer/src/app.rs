@@ -146,6 +146,8 @@ pub struct ViewerApp {
     /// The scene file the viewer was opened on, listed first so that it stays one click
     /// away when a lecture example is shown.
     opened_file: Option<Source>,
+    /// The radiosity solver and its tab.
+    radiosity: crate::radiosity_panel::RadiosityPanel,
 }
 
 impl ViewerApp {
@@ -157,6 +159,15 @@ impl ViewerApp {
         };
         let automation = Automation::new(options.screenshot, options.measure_fps);
         let opened_file = matches!(source, Source::File { .. }).then(|| source.clone());
+        let mut settings = CanvasSettings::new(options.split);
+        let radiosity = crate::radiosity_panel::RadiosityPanel::new(ctx);
+        // The Radiosity tab first: the radiosity picture, solving from the start.
+        if options.tool == Tool::Radiosity {
+            settings.left.radiosity = true;
+            radiosity
+                .solver()
+                .send(crate::radiosity_solver::Command::Play(radiosity.until));
+        }
         Ok(ViewerApp {
             // A screenshot shows the example at t = 0, paused, so that it is reproducible.
             playback: Playback::new(
@@ -168,7 +179,7 @@ impl ViewerApp {
                 .map_or_else(String::new, |l| l.title.to_string()),
             watch: FileWatch::default(),
             source,
-            settings: CanvasSettings::new(options.split),
+            settings,
             canvas: Canvas::new(ctx),
             scene: None,
             tools: Tools::new(options.tool, options.probe),
@@ -181,6 +192,7 @@ impl ViewerApp {
             shortcuts_open: false,
             toolbar_rect: None,
             opened_file,
+            radiosity,
         })
     }
 
@@ -289,6 +301,33 @@ impl ViewerApp {
     /// Pictures shown per second over the last second.
     pub fn frames_per_second(&self) -> f64 {
         self.canvas.frames_per_second()
+    }
+
+    /// The radiosity solver and its tab.
+    pub fn radiosity(&self) -> &crate::radiosity_panel::RadiosityPanel {
+        &self.radiosity
+    }
+
+    /// Whether the picture shows what radiosity will show: no half shows it, or the solver
+    /// has stopped (converged, paused, or failed) and the picture is of its last state.
+    fn radiosity_settled(&self) -> bool {
+        if !self.radiosity_halves().contains(&true) {
+            return true;
+        }
+        use crate::radiosity_solver::Status;
+        let state = self.radiosity.state();
+        let stopped = matches!(
+            state.status,
+            Status::Converged | Status::Paused | Status::Failed(_)
+        );
+        let shown = self.canvas.shown().and_then(|s| s.job.radiosity.as_ref());
+        stopped && shown.is_some_and(|r| r.version == state.version)
+    }
+
+    /// Which halves of the canvas (left or whole, right) show radiosity.
+    fn radiosity_halves(&self) -> [bool; 2] {
+        let right = self.settings.split.is_some_and(|s| s.radiosity);
+        [self.settings.left.radiosity, right]
     }
 
     /// What input or an edit did: a new picture when the scene changed, and the status line
@@ -567,6 +606,7 @@ impl ViewerApp {
             split_ray_trace: self.settings.split.and_then(|s| s.ray_trace_options()),
             revision: self.canvas.revision(),
             probe: self.tools.probe_at(),
+            radiosity: self.radiosity.view(self.radiosity_halves()),
         };
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {
@@ -588,6 +628,9 @@ impl ViewerApp {
                 self.tools.overlay(),
                 hint.as_deref(),
             );
+            if self.radiosity_halves().contains(&true) {
+                self.radiosity.inset(ui, response.rect);
+            }
         }
     }
 
@@ -683,7 +726,10 @@ impl eframe::App for ViewerApp {
             .size_range(120.0..=tools_max)
             .show_collapsible(ui, &mut tools_open, |ui| {
                 let clamp = self.settings.left.clamp_attenuation;
-                let edits = self.tools.ui(ui, self.scene.as_ref(), clamp);
+                let shown = self.radiosity_halves().contains(&true);
+                let edits =
+                    self.tools
+                        .ui(ui, self.scene.as_ref(), clamp, (&mut self.radiosity, shown));
                 self.react(edits, Level::Error);
             });
         self.tools_open = tools_open;
@@ -692,7 +738,12 @@ impl eframe::App for ViewerApp {
         if self.playback.is_playing() {
             ctx.request_repaint();
         }
-        self.automation
-            .step(&ctx, &self.canvas, &mut self.playback, &self.source.id());
+        let ready = self.radiosity_settled();
+        self.automation.step(
+            &ctx,
+            &self.canvas,
+            &mut self.playback,
+            (&self.source.id(), ready),
+        );
     }
 }

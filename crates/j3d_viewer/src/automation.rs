@@ -135,16 +135,21 @@ impl Automation {
         }
     }
 
-    /// One frame of the runs: the screenshot, then the measurement; `id` names the example
-    /// in what they print.
+    /// One frame of the runs: the screenshot (once `ready`: not while a radiosity solve
+    /// that the picture is to show is still shooting), then the measurement; `id` names the
+    /// example in what they print.
     pub fn step(
         &mut self,
         ctx: &egui::Context,
         canvas: &Canvas,
         playback: &mut Playback,
-        id: &str,
+        (id, ready): (&str, bool),
     ) {
-        self.screenshot_step(ctx, canvas);
+        if ready {
+            self.screenshot_step(ctx, canvas);
+        } else if self.screenshot.is_some() {
+            ctx.request_repaint_after(Duration::from_millis(50));
+        }
         self.measure_step(ctx, canvas, playback, id);
     }
 

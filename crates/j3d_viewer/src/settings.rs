@@ -83,6 +83,8 @@ pub struct Settings {
     pub depth: u32,
     /// The ray tracer's `n × n` samples per pixel, [`SAMPLES`] ([`RayTraceOptions::samples`]).
     pub samples: u32,
+    /// Draw the radiosity solution instead (the Radiosity tab drives the solver).
+    pub radiosity: bool,
 }
 
 /// The ray tracer's depths the renderer menu offers.
@@ -99,6 +101,7 @@ impl Default for Settings {
             shadows: false,
             depth: RayTraceOptions::default().depth,
             samples: RayTraceOptions::default().samples,
+            radiosity: false,
         }
     }
 }
@@ -131,6 +134,9 @@ impl Settings {
 
     /// A short description, shown over the picture.
     pub fn label(&self) -> String {
+        if self.radiosity {
+            return "radiosity (progressive refinement)".to_string();
+        }
         let renderer = if self.shading == Shading::RayTraced {
             format!(" · depth {}, {n}×{n} samples", self.depth, n = self.samples)
         } else if self.shadows {
@@ -202,6 +208,10 @@ impl Settings {
         ui.checkbox(&mut self.shadows, "shadows").on_hover_text(
             "shadow maps: every directional, spot and point light casts (default \
              ShadowAttributes; not in Java 3D; the ray tracer always casts shadow rays)",
+        );
+        ui.checkbox(&mut self.radiosity, "radiosity").on_hover_text(
+            "draw the scene's radiosity solution (progressive refinement, lighting off, \
+             Gouraud vertex colours); the Radiosity tab steps, plays and resets the solver",
         );
         let ray_traced = self.shading == Shading::RayTraced;
         ui.add_enabled_ui(ray_traced, |ui| {

@@ -17,6 +17,8 @@ pub enum Tool {
     Scene,
     /// Attenuation, spot and highlight plots.
     Plots,
+    /// The radiosity solver's controls.
+    Radiosity,
 }
 
 impl std::str::FromStr for Tool {
@@ -26,7 +28,8 @@ impl std::str::FromStr for Tool {
             "probe" => Ok(Tool::Probe),
             "scene" => Ok(Tool::Scene),
             "plots" => Ok(Tool::Plots),
-            _ => Err(format!("no tool '{s}': probe, scene or plots")),
+            "radiosity" => Ok(Tool::Radiosity),
+            _ => Err(format!("no tool '{s}': probe, scene, plots or radiosity")),
         }
     }
 }
@@ -102,6 +105,7 @@ impl Tools {
         ui: &mut egui::Ui,
         scene: Option<&Scene>,
         clamp_attenuation: bool,
+        (radiosity, radiosity_shown): (&mut crate::radiosity_panel::RadiosityPanel, bool),
     ) -> Reaction {
         let mut reaction = Reaction::default();
         // Wrapped: a narrow panel must not push the tabs out of sight.
@@ -112,10 +116,15 @@ impl Tools {
                 .on_hover_text("the example's graph; light, material and texture fields are live");
             ui.selectable_value(&mut self.tool, Tool::Plots, "Plots")
                 .on_hover_text("attenuation, spot falloff and highlight lobes of the scene's lights and materials");
+            ui.selectable_value(&mut self.tool, Tool::Radiosity, "Radiosity")
+                .on_hover_text("step, play and reset the radiosity solver; its unshot power and hemicube");
         });
         ui.separator();
         // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
         egui::ScrollArea::both().show(ui, |ui| match self.tool {
+            Tool::Probe if radiosity_shown && radiosity.state().gathered.is_some() => {
+                radiosity.probe_ui(ui);
+            }
             Tool::Probe => match &self.probe {
                 Some(p) => {
                     let path = scene
@@ -157,6 +166,7 @@ impl Tools {
                     ui.spinner();
                 }
             },
+            Tool::Radiosity => radiosity.ui(ui, radiosity_shown),
             Tool::Plots => match scene {
                 Some(scene) => crate::plots::show(ui, &scene.universe, clamp_attenuation),
                 None => {

@@ -40,6 +40,8 @@ pub struct Job {
     pub revision: u64,
     /// The pixel to explain, if any.
     pub probe: Option<[u32; 2]>,
+    /// Draw the radiosity solution in the halves it names.
+    pub radiosity: Option<crate::radiosity_view::RadiosityView>,
 }
 
 impl PartialEq for Job {
@@ -53,6 +55,7 @@ impl PartialEq for Job {
             && self.split_ray_trace == other.split_ray_trace
             && self.revision == other.revision
             && self.probe == other.probe
+            && self.radiosity == other.radiosity
     }
 }
 
@@ -177,12 +180,18 @@ fn render(
     // One half per setting: (options, first column, width). Each half is the middle of a
     // picture of the whole canvas, so that it keeps the scale of the single view.
     let halves = match job.split {
-        None => vec![(job.options, job.ray_trace, 0, job.width)],
+        None => vec![(job.options, job.ray_trace, 0, job.width, 0)],
         Some(right) => {
             let left = (job.width / 2).max(1);
             vec![
-                (job.options, job.ray_trace, 0, left),
-                (right, job.split_ray_trace, left, (job.width - left).max(1)),
+                (job.options, job.ray_trace, 0, left, 0),
+                (
+                    right,
+                    job.split_ray_trace,
+                    left,
+                    (job.width - left).max(1),
+                    1,
+                ),
             ]
         }
     };
@@ -203,11 +212,29 @@ fn render(
         job.height,
     );
     warnings.extend(snap.warnings.iter().cloned());
-    for (options, ray_trace, x0, width) in halves {
+    for (options, ray_trace, x0, width, half) in halves {
         renderer.options = options;
+        // The columns of the whole picture this half shows.
+        let from = (job.width - width) / 2;
         let traced;
-        let whole = match ray_trace {
-            Some(o) => {
+        let radiosity = job
+            .radiosity
+            .as_ref()
+            .filter(|r| r.halves[half])
+            .and_then(|r| {
+                let at = job
+                    .probe
+                    .filter(|[x, _]| (x0..x0 + width).contains(x))
+                    .map(|[x, y]| [x - x0 + from, y]);
+                r.draw(&snap, renderer, at)
+            });
+        let whole = match (ray_trace, radiosity) {
+            (_, Some(drawn)) => {
+                warnings.extend(drawn.warnings);
+                traced = drawn.image;
+                &traced
+            }
+            (Some(o), None) => {
                 let tracer = RayTracer::new(o).map_err(|e| e.to_string())?;
                 let frame = tracer
                     .trace(&snap, &Progress::default())
@@ -216,15 +243,14 @@ fn render(
                 traced = frame.image;
                 &traced
             }
-            None => renderer.render_snapshot(&snap).image,
+            (None, None) => renderer.render_snapshot(&snap).image,
         };
-        // The columns of the whole picture this half shows.
-        let from = (job.width - width) / 2;
-        let half = image::imageops::crop_imm(whole, from, 0, width, job.height);
-        image::imageops::replace(&mut image, &*half, x0 as i64, 0);
+        let part = image::imageops::crop_imm(whole, from, 0, width, job.height);
+        image::imageops::replace(&mut image, &*part, x0 as i64, 0);
         // The probe explains the rasterizer's pixels (a ray tree probe is not there yet).
         if let Some([x, y]) = job.probe
             && ray_trace.is_none()
+            && job.radiosity.as_ref().is_none_or(|r| !r.halves[half])
             && (x0..x0 + width).contains(&x)
             && let Some(p) = renderer.probe(&snap, x - x0 + from, y)
         {

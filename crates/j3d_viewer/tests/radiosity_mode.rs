@@ -1,0 +1,214 @@
+//! The viewer's radiosity mode without a window: the solver thread's state machine (step,
+//! reset, play to a residual, a scene change starting again, a scene it cannot solve) and
+//! the picture and probe drawn from it.
+
+use j3d_radiosity::{MeshOptions, SolveSettings};
+use j3d_render::{Renderer, Snapshot};
+use j3d_viewer::radiosity_solver::{Command, RadiositySolver, SolverState, Status};
+use j3d_viewer::radiosity_view::RadiosityView;
+use std::time::{Duration, Instant};
+
+/// A lecture's snapshot on a `w × h` canvas.
+fn snapshot(id: &str, w: u32, h: u32) -> Snapshot {
+    let lecture = j3d_lectures::find(id).unwrap();
+    let u = (lecture.build)().unwrap();
+    Renderer::default().snapshot(u.get_locale(), u.get_viewer().get_view(), w, h)
+}
+
+/// Coarse settings, so that the tests solve quickly.
+fn settings() -> SolveSettings {
+    SolveSettings {
+        mesh: MeshOptions {
+            patch_area: 0.16,
+            element_subdivision: 1,
+        },
+        hemicube: 32,
+    }
+}
+
+/// Waits (at most a minute) for the solver's state to satisfy `done`.
+fn wait(solver: &RadiositySolver, what: &str, done: impl Fn(&SolverState) -> bool) -> SolverState {
+    let start = Instant::now();
+    while start.elapsed() < Duration::from_secs(60) {
+        let s = solver.state();
+        if done(&s) {
+            return s;
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    panic!(
+        "the solver never got to: {what} ({:?})",
+        solver.state().status
+    );
+}
+
+#[test]
+fn step_reset_and_play() {
+    let solver = RadiositySolver::spawn(|| {});
+    assert_eq!(solver.state().status, Status::NoScene);
+    let snap = snapshot("radiosity_example", 64, 64);
+    let key = solver.offer(&snap, settings());
+    let s = wait(&solver, "meshed", |s| {
+        s.key == Some(key) && s.status == Status::Paused
+    });
+    assert_eq!((s.iterations, s.residual, s.scenes), (0, 1.0, 1));
+    assert_eq!(*s.history, [[0.0, 1.0]]);
+    // The same scene seen from elsewhere (another canvas) is not solved again.
+    assert_eq!(
+        solver.offer(&snapshot("radiosity_example", 80, 50), settings()),
+        key
+    );
+
+    for _ in 0..3 {
+        solver.send(Command::Step);
+    }
+    let s = wait(&solver, "three shots", |s| s.iterations == 3);
+    assert_eq!(s.status, Status::Paused);
+    assert_eq!(s.history.len(), 4);
+    assert!(
+        s.history.windows(2).all(|w| w[1][1] < w[0][1]),
+        "{:?}",
+        s.history
+    );
+    let faces = s.hemicube.expect("the shooter's hemicube");
+    assert_eq!(faces[0].len(), 32 * 32);
+    assert!(faces[1..].iter().all(|f| f.len() == 32 * 16));
+    assert!(s.shooter.is_some());
+
+    solver.send(Command::Reset);
+    let s = wait(&solver, "reset", |s| s.iterations == 0);
+    assert_eq!((s.residual, s.history.len(), s.shooter), (1.0, 1, None));
+    assert_eq!(s.scenes, 1, "a reset keeps the scene");
+
+    solver.send(Command::Play(0.05));
+    let s = wait(&solver, "converged", |s| s.status == Status::Converged);
+    assert!(
+        s.residual <= 0.05 && s.iterations > 3,
+        "{} {}",
+        s.iterations,
+        s.residual
+    );
+    assert_eq!(s.history.len(), s.iterations + 1);
+}
+
+#[test]
+fn a_changed_scene_stops_the_solve_and_starts_again() {
+    let solver = RadiositySolver::spawn(|| {});
+    let snap = snapshot("radiosity_example", 64, 64);
+    let key = solver.offer(&snap, settings());
+    wait(&solver, "meshed", |s| s.key == Some(key));
+    solver.send(Command::Play(1e-9));
+    wait(&solver, "shooting", |s| {
+        s.status == Status::Playing && s.iterations > 2
+    });
+    // An edit: the first lit shape's diffuse colour.
+    let mut edited = snapshot("radiosity_example", 64, 64);
+    let shape = edited.shapes.iter_mut().find(|s| s.appearance.lit).unwrap();
+    shape.appearance.material.diffuse *= 0.5;
+    let new_key = solver.offer(&edited, settings());
+    assert_ne!(new_key, key);
+    let s = wait(&solver, "the new scene", |s| s.key == Some(new_key));
+    assert_eq!(s.scenes, 2);
+    solver.send(Command::Pause);
+    let s = wait(&solver, "paused", |s| s.status == Status::Paused);
+    assert_eq!(s.key, Some(new_key));
+    // Other solver settings are another solution too.
+    let finer = SolveSettings {
+        hemicube: 64,
+        ..settings()
+    };
+    assert_ne!(solver.offer(&edited, finer), new_key);
+    wait(&solver, "the third scene", |s| s.scenes == 3);
+}
+
+#[test]
+fn a_scene_without_emitter_says_why() {
+    let solver = RadiositySolver::spawn(|| {});
+    let key = solver.offer(&snapshot("lighting_example", 64, 64), settings());
+    let s = wait(&solver, "failed", |s| matches!(s.status, Status::Failed(_)));
+    let Status::Failed(e) = s.status else {
+        unreachable!()
+    };
+    assert!(e.starts_with("nothing to shoot"), "{e}");
+    assert_eq!(s.key, None);
+    assert_ne!(key, 0);
+    // Step and play do nothing (and do not panic) without a solution.
+    solver.send(Command::Step);
+    solver.send(Command::Play(0.01));
+    solver.send(Command::Reset);
+    let v = solver.version();
+    wait(&solver, "the commands answered", |s| s.version >= v + 3);
+}
+
+/// The picture is the solution's (it changes as light is shot), and a probe on it asks the
+/// solver for the breakdown of the element under the pixel, whose contributions add up to
+/// its gathered radiosity.
+#[test]
+fn the_picture_and_the_probe_follow_the_solver() {
+    let solver = RadiositySolver::spawn(|| {});
+    let snap = snapshot("radiosity_example", 96, 96);
+    let view = |version| RadiosityView {
+        solver: solver.clone(),
+        halves: [true, false],
+        settings: settings(),
+        ambient: false,
+        wire: version == u64::MAX,
+        exposure: 1.0,
+        version,
+        cache: Default::default(),
+    };
+    let mut renderer = Renderer::default();
+    // Offered by the first picture, which cannot be drawn yet.
+    let first = view(0).draw(&snap, &mut renderer, None);
+    let s = wait(&solver, "meshed", |s| s.mesh.is_some());
+    let before = first
+        .or_else(|| view(s.version).draw(&snap, &mut renderer, None))
+        .unwrap()
+        .image;
+    for _ in 0..5 {
+        solver.send(Command::Step);
+    }
+    let s = wait(&solver, "five shots", |s| s.iterations == 5);
+    let after = view(s.version)
+        .draw(&snap, &mut renderer, Some([30, 88]))
+        .unwrap()
+        .image;
+    let sum = |img: &image::RgbaImage| img.pixels().map(|p| p.0[0] as u64).sum::<u64>();
+    assert!(sum(&after) > sum(&before), "light spread");
+    // The patch mesh over it: dark lines on the lit floor, the shooter outlined in yellow.
+    let wired = view(u64::MAX)
+        .draw(&snap, &mut renderer, Some([30, 88]))
+        .unwrap()
+        .image;
+    let dark = |img: &image::RgbaImage| img.pixels().filter(|p| p.0[0] < 20 && p.0[1] < 20).count();
+    assert!(
+        dark(&wired) > dark(&after) + 100,
+        "{} {}",
+        dark(&wired),
+        dark(&after)
+    );
+    let out = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/test-output");
+    std::fs::create_dir_all(&out).unwrap();
+    image::imageops::resize(&wired, 384, 384, image::imageops::FilterType::Nearest)
+        .save(out.join("radiosity_wire.png"))
+        .unwrap();
+    let s = wait(&solver, "the probe", |s| s.gathered.is_some());
+    let g = s.gathered.unwrap();
+    let mesh = s.mesh.unwrap();
+    assert!(mesh.patches[g.patch].normal.y > 0.99, "a floor patch");
+    assert!(g.gathered().max_element() > 0.0);
+    let error = (g.total() - g.gathered()).abs().max_element() / g.radiosity.max_element();
+    assert!(error < 1e-4, "{error}");
+}
+
+/// Play pressed before the scene arrived (the viewer's `--tool radiosity`) shoots once it
+/// does.
+#[test]
+fn play_before_the_scene_waits_for_it() {
+    let solver = RadiositySolver::spawn(|| {});
+    solver.send(Command::Play(0.05));
+    std::thread::sleep(Duration::from_millis(50));
+    solver.offer(&snapshot("radiosity_example", 64, 64), settings());
+    let s = wait(&solver, "converged", |s| s.status == Status::Converged);
+    assert!(s.iterations > 0 && s.residual <= 0.05);
+}

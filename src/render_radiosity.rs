@@ -3,11 +3,12 @@
 //! Gouraud colours (docs/radiosity.md).
 
 use j3d_radiosity::{
-    Cancel, FormFactors, MeshOptions, PatchMesh, Progress, ProgressiveRefinement, Stop,
-    ignored_lights, radiosity_snapshot,
+    Cancel, FormFactors, MeshOptions, PatchMesh, Progress, ProgressiveRefinement, SolutionError,
+    SolveSettings, Stop, ignored_lights, radiosity_snapshot, scene_key,
 };
 use j3d_render::Renderer;
 use j3d_utils::universe::SimpleUniverse;
+use std::path::PathBuf;
 use std::sync::Arc;
 
 /// The most shots a solve makes (the largest `--iterations`, and the bound without it).
@@ -44,6 +45,13 @@ pub struct RadiosityArgs {
     /// Radiosity: the factor radiosities are multiplied by before they are shown (above 0).
     #[arg(long, default_value_t = DEFAULT_EXPOSURE, value_parser = parse_exposure)]
     pub exposure: f32,
+    /// Radiosity: start from the solution saved in this file, if it is this scene's with
+    /// these settings (otherwise solve again, with a warning), and shoot on from there.
+    #[arg(long, value_name = "FILE")]
+    pub load_solution: Option<PathBuf>,
+    /// Radiosity: save the solution to this file (docs/radiosity.md: its format).
+    #[arg(long, value_name = "FILE")]
+    pub save_solution: Option<PathBuf>,
 }
 
 impl Default for RadiosityArgs {
@@ -55,6 +63,8 @@ impl Default for RadiosityArgs {
             elements: DEFAULT_ELEMENTS,
             hemicube: DEFAULT_HEMICUBE,
             exposure: DEFAULT_EXPOSURE,
+            load_solution: None,
+            save_solution: None,
         }
     }
 }
@@ -155,9 +165,35 @@ pub fn render(
     let counts = (mesh.patches.len(), mesh.elements.len());
     let ff = FormFactors::new(Arc::new(mesh), args.hemicube).map_err(|e| e.to_string())?;
     let mut solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let key = scene_key(
+        &snap,
+        &SolveSettings {
+            mesh: options,
+            hemicube: args.hemicube,
+        },
+    );
+    if let Some(path) = &args.load_solution {
+        match solver.load_solution(path, key) {
+            Ok(()) => warnings.push(format!(
+                "radiosity: started from {} ({} shots, residual {:.2e})",
+                path.display(),
+                solver.iterations(),
+                solver.residual()
+            )),
+            Err(e @ SolutionError::OtherScene { .. }) => {
+                warnings.push(format!("radiosity: {}: {e}", path.display()))
+            }
+            Err(e) => return Err(format!("cannot use the solution {}: {e}", path.display())),
+        }
+    }
     let done = solver
         .run(args.stop(), &Cancel::new(), progress)
         .map_err(|e| e.to_string())?;
+    if let Some(path) = &args.save_solution {
+        solver
+            .save_solution(path, key)
+            .map_err(|e| format!("cannot save the solution {}: {e}", path.display()))?;
+    }
     let values = solver.display_radiosity(true);
     let solved = radiosity_snapshot(snap, solver.mesh(), &values, args.exposure);
     let image = renderer.render_snapshot(&solved).image.clone();

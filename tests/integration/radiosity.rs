@@ -19,6 +19,7 @@ fn args() -> RadiosityArgs {
         elements: 2,
         hemicube: 128,
         exposure: 1.0,
+        ..RadiosityArgs::default()
     }
 }
 
@@ -246,4 +247,68 @@ fn the_hemicube_on_the_back_wall() {
     let img = j3d::radiosity::hemicube::unfold(&faces, r, colour);
     let img = image::imageops::resize(&img, 2 * n, 2 * n, image::imageops::FilterType::Nearest);
     save_for_inspection("hemicube", &img);
+}
+
+/// `--save-solution` writes the solved state; `--load-solution` starts from it (no shot
+/// needed for the same scene and settings: the same picture), solves again with a warning
+/// for other settings, and refuses a damaged file with one clear line (exit code 1).
+#[test]
+fn the_command_saves_and_loads_solutions() {
+    let dir = tempfile::tempdir().unwrap();
+    let solution = dir.path().join("box.radiosity");
+    let j3d = |out: &str, extra: &[&str]| {
+        let r = Command::new(env!("CARGO_BIN_EXE_j3d"))
+            .args(["render", "radiosity_example", "--renderer", "radiosity"])
+            .args([
+                "--size",
+                "64x64",
+                "--patch-area",
+                "0.16",
+                "--iterations",
+                "30",
+            ])
+            .args(extra)
+            .arg("-o")
+            .arg(dir.path().join(out))
+            .output()
+            .unwrap();
+        (
+            r.status.code(),
+            String::from_utf8_lossy(&r.stderr).into_owned(),
+        )
+    };
+    let path = solution.to_str().unwrap();
+    let (code, stderr) = j3d("a.png", &["--save-solution", path]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(solution.exists());
+    let (code, stderr) = j3d("b.png", &["--load-solution", path]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("started from") && stderr.contains("30 shots"),
+        "{stderr}"
+    );
+    let read = |f: &str| image::open(dir.path().join(f)).unwrap().to_rgba8();
+    assert!(
+        read("a.png") == read("b.png"),
+        "the loaded solution draws the same picture"
+    );
+    // Other settings: another scene key, solved again.
+    let (code, stderr) = j3d("c.png", &["--load-solution", path, "--hemicube", "64"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("another scene or other settings"),
+        "{stderr}"
+    );
+    // A damaged file.
+    let mut bytes = std::fs::read(&solution).unwrap();
+    bytes.truncate(bytes.len() - 5);
+    std::fs::write(&solution, bytes).unwrap();
+    let (code, stderr) = j3d("d.png", &["--load-solution", path]);
+    assert_eq!(code, Some(1), "{stderr}");
+    let last = stderr.lines().last().unwrap();
+    assert!(
+        last.starts_with("j3d: cannot use the solution") && last.contains("damaged"),
+        "{last}"
+    );
+    assert!(!dir.path().join("d.png").exists());
 }

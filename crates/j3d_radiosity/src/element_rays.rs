@@ -36,6 +36,14 @@ impl ElementRays {
             .map(|h| (h.triangle as usize, h.t))
     }
 
+    /// The element `ray` (in virtual-world coordinates) meets first, front or back, and the
+    /// ray parameter there.
+    pub fn closest(&self, ray: &Ray) -> Option<(usize, f32)> {
+        self.bvh
+            .closest(ray, |_, _| true)
+            .map(|h| (h.triangle as usize, h.t))
+    }
+
     /// The element pixel (`x`, `y`) of a picture through `camera` shows at its centre: the
     /// first element front on the pixel's primary ray (back faces are culled in the picture
     /// as here).

@@ -5,8 +5,10 @@
 //! A_i F_ij = A_j F_ji, gives the factor from element j back to patch i, which gathering
 //! (Gauss–Seidel) needs: F_ji = F_ij A_i / A_j ([`FormFactors::reciprocal`]).
 
+use crate::element_rays::ElementRays;
 use crate::hemicube::{Hemicube, ItemBuffer, Placement};
 use crate::patches::{PatchMesh, subdivide};
+use crate::ray_cast::{MAX_RAYS, cast_row};
 use crate::{Cancel, RadiosityError};
 use rayon::prelude::*;
 use std::sync::Arc;
@@ -22,6 +24,8 @@ pub struct FormFactors {
     mesh: Arc<PatchMesh>,
     samples: usize,
     item_buffer: ItemBuffer,
+    /// Rows by ray casting instead: the elements' BVH and the rays per patch.
+    ray_cast: Option<(Arc<ElementRays>, u32)>,
     rows: Vec<Option<Row>>,
     scratch: Vec<f32>,
 }
@@ -50,10 +54,24 @@ impl FormFactors {
         Ok(FormFactors {
             samples: samples as usize,
             item_buffer: ItemBuffer::new(&mesh, hemicube),
+            ray_cast: None,
             rows: vec![None; mesh.patches.len()],
             scratch: vec![0.0; mesh.elements.len()],
             mesh,
         })
+    }
+
+    /// Form factors of `mesh`'s patches by casting `rays` rays from each patch through the
+    /// ray tracer's BVH of the elements ([`crate::ray_cast`]), 1..=[`MAX_RAYS`]. The
+    /// hemicube (resolution 128) is kept only to show what a patch sees
+    /// ([`FormFactors::hemicube_faces`]).
+    pub fn by_ray_casting(mesh: Arc<PatchMesh>, rays: u32) -> Result<FormFactors, RadiosityError> {
+        if !(1..=MAX_RAYS).contains(&rays) {
+            return Err(RadiosityError::Rays(rays));
+        }
+        let mut ff = Self::new(mesh, 128)?;
+        ff.ray_cast = Some((Arc::new(ElementRays::new(&ff.mesh)), rays));
+        Ok(ff)
     }
 
     /// The mesh.
@@ -66,12 +84,18 @@ impl FormFactors {
         if let Some(row) = &self.rows[i] {
             return row.clone();
         }
-        let row = compute_row(
-            &mut self.item_buffer,
-            &self.mesh,
-            (i, self.samples),
-            &mut self.scratch,
-        );
+        let row = match &self.ray_cast {
+            Some((rays, n)) => {
+                cast_row(rays, &self.mesh, i, *n, &mut self.scratch);
+                take_row(&mut self.scratch, &self.mesh.patches[i].elements)
+            }
+            None => compute_row(
+                &mut self.item_buffer,
+                &self.mesh,
+                (i, self.samples),
+                &mut self.scratch,
+            ),
+        };
         self.rows[i] = Some(row.clone());
         row
     }
@@ -104,24 +128,40 @@ impl FormFactors {
             .copied()
             .filter(|&i| !self.has_row(i))
             .collect();
-        let computed: Vec<(usize, Option<Row>)> = missing
-            .into_par_iter()
-            .map_init(
-                || {
-                    (
-                        ItemBuffer::new(&mesh, hemicube.clone()),
-                        vec![0.0; mesh.elements.len()],
-                    )
-                },
-                |(buffer, scratch), i| {
-                    if cancel.is_cancelled() {
-                        (i, None)
-                    } else {
-                        (i, Some(compute_row(buffer, &mesh, (i, samples), scratch)))
-                    }
-                },
-            )
-            .collect();
+        let computed: Vec<(usize, Option<Row>)> = if let Some((rays, n)) = &self.ray_cast {
+            missing
+                .into_par_iter()
+                .map_init(
+                    || vec![0.0; mesh.elements.len()],
+                    |scratch, i| {
+                        if cancel.is_cancelled() {
+                            return (i, None);
+                        }
+                        cast_row(rays, &mesh, i, *n, scratch);
+                        (i, Some(take_row(scratch, &mesh.patches[i].elements)))
+                    },
+                )
+                .collect()
+        } else {
+            missing
+                .into_par_iter()
+                .map_init(
+                    || {
+                        (
+                            ItemBuffer::new(&mesh, hemicube.clone()),
+                            vec![0.0; mesh.elements.len()],
+                        )
+                    },
+                    |(buffer, scratch), i| {
+                        if cancel.is_cancelled() {
+                            (i, None)
+                        } else {
+                            (i, Some(compute_row(buffer, &mesh, (i, samples), scratch)))
+                        }
+                    },
+                )
+                .collect()
+        };
         for (i, row) in computed {
             if row.is_some() {
                 self.rows[i] = row;
@@ -135,7 +175,7 @@ impl FormFactors {
 
     /// The element ids the five faces of the hemicube at patch `i`'s centre see
     /// ([`ItemBuffer::faces`]): what the shooter sees, to show.
-    pub fn hemicube_faces(&mut self, i: usize) -> [Vec<Option<u32>>; 5] {
+    pub fn hemicube_faces(&mut self, i: usize) -> crate::hemicube::HemicubeFaces {
         let p = &self.mesh.patches[i];
         self.item_buffer.faces(&Placement {
             center: p.center,
@@ -170,7 +210,12 @@ fn compute_row(
         };
         buffer.gather(&at, weight, mesh, scratch);
     }
-    let own = p.elements.clone();
+    take_row(scratch, &p.elements)
+}
+
+/// The row gathered in `scratch` (one entry per element), leaving out the patch's `own`
+/// elements; `scratch` is left all zero.
+fn take_row(scratch: &mut [f32], own: &std::ops::Range<u32>) -> Row {
     let mut row = Vec::new();
     for (j, f) in scratch.iter_mut().enumerate() {
         if *f > 0.0 && !own.contains(&(j as u32)) {

@@ -26,6 +26,10 @@ use j3d_render::{Camera, RenderOptions, Renderer, ShapeSnapshot, Snapshot};
 use std::f64::consts::PI;
 use std::sync::Arc;
 
+/// The element each cell of a hemicube's five faces sees (`None`: nothing), face by face
+/// ([`ItemBuffer::faces`]).
+pub type HemicubeFaces = [Vec<Option<u32>>; 5];
+
 /// The largest hemicube resolution (cells along the full face's edge).
 pub const MAX_RESOLUTION: u32 = 2048;
 
@@ -215,7 +219,7 @@ impl ItemBuffer {
     /// where nothing is seen: the top face (`resolution²` cells),
     /// then the four side faces (`resolution × resolution/2` each), row by row from the top
     /// of each face's picture (a side face's top row touches the top face).
-    pub fn faces(&mut self, at: &Placement) -> [Vec<Option<u32>>; 5] {
+    pub fn faces(&mut self, at: &Placement) -> HemicubeFaces {
         self.face_cameras(at).map(|camera| {
             self.draw_face(camera)
                 .pixels()
@@ -256,7 +260,7 @@ impl ItemBuffer {
 /// it (side(b) above, turned 180°; side(−b) below; side(t) left; side(−t) right), each cell
 /// in `colour(id)`. The corners, outside every face, are in `colour(None)`.
 pub fn unfold(
-    faces: &[Vec<Option<u32>>; 5],
+    faces: &HemicubeFaces,
     resolution: u32,
     colour: impl Fn(Option<u32>) -> [u8; 3],
 ) -> image::RgbImage {

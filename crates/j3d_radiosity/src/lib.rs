@@ -14,7 +14,8 @@
 //!    elements (receivers), ρ from each Material's diffuse colour, E from its emissive colour;
 //! 2. [`hemicube`]: the delta form factors of the hemicube's cells and the item buffer of
 //!    element ids, drawn by the project's own rasterizer;
-//! 3. [`form_factors`]: F_ij from each patch to every element, one hemicube per patch;
+//! 3. [`form_factors`]: F_ij from each patch to every element, one hemicube per patch (or
+//!    by [`ray_cast`]ing through the ray tracer's BVH, to compare);
 //! 4. [`progressive`]: progressive refinement (shooting), with the ambient term for display;
 //! 5. [`gauss_seidel`]: the whole system solved by gathering, to compare;
 //! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours;
@@ -45,17 +46,20 @@ pub mod gauss_seidel;
 pub mod hemicube;
 pub mod patches;
 pub mod progressive;
+pub mod ray_cast;
 pub mod scene_key;
+pub mod solution_file;
 
 pub use display::{radiosity_meshes, radiosity_snapshot, vertex_radiosity, with_radiosity_meshes};
 pub use element_rays::ElementRays;
 pub use form_factors::{FormFactors, Row};
 pub use gathered::{Contribution, Gathered};
 pub use gauss_seidel::{GaussSeidel, GaussSeidelStop};
-pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor, unfold};
+pub use hemicube::{Hemicube, HemicubeFaces, ItemBuffer, Placement, delta_form_factor, unfold};
 pub use patches::{Element, MeshOptions, Patch, PatchMesh, Surface};
 pub use progressive::{Progress, ProgressiveRefinement, Stop};
 pub use scene_key::{SolveSettings, scene_key};
+pub use solution_file::SolutionError;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -100,6 +104,12 @@ pub enum RadiosityError {
         max = hemicube::MAX_RESOLUTION
     )]
     HemicubeResolution(u32),
+    /// The rays per patch are out of range.
+    #[error(
+        "{0} rays per patch is not allowed: it must be 1..={max}",
+        max = ray_cast::MAX_RAYS
+    )]
+    Rays(u32),
     /// The hemicubes per patch edge are out of range.
     #[error(
         "{0} hemicubes per patch edge is not allowed: it must be 1..={max}",

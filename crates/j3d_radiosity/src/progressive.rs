@@ -115,6 +115,21 @@ impl ProgressiveRefinement {
         self.last_shooter = None;
     }
 
+    /// Sets B, ΔB, S and the shot count (a loaded solution; the lengths are the mesh's).
+    pub(crate) fn set_state(
+        &mut self,
+        element_b: Vec<Vec3>,
+        unshot: Vec<Vec3>,
+        shot: Vec<Vec3>,
+        iterations: usize,
+    ) {
+        self.element_b = element_b;
+        self.unshot = unshot;
+        self.shot = shot;
+        self.iterations = iterations;
+        self.last_shooter = None;
+    }
+
     /// The mesh.
     pub fn mesh(&self) -> &Arc<PatchMesh> {
         self.form_factors.mesh()

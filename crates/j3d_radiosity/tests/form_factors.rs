@@ -180,3 +180,62 @@ fn the_item_buffer_sees_the_closed_box() {
         assert!((centre - above).length() < 0.6, "{centre} vs {above}");
     }
 }
+
+/// The same catalogue cases (Howell C-11, C-14, C-41) by ray casting through the ray
+/// tracer's BVH: within 0.5 % with 400 000 quasi-random cosine-weighted rays per surface
+/// (each surface one patch per triangle, the rays spread over the patch).
+#[test]
+fn ray_cast_form_factors_match_the_catalogue() {
+    let bottom = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let top = quad(v(0., 0., 1.), v(0., 1., 1.), v(1., 1., 1.), v(1., 0., 1.));
+    let mut ff = ray_cast_form_factors(
+        &[surface(bottom.clone(), 0.5, 1.0), surface(top, 0.5, 0.0)],
+        1.0,
+        200_000,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("ray cast, parallel unit squares: F = {f:.5} (analytic 0.19982)");
+    close(f, 0.19982, 0.005);
+
+    let wall = quad(v(0., 0., 0.), v(0., 1., 0.), v(0., 1., 1.), v(0., 0., 1.));
+    let mut ff = ray_cast_form_factors(
+        &[surface(bottom, 0.5, 1.0), surface(wall, 0.5, 0.0)],
+        1.0,
+        200_000,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("ray cast, perpendicular squares: F = {f:.5} (analytic 0.20004)");
+    close(f, 0.20004, 0.005);
+
+    let (r1, r2) = (1.0f64, 0.5f64);
+    let x = 1.0 + (1.0 + r2 * r2) / (r1 * r1);
+    let want = 0.5 * (x - (x * x - 4.0 * (r2 / r1).powi(2)).sqrt());
+    let lower = disc(r1 as f32, 0.0, true, 128);
+    let upper = disc(r2 as f32, 1.0, false, 128);
+    let mut ff = ray_cast_form_factors(
+        &[surface(lower, 0.5, 1.0), surface(upper, 0.5, 0.0)],
+        1.0,
+        4_000,
+    );
+    let f = surface_factor(&mut ff, 0, 1);
+    println!("ray cast, coaxial discs: F = {f:.5} (analytic {want:.5})");
+    close(f, want, 0.005);
+}
+
+/// Rays per patch out of range are refused.
+#[test]
+fn ray_counts_are_checked() {
+    let mesh = std::sync::Arc::new(
+        j3d_radiosity::PatchMesh::new(
+            &snapshot(&closed_box(0.5, 1.0)),
+            j3d_radiosity::MeshOptions::default(),
+        )
+        .unwrap(),
+    );
+    for bad in [0, j3d_radiosity::ray_cast::MAX_RAYS + 1] {
+        let e = j3d_radiosity::FormFactors::by_ray_casting(mesh.clone(), bad)
+            .err()
+            .unwrap();
+        assert!(e.to_string().contains("rays per patch"), "{e}");
+    }
+}

@@ -477,3 +477,159 @@ fn contributions_add_up_to_the_gathered_radiosity() {
     let first = pr.next_shooter().unwrap();
     assert!(pr.form_factors().has_row(first));
 }
+
+/// A saved solution loads back exactly (and shooting goes on from it); a file for another
+/// scene, a damaged one (cut short, a flipped byte, garbage, a wrong format) and a missing
+/// one are refused with a clear error, and the solver is left as it was.
+#[test]
+fn solutions_save_and_load_and_bad_files_are_refused() {
+    let snap = open_box();
+    let settings = SolveSettings {
+        mesh: MeshOptions {
+            patch_area: 0.05,
+            element_subdivision: 2,
+        },
+        hemicube: 64,
+    };
+    let key = scene_key(&snap, &settings);
+    let solver = || {
+        let mesh = Arc::new(PatchMesh::new(&snap, settings.mesh).unwrap());
+        ProgressiveRefinement::new(FormFactors::new(mesh, settings.hemicube).unwrap()).unwrap()
+    };
+    let mut a = solver();
+    a.run(Stop::iterations(40), &Cancel::new(), &mut |_| {})
+        .unwrap();
+    let dir = std::env::temp_dir().join(format!("j3d-solution-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("box.radiosity");
+    a.save_solution(&path, key).unwrap();
+
+    let mut b = solver();
+    b.load_solution(&path, key).unwrap();
+    assert_eq!(b.element_radiosity(), a.element_radiosity());
+    assert_eq!(
+        (b.iterations(), b.residual()),
+        (a.iterations(), a.residual())
+    );
+    assert_eq!(b.shot(), a.shot());
+    // Shooting goes on from the loaded state exactly as from the original.
+    a.shoot();
+    b.shoot();
+    assert_eq!(b.element_radiosity(), a.element_radiosity());
+
+    // Another scene (a colour changed) or other settings: another key.
+    let mut other = open_box();
+    other.shapes[0].appearance.material.diffuse *= 0.9;
+    let other_key = scene_key(&other, &settings);
+    assert_ne!(other_key, key);
+    let finer = SolveSettings {
+        hemicube: 128,
+        ..settings
+    };
+    assert_ne!(scene_key(&snap, &finer), key);
+    let mut c = solver();
+    let e = c.load_solution(&path, other_key).unwrap_err();
+    assert!(matches!(e, SolutionError::OtherScene { .. }), "{e}");
+    assert!(e.to_string().contains("another scene"), "{e}");
+    assert_eq!(c.iterations(), 0, "left as it was");
+
+    let bytes = std::fs::read(&path).unwrap();
+    let mut flipped = bytes.clone();
+    flipped[100] ^= 0x40;
+    let cases: Vec<(&str, Vec<u8>, &str)> = vec![
+        ("empty", Vec::new(), "not a j3d radiosity solution"),
+        (
+            "garbage",
+            b"hello world, not a solution".to_vec(),
+            "not a j3d radiosity solution",
+        ),
+        (
+            "cut short",
+            bytes[..bytes.len() / 2].to_vec(),
+            "damaged (cut short)",
+        ),
+        ("flipped", flipped, "damaged"),
+        (
+            "longer",
+            [bytes.clone(), vec![0]].concat(),
+            "damaged (it goes on after its end)",
+        ),
+        (
+            "format 9",
+            [&bytes[..8], &9u32.to_le_bytes(), &bytes[12..]].concat(),
+            "format 9",
+        ),
+    ];
+    for (what, data, message) in cases {
+        let e = c.restore_bytes(&data, key).unwrap_err();
+        assert!(e.to_string().contains(message), "{what}: {e}");
+        assert_eq!(c.iterations(), 0, "{what}: left as it was");
+    }
+    let e = c
+        .load_solution(&dir.join("missing.radiosity"), key)
+        .unwrap_err();
+    assert!(matches!(e, SolutionError::Io(_)), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The small Cornell box solved with hemicube form factors (resolution 256) and with
+/// ray-cast ones (20 000 rays a patch): the area-weighted mean radiosity of every surface
+/// agrees within 1 % (0.46 % measured), and the median element within 6 % (4.5 %; 95th
+/// percentile 19 %, largest 50 %, next to the lamp). Elements differ more than surfaces:
+/// 20 000 rays a patch put only tens to hundreds of hits on a small element (noise), and one
+/// hemicube sees from the patch's centre while the rays start all over the patch, which
+/// matters most for the patches nearest a source.
+#[test]
+fn ray_cast_and_hemicube_solutions_agree_on_the_cornell_box() {
+    let mesh = Arc::new(
+        PatchMesh::new(
+            &open_box(),
+            MeshOptions {
+                patch_area: 1.0 / 32.0,
+                element_subdivision: 2,
+            },
+        )
+        .unwrap(),
+    );
+    let solve = |ff: FormFactors| {
+        let mut pr = ProgressiveRefinement::new(ff).unwrap();
+        pr.run(Stop::residual(1e-4), &Cancel::new(), &mut |_| {})
+            .unwrap();
+        pr.element_radiosity().to_vec()
+    };
+    let hemicube = solve(FormFactors::new(mesh.clone(), 256).unwrap());
+    let rays = solve(FormFactors::by_ray_casting(mesh.clone(), 20_000).unwrap());
+    let mut worst_surface = 0.0f32;
+    let mut elements = Vec::new();
+    for s in &mesh.surfaces {
+        let range = s.elements.start as usize..s.elements.end as usize;
+        let mean = |b: &[Vec3]| {
+            let (sum, area) = range.clone().fold((Vec3::ZERO, 0.0), |(sum, area), j| {
+                (
+                    sum + b[j] * mesh.elements[j].area,
+                    area + mesh.elements[j].area,
+                )
+            });
+            (sum / area).element_sum()
+        };
+        let (h, r) = (mean(&hemicube), mean(&rays));
+        worst_surface = worst_surface.max((h - r).abs() / h);
+        for j in range {
+            let (h, r) = (hemicube[j].element_sum(), rays[j].element_sum());
+            if h > 0.0 {
+                elements.push((h - r).abs() / h);
+            }
+        }
+    }
+    elements.sort_by(f32::total_cmp);
+    let median = elements[elements.len() / 2];
+    let p95 = elements[elements.len() * 95 / 100];
+    println!(
+        "Cornell box, hemicube against ray casting: surfaces within {:.2} %, elements: median {:.2} %, 95th percentile {:.2} %, largest {:.1} %",
+        worst_surface * 100.0,
+        median * 100.0,
+        p95 * 100.0,
+        elements.last().unwrap() * 100.0
+    );
+    assert!(worst_surface < 0.01 && median < 0.06);
+}

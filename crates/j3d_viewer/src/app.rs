@@ -324,6 +324,14 @@ impl ViewerApp {
         stopped && shown.is_some_and(|r| r.version == state.version)
     }
 
+    /// Where a scene file's radiosity solution is kept: beside it, `.radiosity` for `.ron`.
+    fn side_file(&self) -> Option<PathBuf> {
+        match &self.source {
+            Source::File { path, .. } => Some(path.with_extension("radiosity")),
+            Source::Lecture(_) => None,
+        }
+    }
+
     /// Which halves of the canvas (left or whole, right) show radiosity.
     fn radiosity_halves(&self) -> [bool; 2] {
         let right = self.settings.split.is_some_and(|s| s.radiosity);
@@ -606,7 +614,9 @@ impl ViewerApp {
             split_ray_trace: self.settings.split.and_then(|s| s.ray_trace_options()),
             revision: self.canvas.revision(),
             probe: self.tools.probe_at(),
-            radiosity: self.radiosity.view(self.radiosity_halves()),
+            radiosity: self
+                .radiosity
+                .view(self.radiosity_halves(), self.side_file()),
         };
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {

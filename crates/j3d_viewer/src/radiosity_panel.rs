@@ -8,7 +8,7 @@ use crate::radiosity_solver::{Command, DEFAULT_UNTIL, RadiositySolver, SolverSta
 use crate::radiosity_view::{Cache, RadiosityView};
 use eframe::egui;
 use egui_plot::{Line, Plot, PlotPoints};
-use j3d_radiosity::{MeshOptions, PatchMesh, SolveSettings, unfold};
+use j3d_radiosity::{HemicubeFaces, MeshOptions, PatchMesh, SolveSettings, unfold};
 use std::sync::{Arc, Mutex};
 
 /// How many contributors the probe lists.
@@ -33,7 +33,7 @@ pub struct RadiosityPanel {
     /// The last state read, once per frame.
     state: SolverState,
     /// The unfolded hemicube on screen, and the faces it was made from.
-    hemicube: Option<(Arc<[Vec<Option<u32>>; 5]>, egui::TextureHandle)>,
+    hemicube: Option<(Arc<HemicubeFaces>, egui::TextureHandle)>,
 }
 
 impl RadiosityPanel {
@@ -70,8 +70,12 @@ impl RadiosityPanel {
     }
 
     /// What the next picture asks of radiosity, when a half of the canvas (`halves`: the
-    /// left or whole canvas, the right half) shows it.
-    pub fn view(&mut self, halves: [bool; 2]) -> Option<RadiosityView> {
+    /// left or whole canvas, the right half) shows it; the solution is kept in `side_file`.
+    pub fn view(
+        &mut self,
+        halves: [bool; 2],
+        side_file: Option<std::path::PathBuf>,
+    ) -> Option<RadiosityView> {
         self.state = self.solver.state();
         (halves[0] || halves[1]).then(|| RadiosityView {
             solver: self.solver.clone(),
@@ -81,6 +85,7 @@ impl RadiosityPanel {
             wire: self.wire,
             exposure: self.exposure,
             version: self.state.version,
+            side_file,
             cache: self.cache.clone(),
         })
     }
@@ -135,6 +140,9 @@ impl RadiosityPanel {
         }
         let state = self.state.clone();
         ui.label(status_text(&state));
+        if let Some(note) = &state.note {
+            ui.weak(note);
+        }
         ui.add_enabled_ui(state.mesh.is_some(), |ui| {
             ui.horizontal(|ui| {
                 if ui

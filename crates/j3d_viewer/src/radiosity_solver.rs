@@ -7,6 +7,11 @@
 //! in the inspector, a scene file read again) has another [`scene_key`]: the solver drops
 //! what it was doing between two shots and starts again on the new scene. Navigation does
 //! not change the key: the solution does not depend on the view.
+//!
+//! A scene file's solution is kept beside it (`room.ron` → `room.radiosity`,
+//! [`j3d_radiosity::solution_file`]): written when play converges, read when the scene is
+//! shown again, so that solving is not repeated. A side file of another scene or other
+//! settings is not used (the status says so) and is written over once solved again.
 
 use glam::Vec3;
 use j3d_radiosity::{
@@ -14,6 +19,7 @@ use j3d_radiosity::{
     scene_key,
 };
 use j3d_render::Snapshot;
+use std::path::PathBuf;
 use std::sync::mpsc::{Receiver, Sender, TryRecvError, channel};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -34,6 +40,8 @@ pub enum Command {
         snap: Box<Snapshot>,
         /// How to mesh and solve it.
         settings: SolveSettings,
+        /// Where its solution is kept, if anywhere.
+        side_file: Option<PathBuf>,
     },
     /// One shot, then pause.
     Step,
@@ -91,7 +99,7 @@ pub struct SolverState {
     pub history: Arc<[[f64; 2]]>,
     /// The last shooter's hemicube: the element each cell sees, face by face
     /// ([`j3d_radiosity::ItemBuffer::faces`]).
-    pub hemicube: Option<Arc<[Vec<Option<u32>>; 5]>>,
+    pub hemicube: Option<Arc<j3d_radiosity::HemicubeFaces>>,
     /// The hemicube's resolution.
     pub resolution: u32,
     /// The probed element's radiosity, term by term.
@@ -100,6 +108,8 @@ pub struct SolverState {
     pub warnings: Vec<String>,
     /// How many scenes have been started (a scene change starts one).
     pub scenes: usize,
+    /// What happened to the side file (read, written, not used and why).
+    pub note: Option<String>,
 }
 
 impl Default for SolverState {
@@ -121,6 +131,7 @@ impl Default for SolverState {
             gathered: None,
             warnings: Vec::new(),
             scenes: 0,
+            note: None,
         }
     }
 }
@@ -172,9 +183,15 @@ impl RadiositySolver {
         self.state.lock().expect("not poisoned").version
     }
 
-    /// Offers the scene of `snap` with `settings`: when its key differs from the one
-    /// offered last, the solver starts again on it. Returns the key.
-    pub fn offer(&self, snap: &Snapshot, settings: SolveSettings) -> u64 {
+    /// Offers the scene of `snap` with `settings`, its solution kept in `side_file`: when
+    /// its key differs from the one offered last, the solver starts again on it. Returns
+    /// the key.
+    pub fn offer(
+        &self,
+        snap: &Snapshot,
+        settings: SolveSettings,
+        side_file: Option<PathBuf>,
+    ) -> u64 {
         let key = scene_key(snap, &settings);
         let mut offered = self.offered.lock().expect("not poisoned");
         if *offered != Some(key) {
@@ -183,6 +200,7 @@ impl RadiositySolver {
                 key,
                 snap: Box::new(copy(snap)),
                 settings,
+                side_file,
             });
         }
         key
@@ -209,6 +227,8 @@ struct Session {
     rays: Arc<ElementRays>,
     history: Vec<[f64; 2]>,
     warnings: Vec<String>,
+    side_file: Option<PathBuf>,
+    note: Option<String>,
 }
 
 /// The solver thread's own state.
@@ -267,6 +287,7 @@ impl SolverThread {
             let Some(until) = self.playing else { continue };
             if !self.shoot(until) {
                 self.playing = None;
+                self.save();
                 self.publish(true);
             } else if published.elapsed() >= PUBLISH_EVERY {
                 self.publish(true);
@@ -294,12 +315,13 @@ impl SolverThread {
                 key,
                 snap,
                 settings,
+                side_file,
             } => {
                 self.scenes += 1;
                 self.session = None;
                 self.status = Status::Meshing;
                 self.publish(false);
-                match start(key, &snap, settings) {
+                match start(key, &snap, settings, side_file) {
                     Ok(s) => {
                         self.session = Some(s);
                         self.status = Status::Paused;
@@ -385,6 +407,7 @@ impl SolverThread {
                 .probe
                 .and_then(|e| solver.gathered(e, &Cancel::new()).ok().flatten());
             state.warnings = s.warnings.clone();
+            state.note = s.note.clone();
         }
         state.status = self.status.clone();
         *self.shared.lock().expect("not poisoned") = state;
@@ -392,19 +415,53 @@ impl SolverThread {
     }
 }
 
-/// Meshes `snap` and sets up the solver: the error message when it cannot be solved.
-fn start(key: u64, snap: &Snapshot, settings: SolveSettings) -> Result<Session, String> {
+impl SolverThread {
+    /// Writes the solution to the side file, if there is one, and notes how that went.
+    fn save(&mut self) {
+        let Some(s) = &mut self.session else {
+            return;
+        };
+        let Some(path) = &s.side_file else {
+            return;
+        };
+        s.note = Some(match s.solver.save_solution(path, s.key) {
+            Ok(()) => format!("solution saved to {}", path.display()),
+            Err(e) => format!("cannot save the solution to {}: {e}", path.display()),
+        });
+    }
+}
+
+/// Meshes `snap` and sets up the solver, starting from the side file's solution when it is
+/// this scene's: the error message when it cannot be solved.
+fn start(
+    key: u64,
+    snap: &Snapshot,
+    settings: SolveSettings,
+    side_file: Option<PathBuf>,
+) -> Result<Session, String> {
     let mesh = PatchMesh::new(snap, settings.mesh).map_err(|e| e.to_string())?;
     let mut warnings = mesh.warnings.clone();
     warnings.extend(j3d_radiosity::ignored_lights(snap));
     let rays = Arc::new(ElementRays::new(&mesh));
     let ff = FormFactors::new(Arc::new(mesh), settings.hemicube).map_err(|e| e.to_string())?;
-    let solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let mut solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let mut history = vec![[0.0, 1.0]];
+    let note = side_file.as_ref().filter(|p| p.exists()).map(|path| {
+        match solver.load_solution(path, key) {
+            Ok(()) => {
+                history.push([solver.iterations() as f64, solver.residual()]);
+                format!("solution read from {}", path.display())
+            }
+            Err(e) => format!("{} not used: {e}", path.display()),
+        }
+    });
     Ok(Session {
         key,
         solver,
         rays,
-        history: vec![[0.0, 1.0]],
+        history,
         warnings,
+        side_file,
+        note,
     })
 }

@@ -37,6 +37,8 @@ pub struct RadiosityView {
     pub exposure: f32,
     /// The solver state's version the picture shows.
     pub version: u64,
+    /// Where the scene's solution is kept (beside a scene file), if anywhere.
+    pub side_file: Option<std::path::PathBuf>,
     /// The coloured meshes of the last state drawn, shared by the clones of one view.
     pub cache: Arc<Mutex<Cache>>,
 }
@@ -47,6 +49,7 @@ impl PartialEq for RadiosityView {
             == (other.halves, other.settings, other.ambient, other.wire)
             && self.exposure == other.exposure
             && self.version == other.version
+            && self.side_file == other.side_file
     }
 }
 
@@ -84,7 +87,9 @@ impl RadiosityView {
         renderer: &mut Renderer,
         probe: Option<[u32; 2]>,
     ) -> Option<Drawn> {
-        let key = self.solver.offer(snap, self.settings);
+        let key = self
+            .solver
+            .offer(snap, self.settings, self.side_file.clone());
         let state = self.solver.state();
         if state.key != Some(key) {
             return None;

@@ -4,7 +4,7 @@
 
 use j3d_radiosity::{MeshOptions, SolveSettings};
 use j3d_render::{Renderer, Snapshot};
-use j3d_viewer::radiosity_solver::{Command, RadiositySolver, SolverState, Status};
+use j3d_viewer::radiosity_solver::{Command, DEFAULT_UNTIL, RadiositySolver, SolverState, Status};
 use j3d_viewer::radiosity_view::RadiosityView;
 use std::time::{Duration, Instant};
 
@@ -47,7 +47,7 @@ fn step_reset_and_play() {
     let solver = RadiositySolver::spawn(|| {});
     assert_eq!(solver.state().status, Status::NoScene);
     let snap = snapshot("radiosity_example", 64, 64);
-    let key = solver.offer(&snap, settings());
+    let key = solver.offer(&snap, settings(), None);
     let s = wait(&solver, "meshed", |s| {
         s.key == Some(key) && s.status == Status::Paused
     });
@@ -55,7 +55,7 @@ fn step_reset_and_play() {
     assert_eq!(*s.history, [[0.0, 1.0]]);
     // The same scene seen from elsewhere (another canvas) is not solved again.
     assert_eq!(
-        solver.offer(&snapshot("radiosity_example", 80, 50), settings()),
+        solver.offer(&snapshot("radiosity_example", 80, 50), settings(), None),
         key
     );
 
@@ -95,7 +95,7 @@ fn step_reset_and_play() {
 fn a_changed_scene_stops_the_solve_and_starts_again() {
     let solver = RadiositySolver::spawn(|| {});
     let snap = snapshot("radiosity_example", 64, 64);
-    let key = solver.offer(&snap, settings());
+    let key = solver.offer(&snap, settings(), None);
     wait(&solver, "meshed", |s| s.key == Some(key));
     solver.send(Command::Play(1e-9));
     wait(&solver, "shooting", |s| {
@@ -105,7 +105,7 @@ fn a_changed_scene_stops_the_solve_and_starts_again() {
     let mut edited = snapshot("radiosity_example", 64, 64);
     let shape = edited.shapes.iter_mut().find(|s| s.appearance.lit).unwrap();
     shape.appearance.material.diffuse *= 0.5;
-    let new_key = solver.offer(&edited, settings());
+    let new_key = solver.offer(&edited, settings(), None);
     assert_ne!(new_key, key);
     let s = wait(&solver, "the new scene", |s| s.key == Some(new_key));
     assert_eq!(s.scenes, 2);
@@ -117,14 +117,14 @@ fn a_changed_scene_stops_the_solve_and_starts_again() {
         hemicube: 64,
         ..settings()
     };
-    assert_ne!(solver.offer(&edited, finer), new_key);
+    assert_ne!(solver.offer(&edited, finer, None), new_key);
     wait(&solver, "the third scene", |s| s.scenes == 3);
 }
 
 #[test]
 fn a_scene_without_emitter_says_why() {
     let solver = RadiositySolver::spawn(|| {});
-    let key = solver.offer(&snapshot("lighting_example", 64, 64), settings());
+    let key = solver.offer(&snapshot("lighting_example", 64, 64), settings(), None);
     let s = wait(&solver, "failed", |s| matches!(s.status, Status::Failed(_)));
     let Status::Failed(e) = s.status else {
         unreachable!()
@@ -155,6 +155,7 @@ fn the_picture_and_the_probe_follow_the_solver() {
         wire: version == u64::MAX,
         exposure: 1.0,
         version,
+        side_file: None,
         cache: Default::default(),
     };
     let mut renderer = Renderer::default();
@@ -208,7 +209,55 @@ fn play_before_the_scene_waits_for_it() {
     let solver = RadiositySolver::spawn(|| {});
     solver.send(Command::Play(0.05));
     std::thread::sleep(Duration::from_millis(50));
-    solver.offer(&snapshot("radiosity_example", 64, 64), settings());
+    solver.offer(&snapshot("radiosity_example", 64, 64), settings(), None);
     let s = wait(&solver, "converged", |s| s.status == Status::Converged);
     assert!(s.iterations > 0 && s.residual <= 0.05);
+}
+
+/// A solution converged by play is written to the side file; a new solver on the same
+/// scene starts from it (converged, no shot needed), one on an edited scene does not use
+/// it and says why.
+#[test]
+fn the_side_file_keeps_the_solution() {
+    let dir = std::env::temp_dir().join(format!("j3d-side-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let side = dir.join("box.radiosity");
+    let snap = snapshot("radiosity_example", 64, 64);
+    let first = RadiositySolver::spawn(|| {});
+    first.offer(&snap, settings(), Some(side.clone()));
+    first.send(Command::Play(DEFAULT_UNTIL));
+    let solved = wait(&first, "converged", |s| s.status == Status::Converged);
+    assert!(side.exists());
+    assert!(
+        solved
+            .note
+            .as_deref()
+            .unwrap()
+            .starts_with("solution saved to")
+    );
+
+    let second = RadiositySolver::spawn(|| {});
+    second.offer(&snap, settings(), Some(side.clone()));
+    let s = wait(&second, "read", |s| s.mesh.is_some());
+    assert_eq!(s.status, Status::Converged);
+    assert_eq!(
+        (s.iterations, s.residual),
+        (solved.iterations, solved.residual)
+    );
+    assert_eq!(s.radiosity, solved.radiosity);
+    assert!(s.note.as_deref().unwrap().starts_with("solution read from"));
+
+    let mut edited = snapshot("radiosity_example", 64, 64);
+    let shape = edited.shapes.iter_mut().find(|s| s.appearance.lit).unwrap();
+    shape.appearance.material.diffuse *= 0.5;
+    let third = RadiositySolver::spawn(|| {});
+    third.offer(&edited, settings(), Some(side.clone()));
+    let s = wait(&third, "meshed", |s| s.mesh.is_some());
+    assert_eq!(s.iterations, 0);
+    let note = s.note.unwrap();
+    assert!(
+        note.contains("not used") && note.contains("another scene"),
+        "{note}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

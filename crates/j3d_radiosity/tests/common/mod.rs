@@ -145,3 +145,17 @@ pub fn closed_box(reflectance: f32, emission: f32) -> Vec<Surface> {
         .map(|t| surface(t, reflectance, emission))
         .collect()
 }
+
+/// The form factors of `surfaces` meshed into patches of at most `patch_area`, elements the
+/// patches, by casting `rays` rays from each patch through the BVH.
+pub fn ray_cast_form_factors(surfaces: &[Surface], patch_area: f32, rays: u32) -> FormFactors {
+    let mesh = PatchMesh::new(
+        &snapshot(surfaces),
+        MeshOptions {
+            patch_area,
+            element_subdivision: 1,
+        },
+    )
+    .unwrap();
+    FormFactors::by_ray_casting(Arc::new(mesh), rays).unwrap()
+}

@@ -9,8 +9,10 @@
 //! computed from the edge's end points in one fixed order, so both neighbours get them bit
 //! for bit.
 //!
-//! Reflectance ρ is the Material's diffuse colour, emission E its emissive colour: an
-//! emissive shape is a light source. A shape without lighting (no Material, or no normals)
+//! Reflectance ρ is the Material's diffuse colour, times the texture's average colour when
+//! the shape is textured ([`texture_average`]: whatever the texture mode, the surface's
+//! mean diffuse reflectance), emission E its emissive colour: an emissive shape is a light
+//! source. A shape without lighting (no Material, or no normals)
 //! is an occluder that absorbs everything (ρ = 0, E = 0) and is drawn as it was.
 //! Transparent shapes count as opaque; lines and points are left out.
 
@@ -164,7 +166,14 @@ impl PatchMesh {
             let appearance = &snap.shapes[index].appearance;
             let lit = appearance.lit;
             let (mut rho, emission) = if lit {
-                (appearance.material.diffuse, appearance.material.emissive)
+                let texture = appearance
+                    .texturing
+                    .as_ref()
+                    .map_or(Vec3::ONE, texture_average);
+                (
+                    appearance.material.diffuse * texture,
+                    appearance.material.emissive,
+                )
             } else {
                 (Vec3::ZERO, Vec3::ZERO)
             };
@@ -232,6 +241,26 @@ impl PatchMesh {
             .iter()
             .map(|p| p.emission.as_dvec3() * p.area as f64)
             .sum()
+    }
+}
+
+/// The mean RGB of a texture's base level (of all six faces of a cube map): what ρ is
+/// multiplied by on a textured shape.
+pub fn texture_average(t: &j3d_render::Texturing) -> Vec3 {
+    let faces: Vec<&j3d_render::TextureImage> = match t.texels.as_ref() {
+        j3d_render::Texels::Image(image) => vec![image],
+        j3d_render::Texels::CubeMap(faces) => faces.iter().collect(),
+    };
+    let (sum, n) = faces
+        .iter()
+        .flat_map(|f| &f.texels)
+        .fold((glam::DVec3::ZERO, 0usize), |(sum, n), texel| {
+            (sum + texel.truncate().as_dvec3(), n + 1)
+        });
+    if n == 0 {
+        Vec3::ONE
+    } else {
+        (sum / n as f64).as_vec3()
     }
 }
 

@@ -1,6 +1,6 @@
 //! A fingerprint of what a radiosity solution depends on: the geometry and materials of a
 //! snapshot's shapes (positions, triangles, local-to-world transforms, lighting on or off,
-//! diffuse and emissive colours) and the solver's settings. Not the camera: the solution
+//! diffuse and emissive colours, the average colour of a texture) and the solver's settings. Not the camera: the solution
 //! does not depend on the view. The viewer solves again when it changes, and a saved
 //! solution is only used for the scene it was solved for.
 //!
@@ -43,6 +43,8 @@ pub fn scene_key(snap: &Snapshot, settings: &SolveSettings) -> u64 {
         h.write(&[u8::from(a.lit)]);
         f32s(&mut h, &a.material.diffuse.to_array());
         f32s(&mut h, &a.material.emissive.to_array());
+        let texture = a.texturing.as_ref().map(crate::patches::texture_average);
+        f32s(&mut h, &texture.unwrap_or(glam::Vec3::ONE).to_array());
         for x in shape.local_to_vworld.to_cols_array() {
             h.write(&x.to_le_bytes());
         }

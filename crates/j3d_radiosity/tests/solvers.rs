@@ -633,3 +633,55 @@ fn ray_cast_and_hemicube_solutions_agree_on_the_cornell_box() {
     );
     assert!(worst_surface < 0.01 && median < 0.06);
 }
+
+/// A textured shape reflects its diffuse colour times the texture's average colour; the
+/// scene key sees the texture, so another texture is another solution.
+#[test]
+fn textures_are_averaged_into_the_reflectance() {
+    use glam::Vec4;
+    use j3d_render::{Texels, TextureImage, Texturing};
+    let floor = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let mut snap = snapshot(&[common::surface(floor, 0.8, 1.0)]);
+    let texture = |texels: Vec<Vec4>| Texturing {
+        texels: std::sync::Arc::new(Texels::Image(TextureImage {
+            width: texels.len() as u32,
+            height: 1,
+            texels,
+            format: j3d_core::Texture::RGB,
+            wrap_s: j3d_core::Texture::WRAP,
+            wrap_t: j3d_core::Texture::WRAP,
+            linear_mag: false,
+            linear_min: false,
+            boundary: Vec4::ZERO,
+            levels: Vec::new(),
+            linear_levels: false,
+        })),
+        transform: None,
+        mode: j3d_core::TextureAttributes::MODULATE,
+        blend_color: Vec4::ZERO,
+        combine: Default::default(),
+    };
+    let settings = SolveSettings::default();
+    let plain = scene_key(&snap, &settings);
+    snap.shapes[0].appearance.texturing = Some(texture(vec![
+        Vec4::new(1.0, 0.5, 0.0, 1.0),
+        Vec4::new(0.0, 0.5, 1.0, 1.0),
+        Vec4::new(0.5, 0.2, 0.5, 1.0),
+        Vec4::new(0.5, 0.8, 0.5, 1.0),
+    ]));
+    let mesh = PatchMesh::new(&snap, MeshOptions::default()).unwrap();
+    for p in &mesh.patches {
+        assert!(
+            (p.reflectance - Vec3::splat(0.4)).abs().max_element() < 1e-6,
+            "{:?}",
+            p.reflectance
+        );
+    }
+    let textured = scene_key(&snap, &settings);
+    snap.shapes[0].appearance.texturing = Some(texture(vec![Vec4::new(0.2, 0.4, 0.6, 1.0)]));
+    let mesh = PatchMesh::new(&snap, MeshOptions::default()).unwrap();
+    let want = Vec3::new(0.16, 0.32, 0.48);
+    assert!((mesh.patches[0].reflectance - want).abs().max_element() < 1e-6);
+    let other = scene_key(&snap, &settings);
+    assert!(plain != textured && textured != other && plain != other);
+}

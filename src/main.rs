@@ -333,7 +333,7 @@ fn run(cli: Cli) -> Result<(), String> {
                 ));
             }
             if renderer != RendererChoice::Radiosity && radiosity.given() {
-                return Err("--until, --iterations, --patch-area, --elements, --hemicube, --exposure, --load-solution and --save-solution need --renderer radiosity".into());
+                return Err("--until, --iterations, --patch-area, --elements, --hemicube, --exposure, --direct-light, --load-solution and --save-solution need --renderer radiosity".into());
             }
             let (universe, window) = if scene.ends_with(".ron") {
                 let s =

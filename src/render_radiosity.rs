@@ -3,8 +3,9 @@
 //! Gouraud colours (docs/radiosity.md).
 
 use j3d_radiosity::{
-    Cancel, FormFactors, MeshOptions, PatchMesh, Progress, ProgressiveRefinement, SolutionError,
-    SolveSettings, Stop, ignored_lights, radiosity_snapshot, scene_key,
+    Cancel, ElementRays, FormFactors, MeshOptions, PatchMesh, Progress, ProgressiveRefinement,
+    SolutionError, SolveSettings, Stop, direct_light, ignored_lights, radiosity_snapshot,
+    scene_key,
 };
 use j3d_render::Renderer;
 use j3d_utils::universe::SimpleUniverse;
@@ -49,6 +50,10 @@ pub struct RadiosityArgs {
     /// these settings (otherwise solve again, with a warning), and shoot on from there.
     #[arg(long, value_name = "FILE")]
     pub load_solution: Option<PathBuf>,
+    /// Radiosity: Java 3D's light nodes as direct light (their first bounce, with shadow
+    /// rays, shot on as unshot light; docs/radiosity.md).
+    #[arg(long)]
+    pub direct_light: bool,
     /// Radiosity: save the solution to this file (docs/radiosity.md: its format).
     #[arg(long, value_name = "FILE")]
     pub save_solution: Option<PathBuf>,
@@ -63,6 +68,7 @@ impl Default for RadiosityArgs {
             elements: DEFAULT_ELEMENTS,
             hemicube: DEFAULT_HEMICUBE,
             exposure: DEFAULT_EXPOSURE,
+            direct_light: false,
             load_solution: None,
             save_solution: None,
         }
@@ -155,7 +161,6 @@ pub fn render(
         return Err(format!("resource limit: {over}"));
     }
     warnings.extend(snap.warnings.iter().cloned());
-    warnings.extend(ignored_lights(&snap));
     let options = MeshOptions {
         patch_area: args.patch_area,
         element_subdivision: args.elements,
@@ -163,13 +168,21 @@ pub fn render(
     let mesh = PatchMesh::new(&snap, options).map_err(|e| e.to_string())?;
     warnings.extend(mesh.warnings.iter().cloned());
     let counts = (mesh.patches.len(), mesh.elements.len());
+    let direct = if args.direct_light {
+        direct_light(&snap, &mesh, &ElementRays::new(&mesh))
+    } else {
+        warnings.extend(ignored_lights(&snap));
+        Vec::new()
+    };
     let ff = FormFactors::new(Arc::new(mesh), args.hemicube).map_err(|e| e.to_string())?;
-    let mut solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let mut solver =
+        ProgressiveRefinement::with_direct_light(ff, direct).map_err(|e| e.to_string())?;
     let key = scene_key(
         &snap,
         &SolveSettings {
             mesh: options,
             hemicube: args.hemicube,
+            direct_light: args.direct_light,
         },
     );
     if let Some(path) = &args.load_solution {

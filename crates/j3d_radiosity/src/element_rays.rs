@@ -44,6 +44,11 @@ impl ElementRays {
             .map(|h| (h.triangle as usize, h.t))
     }
 
+    /// Whether anything lies on `ray` within its range (a shadow ray).
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        self.bvh.occluded(ray)
+    }
+
     /// The element pixel (`x`, `y`) of a picture through `camera` shows at its centre: the
     /// first element front on the pixel's primary ray (back faces are culled in the picture
     /// as here).

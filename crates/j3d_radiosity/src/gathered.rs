@@ -41,6 +41,8 @@ pub struct Gathered {
     pub radiosity: Vec3,
     /// Its emission E_j.
     pub emission: Vec3,
+    /// Its direct radiosity from the light nodes (zero without them).
+    pub direct: Vec3,
     /// Its reflectance ρ_j.
     pub reflectance: Vec3,
     /// Every patch that has sent it light, the largest share (summed over RGB) first.
@@ -48,9 +50,9 @@ pub struct Gathered {
 }
 
 impl Gathered {
-    /// The gathered radiosity B_j − E_j.
+    /// The gathered radiosity B_j − E_j − B_direct,j (the light of the patches' shots).
     pub fn gathered(&self) -> Vec3 {
-        self.radiosity - self.emission
+        self.radiosity - self.emission - self.direct
     }
 
     /// The sum of the contributions, which is [`Gathered::gathered`] up to rounding.
@@ -102,6 +104,7 @@ impl ProgressiveRefinement {
             patch: e.patch as usize,
             radiosity: self.element_radiosity()[element],
             emission: p.emission,
+            direct: self.direct(element),
             reflectance: p.reflectance,
             contributions,
         }))

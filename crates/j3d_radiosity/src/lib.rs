@@ -21,8 +21,9 @@
 //! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours;
 //! 7. [`gathered`]: where an element's radiosity came from, patch by patch (the probe).
 //!
-//! Java 3D's light nodes are not part of the radiosity solution: light comes only from
-//! emissive shapes ([`ignored_lights`] says so).
+//! Java 3D's light nodes are not part of the radiosity solution unless asked for
+//! ([`direct_light()`]: their first bounce, computed analytically, then shot on); otherwise
+//! light comes only from emissive shapes ([`ignored_lights`] says so).
 //!
 //! ```no_run
 //! # fn snap() -> j3d_render::Snapshot { unimplemented!() }
@@ -38,6 +39,7 @@
 //! # Ok::<(), RadiosityError>(())
 //! ```
 
+pub mod direct_light;
 pub mod display;
 pub mod element_rays;
 pub mod form_factors;
@@ -50,6 +52,7 @@ pub mod ray_cast;
 pub mod scene_key;
 pub mod solution_file;
 
+pub use direct_light::direct_light;
 pub use display::{radiosity_meshes, radiosity_snapshot, vertex_radiosity, with_radiosity_meshes};
 pub use element_rays::ElementRays;
 pub use form_factors::{FormFactors, Row};

@@ -67,6 +67,8 @@ pub struct ProgressiveRefinement {
     /// The radiosity each patch has shot so far, Σ ΔB over its shots (what its row of form
     /// factors carried to the others: [`crate::gathered`]).
     shot: Vec<Vec3>,
+    /// The direct radiosity of each element from the light nodes (empty without them).
+    direct: Vec<Vec3>,
     /// Σ E_i A_i over patches and channels.
     emitted: f64,
     iterations: usize,
@@ -81,27 +83,38 @@ fn power(b: Vec3, area: f32) -> f64 {
 impl ProgressiveRefinement {
     /// The solver at its start, B = ΔB = E. [`RadiosityError::NoEmitter`] when no patch emits.
     pub fn new(form_factors: FormFactors) -> Result<ProgressiveRefinement, RadiosityError> {
-        let mesh = form_factors.mesh().clone();
-        let emitted: f64 = mesh.patches.iter().map(|p| power(p.emission, p.area)).sum();
-        if !(emitted > 0.0 && emitted.is_finite()) {
-            return Err(RadiosityError::NoEmitter);
-        }
-        Ok(ProgressiveRefinement {
-            element_b: mesh
-                .elements
-                .iter()
-                .map(|e| mesh.patches[e.patch as usize].emission)
-                .collect(),
-            unshot: mesh.patches.iter().map(|p| p.emission).collect(),
-            shot: vec![Vec3::ZERO; mesh.patches.len()],
-            emitted,
+        Self::with_direct_light(form_factors, Vec::new())
+    }
+
+    /// The solver at its start with the light nodes' direct radiosity `direct` of each
+    /// element ([`crate::direct_light()`]; empty for none) added to B and, as unshot
+    /// radiosity, to each patch: B_j = E_j + B_direct,j, ΔB_i = E_i + Σ_{j ∈ i} B_direct,j A_j
+    /// / A_i. [`RadiosityError::NoEmitter`] when nothing emits or is lit.
+    pub fn with_direct_light(
+        form_factors: FormFactors,
+        direct: Vec<Vec3>,
+    ) -> Result<ProgressiveRefinement, RadiosityError> {
+        let patches = form_factors.mesh().patches.len();
+        let mut solver = ProgressiveRefinement {
+            element_b: Vec::new(),
+            unshot: Vec::new(),
+            shot: vec![Vec3::ZERO; patches],
+            direct,
+            emitted: 0.0,
             iterations: 0,
             last_shooter: None,
             form_factors,
-        })
+        };
+        solver.reset();
+        solver.emitted = solver.unshot_power();
+        if !(solver.emitted > 0.0 && solver.emitted.is_finite()) {
+            return Err(RadiosityError::NoEmitter);
+        }
+        Ok(solver)
     }
 
-    /// Back to the start, B = ΔB = E, keeping the form factors computed so far.
+    /// Back to the start, B = E (plus the direct light) and ΔB likewise, keeping the form
+    /// factors computed so far.
     pub fn reset(&mut self) {
         let mesh = self.form_factors.mesh().clone();
         self.element_b = mesh
@@ -110,9 +123,20 @@ impl ProgressiveRefinement {
             .map(|e| mesh.patches[e.patch as usize].emission)
             .collect();
         self.unshot = mesh.patches.iter().map(|p| p.emission).collect();
+        for (j, d) in self.direct.iter().enumerate() {
+            let e = &mesh.elements[j];
+            self.element_b[j] += *d;
+            let p = e.patch as usize;
+            self.unshot[p] += *d * (e.area / mesh.patches[p].area);
+        }
         self.shot = vec![Vec3::ZERO; mesh.patches.len()];
         self.iterations = 0;
         self.last_shooter = None;
+    }
+
+    /// The direct radiosity of element `j` from the light nodes (zero without them).
+    pub fn direct(&self, j: usize) -> Vec3 {
+        self.direct.get(j).copied().unwrap_or(Vec3::ZERO)
     }
 
     /// Sets B, ΔB, S and the shot count (a loaded solution; the lengths are the mesh's).

@@ -1,6 +1,7 @@
 //! A fingerprint of what a radiosity solution depends on: the geometry and materials of a
 //! snapshot's shapes (positions, triangles, local-to-world transforms, lighting on or off,
-//! diffuse and emissive colours, the average colour of a texture) and the solver's settings. Not the camera: the solution
+//! diffuse and emissive colours, the average colour of a texture; with direct light, the
+//! light nodes) and the solver's settings. Not the camera: the solution
 //! does not depend on the view. The viewer solves again when it changes, and a saved
 //! solution is only used for the scene it was solved for.
 //!
@@ -19,6 +20,8 @@ pub struct SolveSettings {
     pub mesh: MeshOptions,
     /// The hemicube resolution.
     pub hemicube: u32,
+    /// Java 3D's light nodes as direct light ([`crate::direct_light()`]).
+    pub direct_light: bool,
 }
 
 impl Default for SolveSettings {
@@ -26,6 +29,7 @@ impl Default for SolveSettings {
         SolveSettings {
             mesh: MeshOptions::default(),
             hemicube: 128,
+            direct_light: false,
         }
     }
 }
@@ -37,6 +41,22 @@ pub fn scene_key(snap: &Snapshot, settings: &SolveSettings) -> u64 {
     h.write(&settings.mesh.patch_area.to_le_bytes());
     h.write(&settings.mesh.element_subdivision.to_le_bytes());
     h.write(&settings.hemicube.to_le_bytes());
+    h.write(&[u8::from(settings.direct_light)]);
+    if settings.direct_light {
+        // Every light's values, as their debug text: kind, colour, switch, transform.
+        for l in &snap.lights {
+            h.write(
+                format!(
+                    "{:?}{:?}{:?}",
+                    l.values.kind, l.values.color, l.values.enable
+                )
+                .as_bytes(),
+            );
+            for x in l.local_to_vworld.matrix().to_cols_array() {
+                h.write(&x.to_le_bytes());
+            }
+        }
+    }
     h.write(&(snap.shapes.len() as u64).to_le_bytes());
     for shape in &snap.shapes {
         let a = &shape.appearance;

@@ -490,6 +490,7 @@ fn solutions_save_and_load_and_bad_files_are_refused() {
             element_subdivision: 2,
         },
         hemicube: 64,
+        direct_light: false,
     };
     let key = scene_key(&snap, &settings);
     let solver = || {
@@ -684,4 +685,100 @@ fn textures_are_averaged_into_the_reflectance() {
     assert!((mesh.patches[0].reflectance - want).abs().max_element() < 1e-6);
     let other = scene_key(&snap, &settings);
     assert!(plain != textured && textured != other && plain != other);
+}
+
+/// Direct light from a PointLight over a floor: every element centre gets exactly
+/// ρ · I · cos θ · att (attenuation (1, 0, 0)), except in the shadow of a small square half
+/// way up, which gets none; the light is then shot on (the residual starts at 1 and
+/// falls), and the probe's breakdown counts it as direct light.
+#[test]
+fn point_light_as_direct_light_with_a_shadow() {
+    use j3d_core::{LightKind, LightValues};
+    let floor = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let blocker = quad(
+        v(0.3, 0.3, 0.5),
+        v(0.6, 0.3, 0.5),
+        v(0.6, 0.6, 0.5),
+        v(0.3, 0.6, 0.5),
+    );
+    let mut snap = snapshot(&[
+        common::surface(floor, 0.5, 0.0),
+        common::surface(blocker, 0.5, 0.0),
+    ]);
+    let light = v(0.5, 0.5, 1.0);
+    snap.lights.push(j3d_render::LightSnapshot {
+        values: LightValues {
+            enable: true,
+            color: Vec3::new(1.0, 0.8, 0.6),
+            influencing_bounds: None,
+            influencing_bounding_leaf: None,
+            scopes: Vec::new(),
+            kind: LightKind::Point {
+                position: light,
+                attenuation: Vec3::new(1.0, 0.0, 0.0),
+            },
+            shadow: None,
+        },
+        local_to_vworld: Default::default(),
+        vworld_region: None,
+    });
+    let mesh = Arc::new(
+        PatchMesh::new(
+            &snap,
+            MeshOptions {
+                patch_area: 1.0 / 64.0,
+                element_subdivision: 1,
+            },
+        )
+        .unwrap(),
+    );
+    let direct = direct_light(&snap, &mesh, &ElementRays::new(&mesh));
+    let floor = mesh.surfaces[0].elements.clone();
+    let (mut lit, mut shadowed) = (0, 0);
+    for j in floor.start as usize..floor.end as usize {
+        let e = &mesh.elements[j];
+        let c = (e.vertices[0] + e.vertices[1] + e.vertices[2]) / 3.0;
+        // Where the ray to the light crosses z = 0.5.
+        let m = (c + light) / 2.0;
+        let inside = |x: f32| (0.3..=0.6).contains(&x);
+        let near_edge = |x: f32| (x - 0.3).abs() < 0.01 || (x - 0.6).abs() < 0.01;
+        if near_edge(m.x) || near_edge(m.y) {
+            continue;
+        }
+        if inside(m.x) && inside(m.y) {
+            assert_eq!(direct[j], Vec3::ZERO, "element {j} at {c} is in the shadow");
+            shadowed += 1;
+        } else {
+            let cos = (light - c).normalize().z;
+            let want = Vec3::new(1.0, 0.8, 0.6) * 0.5 * cos;
+            assert!(
+                (direct[j] - want).abs().max_element() < 1e-5,
+                "{j}: {:?} {want:?}",
+                direct[j]
+            );
+            lit += 1;
+        }
+    }
+    assert!(
+        lit > 30 && shadowed > 4,
+        "{lit} lit, {shadowed} in the shadow"
+    );
+    // Without light nodes nor emitters there is nothing to shoot; with them, the solver
+    // starts from the direct light and shoots it on.
+    let ff = || FormFactors::new(mesh.clone(), 64).unwrap();
+    assert!(matches!(
+        ProgressiveRefinement::new(ff()),
+        Err(RadiosityError::NoEmitter)
+    ));
+    let mut pr = ProgressiveRefinement::with_direct_light(ff(), direct.clone()).unwrap();
+    assert_eq!(pr.residual(), 1.0);
+    pr.run(Stop::iterations(20), &Cancel::new(), &mut |_| {})
+        .unwrap();
+    assert!(pr.residual() < 1.0);
+    let j = mesh.surfaces[1].elements.start as usize;
+    let g = pr.gathered(j, &Cancel::new()).unwrap().unwrap();
+    assert_eq!(g.direct, direct[j]);
+    assert!((g.total() - g.gathered()).abs().max_element() <= 1e-4 * g.radiosity.max_element());
+    pr.reset();
+    assert_eq!(pr.element_radiosity()[j], direct[j]);
 }

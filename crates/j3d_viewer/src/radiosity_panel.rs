@@ -49,6 +49,7 @@ impl RadiosityPanel {
                     element_subdivision: 2,
                 },
                 hemicube: 128,
+                direct_light: false,
             },
             ambient: true,
             wire: false,
@@ -181,6 +182,14 @@ impl RadiosityPanel {
             ui.checkbox(&mut self.wire, "patch mesh")
                 .on_hover_text("draw the patches' edges over the picture");
         });
+        ui.checkbox(
+            &mut self.settings.direct_light,
+            "light nodes as direct light",
+        )
+        .on_hover_text(
+            "the first bounce from the scene's directional, point and spot lights, with \
+                 shadow rays, shot on as unshot light (a change solves again)",
+        );
         egui::Grid::new("radiosity settings").show(ui, |ui| {
             ui.label("play until residual");
             ui.add(
@@ -281,6 +290,7 @@ impl RadiosityPanel {
             for (name, value) in [
                 ("B (radiosity)", g.radiosity),
                 ("E (emission)", g.emission),
+                ("direct (light nodes)", g.direct),
                 ("ρ (reflectance)", g.reflectance),
                 ("B − E (gathered)", g.gathered()),
                 ("Σ contributions", g.total()),

@@ -441,10 +441,16 @@ fn start(
 ) -> Result<Session, String> {
     let mesh = PatchMesh::new(snap, settings.mesh).map_err(|e| e.to_string())?;
     let mut warnings = mesh.warnings.clone();
-    warnings.extend(j3d_radiosity::ignored_lights(snap));
     let rays = Arc::new(ElementRays::new(&mesh));
+    let direct = if settings.direct_light {
+        j3d_radiosity::direct_light(snap, &mesh, &rays)
+    } else {
+        warnings.extend(j3d_radiosity::ignored_lights(snap));
+        Vec::new()
+    };
     let ff = FormFactors::new(Arc::new(mesh), settings.hemicube).map_err(|e| e.to_string())?;
-    let mut solver = ProgressiveRefinement::new(ff).map_err(|e| e.to_string())?;
+    let mut solver =
+        ProgressiveRefinement::with_direct_light(ff, direct).map_err(|e| e.to_string())?;
     let mut history = vec![[0.0, 1.0]];
     let note = side_file.as_ref().filter(|p| p.exists()).map(|path| {
         match solver.load_solution(path, key) {

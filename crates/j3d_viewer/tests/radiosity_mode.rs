@@ -23,6 +23,7 @@ fn settings() -> SolveSettings {
             element_subdivision: 1,
         },
         hemicube: 32,
+        direct_light: false,
     }
 }
 

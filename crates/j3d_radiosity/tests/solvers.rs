@@ -735,7 +735,9 @@ fn point_light_as_direct_light_with_a_shadow() {
     let direct = direct_light(&snap, &mesh, &ElementRays::new(&mesh));
     let floor = mesh.surfaces[0].elements.clone();
     let (mut lit, mut shadowed) = (0, 0);
-    for j in floor.start as usize..floor.end as usize {
+    let on_floor = (floor.start as usize..floor.end as usize)
+        .zip(&direct[floor.start as usize..floor.end as usize]);
+    for (j, &d) in on_floor {
         let e = &mesh.elements[j];
         let c = (e.vertices[0] + e.vertices[1] + e.vertices[2]) / 3.0;
         // Where the ray to the light crosses z = 0.5.
@@ -746,16 +748,12 @@ fn point_light_as_direct_light_with_a_shadow() {
             continue;
         }
         if inside(m.x) && inside(m.y) {
-            assert_eq!(direct[j], Vec3::ZERO, "element {j} at {c} is in the shadow");
+            assert_eq!(d, Vec3::ZERO, "element {j} at {c} is in the shadow");
             shadowed += 1;
         } else {
             let cos = (light - c).normalize().z;
             let want = Vec3::new(1.0, 0.8, 0.6) * 0.5 * cos;
-            assert!(
-                (direct[j] - want).abs().max_element() < 1e-5,
-                "{j}: {:?} {want:?}",
-                direct[j]
-            );
+            assert!((d - want).abs().max_element() < 1e-5, "{j}: {d:?} {want:?}");
             lit += 1;
         }
     }

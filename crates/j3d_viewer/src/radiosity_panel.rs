@@ -147,7 +147,7 @@ impl RadiosityPanel {
         ui.add_enabled_ui(state.mesh.is_some(), |ui| {
             ui.horizontal(|ui| {
                 if ui
-                    .button("Step")
+                    .button("Step (1 shot)")
                     .on_hover_text("one shot: the patch with the most unshot power")
                     .clicked()
                 {
@@ -292,7 +292,7 @@ impl RadiosityPanel {
                 ("E (emission)", g.emission),
                 ("direct (light nodes)", g.direct),
                 ("ρ (reflectance)", g.reflectance),
-                ("B − E (gathered)", g.gathered()),
+                ("B − E − direct (gathered)", g.gathered()),
                 ("Σ contributions", g.total()),
             ] {
                 ui.label(name);

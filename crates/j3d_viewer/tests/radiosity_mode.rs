@@ -262,3 +262,68 @@ fn the_side_file_keeps_the_solution() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Through the interface: "radiosity" in the renderer menu draws the solution, the
+/// Radiosity tab's Step shoots once a click and Reset goes back, and the picture on screen
+/// answers the solver's state.
+#[test]
+fn the_renderer_menu_and_the_radiosity_tab_drive_the_solver() {
+    use egui_kittest::Harness;
+    use egui_kittest::kittest::Queryable;
+    use j3d_viewer::{ViewerApp, ViewerOptions};
+    let mut h = Harness::builder()
+        .with_size([1300.0, 800.0])
+        .build_eframe(|cc| {
+            ViewerApp::new(
+                &cc.egui_ctx,
+                ViewerOptions {
+                    lecture: Some("radiosity_example".into()),
+                    ..Default::default()
+                },
+            )
+            .unwrap()
+        });
+    let until =
+        |h: &mut Harness<'static, ViewerApp>, what: &str, done: &dyn Fn(&ViewerApp) -> bool| {
+            let start = Instant::now();
+            while start.elapsed() < Duration::from_secs(120) {
+                h.step();
+                if done(h.state()) {
+                    return;
+                }
+                std::thread::sleep(Duration::from_millis(5));
+            }
+            panic!("the viewer never got to: {what}");
+        };
+    until(&mut h, "a picture", &|a| a.picture().is_some());
+    h.get_by_label("renderer").click();
+    h.step();
+    h.step();
+    h.get_by_label("radiosity").click();
+    h.step();
+    h.get_by_label("Radiosity").click();
+    h.step();
+    until(&mut h, "meshed", &|a| {
+        a.radiosity().solver().state().mesh.is_some()
+    });
+    for _ in 0..2 {
+        h.get_by_label("Step (1 shot)").click();
+        h.step();
+    }
+    until(&mut h, "two shots", &|a| {
+        a.radiosity().solver().state().iterations == 2
+    });
+    let version = h.state().radiosity().solver().version();
+    until(&mut h, "the picture of the two shots", &|a| {
+        a.is_current()
+            && a.shown()
+                .and_then(|s| s.job.radiosity.as_ref())
+                .is_some_and(|r| r.halves == [true, false] && r.version >= version)
+    });
+    h.get_by_label("Reset").click();
+    h.step();
+    until(&mut h, "reset", &|a| {
+        a.radiosity().solver().state().iterations == 0
+    });
+    assert_eq!(h.state().radiosity().solver().state().scenes, 1);
+}

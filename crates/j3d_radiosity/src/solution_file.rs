@@ -22,7 +22,7 @@
 //! A file cut short, with a wrong checksum, counts that do not match the mesh, or values
 //! that are not finite and non-negative is refused with a [`SolutionError`] saying so.
 //!
-//! [`scene_key`]: crate::scene_key
+//! [`scene_key`]: crate::scene_key()
 
 use crate::progressive::ProgressiveRefinement;
 use fnv::FnvHasher;
@@ -112,7 +112,7 @@ fn checksum(bytes: &[u8]) -> u64 {
 }
 
 impl ProgressiveRefinement {
-    /// The solver's state as a solution file's bytes, under `key` (the [`crate::scene_key`]
+    /// The solver's state as a solution file's bytes, under `key` (the [`crate::scene_key()`]
     /// of the snapshot and settings it solves).
     pub fn solution_bytes(&self, key: u64) -> Vec<u8> {
         let mut out = Vec::new();

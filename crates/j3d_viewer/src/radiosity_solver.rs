@@ -4,7 +4,7 @@
 //! ([`SolverState`]) for both to read, waking the interface each time.
 //!
 //! A scene whose geometry, materials or solver settings changed (another example, an edit
-//! in the inspector, a scene file read again) has another [`scene_key`]: the solver drops
+//! in the inspector, a scene file read again) has another [`scene_key()`]: the solver drops
 //! what it was doing between two shots and starts again on the new scene. Navigation does
 //! not change the key: the solution does not depend on the view.
 //!
@@ -32,7 +32,7 @@ const PUBLISH_EVERY: Duration = Duration::from_millis(60);
 
 /// What the interface and the render worker ask of the solver.
 pub enum Command {
-    /// Solve this scene from the start (its [`scene_key`] is `key`).
+    /// Solve this scene from the start (its [`scene_key()`] is `key`).
     Scene {
         /// The fingerprint of the scene and settings.
         key: u64,

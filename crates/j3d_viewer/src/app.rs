@@ -640,6 +640,14 @@ impl ViewerApp {
             );
             if self.radiosity_halves().contains(&true) {
                 self.radiosity.inset(ui, response.rect);
+                let ppp = ui.ctx().pixels_per_point();
+                let per_pixel = self
+                    .canvas
+                    .shown()
+                    .map_or(1.0 / ppp, |s| s.points_per_pixel(ppp));
+                let at = self.tools.probe_at();
+                self.radiosity
+                    .probe_marker(ui, response.rect, at, per_pixel);
             }
         }
     }

@@ -131,6 +131,24 @@ impl RadiosityPanel {
         );
     }
 
+    /// A ring around the probed pixel `at` of the picture drawn in `rect` (`per_pixel`
+    /// points a pixel), while the probe explains a radiosity element.
+    pub fn probe_marker(
+        &self,
+        ui: &egui::Ui,
+        rect: egui::Rect,
+        at: Option<[u32; 2]>,
+        per_pixel: f32,
+    ) {
+        let (Some([x, y]), Some(_)) = (at, &self.state.gathered) else {
+            return;
+        };
+        let centre = rect.min + egui::vec2(x as f32 + 0.5, y as f32 + 0.5) * per_pixel;
+        let painter = ui.painter_at(rect);
+        painter.circle_stroke(centre, 7.0, egui::Stroke::new(3.0, egui::Color32::BLACK));
+        painter.circle_stroke(centre, 7.0, egui::Stroke::new(1.5, egui::Color32::YELLOW));
+    }
+
     /// The tab: controls, settings, the plot, the hemicube.
     pub fn ui(&mut self, ui: &mut egui::Ui, shown: bool) {
         if !shown {

@@ -133,12 +133,13 @@ fn a_scene_without_emitter_says_why() {
     assert!(e.starts_with("nothing to shoot"), "{e}");
     assert_eq!(s.key, None);
     assert_ne!(key, 0);
-    // Step and play do nothing (and do not panic) without a solution.
+    // Step and play do nothing (and do not panic) without a solution; each is answered.
+    let v = solver.version();
     solver.send(Command::Step);
     solver.send(Command::Play(0.01));
     solver.send(Command::Reset);
-    let v = solver.version();
-    wait(&solver, "the commands answered", |s| s.version >= v + 3);
+    let s = wait(&solver, "the commands answered", |s| s.version >= v + 3);
+    assert!(matches!(s.status, Status::Failed(_)) && s.iterations == 0);
 }
 
 /// The picture is the solution's (it changes as light is shot), and a probe on it asks the

@@ -229,6 +229,8 @@ struct Session {
     warnings: Vec<String>,
     side_file: Option<PathBuf>,
     note: Option<String>,
+    /// Shots made since the solution was read or written.
+    unsaved: bool,
 }
 
 /// The solver thread's own state.
@@ -306,6 +308,7 @@ impl SolverThread {
         }
         s.history
             .push([s.solver.iterations() as f64, s.solver.residual()]);
+        s.unsaved = true;
         true
     }
 
@@ -416,14 +419,16 @@ impl SolverThread {
 }
 
 impl SolverThread {
-    /// Writes the solution to the side file, if there is one, and notes how that went.
+    /// Writes the solution to the side file, if there is one and shots were made since it
+    /// was read or written, and notes how that went.
     fn save(&mut self) {
         let Some(s) = &mut self.session else {
             return;
         };
-        let Some(path) = &s.side_file else {
+        let Some(path) = s.side_file.as_ref().filter(|_| s.unsaved) else {
             return;
         };
+        s.unsaved = false;
         s.note = Some(match s.solver.save_solution(path, s.key) {
             Ok(()) => format!("solution saved to {}", path.display()),
             Err(e) => format!("cannot save the solution to {}: {e}", path.display()),
@@ -469,5 +474,6 @@ fn start(
         warnings,
         side_file,
         note,
+        unsaved: false,
     })
 }

@@ -239,8 +239,19 @@ fn the_side_file_keeps_the_solution() {
     );
 
     let second = RadiositySolver::spawn(|| {});
+    let written = std::fs::metadata(&side).unwrap().modified().unwrap();
     second.offer(&snap, settings(), Some(side.clone()));
     let s = wait(&second, "read", |s| s.mesh.is_some());
+    assert_eq!(s.status, Status::Converged);
+    // Play on a solution read converged: nothing to shoot (play's answer, then its end),
+    // nothing written again.
+    let v = s.version;
+    second.send(Command::Play(DEFAULT_UNTIL));
+    let s = wait(&second, "play answered", |s| s.version >= v + 2);
+    assert_eq!(
+        std::fs::metadata(&side).unwrap().modified().unwrap(),
+        written
+    );
     assert_eq!(s.status, Status::Converged);
     assert_eq!(
         (s.iterations, s.residual),

@@ -19,6 +19,7 @@ fn args() -> RadiosityArgs {
         elements: 2,
         hemicube: 128,
         exposure: 1.0,
+        ..RadiosityArgs::default()
     }
 }
 
@@ -230,8 +231,7 @@ fn the_hemicube_on_the_back_wall() {
     assert!(sides.iter().any(red) && sides.iter().any(green) && sides.iter().any(lamp));
 
     // Unfolded: side(b) above (turned 180°), side(−b) below, side(t) left, side(−t) right.
-    let (h, n) = (r / 2, 2 * r);
-    let mut img = image::RgbImage::from_pixel(n, n, image::Rgb([24, 24, 24]));
+    let n = 2 * r;
     let colour = |id: Option<u32>| {
         id.map_or([24, 24, 24], |e| {
             let p = patch_of(e);
@@ -244,19 +244,71 @@ fn the_hemicube_on_the_back_wall() {
             (base * shade * 255.0).to_array().map(|c| c.round() as u8)
         })
     };
-    for (face, cells) in faces.iter().enumerate() {
-        for (k, id) in cells.iter().enumerate() {
-            let (c, row) = (k as u32 % r, k as u32 / r);
-            let (x, y) = match face {
-                0 => (h + c, h + row),
-                1 => (h - 1 - row, h + c),
-                2 => (3 * h - 1 - c, h - 1 - row),
-                3 => (3 * h + row, 3 * h - 1 - c),
-                _ => (h + c, 3 * h + row),
-            };
-            img.put_pixel(x, y, image::Rgb(colour(*id)));
-        }
-    }
+    let img = j3d::radiosity::hemicube::unfold(&faces, r, colour);
     let img = image::imageops::resize(&img, 2 * n, 2 * n, image::imageops::FilterType::Nearest);
     save_for_inspection("hemicube", &img);
+}
+
+/// `--save-solution` writes the solved state; `--load-solution` starts from it (no shot
+/// needed for the same scene and settings: the same picture), solves again with a warning
+/// for other settings, and refuses a damaged file with one clear line (exit code 1).
+#[test]
+fn the_command_saves_and_loads_solutions() {
+    let dir = tempfile::tempdir().unwrap();
+    let solution = dir.path().join("box.radiosity");
+    let j3d = |out: &str, extra: &[&str]| {
+        let r = Command::new(env!("CARGO_BIN_EXE_j3d"))
+            .args(["render", "radiosity_example", "--renderer", "radiosity"])
+            .args([
+                "--size",
+                "64x64",
+                "--patch-area",
+                "0.16",
+                "--iterations",
+                "30",
+            ])
+            .args(extra)
+            .arg("-o")
+            .arg(dir.path().join(out))
+            .output()
+            .unwrap();
+        (
+            r.status.code(),
+            String::from_utf8_lossy(&r.stderr).into_owned(),
+        )
+    };
+    let path = solution.to_str().unwrap();
+    let (code, stderr) = j3d("a.png", &["--save-solution", path]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(solution.exists());
+    let (code, stderr) = j3d("b.png", &["--load-solution", path]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("started from") && stderr.contains("30 shots"),
+        "{stderr}"
+    );
+    let read = |f: &str| image::open(dir.path().join(f)).unwrap().to_rgba8();
+    assert!(
+        read("a.png") == read("b.png"),
+        "the loaded solution draws the same picture"
+    );
+    // Other settings: another scene key, solved again.
+    let (code, stderr) = j3d("c.png", &["--load-solution", path, "--hemicube", "64"]);
+    assert_eq!(code, Some(0), "{stderr}");
+    assert!(
+        stderr.contains("another scene or other settings"),
+        "{stderr}"
+    );
+    // A damaged file.
+    let mut bytes = std::fs::read(&solution).unwrap();
+    bytes.truncate(bytes.len() - 5);
+    std::fs::write(&solution, bytes).unwrap();
+    let (code, stderr) = j3d("d.png", &["--load-solution", path]);
+    assert_eq!(code, Some(1), "{stderr}");
+    let last = stderr.lines().last().unwrap();
+    assert!(
+        last.starts_with("j3d: cannot use the solution") && last.contains("damaged"),
+        "{last}"
+    );
+    assert!(!dir.path().join("d.png").exists());
 }

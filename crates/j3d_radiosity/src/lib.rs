@@ -14,13 +14,16 @@
 //!    elements (receivers), ρ from each Material's diffuse colour, E from its emissive colour;
 //! 2. [`hemicube`]: the delta form factors of the hemicube's cells and the item buffer of
 //!    element ids, drawn by the project's own rasterizer;
-//! 3. [`form_factors`]: F_ij from each patch to every element, one hemicube per patch;
+//! 3. [`form_factors`]: F_ij from each patch to every element, one hemicube per patch (or
+//!    by [`ray_cast`]ing through the ray tracer's BVH, to compare);
 //! 4. [`progressive`]: progressive refinement (shooting), with the ambient term for display;
 //! 5. [`gauss_seidel`]: the whole system solved by gathering, to compare;
-//! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours.
+//! 6. [`display`]: radiosities per vertex and a snapshot that draws them as Gouraud colours;
+//! 7. [`gathered`]: where an element's radiosity came from, patch by patch (the probe).
 //!
-//! Java 3D's light nodes are not part of the radiosity solution: light comes only from
-//! emissive shapes ([`ignored_lights`] says so).
+//! Java 3D's light nodes are not part of the radiosity solution unless asked for
+//! ([`direct_light()`]: their first bounce, computed analytically, then shot on); otherwise
+//! light comes only from emissive shapes ([`ignored_lights`] says so).
 //!
 //! ```no_run
 //! # fn snap() -> j3d_render::Snapshot { unimplemented!() }
@@ -36,19 +39,30 @@
 //! # Ok::<(), RadiosityError>(())
 //! ```
 
+pub mod direct_light;
 pub mod display;
+pub mod element_rays;
 pub mod form_factors;
+pub mod gathered;
 pub mod gauss_seidel;
 pub mod hemicube;
 pub mod patches;
 pub mod progressive;
+pub mod ray_cast;
+pub mod scene_key;
+pub mod solution_file;
 
-pub use display::{radiosity_snapshot, vertex_radiosity};
+pub use direct_light::direct_light;
+pub use display::{radiosity_meshes, radiosity_snapshot, vertex_radiosity, with_radiosity_meshes};
+pub use element_rays::ElementRays;
 pub use form_factors::{FormFactors, Row};
+pub use gathered::{Contribution, Gathered};
 pub use gauss_seidel::{GaussSeidel, GaussSeidelStop};
-pub use hemicube::{Hemicube, ItemBuffer, Placement, delta_form_factor};
+pub use hemicube::{Hemicube, HemicubeFaces, ItemBuffer, Placement, delta_form_factor, unfold};
 pub use patches::{Element, MeshOptions, Patch, PatchMesh, Surface};
 pub use progressive::{Progress, ProgressiveRefinement, Stop};
+pub use scene_key::{SolveSettings, scene_key};
+pub use solution_file::SolutionError;
 
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -93,6 +107,12 @@ pub enum RadiosityError {
         max = hemicube::MAX_RESOLUTION
     )]
     HemicubeResolution(u32),
+    /// The rays per patch are out of range.
+    #[error(
+        "{0} rays per patch is not allowed: it must be 1..={max}",
+        max = ray_cast::MAX_RAYS
+    )]
+    Rays(u32),
     /// The hemicubes per patch edge are out of range.
     #[error(
         "{0} hemicubes per patch edge is not allowed: it must be 1..={max}",

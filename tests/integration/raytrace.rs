@@ -14,8 +14,9 @@ use glam::{Vec2, Vec3};
 use image::RgbImage;
 use j3d::core::*;
 use j3d::raytrace::camera_rays::primary_ray;
+use j3d::raytrace::ray_tree::TreeRecorder;
 use j3d::raytrace::whitted::{Level, Whitted};
-use j3d::raytrace::{Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
+use j3d::raytrace::{Branch, Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
 use j3d::render::{RenderOptions, Renderer, Snapshot, Texels, Transparency};
 use j3d::utils::universe::SimpleUniverse;
 use std::cell::Cell;
@@ -827,5 +828,172 @@ fn shadow_maps_agree_with_ray_traced_shadows_off_their_edges() {
             "{name}: the scene casts too little shadow to compare"
         );
         assert!(share >= 99.0, "{name}: only {share:.2} % agree");
+    }
+}
+
+/// The ray tree of a pixel (`RayTracer::probe`) adds up to the rendered pixel within one
+/// level, for every pixel of every lecture port and scene file (and of RayTracingExample at
+/// a larger size), depth 5, one sample: the probe records the same recursion that renders.
+#[test]
+fn the_ray_tree_adds_up_to_the_rendered_pixel() {
+    let tracer = RayTracer::default();
+    let (mut probed, mut deep, mut shadowed, mut worst) = (0usize, 0usize, 0usize, 0u8);
+    let mut frames = every_scene();
+    let example = (j3d::lectures::find("ray_tracing_example").unwrap().build)().unwrap();
+    frames.push(("ray_tracing_example 96×96".into(), example, 0.0));
+    for (name, u, t) in &frames {
+        let size = if name.ends_with("96×96") {
+            (96, 96)
+        } else {
+            (40, 30)
+        };
+        let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
+        run_behaviors(locale, view, *t);
+        let snap = Snapshot::take(locale, view, size.0, size.1);
+        let scene = TraceScene::new(&snap);
+        let image = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap()
+            .image;
+        for (x, y, p) in image.enumerate_pixels() {
+            let tree = tracer.probe(&scene, x, y).unwrap();
+            let sum = tree.rgb8();
+            let d = (0..3).map(|c| p[c].abs_diff(sum[c])).max().unwrap();
+            assert!(
+                d <= 1,
+                "{name} ({x}, {y}): drawn {:?}, tree adds up to {sum:?}",
+                p.0
+            );
+            assert!((tree.sum() - tree.radiance).abs().max_element() < 1e-4);
+            worst = worst.max(d);
+            probed += 1;
+            deep += usize::from(tree.nodes.iter().any(|n| n.depth > 1));
+            shadowed += usize::from(
+                tree.nodes
+                    .iter()
+                    .any(|n| n.shadow_rays.iter().any(|s| s.blocked)),
+            );
+        }
+    }
+    println!(
+        "{probed} pixels probed over {} frames: {deep} with reflected or refracted rays, \
+         {shadowed} with a blocked shadow ray; largest difference {worst} level(s)",
+        frames.len()
+    );
+    assert!(probed > 50_000 && deep > 2_000 && shadowed > 1_000);
+    assert!(tracer.probe(&scene_of_one_pixel(), 1, 0).is_none());
+}
+
+/// A snapshot of an empty scene, one pixel.
+fn scene_of_one_pixel() -> TraceScene<'static> {
+    let u = universe(&[], Color3f::ZERO);
+    TraceScene::new(Box::leak(Box::new(snapshot(&u, 1, 1))))
+}
+
+/// Two facing mirrors (k_r = 0.8, glowing 0.1), depth 3: the tree is a chain, primary →
+/// reflected → reflected, each node with one reflected child and no refracted one, the
+/// contributions 0.1, 0.08 and 0.064 (`0.1 · 0.8^k`), adding up to the pixel.
+#[test]
+fn a_mirrors_ray_tree_has_one_reflected_child_per_node() {
+    let mirror = || Some(OpticalAttributes::with_values(0.8, 0.0, 1.0).unwrap());
+    let glow = Color3f::splat(0.1);
+    let corners = |z: f32| {
+        [(-5.0, -5.0), (5.0, -5.0), (5.0, 5.0), (-5.0, 5.0)].map(|(x, y)| Point3f::new(x, y, z))
+    };
+    let front = quad(corners(0.0), None, unlit(glow, mirror()));
+    let mut back_corners = corners(3.0);
+    back_corners.reverse();
+    let back = quad(back_corners, None, unlit(glow, mirror()));
+    let u = universe(&[front.as_ref(), back.as_ref()], Color3f::ZERO);
+    let snap = snapshot(&u, 1, 1);
+    let scene = TraceScene::new(&snap);
+    let tracer = RayTracer::new(RayTraceOptions {
+        depth: 3,
+        min_contribution: 0.0,
+        ..Default::default()
+    })
+    .unwrap();
+    let tree = tracer.probe(&scene, 0, 0).unwrap();
+    assert_eq!(tree.nodes.len(), 3);
+    for (k, node) in tree.nodes.iter().enumerate() {
+        let branch = if k == 0 {
+            Branch::Primary
+        } else {
+            Branch::Reflected
+        };
+        assert_eq!(node.branch, branch);
+        assert_eq!(node.depth, k as u32 + 1);
+        assert_eq!(node.parent, k.checked_sub(1));
+        let expected = 0.1 * 0.8f32.powi(k as i32);
+        assert!(
+            (node.contribution().x - expected).abs() < 1e-6,
+            "{k}: {node:?}"
+        );
+        if k < 2 {
+            assert_eq!(node.children, vec![k + 1]);
+            let o = node.optics.unwrap();
+            assert_eq!(
+                (o.k_r, o.k_t, o.total_internal_reflection),
+                (0.8, 0.0, false)
+            );
+        } else {
+            assert!(node.children.is_empty() && node.optics.is_none());
+        }
+    }
+    assert!((tree.sum().x - 0.244).abs() < 1e-6);
+    let drawn = tracer
+        .trace_scene(&scene, &Progress::default(), |_| {})
+        .unwrap();
+    assert_eq!(drawn.image.get_pixel(0, 0).0[..3], tree.rgb8());
+}
+
+/// Inside glass, beyond the critical angle, the tree records total internal reflection:
+/// `k_t = 0`, all of it reflected, no refracted child; below the critical angle the ray
+/// also refracts out (a refracted child that sees the sky).
+#[test]
+fn beyond_the_critical_angle_the_ray_tree_has_no_refracted_child() {
+    let glass = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.5).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(10.0, 10.0, 0.1, Some(glass)).unwrap();
+    let u = universe(&[slab.as_ref()], Color3f::new(0.0, 1.0, 0.0));
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 3);
+    let critical = (1.0f32 / 1.5).asin().to_degrees();
+    for (degrees, total) in [(critical - 1.0, false), (critical + 1.0, true)] {
+        let theta = degrees.to_radians();
+        let ray = Ray::new(
+            Vec3::new(0.0, 0.0, -EYE_Z),
+            Vec3::new(theta.sin(), 0.0, theta.cos()),
+            0.0,
+            f32::INFINITY,
+        );
+        let level = Level {
+            depth: 2,
+            ..Level::primary((0, 0))
+        };
+        let mut rec = TreeRecorder::default();
+        let radiance =
+            w.radiance_recorded(&mut rec, Branch::Refracted, &ray, level, snap.clear_color);
+        let tree = rec.into_tree((0, 0), radiance);
+        let root = &tree.nodes[0];
+        let o = root.optics.unwrap();
+        assert_eq!(o.total_internal_reflection, total, "{degrees}°");
+        let branches: Vec<Branch> = root
+            .children
+            .iter()
+            .map(|&c| tree.nodes[c].branch)
+            .collect();
+        if total {
+            assert_eq!((o.k_r, o.k_t), (1.0, 0.0));
+            assert_eq!(branches, vec![Branch::Reflected]);
+        } else {
+            assert_eq!((o.k_r, o.k_t), (0.0, 1.0));
+            assert_eq!(branches, vec![Branch::Refracted]);
+            assert_eq!(tree.nodes[root.children[0]].hit.map(|h| h.shape), None);
+        }
+        assert!((tree.sum() - radiance).length() < 1e-6);
     }
 }

@@ -16,6 +16,7 @@
 //! * [`camera_rays`]: primary rays and stratified samples per pixel;
 //! * [`optics`]: reflection, refraction (Snell), total internal reflection, Schlick's Fresnel;
 //! * [`whitted`]: the recursion `I = I_local + k_r·I_r + k_t·I_t` with shadow rays;
+//! * [`ray_tree`]: the ray tree of one pixel, recorded by that same recursion (the probe);
 //! * [`tracer`]: options, tiles in parallel, progress and cancelling.
 //!
 //! Materials come from [`j3d_core::OpticalAttributes`] on an Appearance (reflectivity,
@@ -35,6 +36,7 @@ pub mod bvh;
 pub mod camera_rays;
 pub mod optics;
 pub mod ray;
+pub mod ray_tree;
 pub mod scene;
 pub mod tracer;
 pub mod triangle;
@@ -42,8 +44,9 @@ pub mod whitted;
 
 pub use bvh::Bvh;
 pub use ray::{Hit, Ray};
+pub use ray_tree::{Branch, RayNode, RayTree, ShadowRay};
 pub use scene::{SurfaceHit, TraceScene};
 pub use tracer::{
-    MAX_DEPTH, MAX_SAMPLES, Progress, RayTraceError, RayTraceOptions, RayTracer, TraceStats,
+    MAX_DEPTH, MAX_SAMPLES, Progress, RayTraceError, RayTraceOptions, RayTracer, Tile, TraceStats,
     TracedFrame,
 };

@@ -41,6 +41,8 @@ pub struct TraceScene<'a> {
     shapes: Vec<ShapeVertices>,
     /// What the ray tracer leaves out of the picture (lines, points), one line each.
     pub notes: Vec<String>,
+    /// How long building the scene (eye coordinates and the BVH) took, in seconds.
+    pub build_seconds: f64,
 }
 
 /// What a ray found where it hit: the shape, the point and the normals.
@@ -76,6 +78,7 @@ impl<'a> TraceScene<'a> {
     /// The scene of `snapshot`: its filled triangles in eye coordinates, in a BVH built with
     /// the surface area heuristic.
     pub fn new(snapshot: &'a Snapshot) -> TraceScene<'a> {
+        let start = std::time::Instant::now();
         let shapes: Vec<ShapeVertices> = snapshot
             .shapes
             .par_iter()
@@ -131,12 +134,14 @@ impl<'a> TraceScene<'a> {
                 "the ray tracer leaves out {outlined} triangles drawn as lines or points (PolygonAttributes POLYGON_LINE / POLYGON_POINT)"
             ));
         }
+        let bvh = Bvh::build(&edges);
         TraceScene {
             snapshot,
-            bvh: Bvh::build(&edges),
+            bvh,
             triangles,
             shapes,
             notes,
+            build_seconds: start.elapsed().as_secs_f64(),
         }
     }
 

@@ -4,9 +4,10 @@
 //! Long frames report their progress and can be cancelled between tiles.
 
 use crate::camera_rays::{primary_ray, sample_point};
+use crate::ray_tree::{Branch, NoRecord, RayTree, Recorder, TreeRecorder};
 use crate::scene::TraceScene;
 use crate::whitted::{Level, Whitted};
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 use image::RgbaImage;
 use j3d_core::{Budget, Locale, View, run_behaviors};
 use j3d_render::{LightingOptions, RenderError, Snapshot, SpecularModel, check_size, unorm8};
@@ -100,6 +101,7 @@ impl RayTraceOptions {
 pub struct Progress {
     done: AtomicUsize,
     total: AtomicUsize,
+    rays: AtomicU64,
     cancelled: AtomicBool,
 }
 
@@ -112,13 +114,19 @@ impl Progress {
         )
     }
 
+    /// Rays cast by the tiles finished so far.
+    pub fn rays(&self) -> u64 {
+        self.rays.load(Ordering::Relaxed)
+    }
+
+    /// Whether [`Progress::cancel`] was called.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled.load(Ordering::Relaxed)
+    }
+
     /// Asks the frame to stop: it returns [`RayTraceError::Cancelled`] soon after.
     pub fn cancel(&self) {
         self.cancelled.store(true, Ordering::Relaxed);
-    }
-
-    fn is_cancelled(&self) -> bool {
-        self.cancelled.load(Ordering::Relaxed)
     }
 }
 
@@ -144,6 +152,21 @@ impl TraceStats {
     pub fn rays(&self) -> u64 {
         self.primary_rays + self.secondary_rays + self.shadow_rays
     }
+}
+
+/// A finished tile of a frame being traced.
+#[derive(Clone, Copy, Debug)]
+pub struct Tile<'p> {
+    /// Its left column.
+    pub x: u32,
+    /// Its top row.
+    pub y: u32,
+    /// Its width in pixels.
+    pub width: u32,
+    /// Its height in pixels.
+    pub height: u32,
+    /// Its pixels, RGBA8 (opaque), row by row.
+    pub pixels: &'p [[u8; 4]],
 }
 
 /// A ray-traced frame.
@@ -218,17 +241,29 @@ impl RayTracer {
         progress: &Progress,
     ) -> Result<TracedFrame, RayTraceError> {
         self.options.check()?;
+        check_size(snap.camera.width, snap.camera.height)?;
+        self.trace_scene(&TraceScene::new(snap), progress, |_| {})
+    }
+
+    /// Traces a scene already built (so that the probe can ask about the same one), calling
+    /// `on_tile` with every tile as it is finished (from the thread that traced it, in no
+    /// particular order): a viewer shows the picture grow tile by tile.
+    pub fn trace_scene(
+        &self,
+        scene: &TraceScene,
+        progress: &Progress,
+        on_tile: impl Fn(Tile) + Sync,
+    ) -> Result<TracedFrame, RayTraceError> {
+        self.options.check()?;
+        let snap = scene.snapshot;
         let (width, height) = (snap.camera.width, snap.camera.height);
         check_size(width, height)?;
-        let start = Instant::now();
-        let scene = TraceScene::new(snap);
-        let build_seconds = start.elapsed().as_secs_f64();
         let tiles_x = width.div_ceil(TILE);
         let tiles = (tiles_x * height.div_ceil(TILE)) as usize;
         progress.total.store(tiles, Ordering::Relaxed);
         progress.done.store(0, Ordering::Relaxed);
+        progress.rays.store(0, Ordering::Relaxed);
         let totals = [AtomicU64::new(0), AtomicU64::new(0), AtomicU64::new(0)];
-        let lighting = self.lighting_options(snap);
         let start = Instant::now();
         let done: Result<Vec<Vec<[u8; 4]>>, RayTraceError> = (0..tiles)
             .into_par_iter()
@@ -236,25 +271,30 @@ impl RayTracer {
                 if progress.is_cancelled() {
                     return Err(RayTraceError::Cancelled);
                 }
-                let whitted = Whitted {
-                    scene: &scene,
-                    lighting,
-                    max_depth: self.options.depth,
-                    min_contribution: self.options.min_contribution,
-                    shadows: self.options.shadows,
-                    counts: Cell::new([0; 3]),
-                };
+                let whitted = self.whitted(scene);
                 let (x0, y0) = ((t as u32 % tiles_x) * TILE, (t as u32 / tiles_x) * TILE);
+                let (x1, y1) = ((x0 + TILE).min(width), (y0 + TILE).min(height));
                 let mut pixels = Vec::with_capacity((TILE * TILE) as usize);
-                for y in y0..(y0 + TILE).min(height) {
-                    for x in x0..(x0 + TILE).min(width) {
+                for y in y0..y1 {
+                    for x in x0..x1 {
                         let c = self.pixel(&whitted, x, y);
                         pixels.push([unorm8(c.x), unorm8(c.y), unorm8(c.z), 255]);
                     }
                 }
-                for (total, n) in totals.iter().zip(whitted.counts.get()) {
+                let counts = whitted.counts.get();
+                for (total, n) in totals.iter().zip(counts) {
                     total.fetch_add(n, Ordering::Relaxed);
                 }
+                progress
+                    .rays
+                    .fetch_add(counts.iter().sum(), Ordering::Relaxed);
+                on_tile(Tile {
+                    x: x0,
+                    y: y0,
+                    width: x1 - x0,
+                    height: y1 - y0,
+                    pixels: &pixels,
+                });
                 progress.done.fetch_add(1, Ordering::Relaxed);
                 Ok(pixels)
             })
@@ -280,33 +320,86 @@ impl RayTracer {
                 secondary_rays,
                 shadow_rays,
                 triangles: scene.bvh().triangle_count() as u64,
-                build_seconds,
+                build_seconds: scene.build_seconds,
                 trace_seconds,
             },
         })
     }
 
+    /// The ray tree of pixel (x, y) of `scene`: every ray the pixel's centre sample casts,
+    /// recorded by the same recursion that renders it ([`crate::ray_tree`]). With one sample
+    /// per pixel its [`RayTree::rgb8`] is the rendered pixel; with `n × n` samples the
+    /// pixel is the mean of `n²` such trees through points of the pixel, and this is the
+    /// one through its centre. `None` for a pixel off the canvas.
+    pub fn probe(&self, scene: &TraceScene, x: u32, y: u32) -> Option<RayTree> {
+        let cam = &scene.snapshot.camera;
+        if x >= cam.width || y >= cam.height {
+            return None;
+        }
+        let whitted = self.whitted(scene);
+        let mut rec = TreeRecorder::default();
+        let at = sample_point(x, y, 0, 0, 1);
+        let radiance = self.sample(&whitted, &mut rec, (x, y), at, background(scene, x, y));
+        Some(rec.into_tree((x, y), radiance))
+    }
+
+    /// The recursion over `scene` with these options.
+    fn whitted<'s, 'a>(&self, scene: &'s TraceScene<'a>) -> Whitted<'s, 'a> {
+        Whitted {
+            scene,
+            lighting: self.lighting_options(scene.snapshot),
+            max_depth: self.options.depth,
+            min_contribution: self.options.min_contribution,
+            shadows: self.options.shadows,
+            counts: Cell::new([0; 3]),
+        }
+    }
+
     /// The colour of pixel (x, y): the mean of its `n × n` samples, each clamped to [0, 1].
     fn pixel(&self, whitted: &Whitted, x: u32, y: u32) -> Vec3 {
-        let snap = whitted.scene.snapshot;
-        let cam = &snap.camera;
-        let background = snap
-            .background_image
-            .as_deref()
-            .and_then(|img| img.at(x, y, cam.width, cam.height))
-            .map_or(snap.clear_color, |rgba| {
-                let [r, g, b, _] = rgba.to_le_bytes();
-                Vec3::new(r as f32, g as f32, b as f32) / 255.0
-            });
+        let background = background(whitted.scene, x, y);
         let n = self.options.samples;
         let mut sum = Vec3::ZERO;
         for j in 0..n {
             for i in 0..n {
-                let ray = primary_ray(cam, sample_point(x, y, i, j, n));
-                let c = whitted.radiance(&ray, Level::primary((x, y)), background);
+                let at = sample_point(x, y, i, j, n);
+                let c = self.sample(whitted, &mut NoRecord, (x, y), at, background);
                 sum += c.clamp(Vec3::ZERO, Vec3::ONE);
             }
         }
         sum / (n * n) as f32
     }
+
+    /// The radiance of the primary ray of pixel `pixel` through canvas point `at`.
+    fn sample<R: Recorder>(
+        &self,
+        whitted: &Whitted,
+        rec: &mut R,
+        pixel: (u32, u32),
+        at: Vec2,
+        background: Vec3,
+    ) -> Vec3 {
+        let ray = primary_ray(&whitted.scene.snapshot.camera, at);
+        whitted.radiance_recorded(
+            rec,
+            Branch::Primary,
+            &ray,
+            Level::primary(pixel),
+            background,
+        )
+    }
+}
+
+/// What a primary ray through pixel (x, y) sees where it meets nothing: the Background
+/// image at the pixel, or the Background colour.
+fn background(scene: &TraceScene, x: u32, y: u32) -> Vec3 {
+    let snap = scene.snapshot;
+    let cam = &snap.camera;
+    snap.background_image
+        .as_deref()
+        .and_then(|img| img.at(x, y, cam.width, cam.height))
+        .map_or(snap.clear_color, |rgba| {
+            let [r, g, b, _] = rgba.to_le_bytes();
+            Vec3::new(r as f32, g as f32, b as f32) / 255.0
+        })
 }

@@ -27,6 +27,7 @@
 
 use crate::optics::{reflect, refract, schlick};
 use crate::ray::Ray;
+use crate::ray_tree::{Branch, NoRecord, Optics, Recorder};
 use crate::scene::{SurfaceHit, TraceScene};
 use glam::{Vec3, Vec4, Vec4Swizzles};
 use j3d_render::{
@@ -103,6 +104,34 @@ impl Whitted<'_, '_> {
     /// it leaves the scene. A ray of depth 1 (from the eye, or on through a BLENDED
     /// surface) culls faces as the rasterizer does and is fogged.
     pub fn radiance(&self, ray: &Ray, level: Level, background: Vec3) -> Vec3 {
+        self.radiance_recorded(&mut NoRecord, Branch::Primary, ray, level, background)
+    }
+
+    /// [`Whitted::radiance`], reporting every ray of the tree (cast for `branch`) to `rec`
+    /// ([`crate::ray_tree`]); rendering passes [`NoRecord`], which costs nothing.
+    pub fn radiance_recorded<R: Recorder>(
+        &self,
+        rec: &mut R,
+        branch: Branch,
+        ray: &Ray,
+        level: Level,
+        background: Vec3,
+    ) -> Vec3 {
+        rec.enter(branch, ray, level.depth, level.weight);
+        let c = self.ray_colour(rec, ray, level, background);
+        rec.leave();
+        c
+    }
+
+    /// The body of [`Whitted::radiance_recorded`], between the recorder's `enter` and
+    /// `leave`.
+    fn ray_colour<R: Recorder>(
+        &self,
+        rec: &mut R,
+        ray: &Ray,
+        level: Level,
+        background: Vec3,
+    ) -> Vec3 {
         // What the eye sees directly, also through BLENDED surfaces: culled and fogged as
         // the rasterizer draws it.
         let primary = level.depth == 1;
@@ -112,6 +141,7 @@ impl Whitted<'_, '_> {
             1
         });
         let Some(hit) = self.scene.closest(ray, primary) else {
+            rec.background(background);
             return background;
         };
         let s = self.scene.surface(ray, &hit);
@@ -128,23 +158,22 @@ impl Whitted<'_, '_> {
                 let (x, y) = level.pixel;
                 let height = self.scene.snapshot.camera.height;
                 if !screen_door_keeps(kept, x as i64, height as i64 - 1 - y as i64) {
-                    return match level.layers {
-                        0 => background,
-                        n => self.radiance(
-                            &behind,
-                            Level {
-                                layers: n - 1,
-                                ..level
-                            },
-                            background,
-                        ),
+                    if level.layers == 0 {
+                        rec.background(background);
+                        return background;
+                    }
+                    rec.surface(&s, Vec3::ZERO, 0.0);
+                    let next = Level {
+                        layers: level.layers - 1,
+                        ..level
                     };
+                    return self.radiance_recorded(rec, Branch::Through, &behind, next, background);
                 }
             } else {
                 see_through = true;
             }
         }
-        let local = self.local(&s, d, primary);
+        let local = self.local(rec, &s, d, primary);
         let mut color = local.xyz().clamp(Vec3::ZERO, Vec3::ONE);
         if primary && let Some(fog) = &shape.fog {
             color = fog
@@ -153,32 +182,50 @@ impl Whitted<'_, '_> {
                 / 255.0;
         }
         let optics = app.optics;
+        let mut share = 1.0;
+        let mut beyond = None;
         if see_through && optics.transmissivity == 0.0 {
             let alpha = match app.transparency {
                 Transparency::ScreenDoor { level } => level as f32 / 16.0,
                 _ => local.w.clamp(0.0, 1.0),
             };
+            share = alpha;
             let through = level.weight * (1.0 - alpha);
             if level.layers > 0 && through >= self.min_contribution {
-                let next = Level {
-                    weight: through,
-                    layers: level.layers - 1,
-                    ..level
-                };
-                let beyond = self.radiance(&behind, next, background);
-                color = color * alpha + beyond * (1.0 - alpha);
-            } else {
-                color *= alpha;
+                beyond = Some((
+                    alpha,
+                    Level {
+                        weight: through,
+                        layers: level.layers - 1,
+                        ..level
+                    },
+                ));
             }
         }
+        rec.surface(&s, color, share);
+        color = match beyond {
+            Some((alpha, next)) => {
+                let beyond =
+                    self.radiance_recorded(rec, Branch::Through, &behind, next, background);
+                color * alpha + beyond * (1.0 - alpha)
+            }
+            None => color * share,
+        };
         if level.depth >= self.max_depth {
             return color;
         }
-        color + self.secondary(&s, d, app, level)
+        color + self.secondary(rec, &s, d, app, level)
     }
 
     /// `k_r·I(reflected) + k_t·I(refracted)` at `s` for a ray in unit direction `d`.
-    fn secondary(&self, s: &SurfaceHit, d: Vec3, app: &ResolvedAppearance, level: Level) -> Vec3 {
+    fn secondary<R: Recorder>(
+        &self,
+        rec: &mut R,
+        s: &SurfaceHit,
+        d: Vec3,
+        app: &ResolvedAppearance,
+        level: Level,
+    ) -> Vec3 {
         let o = app.optics;
         if o.reflectivity == 0.0 && o.transmissivity == 0.0 {
             return Vec3::ZERO;
@@ -214,6 +261,12 @@ impl Whitted<'_, '_> {
                 o.transmissivity * (1.0 - fresnel),
             ),
         };
+        rec.optics(Optics {
+            k_r,
+            k_t,
+            fresnel: o.fresnel.then_some(fresnel),
+            total_internal_reflection: o.transmissivity > 0.0 && refracted.is_none(),
+        });
         let eps = offset_at(s.p);
         let clear = self.scene.snapshot.clear_color;
         let mut out = Vec3::ZERO;
@@ -224,21 +277,28 @@ impl Whitted<'_, '_> {
         };
         if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
             let r = Ray::new(s.p, reflect(d, n), eps, f32::INFINITY);
-            out += k_r * self.radiance(&r, next(k_r), clear);
+            out += k_r * self.radiance_recorded(rec, Branch::Reflected, &r, next(k_r), clear);
         }
         if let Some(t) = refracted
             && k_t > 0.0
             && level.weight * k_t >= self.min_contribution
         {
             let r = Ray::new(s.p, t, eps, f32::INFINITY);
-            out += k_t * self.radiance(&r, next(k_t), clear);
+            out += k_t * self.radiance_recorded(rec, Branch::Refracted, &r, next(k_t), clear);
         }
         out
     }
 
-    /// `S_j`: 0 when something lies between `p` and the light in direction `l` at
+    /// `S_j`: 0 when something lies between `p` and light `light` in direction `l` at
     /// `distance`, else 1.
-    fn shadow(&self, s: &SurfaceHit, l: Vec3, distance: f32) -> f32 {
+    fn shadow<R: Recorder>(
+        &self,
+        rec: &mut R,
+        s: &SurfaceHit,
+        light: usize,
+        l: Vec3,
+        distance: f32,
+    ) -> f32 {
         if !self.shadows {
             return 1.0;
         }
@@ -256,13 +316,15 @@ impl Whitted<'_, '_> {
             f32::INFINITY
         };
         let ray = Ray::new(origin, l, 0.0, far);
-        if self.scene.occluded(&ray) { 0.0 } else { 1.0 }
+        let blocked = self.scene.occluded(&ray);
+        rec.shadow(light, &ray, blocked);
+        if blocked { 0.0 } else { 1.0 }
     }
 
     /// The local colour (rgb, alpha) at `s` seen along unit direction `d`: the illumination
     /// equation of a lit shape, or its unlit colour, with its texture, as the rasterizer's
     /// per-pixel path computes a fragment.
-    fn local(&self, s: &SurfaceHit, d: Vec3, primary: bool) -> Vec4 {
+    fn local<R: Recorder>(&self, rec: &mut R, s: &SurfaceHit, d: Vec3, primary: bool) -> Vec4 {
         let shape = &self.scene.snapshot.shapes[s.shape];
         let app = &shape.appearance;
         let texel = app.texturing.as_ref().map(|t| {
@@ -313,7 +375,7 @@ impl Whitted<'_, '_> {
             &shape.lights,
             &at,
             &self.lighting,
-            |_, l, distance| self.shadow(s, l, distance),
+            |light, l, distance| self.shadow(rec, s, light, l, distance),
             |_, _| {},
         );
         match texel {

@@ -337,7 +337,7 @@ impl ViewerApp {
             self.frame_warnings = r.warnings.clone();
         }
         let size = [r.image.width(), r.image.height()];
-        self.tools.receive(ctx, r.probe, size);
+        self.tools.receive(ctx, r.probe, r.ray_tree, size);
         self.automation.count(r.render_ms);
         let shown = Shown {
             job: r.job,
@@ -588,6 +588,10 @@ impl ViewerApp {
                 self.tools.overlay(),
                 hint.as_deref(),
             );
+            if let (Some(tree), Some(shown)) = (self.tools.ray_tree_overlay(), self.canvas.shown()) {
+                let per_pixel = shown.points_per_pixel(ui.ctx().pixels_per_point());
+                crate::ray_tree_view::decorate(ui, response.rect, per_pixel, tree);
+            }
         }
     }
 
@@ -644,7 +648,7 @@ fn wraps(source: &Source) -> bool {
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if let Some(frame) = self.canvas.poll() {
+        if let Some(frame) = self.canvas.poll(&ctx) {
             self.receive(&ctx, frame);
         }
         let interaction = self.interaction();

@@ -3,6 +3,7 @@
 //! is drawn over it (the halves of a split canvas, the probe's vectors).
 
 use crate::probe_view::ProbeResult;
+use crate::progressive::{Progressive, Tracing, progress_bar};
 use crate::settings::CanvasSettings;
 use crate::worker::{Job, RenderWorker};
 use eframe::egui;
@@ -86,6 +87,8 @@ pub struct Canvas {
     rect: Option<egui::Rect>,
     /// Counts the interface's changes to the scene (see [`Job::revision`]).
     revision: u64,
+    /// The ray-traced picture being painted tile by tile.
+    progressive: Progressive,
 }
 
 impl Canvas {
@@ -101,16 +104,32 @@ impl Canvas {
             presented: VecDeque::new(),
             rect: None,
             revision: 0,
+            progressive: Progressive::default(),
         }
     }
 
-    /// The worker's finished picture, if one arrived.
-    pub fn poll(&mut self) -> Option<Result<crate::worker::Rendered, String>> {
-        self.worker.poll()
+    /// The worker's finished picture, if one arrived; the tiles of a ray-traced picture in
+    /// progress go on screen at once.
+    pub fn poll(&mut self, ctx: &egui::Context) -> Option<Result<crate::worker::Rendered, String>> {
+        let frame = self.worker.poll();
+        let tiles = self.worker.take_tiles();
+        if let Some(partial) = self.progressive.paint(self.picture.as_ref(), tiles) {
+            let partial = partial.clone();
+            self.upload(ctx, &partial);
+        }
+        if frame.is_some() {
+            self.progressive.clear();
+        }
+        frame
     }
 
-    /// Puts a finished picture on screen.
-    pub fn present(&mut self, ctx: &egui::Context, shown: Shown, image: image::RgbaImage) {
+    /// The ray trace in flight, if any.
+    pub fn tracing(&self) -> Option<&Tracing> {
+        self.worker.tracing()
+    }
+
+    /// Makes `image` the canvas's texture.
+    fn upload(&mut self, ctx: &egui::Context, image: &image::RgbaImage) {
         let size = [image.width() as usize, image.height() as usize];
         let pixels = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
         match &mut self.texture {
@@ -120,6 +139,11 @@ impl Canvas {
                     Some(ctx.load_texture("canvas", pixels, egui::TextureOptions::NEAREST))
             }
         }
+    }
+
+    /// Puts a finished picture on screen.
+    pub fn present(&mut self, ctx: &egui::Context, shown: Shown, image: image::RgbaImage) {
+        self.upload(ctx, &image);
         let now = Instant::now();
         self.presented.push_back(now);
         while self
@@ -230,6 +254,9 @@ impl Canvas {
         hint: Option<&str>,
     ) {
         let ppp = ui.ctx().pixels_per_point();
+        if let Some(t) = self.worker.tracing() {
+            progress_bar(ui, rect, t);
+        }
         // Painted, not a widget: it must not take the clicks and drags meant for the picture.
         if let Some(hint) = hint {
             let painter = ui.painter_at(rect);

@@ -14,6 +14,8 @@ pub mod navigation;
 pub mod playback;
 pub mod plots;
 pub mod probe_view;
+pub mod progressive;
+pub mod ray_tree_view;
 pub mod scene;
 pub mod settings;
 pub mod source;

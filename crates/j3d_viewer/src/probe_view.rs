@@ -127,40 +127,41 @@ pub fn overlay(arrows: &[Arrow], width: u32, height: u32) -> Option<egui::ColorI
         );
     }
     for a in arrows {
-        let Some(path) = arrow_path(a.from, a.to) else {
-            continue;
-        };
-        let mut paint = tiny_skia::Paint {
-            anti_alias: true,
-            ..Default::default()
-        };
-        for (width, color) in [
-            (5.0, tiny_skia::Color::from_rgba8(0, 0, 0, 255)),
-            (
-                2.0,
-                tiny_skia::Color::from_rgba8(a.color[0], a.color[1], a.color[2], 255),
-            ),
-        ] {
-            paint.set_color(color);
-            let stroke = tiny_skia::Stroke {
-                width,
-                line_cap: tiny_skia::LineCap::Round,
-                line_join: tiny_skia::LineJoin::Round,
-                ..Default::default()
-            };
-            pixmap.stroke_path(
-                &path,
-                &paint,
-                &stroke,
-                tiny_skia::Transform::identity(),
-                None,
-            );
+        if let Some(path) = arrow_path(a.from, a.to) {
+            stroke_outlined(&mut pixmap, &path, a.color, 2.0, false);
         }
     }
     Some(egui::ColorImage::from_rgba_premultiplied(
         [width as usize, height as usize],
         pixmap.data(),
     ))
+}
+
+/// Strokes `path` `width` wide in `color` over a dark outline, so that it shows on any
+/// colour; `dashed` for a dashed line.
+pub(crate) fn stroke_outlined(
+    pixmap: &mut tiny_skia::Pixmap,
+    path: &tiny_skia::Path,
+    color: [u8; 3],
+    width: f32,
+    dashed: bool,
+) {
+    let mut paint = tiny_skia::Paint {
+        anti_alias: true,
+        ..Default::default()
+    };
+    let dash = || dashed.then(|| tiny_skia::StrokeDash::new(vec![6.0, 4.0], 0.0)).flatten();
+    for (width, [r, g, b]) in [(width + 3.0, [0, 0, 0]), (width, color)] {
+        paint.set_color(tiny_skia::Color::from_rgba8(r, g, b, 255));
+        let stroke = tiny_skia::Stroke {
+            width,
+            line_cap: tiny_skia::LineCap::Round,
+            line_join: tiny_skia::LineJoin::Round,
+            dash: dash(),
+            ..Default::default()
+        };
+        pixmap.stroke_path(path, &paint, &stroke, tiny_skia::Transform::identity(), None);
+    }
 }
 
 /// A shaft with a two-stroke head at `to`.

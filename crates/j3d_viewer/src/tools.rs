@@ -3,6 +3,7 @@
 //! picture of its vectors drawn over the canvas.
 
 use crate::probe_view::{self, ProbeResult};
+use crate::ray_tree_view::{self, RayTreeResult};
 use crate::scene::Scene;
 use eframe::egui;
 use j3d_lectures::interaction::Reaction;
@@ -40,6 +41,8 @@ pub struct Tools {
     probe: Option<ProbeResult>,
     /// The probe's vectors, drawn over the canvas.
     overlay: Option<egui::TextureHandle>,
+    /// The ray tree of the probed pixel of a ray-traced picture, and its drawing.
+    ray_tree: Option<(egui::TextureHandle, RayTreeResult)>,
     /// The nodes the inspector opens next time it shows (the probed shape and the groups
     /// above it), by object id.
     reveal: Vec<usize>,
@@ -53,6 +56,7 @@ impl Tools {
             probe_at,
             probe: None,
             overlay: None,
+            ray_tree: None,
             reveal: Vec::new(),
         }
     }
@@ -72,6 +76,11 @@ impl Tools {
         self.overlay.as_ref().zip(self.probe.as_ref())
     }
 
+    /// The drawing of the probed pixel's ray tree over the canvas, with the tree.
+    pub fn ray_tree_overlay(&self) -> Option<(&egui::TextureHandle, &RayTreeResult)> {
+        self.ray_tree.as_ref().map(|(t, r)| (t, r))
+    }
+
     /// A click on the canvas: probe that pixel (`None`: off the picture) and show the probe.
     pub fn probe_pixel(&mut self, at: Option<[u32; 2]>) {
         self.probe_at = at;
@@ -83,10 +92,23 @@ impl Tools {
         self.probe_at = None;
         self.probe = None;
         self.overlay = None;
+        self.ray_tree = None;
     }
 
-    /// Takes in the probe that came with a picture of the given size.
-    pub fn receive(&mut self, ctx: &egui::Context, probe: Option<ProbeResult>, [w, h]: [u32; 2]) {
+    /// Takes in the probe (the rasterizer's, or a ray tree) that came with a picture of the
+    /// given size.
+    pub fn receive(
+        &mut self,
+        ctx: &egui::Context,
+        probe: Option<ProbeResult>,
+        ray_tree: Option<RayTreeResult>,
+        [w, h]: [u32; 2],
+    ) {
+        self.ray_tree = ray_tree.and_then(|r| {
+            let img = ray_tree_view::overlay(&r, w, h)?;
+            let texture = ctx.load_texture("ray tree", img, egui::TextureOptions::LINEAR);
+            Some((texture, r))
+        });
         self.overlay = probe.as_ref().and_then(|p| {
             let img = probe_view::overlay(&p.arrows, w, h)?;
             Some(ctx.load_texture("probe vectors", img, egui::TextureOptions::LINEAR))
@@ -116,6 +138,18 @@ impl Tools {
         ui.separator();
         // Wide tables scroll sideways instead of widening the panel (and shrinking the canvas).
         egui::ScrollArea::both().show(ui, |ui| match self.tool {
+            Tool::Probe if self.ray_tree.is_some() => {
+                if let Some((_, r)) = &self.ray_tree {
+                    ray_tree_view::panel(ui, r);
+                }
+                if ui
+                    .button("Clear probe")
+                    .on_hover_text("forget the probed pixel")
+                    .clicked()
+                {
+                    self.probe_at = None;
+                }
+            }
             Tool::Probe => match &self.probe {
                 Some(p) => {
                     let path = scene

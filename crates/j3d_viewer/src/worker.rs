@@ -3,13 +3,17 @@
 //! worker builds the example's universe once, renders, and sends the picture back (with the
 //! universe itself the first time, so that the interface can navigate and edit it through
 //! the API). While it is busy, newer jobs replace older waiting ones, so the picture follows
-//! the slider instead of lagging behind it.
+//! the slider instead of lagging behind it. A ray-traced picture comes tile by tile
+//! ([`crate::progressive`]), and a newer job cancels the trace in flight.
 
 use crate::probe_view::{ProbeResult, arrows};
+use crate::progressive::{TileUpdate, Tracing};
+use crate::ray_tree_view::RayTreeResult;
 use crate::source::Source;
-use j3d_raytrace::{Progress, RayTraceOptions, RayTracer};
+use j3d_raytrace::{Progress, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
+use std::sync::Arc;
 use std::sync::mpsc::{Receiver, Sender, channel};
 use std::time::Instant;
 
@@ -71,24 +75,56 @@ pub struct Rendered {
     pub universe: Option<SimpleUniverse>,
     /// The explanation of the probed pixel.
     pub probe: Option<ProbeResult>,
+    /// The ray tree of the probed pixel, when it lies in a ray-traced picture.
+    pub ray_tree: Option<RayTreeResult>,
     /// What went wrong without stopping the frame: behaviours that could not write their
     /// target, a graph cut short at the depth limit or a Link cycle.
     pub warnings: Vec<String>,
 }
 
+/// What the worker thread sends back.
+enum Message {
+    /// A finished picture, or why there is none.
+    Done(Result<Rendered, String>),
+    /// The job was cancelled: no picture.
+    Cancelled,
+    /// A tile of a ray-traced picture in progress.
+    Tile(TileUpdate),
+}
+
+/// Why a job ended without a picture.
+enum Stop {
+    /// A newer job cancelled it.
+    Cancelled,
+    /// It failed.
+    Failed(String),
+}
+
+impl From<String> for Stop {
+    fn from(e: String) -> Stop {
+        Stop::Failed(e)
+    }
+}
+
 /// The background renderer.
 pub struct RenderWorker {
-    jobs: Sender<Job>,
-    frames: Receiver<Result<Rendered, String>>,
+    jobs: Sender<(Job, u64, Arc<Progress>)>,
+    frames: Receiver<Message>,
     busy: bool,
     waiting: Option<Job>,
+    /// The job being rendered: its number and its trace's counters.
+    current: Option<(u64, Tracing)>,
+    /// The number of the last job sent.
+    serial: u64,
+    /// Tiles of the current job that arrived since they were last taken.
+    tiles: Vec<TileUpdate>,
 }
 
 impl RenderWorker {
-    /// Starts the worker thread; `wake` is called after every picture (the viewer passes
-    /// `request_repaint`, so a finished picture shows at once).
-    pub fn spawn(wake: impl Fn() + Send + 'static) -> RenderWorker {
-        let (jobs, job_rx) = channel::<Job>();
+    /// Starts the worker thread; `wake` is called after every picture and every tile (the
+    /// viewer passes `request_repaint`, so a finished picture shows at once).
+    pub fn spawn(wake: impl Fn() + Send + Sync + 'static) -> RenderWorker {
+        let (jobs, job_rx) = channel::<(Job, u64, Arc<Progress>)>();
         let (frame_tx, frames) = channel();
         std::thread::Builder::new()
             .name("j3d-render".into())
@@ -98,17 +134,29 @@ impl RenderWorker {
                 // read once per version, not once per frame.
                 let mut failed: Option<(Source, String)> = None;
                 let mut renderer = Renderer::default();
-                while let Ok(job) = job_rx.recv() {
-                    let result = match &failed {
-                        Some((source, e)) if *source == job.source => Err(e.clone()),
-                        _ => render(&mut scene, &mut renderer, job.clone()),
+                while let Ok((job, serial, progress)) = job_rx.recv() {
+                    let tile = |t: TileUpdate| {
+                        if frame_tx.send(Message::Tile(t)).is_ok() {
+                            wake();
+                        }
                     };
-                    if let Err(e) = &result
+                    let result = match &failed {
+                        Some((source, e)) if *source == job.source => {
+                            Err(Stop::Failed(e.clone()))
+                        }
+                        _ => render(&mut scene, &mut renderer, job.clone(), serial, &progress, &tile),
+                    };
+                    if let Err(Stop::Failed(e)) = &result
                         && scene.as_ref().is_none_or(|(s, _)| *s != job.source)
                     {
                         failed = Some((job.source.clone(), e.clone()));
                     }
-                    if frame_tx.send(result).is_err() {
+                    let message = match result {
+                        Ok(r) => Message::Done(Ok(r)),
+                        Err(Stop::Failed(e)) => Message::Done(Err(e)),
+                        Err(Stop::Cancelled) => Message::Cancelled,
+                    };
+                    if frame_tx.send(message).is_err() {
                         break;
                     }
                     wake();
@@ -120,16 +168,33 @@ impl RenderWorker {
             frames,
             busy: false,
             waiting: None,
+            current: None,
+            serial: 0,
+            tiles: Vec::new(),
         }
     }
 
     /// Asks for a picture. If the worker is busy the job waits, replacing any job that was
-    /// already waiting.
+    /// already waiting, and the trace in flight is cancelled.
     pub fn submit(&mut self, job: Job) {
         if self.busy {
             self.waiting = Some(job);
+            if let Some((_, t)) = &self.current {
+                t.progress.cancel();
+            }
         } else {
-            self.busy = self.jobs.send(job).is_ok();
+            self.serial += 1;
+            let progress = Arc::new(Progress::default());
+            self.busy = self
+                .jobs
+                .send((job, self.serial, progress.clone()))
+                .is_ok();
+            let tracing = Tracing {
+                progress,
+                started: Instant::now(),
+            };
+            self.current = self.busy.then_some((self.serial, tracing));
+            self.tiles.clear();
         }
     }
 
@@ -138,12 +203,46 @@ impl RenderWorker {
         self.busy || self.waiting.is_some()
     }
 
-    /// The newest finished picture, if one arrived, and starts the waiting job.
+    /// The ray trace in flight, if the current job traces and has not been cancelled.
+    pub fn tracing(&self) -> Option<&Tracing> {
+        self.current
+            .as_ref()
+            .map(|(_, t)| t)
+            .filter(|t| !t.progress.is_cancelled() && t.progress.tiles().1 > 0)
+    }
+
+    /// The tiles of the current job's ray-traced picture that arrived since the last call
+    /// (call [`RenderWorker::poll`] first).
+    pub fn take_tiles(&mut self) -> Vec<TileUpdate> {
+        std::mem::take(&mut self.tiles)
+    }
+
+    /// The newest finished picture, if one arrived, and starts the waiting job. A cancelled
+    /// job sends no picture, and its tiles are dropped.
     pub fn poll(&mut self) -> Option<Result<Rendered, String>> {
         let mut newest = None;
-        while let Ok(frame) = self.frames.try_recv() {
-            self.busy = false;
-            newest = Some(frame);
+        while let Ok(message) = self.frames.try_recv() {
+            match message {
+                Message::Tile(t) => {
+                    let live = self
+                        .current
+                        .as_ref()
+                        .is_some_and(|(n, p)| *n == t.serial && !p.progress.is_cancelled());
+                    if live {
+                        self.tiles.push(t);
+                    }
+                }
+                Message::Cancelled => {
+                    self.busy = false;
+                    self.current = None;
+                }
+                Message::Done(frame) => {
+                    self.busy = false;
+                    self.current = None;
+                    self.tiles.clear();
+                    newest = Some(frame);
+                }
+            }
         }
         if !self.busy
             && let Some(job) = self.waiting.take()
@@ -159,7 +258,10 @@ fn render(
     scene: &mut Option<(Source, SimpleUniverse)>,
     renderer: &mut Renderer,
     job: Job,
-) -> Result<Rendered, String> {
+    serial: u64,
+    progress: &Progress,
+    tile: &(dyn Fn(TileUpdate) + Sync),
+) -> Result<Rendered, Stop> {
     let mut built = None;
     if scene
         .as_ref()
@@ -203,26 +305,61 @@ fn render(
         job.height,
     );
     warnings.extend(snap.warnings.iter().cloned());
+    let mut ray_tree = None;
     for (options, ray_trace, x0, width) in halves {
         renderer.options = options;
+        // The columns of the whole picture this half shows.
+        let from = (job.width - width) / 2;
+        let dx = x0 as i32 - from as i32;
         let traced;
         let whole = match ray_trace {
             Some(o) => {
                 let tracer = RayTracer::new(o).map_err(|e| e.to_string())?;
+                let scene = TraceScene::new(&snap);
+                let canvas = [job.width, job.height];
+                // Each finished tile, cut to the columns of this half, in canvas pixels.
+                let on_tile = |t: j3d_raytrace::Tile| {
+                    let (a, b) = (t.x.max(from), (t.x + t.width).min(from + width));
+                    if a >= b {
+                        return;
+                    }
+                    let pixels = t
+                        .pixels
+                        .chunks(t.width as usize)
+                        .flat_map(|row| &row[(a - t.x) as usize..(b - t.x) as usize])
+                        .copied()
+                        .collect();
+                    tile(TileUpdate {
+                        serial,
+                        canvas,
+                        x: a.saturating_add_signed(dx),
+                        y: t.y,
+                        width: b - a,
+                        pixels,
+                    });
+                };
                 let frame = tracer
-                    .trace(&snap, &Progress::default())
-                    .map_err(|e| e.to_string())?;
+                    .trace_scene(&scene, progress, on_tile)
+                    .map_err(|e| match e {
+                        RayTraceError::Cancelled => Stop::Cancelled,
+                        e => Stop::Failed(e.to_string()),
+                    })?;
                 warnings.extend(frame.warnings.into_iter().skip(snap.warnings.len()));
+                if let Some([x, y]) = job.probe
+                    && (x0..x0 + width).contains(&x)
+                    && let Some(tree) = tracer.probe(&scene, x - x0 + from, y)
+                {
+                    let [r, g, b, _] = frame.image.get_pixel(x - x0 + from, y).0;
+                    ray_tree = Some(RayTreeResult::new(tree, &scene, dx, [r, g, b]));
+                }
                 traced = frame.image;
                 &traced
             }
             None => renderer.render_snapshot(&snap).image,
         };
-        // The columns of the whole picture this half shows.
-        let from = (job.width - width) / 2;
         let half = image::imageops::crop_imm(whole, from, 0, width, job.height);
         image::imageops::replace(&mut image, &*half, x0 as i64, 0);
-        // The probe explains the rasterizer's pixels (a ray tree probe is not there yet).
+        // The rasterizer's pixels are explained by its own probe.
         if let Some([x, y]) = job.probe
             && ray_trace.is_none()
             && (x0..x0 + width).contains(&x)
@@ -237,7 +374,7 @@ fn render(
                 specular,
                 shape_id,
             };
-            probe = Some(result.shifted(x0 as i32 - from as i32));
+            probe = Some(result.shifted(dx));
         }
     }
     let render_ms = start.elapsed().as_secs_f64() * 1e3;
@@ -248,6 +385,122 @@ fn render(
         title: built.as_ref().map(|b| b.1.clone()),
         universe: built.map(|b| b.0),
         probe,
+        ray_tree,
         warnings,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::progressive::Progressive;
+    use std::time::Duration;
+
+    /// A job for RayTracingExample at `width × height`, ray traced with `samples`.
+    fn traced(width: u32, height: u32, samples: u32, probe: Option<[u32; 2]>) -> Job {
+        Job {
+            source: Source::find("ray_tracing_example").unwrap(),
+            width,
+            height,
+            scale: 1,
+            time_ms: 0.0,
+            options: RenderOptions::default(),
+            split: None,
+            ray_trace: Some(RayTraceOptions {
+                samples,
+                ..RayTraceOptions::default()
+            }),
+            split_ray_trace: None,
+            revision: 0,
+            probe,
+        }
+    }
+
+    /// Polls until a picture arrives, keeping the tiles that came before it.
+    fn wait(w: &mut RenderWorker) -> (Result<Rendered, String>, Vec<TileUpdate>) {
+        let mut tiles = Vec::new();
+        loop {
+            let frame = w.poll();
+            tiles.extend(w.take_tiles());
+            if let Some(f) = frame {
+                return (f, tiles);
+            }
+            std::thread::sleep(Duration::from_millis(2));
+        }
+    }
+
+    /// The ray tracer's own picture of the job's scene.
+    fn direct(job: &Job) -> image::RgbaImage {
+        let (u, _) = job.source.build().unwrap();
+        RayTracer::new(job.ray_trace.unwrap())
+            .unwrap()
+            .render(
+                u.get_locale(),
+                u.get_viewer().get_view(),
+                (job.width, job.height),
+                job.time_ms,
+                &Progress::default(),
+            )
+            .unwrap()
+            .image
+    }
+
+    /// A new job while a slow trace runs cancels it: the trace stops with tiles left
+    /// undone, its picture never arrives, and the new job's picture does.
+    #[test]
+    fn a_newer_job_cancels_the_trace_in_flight() {
+        let mut w = RenderWorker::spawn(|| {});
+        w.submit(traced(640, 480, 6, None));
+        let progress = w.current.as_ref().unwrap().1.progress.clone();
+        while progress.tiles().0 < 2 {
+            w.poll();
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        let quick = traced(48, 36, 1, None);
+        w.submit(quick.clone());
+        assert!(progress.is_cancelled());
+        let (frame, _) = wait(&mut w);
+        let r = frame.unwrap();
+        assert_eq!(r.job, quick, "the cancelled job's picture arrived");
+        let (done, total) = progress.tiles();
+        assert!(done < total, "the cancelled trace finished all {total} tiles");
+        assert_eq!(r.image, direct(&quick));
+        assert!(w.poll().is_none() && !w.is_busy());
+    }
+
+    /// The tiles sent while tracing paint exactly the finished picture, and the samples
+    /// control reaches the tracer (2×2 samples give the tracer's 2×2 picture, not the
+    /// 1-sample one).
+    #[test]
+    fn the_tiles_add_up_to_the_picture_and_samples_reach_the_tracer() {
+        let mut w = RenderWorker::spawn(|| {});
+        let job = traced(70, 50, 2, None);
+        w.submit(job.clone());
+        let (frame, tiles) = wait(&mut w);
+        let r = frame.unwrap();
+        assert_eq!(tiles.len(), 5 * 4);
+        let mut painted = Progressive::default();
+        assert_eq!(painted.paint(None, tiles), Some(&r.image));
+        assert_eq!(r.image, direct(&job));
+        assert_ne!(r.image, direct(&traced(70, 50, 1, None)));
+    }
+
+    /// A probe in a ray-traced picture comes back as the pixel's ray tree, which adds up
+    /// to the drawn pixel, with the rays drawn from hit to hit.
+    #[test]
+    fn a_probe_of_a_ray_traced_picture_is_its_ray_tree() {
+        let mut w = RenderWorker::spawn(|| {});
+        // On the mirror sphere (left): reflected rays and shadow rays to draw.
+        let job = traced(120, 90, 1, Some([38, 45]));
+        w.submit(job);
+        let r = wait(&mut w).0.unwrap();
+        assert!(r.probe.is_none());
+        let tree = r.ray_tree.expect("a ray tree");
+        let [x, y] = tree.pixel;
+        let [pr, pg, pb, _] = r.image.get_pixel(x, y).0;
+        assert_eq!(tree.drawn, [pr, pg, pb]);
+        assert_eq!(tree.tree.rgb8(), tree.drawn);
+        assert!(tree.tree.nodes.len() > 1, "{:?}", tree.tree.nodes);
+        assert!(!tree.segments.is_empty());
+    }
 }

@@ -588,7 +588,8 @@ impl ViewerApp {
                 self.tools.overlay(),
                 hint.as_deref(),
             );
-            if let (Some(tree), Some(shown)) = (self.tools.ray_tree_overlay(), self.canvas.shown()) {
+            if let (Some(tree), Some(shown)) = (self.tools.ray_tree_overlay(), self.canvas.shown())
+            {
                 let per_pixel = shown.points_per_pixel(ui.ctx().pixels_per_point());
                 crate::ray_tree_view::decorate(ui, response.rect, per_pixel, tree);
             }

@@ -150,7 +150,11 @@ pub(crate) fn stroke_outlined(
         anti_alias: true,
         ..Default::default()
     };
-    let dash = || dashed.then(|| tiny_skia::StrokeDash::new(vec![6.0, 4.0], 0.0)).flatten();
+    let dash = || {
+        dashed
+            .then(|| tiny_skia::StrokeDash::new(vec![6.0, 4.0], 0.0))
+            .flatten()
+    };
     for (width, [r, g, b]) in [(width + 3.0, [0, 0, 0]), (width, color)] {
         paint.set_color(tiny_skia::Color::from_rgba8(r, g, b, 255));
         let stroke = tiny_skia::Stroke {
@@ -160,7 +164,13 @@ pub(crate) fn stroke_outlined(
             dash: dash(),
             ..Default::default()
         };
-        pixmap.stroke_path(path, &paint, &stroke, tiny_skia::Transform::identity(), None);
+        pixmap.stroke_path(
+            path,
+            &paint,
+            &stroke,
+            tiny_skia::Transform::identity(),
+            None,
+        );
     }
 }
 

@@ -67,6 +67,9 @@ pub struct RayTreeResult {
     pub pixel: [u32; 2],
     /// The pixel as drawn.
     pub drawn: [u8; 3],
+    /// The canvas columns the ray-traced picture covers (a half of a split canvas), to
+    /// which the drawing is clipped.
+    pub columns: [u32; 2],
     /// The lines of the drawing, in canvas pixels.
     pub segments: Vec<Segment>,
     /// Each node's hit point on the canvas (for its number), where it projects.
@@ -78,9 +81,15 @@ pub struct RayTreeResult {
 }
 
 impl RayTreeResult {
-    /// The tree of pixel `pixel` of a canvas whose ray-traced picture was drawn `dx`
-    /// columns right of the canvas's left edge; `drawn` is the pixel as drawn.
-    pub fn new(tree: RayTree, scene: &TraceScene, dx: i32, drawn: [u8; 3]) -> RayTreeResult {
+    /// The tree of a pixel of a canvas whose ray-traced picture covers `columns` and was
+    /// drawn `dx` columns right of the canvas's left edge; `drawn` is the pixel as drawn.
+    pub fn new(
+        tree: RayTree,
+        scene: &TraceScene,
+        dx: i32,
+        columns: [u32; 2],
+        drawn: [u8; 3],
+    ) -> RayTreeResult {
         let snap = scene.snapshot;
         let cam = &snap.camera;
         let shift = Vec2::new(dx as f32, 0.0);
@@ -130,10 +139,10 @@ impl RayTreeResult {
             .iter()
             .map(|n| match n.hit {
                 None => "background".to_string(),
-                Some(h) => match snap.shapes[h.shape].node.get_name() {
-                    Some(name) => format!("Shape3D {name}"),
-                    None => format!("Shape3D #{}", h.shape),
-                },
+                Some(h) => snap.shapes[h.shape]
+                    .node
+                    .get_name()
+                    .unwrap_or_else(|| format!("shape #{}", h.shape)),
             })
             .collect();
         let shadows = tree
@@ -169,6 +178,7 @@ impl RayTreeResult {
         RayTreeResult {
             pixel: [x.saturating_add_signed(dx), y],
             drawn,
+            columns,
             segments,
             labels,
             shapes,
@@ -231,7 +241,13 @@ pub fn overlay(r: &RayTreeResult, width: u32, height: u32) -> Option<egui::Color
         } else {
             2.5
         };
-        stroke_outlined(&mut pixmap, &path, s.kind.color(), width, s.kind == Kind::Lit);
+        stroke_outlined(
+            &mut pixmap,
+            &path,
+            s.kind.color(),
+            width,
+            s.kind == Kind::Lit,
+        );
     }
     Some(egui::ColorImage::from_rgba_premultiplied(
         [width as usize, height as usize],
@@ -247,7 +263,9 @@ pub fn decorate(
     per_pixel: f32,
     (texture, r): (&egui::TextureHandle, &RayTreeResult),
 ) {
-    let painter = ui.painter_at(rect);
+    let [from, to] = r.columns.map(|c| rect.min.x + c as f32 * per_pixel);
+    let half = egui::Rect::from_x_y_ranges(from..=to, rect.y_range());
+    let painter = ui.painter_at(half.intersect(rect));
     let uv = egui::Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0));
     painter.image(texture.id(), rect, uv, egui::Color32::WHITE);
     let font = egui::FontId::proportional(13.0);
@@ -290,9 +308,9 @@ fn factor(tree: &RayTree, n: &RayNode) -> String {
         Some(p) if p.weight > 0.0 => {
             let k = n.weight / p.weight;
             match n.branch {
-                Branch::Reflected => format!("k_r {k:.3}"),
-                Branch::Refracted => format!("k_t {k:.3}"),
-                _ => format!("1−α {k:.3}"),
+                Branch::Reflected => format!("k_r {k:.2}"),
+                Branch::Refracted => format!("k_t {k:.2}"),
+                _ => format!("1−α {k:.2}"),
             }
         }
         Some(_) => "0".into(),
@@ -308,7 +326,9 @@ pub fn panel(ui: &mut egui::Ui, r: &RayTreeResult) {
     let [dr, dg, db] = r.drawn;
     let [sr, sg, sb] = t.rgb8();
     ui.label(format!("drawn: ({dr}, {dg}, {db})"));
-    ui.label(format!("the contributions below add up to: ({sr}, {sg}, {sb})"));
+    ui.label(format!(
+        "the contributions below add up to: ({sr}, {sg}, {sb})"
+    ));
     ui.label(
         "I = I_local + k_r·I(reflected) + k_t·I(refracted): each ray adds w · share · I_local, \
          w the product of the k on its way from the eye",
@@ -321,43 +341,48 @@ pub fn panel(ui: &mut egui::Ui, r: &RayTreeResult) {
         .striped(true)
         .spacing([5.0, 2.0])
         .show(ui, |ui| {
-            for h in [
-                "#", "ray", "from", "depth", "k", "w", "hit", "I_local", "share", "w·share·I",
-            ] {
+            for h in ["#", "ray", "w·share·I", "k", "w", "hit", "I_local", "share"] {
                 ui.label(egui::RichText::new(h).small().strong());
             }
             ui.end_row();
             for (k, n) in t.nodes.iter().enumerate() {
-                let [cr, cg, cb] = Kind::of(n.branch).color();
-                let name = egui::RichText::new(branch_name(n.branch))
-                    .monospace()
-                    .size(10.0)
-                    .color(egui::Color32::from_rgb(cr, cg, cb));
+                let [cr, cg, cb] = match n.branch {
+                    Branch::Primary => [255, 255, 255],
+                    b => Kind::of(b).color(),
+                };
+                // Indented by depth: the tree's shape (a ray's parent is the nearest row
+                // above it one step less indented).
+                let name = format!(
+                    "{}{}",
+                    "· ".repeat(n.depth as usize - 1),
+                    branch_name(n.branch)
+                );
                 cell(ui, format!("{k}"));
-                ui.label(name);
-                cell(ui, n.parent.map_or_else(|| "eye".into(), |p| format!("#{p}")));
-                cell(ui, format!("{}", n.depth));
+                ui.label(
+                    egui::RichText::new(name)
+                        .monospace()
+                        .size(10.0)
+                        .color(egui::Color32::from_rgb(cr, cg, cb)),
+                );
+                cell(ui, contribution_rgb(n.contribution()));
                 cell(ui, factor(t, n));
                 cell(ui, format!("{:.4}", n.weight));
                 cell(ui, r.shapes[k].clone());
                 match n.hit {
                     Some(_) => {
                         cell(ui, short_rgb(n.local));
-                        cell(ui, format!("{:.3}", n.share));
+                        cell(ui, format!("{:.2}", n.share));
                     }
                     None => {
                         cell(ui, short_rgb(n.background));
                         cell(ui, "1".into());
                     }
                 }
-                cell(ui, short_rgb(n.contribution()));
                 ui.end_row();
             }
-            for _ in 0..8 {
-                ui.label("");
-            }
+            ui.label("");
             ui.label(egui::RichText::new("sum").small().strong());
-            cell(ui, short_rgb(t.sum()));
+            cell(ui, contribution_rgb(t.sum()));
             ui.end_row();
         });
     ui.label(format!(
@@ -375,7 +400,10 @@ pub fn panel(ui: &mut egui::Ui, r: &RayTreeResult) {
             } else {
                 ""
             };
-            ui.label(format!("#{k}: k_r = {:.3}, k_t = {:.3}{fresnel}{tir}", o.k_r, o.k_t));
+            ui.label(format!(
+                "#{k}: k_r = {:.3}, k_t = {:.3}{fresnel}{tir}",
+                o.k_r, o.k_t
+            ));
         }
         for s in &r.shadows[k] {
             ui.label(format!("#{k} shadow ray to {s}"));
@@ -406,5 +434,10 @@ pub fn panel(ui: &mut egui::Ui, r: &RayTreeResult) {
 
 /// A colour in a narrow cell.
 fn short_rgb(c: Vec3) -> String {
+    format!("{:.2} {:.2} {:.2}", c.x, c.y, c.z)
+}
+
+/// A contribution, to three places (small shares of deep rays show).
+fn contribution_rgb(c: Vec3) -> String {
     format!("{:.3} {:.3} {:.3}", c.x, c.y, c.z)
 }

@@ -85,7 +85,7 @@ pub struct Rendered {
 /// What the worker thread sends back.
 enum Message {
     /// A finished picture, or why there is none.
-    Done(Result<Rendered, String>),
+    Done(Box<Result<Rendered, String>>),
     /// The job was cancelled: no picture.
     Cancelled,
     /// A tile of a ray-traced picture in progress.
@@ -141,10 +141,15 @@ impl RenderWorker {
                         }
                     };
                     let result = match &failed {
-                        Some((source, e)) if *source == job.source => {
-                            Err(Stop::Failed(e.clone()))
-                        }
-                        _ => render(&mut scene, &mut renderer, job.clone(), serial, &progress, &tile),
+                        Some((source, e)) if *source == job.source => Err(Stop::Failed(e.clone())),
+                        _ => render(
+                            &mut scene,
+                            &mut renderer,
+                            job.clone(),
+                            serial,
+                            &progress,
+                            &tile,
+                        ),
                     };
                     if let Err(Stop::Failed(e)) = &result
                         && scene.as_ref().is_none_or(|(s, _)| *s != job.source)
@@ -152,8 +157,8 @@ impl RenderWorker {
                         failed = Some((job.source.clone(), e.clone()));
                     }
                     let message = match result {
-                        Ok(r) => Message::Done(Ok(r)),
-                        Err(Stop::Failed(e)) => Message::Done(Err(e)),
+                        Ok(r) => Message::Done(Box::new(Ok(r))),
+                        Err(Stop::Failed(e)) => Message::Done(Box::new(Err(e))),
                         Err(Stop::Cancelled) => Message::Cancelled,
                     };
                     if frame_tx.send(message).is_err() {
@@ -185,10 +190,7 @@ impl RenderWorker {
         } else {
             self.serial += 1;
             let progress = Arc::new(Progress::default());
-            self.busy = self
-                .jobs
-                .send((job, self.serial, progress.clone()))
-                .is_ok();
+            self.busy = self.jobs.send((job, self.serial, progress.clone())).is_ok();
             let tracing = Tracing {
                 progress,
                 started: Instant::now(),
@@ -240,7 +242,7 @@ impl RenderWorker {
                     self.busy = false;
                     self.current = None;
                     self.tiles.clear();
-                    newest = Some(frame);
+                    newest = Some(*frame);
                 }
             }
         }
@@ -350,7 +352,13 @@ fn render(
                     && let Some(tree) = tracer.probe(&scene, x - x0 + from, y)
                 {
                     let [r, g, b, _] = frame.image.get_pixel(x - x0 + from, y).0;
-                    ray_tree = Some(RayTreeResult::new(tree, &scene, dx, [r, g, b]));
+                    ray_tree = Some(RayTreeResult::new(
+                        tree,
+                        &scene,
+                        dx,
+                        [x0, x0 + width],
+                        [r, g, b],
+                    ));
                 }
                 traced = frame.image;
                 &traced
@@ -463,7 +471,10 @@ mod tests {
         let r = frame.unwrap();
         assert_eq!(r.job, quick, "the cancelled job's picture arrived");
         let (done, total) = progress.tiles();
-        assert!(done < total, "the cancelled trace finished all {total} tiles");
+        assert!(
+            done < total,
+            "the cancelled trace finished all {total} tiles"
+        );
         assert_eq!(r.image, direct(&quick));
         assert!(w.poll().is_none() && !w.is_busy());
     }

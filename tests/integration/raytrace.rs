@@ -16,7 +16,9 @@ use j3d::core::*;
 use j3d::raytrace::camera_rays::primary_ray;
 use j3d::raytrace::ray_tree::TreeRecorder;
 use j3d::raytrace::whitted::{Level, Whitted};
-use j3d::raytrace::{Branch, Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
+use j3d::raytrace::{
+    Branch, BvhCache, Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene,
+};
 use j3d::render::{RenderOptions, Renderer, Snapshot, Texels, Transparency};
 use j3d::utils::universe::SimpleUniverse;
 use std::cell::Cell;
@@ -996,4 +998,85 @@ fn beyond_the_critical_angle_the_ray_tree_has_no_refracted_child() {
         }
         assert!((tree.sum() - radiance).length() < 1e-6);
     }
+}
+
+/// SimpleAnimation3D turns its cube every frame: with a `BvhCache` the first frame builds
+/// every shape's BVH and the later frames build none (the trees are refitted to where the
+/// shapes are now), and every frame is byte for byte the frame of a scene built from
+/// scratch.
+#[test]
+fn an_animation_rebuilds_no_bvh_and_draws_what_a_fresh_build_draws() {
+    let u = (j3d::lectures::find("simple_animation3d").unwrap().build)().unwrap();
+    let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
+    let tracer = RayTracer::default();
+    let mut cache = BvhCache::default();
+    let (mut built, mut frames) = (Vec::new(), Vec::new());
+    for t in [1000.0, 2300.0, 4100.0, 7000.0] {
+        run_behaviors(locale, view, t);
+        let snap = Snapshot::take(locale, view, 64, 48);
+        let scene = TraceScene::with_cache(&snap, &mut cache);
+        let frame = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap();
+        built.push((frame.stats.shapes_built, frame.stats.shapes_traced));
+        let fresh = tracer.trace(&snap, &Progress::default()).unwrap();
+        assert!(
+            frame.image == fresh.image,
+            "t = {t}: not the fresh build's picture"
+        );
+        assert_eq!(fresh.stats.shapes_built, fresh.stats.shapes_traced);
+        frames.push(frame.image);
+    }
+    println!("shapes built, traced per frame: {built:?}");
+    let n = built[0].1;
+    assert!(n > 0);
+    assert_eq!(built, vec![(n, n), (0, n), (0, n), (0, n)]);
+    assert!(frames.windows(2).any(|w| w[0] != w[1]), "the cube turns");
+}
+
+/// A shape whose geometry is replaced between frames gets a new BVH; the shape that did not
+/// change keeps its own.
+#[test]
+fn a_new_geometry_rebuilds_the_bvh_of_its_shape_only() {
+    let corners = |x: f32, z: f32| {
+        [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+            .map(|(dx, y)| Point3f::new(x + dx, y, z))
+    };
+    let still = quad(
+        corners(-0.6, 0.0),
+        None,
+        unlit(Color3f::new(1.0, 0.0, 0.0), None),
+    );
+    let changing = quad(
+        corners(0.6, 0.0),
+        None,
+        unlit(Color3f::new(0.0, 1.0, 0.0), None),
+    );
+    changing
+        .set_capability(Shape3D::ALLOW_GEOMETRY_WRITE)
+        .unwrap();
+    let u = universe(&[still.as_ref(), changing.as_ref()], Color3f::ZERO);
+    let tracer = RayTracer::default();
+    let mut cache = BvhCache::default();
+    let mut frame = |cache: &mut BvhCache| {
+        let snap = snapshot(&u, 32, 32);
+        let scene = TraceScene::with_cache(&snap, cache);
+        let image = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap()
+            .image;
+        assert_eq!(
+            image,
+            tracer.trace(&snap, &Progress::default()).unwrap().image
+        );
+        (scene.shapes_built, scene.shapes_traced)
+    };
+    assert_eq!(frame(&mut cache), (2, 2));
+    assert_eq!(frame(&mut cache), (0, 2));
+    let moved = quad(corners(0.6, -0.5), None, unlit(Color3f::ONE, None));
+    changing
+        .set_geometry(moved.get_geometry().unwrap())
+        .unwrap();
+    assert_eq!(frame(&mut cache), (1, 2));
+    assert_eq!(frame(&mut cache), (0, 2));
 }

@@ -49,7 +49,7 @@ fn bvh_build(c: &mut Criterion) {
     let u = (j3d_lectures::find("ray_tracing_example").unwrap().build)().unwrap();
     let snap = Snapshot::take(u.get_locale(), u.get_viewer().get_view(), SIZE.0, SIZE.1);
     c.bench_function("bvh_build/ray_tracing_example", |b| {
-        b.iter(|| black_box(TraceScene::new(&snap).bvh().node_count()))
+        b.iter(|| black_box(TraceScene::new(&snap).triangle_count()))
     });
 }
 

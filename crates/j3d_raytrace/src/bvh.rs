@@ -64,70 +64,77 @@ struct Node {
     count: u32,
 }
 
-/// The hierarchy over a list of triangles (which it keeps, in leaf order).
+/// The tree of boxes over numbered items: its nodes, and the items' numbers in leaf order.
 #[derive(Clone, Debug, Default)]
-pub struct Bvh {
+pub(crate) struct Tree {
     nodes: Vec<Node>,
-    /// The triangles in leaf order.
-    triangles: Vec<TriangleEdges>,
-    /// For each of `triangles`, its index in the list the BVH was built from.
+    /// For each place in leaf order, the number of the item there.
     ids: Vec<u32>,
 }
 
-/// A triangle while building: its box and centroid.
+/// An item while building: its box and centroid.
 #[derive(Clone, Copy)]
-struct BuildRef {
+pub(crate) struct BuildRef {
     bounds: Aabb,
     centroid: Vec3,
     id: u32,
 }
 
-impl Bvh {
-    /// Builds the hierarchy over `triangles`. Triangles with a corner that is not finite, or
-    /// without area, are left out: no ray could hit them anyway (see [`crate::triangle`]).
-    pub fn build(triangles: &[TriangleEdges]) -> Bvh {
-        let mut refs: Vec<BuildRef> = triangles
-            .iter()
-            .enumerate()
-            .filter(|(_, t)| {
-                let finite = t.v0.is_finite() && t.e1.is_finite() && t.e2.is_finite();
-                finite && t.e1.cross(t.e2) != Vec3::ZERO
-            })
-            .map(|(i, t)| {
-                let mut b = Aabb::EMPTY;
-                for p in [t.v0, t.v0 + t.e1, t.v0 + t.e2] {
-                    b.grow(p);
-                }
-                BuildRef {
-                    bounds: b,
-                    centroid: (b.min + b.max) * 0.5,
-                    id: i as u32,
-                }
-            })
-            .collect();
-        let mut bvh = Bvh::default();
-        if refs.is_empty() {
-            return bvh;
+impl BuildRef {
+    /// Item `id` with box `(min, max)`.
+    pub(crate) fn new(id: u32, min: Vec3, max: Vec3) -> BuildRef {
+        BuildRef {
+            bounds: Aabb { min, max },
+            centroid: (min + max) * 0.5,
+            id,
         }
-        bvh.nodes.push(Node {
+    }
+}
+
+impl Tree {
+    /// The tree over `refs`, built top-down with the binned SAH.
+    pub(crate) fn build(mut refs: Vec<BuildRef>) -> Tree {
+        let mut tree = Tree::default();
+        if refs.is_empty() {
+            return tree;
+        }
+        tree.nodes.push(Node {
             bounds: Aabb::EMPTY,
             first: 0,
             count: 0,
         });
-        bvh.split(0, &mut refs, 0, 0);
-        bvh.ids = refs.iter().map(|r| r.id).collect();
-        bvh.triangles = bvh.ids.iter().map(|&i| triangles[i as usize]).collect();
-        bvh
+        tree.split(0, &mut refs, 0, 0);
+        tree.ids = refs.iter().map(|r| r.id).collect();
+        tree
     }
 
-    /// Number of triangles in the hierarchy.
-    pub fn triangle_count(&self) -> usize {
-        self.triangles.len()
+    /// The items' numbers in leaf order.
+    pub(crate) fn ids(&self) -> &[u32] {
+        &self.ids
     }
 
-    /// Number of nodes.
-    pub fn node_count(&self) -> usize {
-        self.nodes.len()
+    /// The box around everything, if the tree is not empty.
+    pub(crate) fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        self.nodes.first().map(|n| (n.bounds.min, n.bounds.max))
+    }
+
+    /// The boxes recomputed bottom-up for items that moved: `bounds(i)` is the new box of
+    /// the item at place `i` in leaf order (children always follow their parent in
+    /// `nodes`, so one backward pass sees every child before its parent).
+    fn refit(&mut self, bounds: impl Fn(usize) -> Aabb) {
+        for k in (0..self.nodes.len()).rev() {
+            let n = self.nodes[k];
+            let mut b = Aabb::EMPTY;
+            if n.count > 0 {
+                for i in n.first..n.first + n.count {
+                    b.merge(&bounds(i as usize));
+                }
+            } else {
+                b = self.nodes[n.first as usize].bounds;
+                b.merge(&self.nodes[n.first as usize + 1].bounds);
+            }
+            self.nodes[k].bounds = b;
+        }
     }
 
     /// Makes node `n` over `refs` (which start at `offset` in the final order).
@@ -176,56 +183,13 @@ impl Bvh {
         self.split(left + 1, r, offset + mid, depth + 1);
     }
 
-    /// The closest hit of `ray` on a triangle that `accept(id, front)` lets through (a
-    /// culled face is not hit), if any.
-    pub fn closest(&self, ray: &Ray, accept: impl Fn(u32, bool) -> bool) -> Option<Hit> {
-        let mut best: Option<Hit> = None;
-        let mut t_max = ray.t_max;
-        self.walk(
-            ray,
-            |bvh, first, count, t_max_now| {
-                for i in first..first + count {
-                    if let Some((t, u, v, front)) = bvh.triangles[i].intersect(ray, *t_max_now)
-                        && accept(bvh.ids[i], front)
-                    {
-                        *t_max_now = t;
-                        best = Some(Hit {
-                            t,
-                            u,
-                            v,
-                            triangle: bvh.ids[i],
-                        });
-                    }
-                }
-                false
-            },
-            &mut t_max,
-        );
-        best
-    }
-
-    /// Whether anything lies on `ray` within its range (a shadow ray's question).
-    pub fn occluded(&self, ray: &Ray) -> bool {
-        let mut t_max = ray.t_max;
-        let mut found = false;
-        self.walk(
-            ray,
-            |bvh, first, count, t_max_now| {
-                found = (first..first + count)
-                    .any(|i| bvh.triangles[i].intersect(ray, *t_max_now).is_some());
-                found
-            },
-            &mut t_max,
-        );
-        found
-    }
-
-    /// Visits the leaves `ray` may meet, nearer child first, calling `leaf(bvh, first,
-    /// count, t_max)` for each; `leaf` may shrink `t_max` and returns true to stop.
-    fn walk(
+    /// Visits the leaves `ray` may meet, nearer child first, calling `leaf(first, count,
+    /// t_max)` for the places `first..first + count` of each; `leaf` may shrink `t_max` and
+    /// returns true to stop.
+    pub(crate) fn walk(
         &self,
         ray: &Ray,
-        mut leaf: impl FnMut(&Bvh, usize, usize, &mut f32) -> bool,
+        mut leaf: impl FnMut(usize, usize, &mut f32) -> bool,
         t_max: &mut f32,
     ) {
         if self.nodes.is_empty() {
@@ -240,7 +204,7 @@ impl Bvh {
         loop {
             let n = self.nodes[node];
             if n.count > 0 {
-                if leaf(self, n.first as usize, n.count as usize, t_max) {
+                if leaf(n.first as usize, n.count as usize, t_max) {
                     return;
                 }
             } else {
@@ -282,6 +246,134 @@ impl Bvh {
                 }
             }
         }
+    }
+}
+
+/// The box of a triangle.
+fn triangle_bounds(t: &TriangleEdges) -> Aabb {
+    let mut b = Aabb::EMPTY;
+    for p in [t.v0, t.v0 + t.e1, t.v0 + t.e2] {
+        b.grow(p);
+    }
+    b
+}
+
+/// The hierarchy over a list of triangles (which it keeps, in leaf order).
+#[derive(Clone, Debug, Default)]
+pub struct Bvh {
+    tree: Tree,
+    /// The triangles in leaf order.
+    triangles: Vec<TriangleEdges>,
+}
+
+impl Bvh {
+    /// Builds the hierarchy over `triangles`. Triangles with a corner that is not finite, or
+    /// without area, are left out: no ray could hit them anyway (see [`crate::triangle`]).
+    pub fn build(triangles: &[TriangleEdges]) -> Bvh {
+        let refs: Vec<BuildRef> = triangles
+            .iter()
+            .enumerate()
+            .filter(|(_, t)| {
+                let finite = t.v0.is_finite() && t.e1.is_finite() && t.e2.is_finite();
+                finite && t.e1.cross(t.e2) != Vec3::ZERO
+            })
+            .map(|(i, t)| {
+                let b = triangle_bounds(t);
+                BuildRef::new(i as u32, b.min, b.max)
+            })
+            .collect();
+        let tree = Tree::build(refs);
+        let triangles = tree.ids.iter().map(|&i| triangles[i as usize]).collect();
+        Bvh { tree, triangles }
+    }
+
+    /// The same hierarchy over the same triangles after they moved: `triangles` are their
+    /// new places (in the order [`Bvh::build`] was given them), the boxes are recomputed
+    /// bottom-up and the tree keeps its shape (a refit, linear in the triangles, instead of
+    /// a new build). A triangle left out of the build stays out.
+    pub fn refit(&self, triangles: &[TriangleEdges]) -> Bvh {
+        let moved: Vec<TriangleEdges> = self
+            .tree
+            .ids
+            .iter()
+            .map(|&i| triangles[i as usize])
+            .collect();
+        let mut tree = self.tree.clone();
+        tree.refit(|i| triangle_bounds(&moved[i]));
+        Bvh {
+            tree,
+            triangles: moved,
+        }
+    }
+
+    /// The box around every triangle, if there is one.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        self.tree.bounds()
+    }
+
+    /// Number of triangles in the hierarchy.
+    pub fn triangle_count(&self) -> usize {
+        self.triangles.len()
+    }
+
+    /// Number of nodes.
+    pub fn node_count(&self) -> usize {
+        self.tree.nodes.len()
+    }
+
+    /// The closest hit of `ray` on a triangle that `accept(id, front)` lets through (a
+    /// culled face is not hit), if any.
+    pub fn closest(&self, ray: &Ray, accept: impl Fn(u32, bool) -> bool) -> Option<Hit> {
+        self.closest_before(ray, ray.t_max, accept)
+    }
+
+    /// [`Bvh::closest`] among the hits nearer than `t_max`.
+    pub fn closest_before(
+        &self,
+        ray: &Ray,
+        mut t_max: f32,
+        accept: impl Fn(u32, bool) -> bool,
+    ) -> Option<Hit> {
+        let mut best: Option<Hit> = None;
+        let ids = &self.tree.ids;
+        self.tree.walk(
+            ray,
+            |first, count, t_max_now| {
+                let places = first..first + count;
+                for (tri, &id) in self.triangles[places.clone()].iter().zip(&ids[places]) {
+                    if let Some((t, u, v, front)) = tri.intersect(ray, *t_max_now)
+                        && accept(id, front)
+                    {
+                        *t_max_now = t;
+                        best = Some(Hit {
+                            t,
+                            u,
+                            v,
+                            triangle: id,
+                        });
+                    }
+                }
+                false
+            },
+            &mut t_max,
+        );
+        best
+    }
+
+    /// Whether anything lies on `ray` within its range (a shadow ray's question).
+    pub fn occluded(&self, ray: &Ray) -> bool {
+        let mut t_max = ray.t_max;
+        let mut found = false;
+        self.tree.walk(
+            ray,
+            |first, count, t_max_now| {
+                found = (first..first + count)
+                    .any(|i| self.triangles[i].intersect(ray, *t_max_now).is_some());
+                found
+            },
+            &mut t_max,
+        );
+        found
     }
 }
 
@@ -396,6 +488,51 @@ mod tests {
                 10.0,
             );
             let brute = tris
+                .iter()
+                .enumerate()
+                .filter_map(|(i, t)| t.intersect(&ray, ray.t_max).map(|h| (h.0, i as u32)))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            let got = bvh.closest(&ray, |_, _| true).map(|h| (h.t, h.triangle));
+            assert_eq!(got, brute, "ray {k}");
+            assert_eq!(bvh.occluded(&ray), brute.is_some());
+        }
+    }
+
+    /// A tree built over the grid and refitted after the grid turned and moved finds what
+    /// brute force finds on the moved grid.
+    #[test]
+    fn a_refitted_tree_finds_what_brute_force_finds() {
+        let mut tris = Vec::new();
+        for i in 0..30 {
+            for j in 0..30 {
+                let p = Vec3::new(i as f32 * 0.1, j as f32 * 0.1, ((i + j) % 3) as f32 * 0.02);
+                tris.push(TriangleEdges::new(
+                    p,
+                    p + Vec3::X * 0.09,
+                    p + Vec3::Y * 0.09,
+                ));
+            }
+        }
+        let turn = glam::Mat4::from_rotation_z(0.7) * glam::Mat4::from_translation(Vec3::ONE);
+        let moved: Vec<TriangleEdges> = tris
+            .iter()
+            .map(|t| {
+                let [a, b, c] = [t.v0, t.v0 + t.e1, t.v0 + t.e2].map(|p| turn.transform_point3(p));
+                TriangleEdges::new(a, b, c)
+            })
+            .collect();
+        let bvh = Bvh::build(&tris).refit(&moved);
+        assert_eq!(bvh.triangle_count(), moved.len());
+        for k in 0..500 {
+            let x = (k as f32 * 0.618_034).fract() * 4.0 - 1.0;
+            let y = (k as f32 * 0.414_213_5).fract() * 4.0;
+            let ray = Ray::new(
+                Vec3::new(x, y, 1.0),
+                Vec3::new(0.01, -0.02, -1.0),
+                0.0,
+                10.0,
+            );
+            let brute = moved
                 .iter()
                 .enumerate()
                 .filter_map(|(i, t)| t.intersect(&ray, ray.t_max).map(|h| (h.0, i as u32)))

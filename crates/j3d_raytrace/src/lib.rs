@@ -12,7 +12,9 @@
 //! * [`ray`]: a ray and a hit;
 //! * [`triangle`]: the ray–triangle test (Möller–Trumbore);
 //! * [`bvh`]: the bounding volume hierarchy, built with the surface area heuristic;
-//! * [`scene`]: the snapshot's triangles in eye coordinates, in one BVH;
+//! * [`scene`]: the snapshot's triangles in eye coordinates, ready for rays;
+//! * [`two_level`]: a BVH per shape, kept across frames while its geometry is the same, and
+//!   one over the shapes;
 //! * [`camera_rays`]: primary rays and stratified samples per pixel;
 //! * [`optics`]: reflection, refraction (Snell), total internal reflection, Schlick's Fresnel;
 //! * [`whitted`]: the recursion `I = I_local + k_r·I_r + k_t·I_t` with shadow rays;
@@ -40,6 +42,7 @@ pub mod ray_tree;
 pub mod scene;
 pub mod tracer;
 pub mod triangle;
+pub mod two_level;
 pub mod whitted;
 
 pub use bvh::Bvh;
@@ -50,3 +53,4 @@ pub use tracer::{
     MAX_DEPTH, MAX_SAMPLES, Progress, RayTraceError, RayTraceOptions, RayTracer, Tile, TraceStats,
     TracedFrame,
 };
+pub use two_level::BvhCache;

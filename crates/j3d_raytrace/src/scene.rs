@@ -1,15 +1,16 @@
 //! The scene as the ray tracer sees it: every filled triangle of the [`Snapshot`]'s shapes
 //! in eye coordinates (the frame the snapshot's lights and the illumination equation use),
-//! in one [`Bvh`], with what shading a hit needs (normals, colours, texture coordinates).
+//! in a two-level hierarchy ([`crate::two_level`]: a BVH per shape, kept from frame to
+//! frame in a [`BvhCache`] while its geometry is the same, and one over the shapes), with
+//! what shading a hit needs (normals, colours, texture coordinates).
 //!
 //! Strips, fans, quads (with Mesa's split) and indexed arrays are already triangles in the
 //! snapshot's meshes. Lines and points, and shapes drawn as lines or points
 //! (PolygonAttributes POLYGON_LINE / POLYGON_POINT), have no area for a ray to meet: they
 //! are left out, with a note.
 
-use crate::bvh::Bvh;
 use crate::ray::{Hit, Ray};
-use crate::triangle::TriangleEdges;
+use crate::two_level::{BvhCache, Instance, TwoLevel, triangles_of};
 use glam::{Vec3, Vec4};
 use j3d_core::PolygonAttributes;
 use j3d_render::{Cull, ShapeSnapshot, Snapshot};
@@ -36,13 +37,18 @@ struct TriangleRef {
 pub struct TraceScene<'a> {
     /// The snapshot the scene was built from.
     pub snapshot: &'a Snapshot,
-    bvh: Bvh,
+    bvh: TwoLevel,
     triangles: Vec<TriangleRef>,
     shapes: Vec<ShapeVertices>,
     /// What the ray tracer leaves out of the picture (lines, points), one line each.
     pub notes: Vec<String>,
     /// How long building the scene (eye coordinates and the BVH) took, in seconds.
     pub build_seconds: f64,
+    /// Shapes whose BVH was built for this scene (their geometry is new); the others'
+    /// trees came from the cache and were only refitted.
+    pub shapes_built: usize,
+    /// Shapes with triangles in the scene (each refitted to the eye).
+    pub shapes_traced: usize,
 }
 
 /// What a ray found where it hit: the shape, the point and the normals.
@@ -75,9 +81,16 @@ fn filled(shape: &ShapeSnapshot) -> bool {
 }
 
 impl<'a> TraceScene<'a> {
-    /// The scene of `snapshot`: its filled triangles in eye coordinates, in a BVH built with
+    /// The scene of `snapshot`: its filled triangles in eye coordinates, in BVHs built with
     /// the surface area heuristic.
     pub fn new(snapshot: &'a Snapshot) -> TraceScene<'a> {
+        TraceScene::with_cache(snapshot, &mut BvhCache::default())
+    }
+
+    /// [`TraceScene::new`], taking the BVH of every shape whose geometry `cache` has from
+    /// the last frame (refitted to where the shape is now) and building only the others;
+    /// `cache` then holds this frame's. The scene is the same as [`TraceScene::new`]'s.
+    pub fn with_cache(snapshot: &'a Snapshot, cache: &mut BvhCache) -> TraceScene<'a> {
         let start = std::time::Instant::now();
         let shapes: Vec<ShapeVertices> = snapshot
             .shapes
@@ -104,25 +117,46 @@ impl<'a> TraceScene<'a> {
             })
             .collect();
         let mut triangles = Vec::new();
-        let mut edges = Vec::new();
+        let mut firsts = Vec::with_capacity(shapes.len());
         let (mut lines, mut points, mut outlined) = (0usize, 0usize, 0usize);
-        for (k, (s, v)) in snapshot.shapes.iter().zip(&shapes).enumerate() {
+        for (k, s) in snapshot.shapes.iter().enumerate() {
             lines += s.mesh.lines.len();
             points += s.mesh.points.len();
+            firsts.push(triangles.len() as u32);
             if !filled(s) {
                 outlined += s.mesh.triangles.len();
                 continue;
             }
-            for t in &s.mesh.triangles {
-                let [a, b, c] = t.map(|i| v.eye.get(i as usize).copied().unwrap_or(Vec3::NAN));
-                triangles.push(TriangleRef {
-                    shape: k as u32,
-                    corners: *t,
-                    cull: s.appearance.cull,
-                });
-                edges.push(TriangleEdges::new(a, b, c));
-            }
+            triangles.extend(s.mesh.triangles.iter().map(|t| TriangleRef {
+                shape: k as u32,
+                corners: *t,
+                cull: s.appearance.cull,
+            }));
         }
+        // Each filled shape's tree: from the cache, or built from its object coordinates;
+        // then refitted to its eye coordinates.
+        let trees: Vec<_> = snapshot
+            .shapes
+            .par_iter()
+            .zip(&shapes)
+            .zip(&firsts)
+            .filter(|((s, _), _)| filled(s) && !s.mesh.triangles.is_empty())
+            .map(|((s, v), &first)| {
+                let (tree, built) = cache.tree_of(&s.mesh, || {
+                    triangles_of(&s.mesh.positions, &s.mesh.triangles)
+                });
+                let instance = Instance {
+                    bvh: tree.refit(&triangles_of(&v.eye, &s.mesh.triangles)),
+                    first,
+                };
+                ((s.mesh.clone(), tree), built, instance)
+            })
+            .collect();
+        let shapes_traced = trees.len();
+        let shapes_built = trees.iter().filter(|t| t.1).count();
+        let (used, instances): (Vec<_>, Vec<_>) =
+            trees.into_iter().map(|(used, _, i)| (used, i)).unzip();
+        cache.keep(used);
         let mut notes = Vec::new();
         if lines + points > 0 {
             notes.push(format!(
@@ -134,7 +168,7 @@ impl<'a> TraceScene<'a> {
                 "the ray tracer leaves out {outlined} triangles drawn as lines or points (PolygonAttributes POLYGON_LINE / POLYGON_POINT)"
             ));
         }
-        let bvh = Bvh::build(&edges);
+        let bvh = TwoLevel::new(instances);
         TraceScene {
             snapshot,
             bvh,
@@ -142,12 +176,14 @@ impl<'a> TraceScene<'a> {
             shapes,
             notes,
             build_seconds: start.elapsed().as_secs_f64(),
+            shapes_built,
+            shapes_traced,
         }
     }
 
-    /// The BVH over the scene's triangles.
-    pub fn bvh(&self) -> &Bvh {
-        &self.bvh
+    /// Triangles in the scene's hierarchy (degenerate ones are left out).
+    pub fn triangle_count(&self) -> usize {
+        self.bvh.triangle_count()
     }
 
     /// The closest hit of `ray`. A primary ray (`cull`) does not see the faces its shape's

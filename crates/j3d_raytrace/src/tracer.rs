@@ -141,6 +141,11 @@ pub struct TraceStats {
     pub shadow_rays: u64,
     /// Triangles in the BVH.
     pub triangles: u64,
+    /// Shapes whose BVH was built for this frame (new geometry); the others' came from the
+    /// [`crate::BvhCache`] and were refitted.
+    pub shapes_built: u64,
+    /// Shapes with triangles in the frame.
+    pub shapes_traced: u64,
     /// Time to build the BVH, in seconds.
     pub build_seconds: f64,
     /// Time to trace the rays, in seconds.
@@ -319,7 +324,9 @@ impl RayTracer {
                 primary_rays,
                 secondary_rays,
                 shadow_rays,
-                triangles: scene.bvh().triangle_count() as u64,
+                triangles: scene.triangle_count() as u64,
+                shapes_built: scene.shapes_built as u64,
+                shapes_traced: scene.shapes_traced as u64,
                 build_seconds: scene.build_seconds,
                 trace_seconds,
             },

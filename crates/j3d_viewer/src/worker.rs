@@ -10,7 +10,7 @@ use crate::probe_view::{ProbeResult, arrows};
 use crate::progressive::{TileUpdate, Tracing};
 use crate::ray_tree_view::RayTreeResult;
 use crate::source::Source;
-use j3d_raytrace::{Progress, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
+use j3d_raytrace::{BvhCache, Progress, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
 use j3d_render::{RenderOptions, Renderer};
 use j3d_utils::universe::SimpleUniverse;
 use std::sync::Arc;
@@ -134,6 +134,8 @@ impl RenderWorker {
                 // read once per version, not once per frame.
                 let mut failed: Option<(Source, String)> = None;
                 let mut renderer = Renderer::default();
+                // The ray tracer's per-shape BVHs, kept while the shapes' geometry is the same.
+                let mut bvhs = BvhCache::default();
                 while let Ok((job, serial, progress)) = job_rx.recv() {
                     let tile = |t: TileUpdate| {
                         if frame_tx.send(Message::Tile(t)).is_ok() {
@@ -144,7 +146,7 @@ impl RenderWorker {
                         Some((source, e)) if *source == job.source => Err(Stop::Failed(e.clone())),
                         _ => render(
                             &mut scene,
-                            &mut renderer,
+                            (&mut renderer, &mut bvhs),
                             job.clone(),
                             serial,
                             &progress,
@@ -258,7 +260,7 @@ impl RenderWorker {
 /// Renders `job`, building the example's universe when it changes.
 fn render(
     scene: &mut Option<(Source, SimpleUniverse)>,
-    renderer: &mut Renderer,
+    (renderer, bvhs): (&mut Renderer, &mut BvhCache),
     job: Job,
     serial: u64,
     progress: &Progress,
@@ -308,6 +310,8 @@ fn render(
     );
     warnings.extend(snap.warnings.iter().cloned());
     let mut ray_tree = None;
+    // Built once for both halves, and only if one ray traces.
+    let mut trace_scene = None;
     for (options, ray_trace, x0, width) in halves {
         renderer.options = options;
         // The columns of the whole picture this half shows.
@@ -317,7 +321,8 @@ fn render(
         let whole = match ray_trace {
             Some(o) => {
                 let tracer = RayTracer::new(o).map_err(|e| e.to_string())?;
-                let scene = TraceScene::new(&snap);
+                let scene: &TraceScene =
+                    trace_scene.get_or_insert_with(|| TraceScene::with_cache(&snap, bvhs));
                 let canvas = [job.width, job.height];
                 // Each finished tile, cut to the columns of this half, in canvas pixels.
                 let on_tile = |t: j3d_raytrace::Tile| {
@@ -341,7 +346,7 @@ fn render(
                     });
                 };
                 let frame = tracer
-                    .trace_scene(&scene, progress, on_tile)
+                    .trace_scene(scene, progress, on_tile)
                     .map_err(|e| match e {
                         RayTraceError::Cancelled => Stop::Cancelled,
                         e => Stop::Failed(e.to_string()),
@@ -349,12 +354,12 @@ fn render(
                 warnings.extend(frame.warnings.into_iter().skip(snap.warnings.len()));
                 if let Some([x, y]) = job.probe
                     && (x0..x0 + width).contains(&x)
-                    && let Some(tree) = tracer.probe(&scene, x - x0 + from, y)
+                    && let Some(tree) = tracer.probe(scene, x - x0 + from, y)
                 {
                     let [r, g, b, _] = frame.image.get_pixel(x - x0 + from, y).0;
                     ray_tree = Some(RayTreeResult::new(
                         tree,
-                        &scene,
+                        scene,
                         dx,
                         [x0, x0 + width],
                         [r, g, b],

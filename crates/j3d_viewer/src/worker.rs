@@ -216,7 +216,8 @@ impl RenderWorker {
     }
 
     /// The tiles of the current job's ray-traced picture that arrived since the last call
-    /// (call [`RenderWorker::poll`] first).
+    /// (call [`RenderWorker::poll`] first; the last tiles of a job may come with its
+    /// picture).
     pub fn take_tiles(&mut self) -> Vec<TileUpdate> {
         std::mem::take(&mut self.tiles)
     }
@@ -243,7 +244,6 @@ impl RenderWorker {
                 Message::Done(frame) => {
                     self.busy = false;
                     self.current = None;
-                    self.tiles.clear();
                     newest = Some(*frame);
                 }
             }

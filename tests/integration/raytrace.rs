@@ -1080,3 +1080,89 @@ fn a_new_geometry_rebuilds_the_bvh_of_its_shape_only() {
     assert_eq!(frame(&mut cache), (1, 2));
     assert_eq!(frame(&mut cache), (0, 2));
 }
+
+/// A mirror floor (k_r = 1, black itself) under a Background image: a reflected ray sees
+/// the image where a ray from the eye in its direction sees it, so pixel (x, y) of the
+/// floor shows the image's pixel (x, h − 1 − y), mirrored about the horizon.
+#[test]
+fn a_mirror_reflects_the_background_image() {
+    let (w, h) = (64u32, 48u32);
+    let pixels: Vec<[u8; 4]> = (0..w * h)
+        .map(|k| [(k % w * 4) as u8, (k / w * 5) as u8, 200, 255])
+        .collect();
+    let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, w, h, pixels.clone()).unwrap();
+    let mirror = Some(OpticalAttributes::with_values(1.0, 0.0, 1.0).unwrap());
+    let floor = quad(
+        [(-50.0, 2.4), (50.0, 2.4), (50.0, -100.0), (-50.0, -100.0)]
+            .map(|(x, z)| Point3f::new(x, -0.3, z)),
+        None,
+        unlit(Color3f::ZERO, mirror),
+    );
+    let scene = BranchGroup::new();
+    scene.add_child(&floor).unwrap();
+    let bg = Background::with_image(&image);
+    bg.set_application_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
+    scene.add_child(&bg).unwrap();
+    let u = j3d::lectures::frame::standard_universe(&scene, &BranchGroup::new()).unwrap();
+    let traced = trace(&u, (w, h), 0.0, RayTraceOptions::default());
+    let mut checked = 0;
+    for y in h / 2 + 4..h {
+        for x in 0..w {
+            let [r, g, b, _] = pixels[((h - 1 - y) * w + x) as usize];
+            assert_eq!(traced.get_pixel(x, y).0, [r, g, b], "({x}, {y})");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 64 * 20);
+    // Above the horizon the eye sees the image itself.
+    assert_eq!(
+        traced.get_pixel(5, 3).0[..],
+        pixels[(3 * w + 5) as usize][..3]
+    );
+}
+
+/// Exponential fog (black, density 0.3) over a white plane at eye depth 3.414 seen through
+/// a clear slab (index 1, k_t = 1, black itself): the fog grows along the whole path, so
+/// the plane is fogged exactly as if the slab were not there, `e^(−0.3·3.414)`, and the ray
+/// tree's contributions (each weakened by the fog before it) add up to it.
+#[test]
+fn fog_applies_along_the_whole_path_of_a_ray() {
+    let clear = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.0).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(3.0, 3.0, 0.1, Some(clear)).unwrap();
+    let plane = quad(
+        [(-4.0, -4.0), (4.0, -4.0), (4.0, 4.0), (-4.0, 4.0)].map(|(x, y)| Point3f::new(x, y, -1.0)),
+        None,
+        unlit(Color3f::ONE, None),
+    );
+    let fog = ExponentialFog::with_density(Color3f::ZERO, 0.3).unwrap();
+    fog.set_influencing_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
+    let u = universe(
+        &[slab.as_ref(), plane.as_ref(), fog.as_ref()],
+        Color3f::ZERO,
+    );
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 5);
+    let ray = Ray::new(Vec3::ZERO, -Vec3::Z, 0.0, f32::INFINITY);
+    let mut rec = TreeRecorder::default();
+    let got = w.radiance_recorded(
+        &mut rec,
+        Branch::Primary,
+        &ray,
+        Level::primary((0, 0)),
+        Vec3::ZERO,
+    );
+    let expected = (-0.3f32 * (EYE_Z + 1.0)).exp();
+    assert!(
+        (got - Vec3::splat(expected)).abs().max_element() < 1e-5,
+        "{got} vs {expected}"
+    );
+    let tree = rec.into_tree((0, 0), got);
+    assert_eq!(tree.nodes.len(), 3, "{:?}", tree.nodes);
+    assert!((tree.sum() - got).abs().max_element() < 1e-6);
+}

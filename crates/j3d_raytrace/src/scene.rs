@@ -181,6 +181,42 @@ impl<'a> TraceScene<'a> {
         }
     }
 
+    /// What a primary ray through pixel (x, y) sees where it meets nothing: the Background
+    /// image at the pixel, or the Background colour.
+    pub fn background_at(&self, x: u32, y: u32) -> Vec3 {
+        let snap = self.snapshot;
+        let cam = &snap.camera;
+        snap.background_image
+            .as_deref()
+            .and_then(|img| img.at(x, y, cam.width, cam.height))
+            .map_or(snap.clear_color, |rgba| {
+                let [r, g, b, _] = rgba.to_le_bytes();
+                Vec3::new(r as f32, g as f32, b as f32) / 255.0
+            })
+    }
+
+    /// What a ray in direction `dir` sees where it meets nothing: the Background image is
+    /// drawn behind the scene, at infinity, so the ray sees what a ray from the eye in the
+    /// same direction sees, the image at the pixel that direction goes through (a
+    /// perspective view, a direction in front of the eye, on the canvas); otherwise the
+    /// Background colour.
+    pub fn background_towards(&self, dir: Vec3) -> Vec3 {
+        let snap = self.snapshot;
+        let cam = &snap.camera;
+        if snap.background_image.is_none() || cam.frustum.parallel || dir.z >= 0.0 {
+            return snap.clear_color;
+        }
+        let Some(at) = cam.eye_to_window(dir / -dir.z) else {
+            return snap.clear_color;
+        };
+        let (x, y) = (at.x.floor(), at.y.floor());
+        if x >= 0.0 && y >= 0.0 && x < cam.width as f32 && y < cam.height as f32 {
+            self.background_at(x as u32, y as u32)
+        } else {
+            snap.clear_color
+        }
+    }
+
     /// Triangles in the scene's hierarchy (degenerate ones are left out).
     pub fn triangle_count(&self) -> usize {
         self.bvh.triangle_count()

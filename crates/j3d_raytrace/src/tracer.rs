@@ -346,7 +346,7 @@ impl RayTracer {
         let whitted = self.whitted(scene);
         let mut rec = TreeRecorder::default();
         let at = sample_point(x, y, 0, 0, 1);
-        let radiance = self.sample(&whitted, &mut rec, (x, y), at, background(scene, x, y));
+        let radiance = self.sample(&whitted, &mut rec, (x, y), at, scene.background_at(x, y));
         Some(rec.into_tree((x, y), radiance))
     }
 
@@ -364,7 +364,7 @@ impl RayTracer {
 
     /// The colour of pixel (x, y): the mean of its `n × n` samples, each clamped to [0, 1].
     fn pixel(&self, whitted: &Whitted, x: u32, y: u32) -> Vec3 {
-        let background = background(whitted.scene, x, y);
+        let background = whitted.scene.background_at(x, y);
         let n = self.options.samples;
         let mut sum = Vec3::ZERO;
         for j in 0..n {
@@ -395,18 +395,4 @@ impl RayTracer {
             background,
         )
     }
-}
-
-/// What a primary ray through pixel (x, y) sees where it meets nothing: the Background
-/// image at the pixel, or the Background colour.
-fn background(scene: &TraceScene, x: u32, y: u32) -> Vec3 {
-    let snap = scene.snapshot;
-    let cam = &snap.camera;
-    snap.background_image
-        .as_deref()
-        .and_then(|img| img.at(x, y, cam.width, cam.height))
-        .map_or(snap.clear_color, |rgba| {
-            let [r, g, b, _] = rgba.to_le_bytes();
-            Vec3::new(r as f32, g as f32, b as f32) / 255.0
-        })
 }

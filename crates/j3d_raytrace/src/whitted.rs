@@ -22,8 +22,13 @@
 //!   pattern drops the pixel) and acts as blended with `α = kept/16` for deeper rays.
 //! * The recursion stops at the depth limit (depth 1: primary rays only) and where a ray's
 //!   weight (the product of the `k`s on its way from the eye) falls below the minimum
-//!   contribution. Rays that leave the scene see the Background colour (a primary ray sees
-//!   the Background image too, at its pixel).
+//!   contribution. Rays that leave the scene see the Background: a primary ray its image at
+//!   its pixel (or its colour), a deeper ray the image where a ray from the eye in its
+//!   direction would see it ([`TraceScene::background_towards`]).
+//! * Fog applies at every hit, to the local colour and to the rays the hit spawns alike:
+//!   at the eye depth of the point for what the eye sees, as the rasterizer fogs it; over
+//!   the length of the ray for deeper rays, so that a reflection is fogged along its whole
+//!   path from the eye.
 
 use crate::optics::{reflect, refract, schlick};
 use crate::ray::Ray;
@@ -175,11 +180,20 @@ impl Whitted<'_, '_> {
         }
         let local = self.local(rec, &s, d, primary);
         let mut color = local.xyz().clamp(Vec3::ZERO, Vec3::ONE);
-        if primary && let Some(fog) = &shape.fog {
-            color = fog
-                .apply((color * 255.0).extend(1.0), -s.p.z * fog.per_eye_unit)
-                .xyz()
-                / 255.0;
+        // The shape's fog between the hit and where the ray comes from: at the eye depth
+        // of the point for what the eye sees (the rasterizer's fog), over the length of
+        // the ray for a deeper one (so that fog grows with the whole path from the eye).
+        // It mixes the local colour towards the fog colour and weakens the rays the hit
+        // spawns by the same factor f: f·(I_local + k_r·I_r + k_t·I_t) + (1 − f)·C_fog.
+        let mut fog_factor = 1.0;
+        if let Some(fog) = &shape.fog {
+            let depth = if primary {
+                -s.p.z * fog.per_eye_unit
+            } else {
+                hit.t * ray.dir.length() * fog.per_eye_unit
+            };
+            color = fog.apply((color * 255.0).extend(1.0), depth).xyz() / 255.0;
+            fog_factor = fog.kind.factor(depth);
         }
         let optics = app.optics;
         let mut share = 1.0;
@@ -214,17 +228,20 @@ impl Whitted<'_, '_> {
         if level.depth >= self.max_depth {
             return color;
         }
-        color + self.secondary(rec, &s, d, app, level)
+        color + self.secondary(rec, &s, d, app, (level, fog_factor))
     }
 
-    /// `k_r·I(reflected) + k_t·I(refracted)` at `s` for a ray in unit direction `d`.
+    /// `f·(k_r·I(reflected) + k_t·I(refracted))` at `s` for a ray in unit direction `d`,
+    /// `f` the fog factor between the hit and where the ray came from (1 without fog).
+    /// Rays that leave the scene see the background in their direction
+    /// ([`TraceScene::background_towards`]).
     fn secondary<R: Recorder>(
         &self,
         rec: &mut R,
         s: &SurfaceHit,
         d: Vec3,
         app: &ResolvedAppearance,
-        level: Level,
+        (level, fog): (Level, f32),
     ) -> Vec3 {
         let o = app.optics;
         if o.reflectivity == 0.0 && o.transmissivity == 0.0 {
@@ -268,23 +285,25 @@ impl Whitted<'_, '_> {
             total_internal_reflection: o.transmissivity > 0.0 && refracted.is_none(),
         });
         let eps = offset_at(s.p);
-        let clear = self.scene.snapshot.clear_color;
         let mut out = Vec3::ZERO;
         let next = |k: f32| Level {
             depth: level.depth + 1,
             weight: level.weight * k,
             ..level
         };
+        let (k_r, k_t) = (k_r * fog, k_t * fog);
         if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
             let r = Ray::new(s.p, reflect(d, n), eps, f32::INFINITY);
-            out += k_r * self.radiance_recorded(rec, Branch::Reflected, &r, next(k_r), clear);
+            let sky = self.scene.background_towards(r.dir);
+            out += k_r * self.radiance_recorded(rec, Branch::Reflected, &r, next(k_r), sky);
         }
         if let Some(t) = refracted
             && k_t > 0.0
             && level.weight * k_t >= self.min_contribution
         {
             let r = Ray::new(s.p, t, eps, f32::INFINITY);
-            out += k_t * self.radiance_recorded(rec, Branch::Refracted, &r, next(k_t), clear);
+            let sky = self.scene.background_towards(r.dir);
+            out += k_t * self.radiance_recorded(rec, Branch::Refracted, &r, next(k_t), sky);
         }
         out
     }

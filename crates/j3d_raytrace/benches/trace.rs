@@ -1,6 +1,7 @@
 //! Benchmarks of the ray tracer on lecture scenes at 800×600, side by side with the
 //! rasterizer's frame of the same scene in the same run: a whole frame (behaviours, snapshot,
-//! BVH, rays), the BVH build alone. `cargo bench -p j3d_raytrace`.
+//! BVH, rays) with the BVH built, and refitted from the last frame's (as the viewer traces),
+//! and the BVH build alone. `cargo bench -p j3d_raytrace`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use j3d_raytrace::{Progress, RayTraceOptions, RayTracer, TraceScene};
@@ -36,6 +37,18 @@ fn frames(c: &mut Criterion) {
                 black_box(
                     tracer
                         .render(locale, view, SIZE, 0.0, &Progress::default())
+                        .unwrap()
+                        .stats,
+                )
+            })
+        });
+        // Frame after frame, as the viewer traces: the shapes' BVHs are refitted, not built.
+        let mut cache = j3d_raytrace::BvhCache::default();
+        g.bench_function(format!("{id}/raytrace_depth5_cached"), |b| {
+            b.iter(|| {
+                black_box(
+                    tracer
+                        .render_cached(locale, view, SIZE, 0.0, &Progress::default(), &mut cache)
                         .unwrap()
                         .stats,
                 )

@@ -14,6 +14,7 @@
 
 use crate::ray::{Hit, Ray};
 use crate::triangle::TriangleEdges;
+use arrayvec::ArrayVec;
 use glam::Vec3;
 
 /// Bins per axis for the SAH candidates.
@@ -198,8 +199,8 @@ impl Tree {
         let inv = ray.dir.recip();
         // The nodes still to visit with the parameter where the ray enters their box: one
         // farther than the closest hit found meanwhile is skipped when it comes off the stack.
-        let mut stack = [(0u32, 0.0f32); MAX_DEPTH + 2];
-        let mut top = 0;
+        // At most one per level of the tree (an ArrayVec: no heap, and not zeroed per ray).
+        let mut stack = ArrayVec::<(u32, f32), { MAX_DEPTH + 2 }>::new();
         let mut node = 0usize;
         loop {
             let n = self.nodes[node];
@@ -218,8 +219,7 @@ impl Tree {
                         } else {
                             ((b, tb), (a, ta))
                         };
-                        stack[top] = (far as u32, t_far);
-                        top += 1;
+                        stack.push((far as u32, t_far));
                         node = near;
                         continue;
                     }
@@ -235,11 +235,9 @@ impl Tree {
                 }
             }
             loop {
-                if top == 0 {
+                let Some((next, t_enter)) = stack.pop() else {
                     return;
-                }
-                top -= 1;
-                let (next, t_enter) = stack[top];
+                };
                 if t_enter <= *t_max {
                     node = next as usize;
                     break;

@@ -6,6 +6,7 @@
 use crate::camera_rays::{primary_ray, sample_point};
 use crate::ray_tree::{Branch, NoRecord, RayTree, Recorder, TreeRecorder};
 use crate::scene::TraceScene;
+use crate::two_level::BvhCache;
 use crate::whitted::{Level, Whitted};
 use glam::{Vec2, Vec3};
 use image::RgbaImage;
@@ -205,9 +206,25 @@ impl RayTracer {
         &self,
         locale: &Locale,
         view: &View,
+        size: (u32, u32),
+        time_ms: f64,
+        progress: &Progress,
+    ) -> Result<TracedFrame, RayTraceError> {
+        let mut fresh = BvhCache::default();
+        self.render_cached(locale, view, size, time_ms, progress, &mut fresh)
+    }
+
+    /// [`RayTracer::render`] for one frame of many: the BVHs of the shapes whose geometry
+    /// `cache` holds from the last frame are refitted, not built again
+    /// ([`TraceScene::with_cache`]), and `cache` keeps this frame's for the next.
+    pub fn render_cached(
+        &self,
+        locale: &Locale,
+        view: &View,
         (width, height): (u32, u32),
         time_ms: f64,
         progress: &Progress,
+        cache: &mut BvhCache,
     ) -> Result<TracedFrame, RayTraceError> {
         self.options.check()?;
         check_size(width, height)?;
@@ -223,7 +240,8 @@ impl RayTracer {
         if let Some(over) = snap.over_budget {
             return Err(RenderError::OverBudget(over).into());
         }
-        let mut frame = self.trace(&snap, progress)?;
+        let mut frame =
+            self.trace_scene(&TraceScene::with_cache(&snap, cache), progress, |_| {})?;
         frame
             .warnings
             .splice(0..0, behavior_errors.iter().map(|e| e.to_string()));

@@ -114,8 +114,7 @@ impl Canvas {
         let frame = self.worker.poll();
         let tiles = self.worker.take_tiles();
         if let Some(partial) = self.progressive.paint(self.picture.as_ref(), tiles) {
-            let partial = partial.clone();
-            self.upload(ctx, &partial);
+            upload(&mut self.texture, ctx, partial);
         }
         if frame.is_some() {
             self.progressive.clear();
@@ -128,22 +127,9 @@ impl Canvas {
         self.worker.tracing()
     }
 
-    /// Makes `image` the canvas's texture.
-    fn upload(&mut self, ctx: &egui::Context, image: &image::RgbaImage) {
-        let size = [image.width() as usize, image.height() as usize];
-        let pixels = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
-        match &mut self.texture {
-            Some(t) => t.set(pixels, egui::TextureOptions::NEAREST),
-            None => {
-                self.texture =
-                    Some(ctx.load_texture("canvas", pixels, egui::TextureOptions::NEAREST))
-            }
-        }
-    }
-
     /// Puts a finished picture on screen.
     pub fn present(&mut self, ctx: &egui::Context, shown: Shown, image: image::RgbaImage) {
-        self.upload(ctx, &image);
+        upload(&mut self.texture, ctx, &image);
         let now = Instant::now();
         self.presented.push_back(now);
         while self
@@ -337,5 +323,19 @@ impl Canvas {
                 );
             }
         }
+    }
+}
+
+/// Makes `image` the canvas's texture.
+fn upload(
+    texture: &mut Option<egui::TextureHandle>,
+    ctx: &egui::Context,
+    image: &image::RgbaImage,
+) {
+    let size = [image.width() as usize, image.height() as usize];
+    let pixels = egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw());
+    match texture {
+        Some(t) => t.set(pixels, egui::TextureOptions::NEAREST),
+        None => *texture = Some(ctx.load_texture("canvas", pixels, egui::TextureOptions::NEAREST)),
     }
 }

@@ -1058,7 +1058,7 @@ fn a_new_geometry_rebuilds_the_bvh_of_its_shape_only() {
     let u = universe(&[still.as_ref(), changing.as_ref()], Color3f::ZERO);
     let tracer = RayTracer::default();
     let mut cache = BvhCache::default();
-    let mut frame = |cache: &mut BvhCache| {
+    let frame = |cache: &mut BvhCache| {
         let snap = snapshot(&u, 32, 32);
         let scene = TraceScene::with_cache(&snap, cache);
         let image = tracer

@@ -14,8 +14,11 @@ use glam::{Vec2, Vec3};
 use image::RgbImage;
 use j3d::core::*;
 use j3d::raytrace::camera_rays::primary_ray;
+use j3d::raytrace::ray_tree::TreeRecorder;
 use j3d::raytrace::whitted::{Level, Whitted};
-use j3d::raytrace::{Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
+use j3d::raytrace::{
+    Branch, BvhCache, Progress, Ray, RayTraceError, RayTraceOptions, RayTracer, TraceScene,
+};
 use j3d::render::{RenderOptions, Renderer, Snapshot, Texels, Transparency};
 use j3d::utils::universe::SimpleUniverse;
 use std::cell::Cell;
@@ -828,4 +831,338 @@ fn shadow_maps_agree_with_ray_traced_shadows_off_their_edges() {
         );
         assert!(share >= 99.0, "{name}: only {share:.2} % agree");
     }
+}
+
+/// The ray tree of a pixel (`RayTracer::probe`) adds up to the rendered pixel within one
+/// level, for every pixel of every lecture port and scene file (and of RayTracingExample at
+/// a larger size), depth 5, one sample: the probe records the same recursion that renders.
+#[test]
+fn the_ray_tree_adds_up_to_the_rendered_pixel() {
+    let tracer = RayTracer::default();
+    let (mut probed, mut deep, mut shadowed, mut worst) = (0usize, 0usize, 0usize, 0u8);
+    let mut frames = every_scene();
+    let example = (j3d::lectures::find("ray_tracing_example").unwrap().build)().unwrap();
+    frames.push(("ray_tracing_example 96×96".into(), example, 0.0));
+    for (name, u, t) in &frames {
+        let size = if name.ends_with("96×96") {
+            (96, 96)
+        } else {
+            (40, 30)
+        };
+        let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
+        run_behaviors(locale, view, *t);
+        let snap = Snapshot::take(locale, view, size.0, size.1);
+        let scene = TraceScene::new(&snap);
+        let image = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap()
+            .image;
+        for (x, y, p) in image.enumerate_pixels() {
+            let tree = tracer.probe(&scene, x, y).unwrap();
+            let sum = tree.rgb8();
+            let d = (0..3).map(|c| p[c].abs_diff(sum[c])).max().unwrap();
+            assert!(
+                d <= 1,
+                "{name} ({x}, {y}): drawn {:?}, tree adds up to {sum:?}",
+                p.0
+            );
+            assert!((tree.sum() - tree.radiance).abs().max_element() < 1e-4);
+            worst = worst.max(d);
+            probed += 1;
+            deep += usize::from(tree.nodes.iter().any(|n| n.depth > 1));
+            shadowed += usize::from(
+                tree.nodes
+                    .iter()
+                    .any(|n| n.shadow_rays.iter().any(|s| s.blocked)),
+            );
+        }
+    }
+    println!(
+        "{probed} pixels probed over {} frames: {deep} with reflected or refracted rays, \
+         {shadowed} with a blocked shadow ray; largest difference {worst} level(s)",
+        frames.len()
+    );
+    assert!(probed > 50_000 && deep > 2_000 && shadowed > 1_000);
+    assert!(tracer.probe(&scene_of_one_pixel(), 1, 0).is_none());
+}
+
+/// A snapshot of an empty scene, one pixel.
+fn scene_of_one_pixel() -> TraceScene<'static> {
+    let u = universe(&[], Color3f::ZERO);
+    TraceScene::new(Box::leak(Box::new(snapshot(&u, 1, 1))))
+}
+
+/// Two facing mirrors (k_r = 0.8, glowing 0.1), depth 3: the tree is a chain, primary →
+/// reflected → reflected, each node with one reflected child and no refracted one, the
+/// contributions 0.1, 0.08 and 0.064 (`0.1 · 0.8^k`), adding up to the pixel.
+#[test]
+fn a_mirrors_ray_tree_has_one_reflected_child_per_node() {
+    let mirror = || Some(OpticalAttributes::with_values(0.8, 0.0, 1.0).unwrap());
+    let glow = Color3f::splat(0.1);
+    let corners = |z: f32| {
+        [(-5.0, -5.0), (5.0, -5.0), (5.0, 5.0), (-5.0, 5.0)].map(|(x, y)| Point3f::new(x, y, z))
+    };
+    let front = quad(corners(0.0), None, unlit(glow, mirror()));
+    let mut back_corners = corners(3.0);
+    back_corners.reverse();
+    let back = quad(back_corners, None, unlit(glow, mirror()));
+    let u = universe(&[front.as_ref(), back.as_ref()], Color3f::ZERO);
+    let snap = snapshot(&u, 1, 1);
+    let scene = TraceScene::new(&snap);
+    let tracer = RayTracer::new(RayTraceOptions {
+        depth: 3,
+        min_contribution: 0.0,
+        ..Default::default()
+    })
+    .unwrap();
+    let tree = tracer.probe(&scene, 0, 0).unwrap();
+    assert_eq!(tree.nodes.len(), 3);
+    for (k, node) in tree.nodes.iter().enumerate() {
+        let branch = if k == 0 {
+            Branch::Primary
+        } else {
+            Branch::Reflected
+        };
+        assert_eq!(node.branch, branch);
+        assert_eq!(node.depth, k as u32 + 1);
+        assert_eq!(node.parent, k.checked_sub(1));
+        let expected = 0.1 * 0.8f32.powi(k as i32);
+        assert!(
+            (node.contribution().x - expected).abs() < 1e-6,
+            "{k}: {node:?}"
+        );
+        if k < 2 {
+            assert_eq!(node.children, vec![k + 1]);
+            let o = node.optics.unwrap();
+            assert_eq!(
+                (o.k_r, o.k_t, o.total_internal_reflection),
+                (0.8, 0.0, false)
+            );
+        } else {
+            assert!(node.children.is_empty() && node.optics.is_none());
+        }
+    }
+    assert!((tree.sum().x - 0.244).abs() < 1e-6);
+    let drawn = tracer
+        .trace_scene(&scene, &Progress::default(), |_| {})
+        .unwrap();
+    assert_eq!(drawn.image.get_pixel(0, 0).0[..3], tree.rgb8());
+}
+
+/// Inside glass, beyond the critical angle, the tree records total internal reflection:
+/// `k_t = 0`, all of it reflected, no refracted child; below the critical angle the ray
+/// also refracts out (a refracted child that sees the sky).
+#[test]
+fn beyond_the_critical_angle_the_ray_tree_has_no_refracted_child() {
+    let glass = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.5).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(10.0, 10.0, 0.1, Some(glass)).unwrap();
+    let u = universe(&[slab.as_ref()], Color3f::new(0.0, 1.0, 0.0));
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 3);
+    let critical = (1.0f32 / 1.5).asin().to_degrees();
+    for (degrees, total) in [(critical - 1.0, false), (critical + 1.0, true)] {
+        let theta = degrees.to_radians();
+        let ray = Ray::new(
+            Vec3::new(0.0, 0.0, -EYE_Z),
+            Vec3::new(theta.sin(), 0.0, theta.cos()),
+            0.0,
+            f32::INFINITY,
+        );
+        let level = Level {
+            depth: 2,
+            ..Level::primary((0, 0))
+        };
+        let mut rec = TreeRecorder::default();
+        let radiance =
+            w.radiance_recorded(&mut rec, Branch::Refracted, &ray, level, snap.clear_color);
+        let tree = rec.into_tree((0, 0), radiance);
+        let root = &tree.nodes[0];
+        let o = root.optics.unwrap();
+        assert_eq!(o.total_internal_reflection, total, "{degrees}°");
+        let branches: Vec<Branch> = root
+            .children
+            .iter()
+            .map(|&c| tree.nodes[c].branch)
+            .collect();
+        if total {
+            assert_eq!((o.k_r, o.k_t), (1.0, 0.0));
+            assert_eq!(branches, vec![Branch::Reflected]);
+        } else {
+            assert_eq!((o.k_r, o.k_t), (0.0, 1.0));
+            assert_eq!(branches, vec![Branch::Refracted]);
+            assert_eq!(tree.nodes[root.children[0]].hit.map(|h| h.shape), None);
+        }
+        assert!((tree.sum() - radiance).length() < 1e-6);
+    }
+}
+
+/// SimpleAnimation3D turns its cube every frame: with a `BvhCache` the first frame builds
+/// every shape's BVH and the later frames build none (the trees are refitted to where the
+/// shapes are now), and every frame is byte for byte the frame of a scene built from
+/// scratch.
+#[test]
+fn an_animation_rebuilds_no_bvh_and_draws_what_a_fresh_build_draws() {
+    let u = (j3d::lectures::find("simple_animation3d").unwrap().build)().unwrap();
+    let (locale, view) = (u.get_locale(), u.get_viewer().get_view());
+    let tracer = RayTracer::default();
+    let mut cache = BvhCache::default();
+    let (mut built, mut frames) = (Vec::new(), Vec::new());
+    for t in [1000.0, 2300.0, 4100.0, 7000.0] {
+        run_behaviors(locale, view, t);
+        let snap = Snapshot::take(locale, view, 64, 48);
+        let scene = TraceScene::with_cache(&snap, &mut cache);
+        let frame = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap();
+        built.push((frame.stats.shapes_built, frame.stats.shapes_traced));
+        let fresh = tracer.trace(&snap, &Progress::default()).unwrap();
+        assert!(
+            frame.image == fresh.image,
+            "t = {t}: not the fresh build's picture"
+        );
+        assert_eq!(fresh.stats.shapes_built, fresh.stats.shapes_traced);
+        frames.push(frame.image);
+    }
+    println!("shapes built, traced per frame: {built:?}");
+    let n = built[0].1;
+    assert!(n > 0);
+    assert_eq!(built, vec![(n, n), (0, n), (0, n), (0, n)]);
+    assert!(frames.windows(2).any(|w| w[0] != w[1]), "the cube turns");
+}
+
+/// A shape whose geometry is replaced between frames gets a new BVH; the shape that did not
+/// change keeps its own.
+#[test]
+fn a_new_geometry_rebuilds_the_bvh_of_its_shape_only() {
+    let corners = |x: f32, z: f32| {
+        [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+            .map(|(dx, y)| Point3f::new(x + dx, y, z))
+    };
+    let still = quad(
+        corners(-0.6, 0.0),
+        None,
+        unlit(Color3f::new(1.0, 0.0, 0.0), None),
+    );
+    let changing = quad(
+        corners(0.6, 0.0),
+        None,
+        unlit(Color3f::new(0.0, 1.0, 0.0), None),
+    );
+    changing
+        .set_capability(Shape3D::ALLOW_GEOMETRY_WRITE)
+        .unwrap();
+    let u = universe(&[still.as_ref(), changing.as_ref()], Color3f::ZERO);
+    let tracer = RayTracer::default();
+    let mut cache = BvhCache::default();
+    let frame = |cache: &mut BvhCache| {
+        let snap = snapshot(&u, 32, 32);
+        let scene = TraceScene::with_cache(&snap, cache);
+        let image = tracer
+            .trace_scene(&scene, &Progress::default(), |_| {})
+            .unwrap()
+            .image;
+        assert_eq!(
+            image,
+            tracer.trace(&snap, &Progress::default()).unwrap().image
+        );
+        (scene.shapes_built, scene.shapes_traced)
+    };
+    assert_eq!(frame(&mut cache), (2, 2));
+    assert_eq!(frame(&mut cache), (0, 2));
+    let moved = quad(corners(0.6, -0.5), None, unlit(Color3f::ONE, None));
+    changing
+        .set_geometry(moved.get_geometry().unwrap())
+        .unwrap();
+    assert_eq!(frame(&mut cache), (1, 2));
+    assert_eq!(frame(&mut cache), (0, 2));
+}
+
+/// A mirror floor (k_r = 1, black itself) under a Background image: a reflected ray sees
+/// the image where a ray from the eye in its direction sees it, so pixel (x, y) of the
+/// floor shows the image's pixel (x, h − 1 − y), mirrored about the horizon.
+#[test]
+fn a_mirror_reflects_the_background_image() {
+    let (w, h) = (64u32, 48u32);
+    let pixels: Vec<[u8; 4]> = (0..w * h)
+        .map(|k| [(k % w * 4) as u8, (k / w * 5) as u8, 200, 255])
+        .collect();
+    let image = ImageComponent2D::new(ImageComponent2D::FORMAT_RGB, w, h, pixels.clone()).unwrap();
+    let mirror = Some(OpticalAttributes::with_values(1.0, 0.0, 1.0).unwrap());
+    let floor = quad(
+        [(-50.0, 2.4), (50.0, 2.4), (50.0, -100.0), (-50.0, -100.0)]
+            .map(|(x, z)| Point3f::new(x, -0.3, z)),
+        None,
+        unlit(Color3f::ZERO, mirror),
+    );
+    let scene = BranchGroup::new();
+    scene.add_child(&floor).unwrap();
+    let bg = Background::with_image(&image);
+    bg.set_application_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
+    scene.add_child(&bg).unwrap();
+    let u = j3d::lectures::frame::standard_universe(&scene, &BranchGroup::new()).unwrap();
+    let traced = trace(&u, (w, h), 0.0, RayTraceOptions::default());
+    let mut checked = 0;
+    for y in h / 2 + 4..h {
+        for x in 0..w {
+            let [r, g, b, _] = pixels[((h - 1 - y) * w + x) as usize];
+            assert_eq!(traced.get_pixel(x, y).0, [r, g, b], "({x}, {y})");
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 64 * 20);
+    // Above the horizon the eye sees the image itself.
+    assert_eq!(
+        traced.get_pixel(5, 3).0[..],
+        pixels[(3 * w + 5) as usize][..3]
+    );
+}
+
+/// Exponential fog (black, density 0.3) over a white plane at eye depth 3.414 seen through
+/// a clear slab (index 1, k_t = 1, black itself): the fog grows along the whole path, so
+/// the plane is fogged exactly as if the slab were not there, `e^(−0.3·3.414)`, and the ray
+/// tree's contributions (each weakened by the fog before it) add up to it.
+#[test]
+fn fog_applies_along_the_whole_path_of_a_ray() {
+    let clear = unlit(
+        Color3f::ZERO,
+        Some(OpticalAttributes::with_values(0.0, 1.0, 1.0).unwrap()),
+    );
+    let slab = j3d::utils::geometry::Box::with_size(3.0, 3.0, 0.1, Some(clear)).unwrap();
+    let plane = quad(
+        [(-4.0, -4.0), (4.0, -4.0), (4.0, 4.0), (-4.0, 4.0)].map(|(x, y)| Point3f::new(x, y, -1.0)),
+        None,
+        unlit(Color3f::ONE, None),
+    );
+    let fog = ExponentialFog::with_density(Color3f::ZERO, 0.3).unwrap();
+    fog.set_influencing_bounds(Bounds::from(BoundingSphere::max()))
+        .unwrap();
+    let u = universe(
+        &[slab.as_ref(), plane.as_ref(), fog.as_ref()],
+        Color3f::ZERO,
+    );
+    let snap = snapshot(&u, 8, 8);
+    let scene = TraceScene::new(&snap);
+    let w = whitted(&scene, 5);
+    let ray = Ray::new(Vec3::ZERO, -Vec3::Z, 0.0, f32::INFINITY);
+    let mut rec = TreeRecorder::default();
+    let got = w.radiance_recorded(
+        &mut rec,
+        Branch::Primary,
+        &ray,
+        Level::primary((0, 0)),
+        Vec3::ZERO,
+    );
+    let expected = (-0.3f32 * (EYE_Z + 1.0)).exp();
+    assert!(
+        (got - Vec3::splat(expected)).abs().max_element() < 1e-5,
+        "{got} vs {expected}"
+    );
+    let tree = rec.into_tree((0, 0), got);
+    assert_eq!(tree.nodes.len(), 3, "{:?}", tree.nodes);
+    assert!((tree.sum() - got).abs().max_element() < 1e-6);
 }

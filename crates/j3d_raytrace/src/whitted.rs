@@ -22,11 +22,17 @@
 //!   pattern drops the pixel) and acts as blended with `α = kept/16` for deeper rays.
 //! * The recursion stops at the depth limit (depth 1: primary rays only) and where a ray's
 //!   weight (the product of the `k`s on its way from the eye) falls below the minimum
-//!   contribution. Rays that leave the scene see the Background colour (a primary ray sees
-//!   the Background image too, at its pixel).
+//!   contribution. Rays that leave the scene see the Background: a primary ray its image at
+//!   its pixel (or its colour), a deeper ray the image where a ray from the eye in its
+//!   direction would see it ([`TraceScene::background_towards`]).
+//! * Fog applies at every hit, to the local colour and to the rays the hit spawns alike:
+//!   at the eye depth of the point for what the eye sees, as the rasterizer fogs it; over
+//!   the length of the ray for deeper rays, so that a reflection is fogged along its whole
+//!   path from the eye.
 
 use crate::optics::{reflect, refract, schlick};
 use crate::ray::Ray;
+use crate::ray_tree::{Branch, NoRecord, Optics, Recorder};
 use crate::scene::{SurfaceHit, TraceScene};
 use glam::{Vec3, Vec4, Vec4Swizzles};
 use j3d_render::{
@@ -103,6 +109,34 @@ impl Whitted<'_, '_> {
     /// it leaves the scene. A ray of depth 1 (from the eye, or on through a BLENDED
     /// surface) culls faces as the rasterizer does and is fogged.
     pub fn radiance(&self, ray: &Ray, level: Level, background: Vec3) -> Vec3 {
+        self.radiance_recorded(&mut NoRecord, Branch::Primary, ray, level, background)
+    }
+
+    /// [`Whitted::radiance`], reporting every ray of the tree (cast for `branch`) to `rec`
+    /// ([`crate::ray_tree`]); rendering passes [`NoRecord`], which costs nothing.
+    pub fn radiance_recorded<R: Recorder>(
+        &self,
+        rec: &mut R,
+        branch: Branch,
+        ray: &Ray,
+        level: Level,
+        background: Vec3,
+    ) -> Vec3 {
+        rec.enter(branch, ray, level.depth, level.weight);
+        let c = self.ray_colour(rec, ray, level, background);
+        rec.leave();
+        c
+    }
+
+    /// The body of [`Whitted::radiance_recorded`], between the recorder's `enter` and
+    /// `leave`.
+    fn ray_colour<R: Recorder>(
+        &self,
+        rec: &mut R,
+        ray: &Ray,
+        level: Level,
+        background: Vec3,
+    ) -> Vec3 {
         // What the eye sees directly, also through BLENDED surfaces: culled and fogged as
         // the rasterizer draws it.
         let primary = level.depth == 1;
@@ -112,6 +146,7 @@ impl Whitted<'_, '_> {
             1
         });
         let Some(hit) = self.scene.closest(ray, primary) else {
+            rec.background(background);
             return background;
         };
         let s = self.scene.surface(ray, &hit);
@@ -128,57 +163,86 @@ impl Whitted<'_, '_> {
                 let (x, y) = level.pixel;
                 let height = self.scene.snapshot.camera.height;
                 if !screen_door_keeps(kept, x as i64, height as i64 - 1 - y as i64) {
-                    return match level.layers {
-                        0 => background,
-                        n => self.radiance(
-                            &behind,
-                            Level {
-                                layers: n - 1,
-                                ..level
-                            },
-                            background,
-                        ),
+                    if level.layers == 0 {
+                        rec.background(background);
+                        return background;
+                    }
+                    rec.surface(&s, Vec3::ZERO, 0.0);
+                    let next = Level {
+                        layers: level.layers - 1,
+                        ..level
                     };
+                    return self.radiance_recorded(rec, Branch::Through, &behind, next, background);
                 }
             } else {
                 see_through = true;
             }
         }
-        let local = self.local(&s, d, primary);
+        let local = self.local(rec, &s, d, primary);
         let mut color = local.xyz().clamp(Vec3::ZERO, Vec3::ONE);
-        if primary && let Some(fog) = &shape.fog {
-            color = fog
-                .apply((color * 255.0).extend(1.0), -s.p.z * fog.per_eye_unit)
-                .xyz()
-                / 255.0;
+        // The shape's fog between the hit and where the ray comes from: at the eye depth
+        // of the point for what the eye sees (the rasterizer's fog), over the length of
+        // the ray for a deeper one (so that fog grows with the whole path from the eye).
+        // It mixes the local colour towards the fog colour and weakens the rays the hit
+        // spawns by the same factor f: f·(I_local + k_r·I_r + k_t·I_t) + (1 − f)·C_fog.
+        let mut fog_factor = 1.0;
+        if let Some(fog) = &shape.fog {
+            let depth = if primary {
+                -s.p.z * fog.per_eye_unit
+            } else {
+                hit.t * ray.dir.length() * fog.per_eye_unit
+            };
+            color = fog.apply((color * 255.0).extend(1.0), depth).xyz() / 255.0;
+            fog_factor = fog.kind.factor(depth);
         }
         let optics = app.optics;
+        let mut share = 1.0;
+        let mut beyond = None;
         if see_through && optics.transmissivity == 0.0 {
             let alpha = match app.transparency {
                 Transparency::ScreenDoor { level } => level as f32 / 16.0,
                 _ => local.w.clamp(0.0, 1.0),
             };
+            share = alpha;
             let through = level.weight * (1.0 - alpha);
             if level.layers > 0 && through >= self.min_contribution {
-                let next = Level {
-                    weight: through,
-                    layers: level.layers - 1,
-                    ..level
-                };
-                let beyond = self.radiance(&behind, next, background);
-                color = color * alpha + beyond * (1.0 - alpha);
-            } else {
-                color *= alpha;
+                beyond = Some((
+                    alpha,
+                    Level {
+                        weight: through,
+                        layers: level.layers - 1,
+                        ..level
+                    },
+                ));
             }
         }
+        rec.surface(&s, color, share);
+        color = match beyond {
+            Some((alpha, next)) => {
+                let beyond =
+                    self.radiance_recorded(rec, Branch::Through, &behind, next, background);
+                color * alpha + beyond * (1.0 - alpha)
+            }
+            None => color * share,
+        };
         if level.depth >= self.max_depth {
             return color;
         }
-        color + self.secondary(&s, d, app, level)
+        color + self.secondary(rec, &s, d, app, (level, fog_factor))
     }
 
-    /// `k_r·I(reflected) + k_t·I(refracted)` at `s` for a ray in unit direction `d`.
-    fn secondary(&self, s: &SurfaceHit, d: Vec3, app: &ResolvedAppearance, level: Level) -> Vec3 {
+    /// `f·(k_r·I(reflected) + k_t·I(refracted))` at `s` for a ray in unit direction `d`,
+    /// `f` the fog factor between the hit and where the ray came from (1 without fog).
+    /// Rays that leave the scene see the background in their direction
+    /// ([`TraceScene::background_towards`]).
+    fn secondary<R: Recorder>(
+        &self,
+        rec: &mut R,
+        s: &SurfaceHit,
+        d: Vec3,
+        app: &ResolvedAppearance,
+        (level, fog): (Level, f32),
+    ) -> Vec3 {
         let o = app.optics;
         if o.reflectivity == 0.0 && o.transmissivity == 0.0 {
             return Vec3::ZERO;
@@ -214,31 +278,46 @@ impl Whitted<'_, '_> {
                 o.transmissivity * (1.0 - fresnel),
             ),
         };
+        rec.optics(Optics {
+            k_r,
+            k_t,
+            fresnel: o.fresnel.then_some(fresnel),
+            total_internal_reflection: o.transmissivity > 0.0 && refracted.is_none(),
+        });
         let eps = offset_at(s.p);
-        let clear = self.scene.snapshot.clear_color;
         let mut out = Vec3::ZERO;
         let next = |k: f32| Level {
             depth: level.depth + 1,
             weight: level.weight * k,
             ..level
         };
+        let (k_r, k_t) = (k_r * fog, k_t * fog);
         if k_r > 0.0 && level.weight * k_r >= self.min_contribution {
             let r = Ray::new(s.p, reflect(d, n), eps, f32::INFINITY);
-            out += k_r * self.radiance(&r, next(k_r), clear);
+            let sky = self.scene.background_towards(r.dir);
+            out += k_r * self.radiance_recorded(rec, Branch::Reflected, &r, next(k_r), sky);
         }
         if let Some(t) = refracted
             && k_t > 0.0
             && level.weight * k_t >= self.min_contribution
         {
             let r = Ray::new(s.p, t, eps, f32::INFINITY);
-            out += k_t * self.radiance(&r, next(k_t), clear);
+            let sky = self.scene.background_towards(r.dir);
+            out += k_t * self.radiance_recorded(rec, Branch::Refracted, &r, next(k_t), sky);
         }
         out
     }
 
-    /// `S_j`: 0 when something lies between `p` and the light in direction `l` at
+    /// `S_j`: 0 when something lies between `p` and light `light` in direction `l` at
     /// `distance`, else 1.
-    fn shadow(&self, s: &SurfaceHit, l: Vec3, distance: f32) -> f32 {
+    fn shadow<R: Recorder>(
+        &self,
+        rec: &mut R,
+        s: &SurfaceHit,
+        light: usize,
+        l: Vec3,
+        distance: f32,
+    ) -> f32 {
         if !self.shadows {
             return 1.0;
         }
@@ -256,13 +335,15 @@ impl Whitted<'_, '_> {
             f32::INFINITY
         };
         let ray = Ray::new(origin, l, 0.0, far);
-        if self.scene.occluded(&ray) { 0.0 } else { 1.0 }
+        let blocked = self.scene.occluded(&ray);
+        rec.shadow(light, &ray, blocked);
+        if blocked { 0.0 } else { 1.0 }
     }
 
     /// The local colour (rgb, alpha) at `s` seen along unit direction `d`: the illumination
     /// equation of a lit shape, or its unlit colour, with its texture, as the rasterizer's
     /// per-pixel path computes a fragment.
-    fn local(&self, s: &SurfaceHit, d: Vec3, primary: bool) -> Vec4 {
+    fn local<R: Recorder>(&self, rec: &mut R, s: &SurfaceHit, d: Vec3, primary: bool) -> Vec4 {
         let shape = &self.scene.snapshot.shapes[s.shape];
         let app = &shape.appearance;
         let texel = app.texturing.as_ref().map(|t| {
@@ -313,7 +394,7 @@ impl Whitted<'_, '_> {
             &shape.lights,
             &at,
             &self.lighting,
-            |_, l, distance| self.shadow(s, l, distance),
+            |light, l, distance| self.shadow(rec, s, light, l, distance),
             |_, _| {},
         );
         match texel {

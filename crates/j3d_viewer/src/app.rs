@@ -384,7 +384,7 @@ impl ViewerApp {
             self.frame_warnings = r.warnings.clone();
         }
         let size = [r.image.width(), r.image.height()];
-        self.tools.receive(ctx, r.probe, size);
+        self.tools.receive(ctx, r.probe, r.ray_tree, size);
         self.automation.count(r.render_ms);
         let shown = Shown {
             job: r.job,
@@ -649,6 +649,11 @@ impl ViewerApp {
                 self.radiosity
                     .probe_marker(ui, response.rect, at, per_pixel);
             }
+            if let (Some(tree), Some(shown)) = (self.tools.ray_tree_overlay(), self.canvas.shown())
+            {
+                let per_pixel = shown.points_per_pixel(ui.ctx().pixels_per_point());
+                crate::ray_tree_view::decorate(ui, response.rect, per_pixel, tree);
+            }
         }
     }
 
@@ -705,7 +710,7 @@ fn wraps(source: &Source) -> bool {
 impl eframe::App for ViewerApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if let Some(frame) = self.canvas.poll() {
+        if let Some(frame) = self.canvas.poll(&ctx) {
             self.receive(&ctx, frame);
         }
         let interaction = self.interaction();

@@ -31,6 +31,7 @@
 
 #![deny(clippy::undocumented_unsafe_blocks)]
 
+mod frame_views;
 mod framebuffer;
 mod passes;
 mod probe;
@@ -39,6 +40,7 @@ mod renderer;
 mod shading;
 mod snapshot;
 
+pub use frame_views::{GBufferTexel, GBufferView, ShadeCounts};
 pub use probe::{Equation, FogShare, LightShare, PixelProbe, ProbedVertex, Shading, TexelShare};
 pub use raster::span_simd::SpanLoop;
 pub use renderer::{
@@ -54,7 +56,10 @@ pub use shading::{
     SpotCone, SurfaceDerivatives, SurfaceMaterial, SurfacePoint, Texels, TextureImage, Texturing,
     illuminate, illuminate_shadowed,
 };
-pub use shading::{ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, shadow_factor};
+pub use shading::{
+    ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, ShadowTest, shadow_factor,
+    shadow_test,
+};
 pub use snapshot::appearance::{Cull, ResolvedAppearance, Transparency, gl_shininess};
 pub use snapshot::camera::{Camera, projection_matrix, viewport};
 pub use snapshot::image_cache::ImageCache;

@@ -25,7 +25,7 @@ use crate::shading::lighting::{
 };
 use crate::shading::quantize::pack_scaled;
 use crate::shading::screen_door::keeps;
-use crate::shading::shadow::{ReceiverShadows, ShadowMap};
+use crate::shading::shadow::{ReceiverShadows, ShadowMap, ShadowTest};
 use crate::shading::{Texels, Texturing};
 use crate::snapshot::light_reach::LightReach;
 use crate::snapshot::{ShapeSnapshot, Snapshot};
@@ -49,6 +49,10 @@ pub struct LightShare {
     /// The shadow factor S_j at the point (1 without a shadow map, or where the light does
     /// not light the point anyway); the term is already multiplied by it.
     pub shadow: f32,
+    /// The depth test that gave [`LightShare::shadow`]: the distance the light's map
+    /// stores where the point falls against the point's own (`None` without a map, or
+    /// where the map does not cover the point).
+    pub shadow_test: Option<ShadowTest>,
 }
 
 /// The illumination equation evaluated at one point.
@@ -177,6 +181,7 @@ impl Equation {
     ) -> Equation {
         let mut terms: Vec<Option<LightTerm>> = vec![None; snap.lights.len()];
         let mut s_j = vec![1.0; snap.lights.len()];
+        let mut tests = vec![None; snap.lights.len()];
         let sum = illuminate_shadowed(
             &material,
             shape.ambient,
@@ -184,8 +189,10 @@ impl Equation {
             &SurfacePoint::seen(p, n, opts),
             opts,
             |i, l, _| {
-                let s = shadows.map_or(1.0, |r| r.factor(i, p, n, l));
+                let test = shadows.and_then(|r| r.test(i, p, n, l));
+                let s = test.map_or(1.0, |t| t.factor);
                 s_j[shape.light_ids[i]] = s;
+                tests[shape.light_ids[i]] = test;
                 s
             },
             |i, t| {
@@ -208,6 +215,7 @@ impl Equation {
                 reach: shape.reach.get(i).copied().unwrap_or(LightReach::Disabled),
                 term: terms[i],
                 shadow: s_j[i],
+                shadow_test: tests[i],
             })
             .collect();
         let ambient_light = shape.ambient.min(Vec3::ONE);

@@ -1,6 +1,7 @@
 //! The renderer: one frame from the live graph to a picture, through the stages in order
 //! (behaviours, snapshot, vertex stage and assembly, binning, tiles in parallel, image).
 
+use crate::frame_views::{GBufferView, ShadeCounts};
 use crate::framebuffer::{Framebuffer, TILE, TILE_PIXELS};
 use crate::passes::deferred::shade_tile;
 use crate::passes::shadow_map::ShadowPass;
@@ -67,6 +68,10 @@ pub struct RenderOptions {
     /// [`RenderOptions::shade_override`] says) once per visible pixel; BLENDED shapes are
     /// drawn forward afterwards. The picture equals forward per-pixel Phong's.
     pub deferred: bool,
+    /// Count, per pixel, the fragments shaded ([`Renderer::shade_counts`], the viewer's
+    /// heat map). The picture is the same; the frame goes pixel by pixel, not through the
+    /// SIMD loop, so it is slower. Off, nothing is counted and nothing is spent.
+    pub count_shading: bool,
 }
 
 /// Counts from the last frame.
@@ -111,6 +116,10 @@ pub struct Renderer {
     images: ImageCache,
     shadow_pass: ShadowPass,
     gbuffers: Vec<Vec<GSample>>,
+    /// Per tile, the fragments each pixel shaded (sized only when counted).
+    shade_counts: Vec<Vec<u32>>,
+    /// Whether the last frame was drawn deferred, and whether it counted its shading.
+    last_frame: (bool, bool),
 }
 
 /// Checks a canvas size.
@@ -212,11 +221,40 @@ impl Renderer {
         self.shadow_pass.maps()
     }
 
+    /// How many fragments each pixel of the last frame shaded, when it was drawn with
+    /// [`RenderOptions::count_shading`] (`None` otherwise).
+    pub fn shade_counts(&self) -> Option<ShadeCounts<'_>> {
+        let fb = &self.framebuffer;
+        self.last_frame.1.then_some(ShadeCounts {
+            tiles: &self.shade_counts[..fb.tile_count()],
+            tiles_x: fb.tiles_x,
+            width: fb.width,
+            height: fb.height,
+        })
+    }
+
+    /// The last frame's depth buffer and, when it was drawn deferred, its G-buffer, read
+    /// with `snap`, the snapshot it was drawn from.
+    pub fn gbuffer<'a>(&'a self, snap: &'a Snapshot) -> GBufferView<'a> {
+        let tiles = self.framebuffer.tile_count();
+        GBufferView {
+            framebuffer: &self.framebuffer,
+            samples: if self.last_frame.0 {
+                &self.gbuffers[..tiles]
+            } else {
+                &[]
+            },
+            snap,
+        }
+    }
+
     /// Draws a snapshot.
     pub fn render_snapshot(&mut self, snap: &Snapshot) -> Frame<'_> {
         let (width, height) = (snap.camera.width, snap.camera.height);
         let lighting = self.lighting_options(snap);
         let deferred = self.options.deferred;
+        let counting = self.options.count_shading;
+        self.last_frame = (deferred, counting);
         let shade_override = if deferred {
             Some(ShadeModel::Phong)
         } else {
@@ -283,6 +321,15 @@ impl Renderer {
                 g.resize(TILE_PIXELS, GSample::EMPTY);
             }
         }
+        // Likewise the shade counts, sized only when counted.
+        if self.shade_counts.len() < fb.tile_count() {
+            self.shade_counts.resize_with(fb.tile_count(), Vec::new);
+        }
+        if counting {
+            for c in &mut self.shade_counts[..fb.tile_count()] {
+                c.resize(TILE_PIXELS, 0);
+            }
+        }
         let clear = pack_rgba(
             snap.clear_color.x,
             snap.clear_color.y,
@@ -313,69 +360,86 @@ impl Renderer {
             .zip(fb.drawn.par_iter_mut())
             .zip(self.rows.par_iter_mut())
             .zip(self.gbuffers[..tiles].par_iter_mut())
+            .zip(self.shade_counts[..tiles].par_iter_mut())
             .enumerate()
-            .map(|(t, ((((color, depth), drawn), rows), gbuffer))| {
-                let lists = bins.tile(t);
-                // A tile no triangle touches is only ever the clear colour: it is written
-                // straight into the image, without clearing its buffers.
-                *drawn = background.is_some() || lists.iter().any(|l| !l.is_empty());
-                if !*drawn {
-                    return (0, 0);
-                }
-                let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
-                match &background {
-                    Some((img, layout)) => img.fill_tile(layout, color, (x0, y0), clear),
-                    None => color.fill(clear),
-                }
-                depth.fill(1.0);
-                let mut max_depth = 1.0;
-                if !deferred {
-                    let mut tile = TileTarget {
+            .map(
+                |(t, (((((color, depth), drawn), rows), gbuffer), counts))| {
+                    let mut counts = counting.then(move || {
+                        counts.fill(0);
+                        &mut counts[..]
+                    });
+                    let lists = bins.tile(t);
+                    // A tile no triangle touches is only ever the clear colour: it is written
+                    // straight into the image, without clearing its buffers.
+                    *drawn = background.is_some() || lists.iter().any(|l| !l.is_empty());
+                    if !*drawn {
+                        return (0, 0);
+                    }
+                    let (x0, y0) = (((t % tiles_x) * TILE) as u32, ((t / tiles_x) * TILE) as u32);
+                    match &background {
+                        Some((img, layout)) => img.fill_tile(layout, color, (x0, y0), clear),
+                        None => color.fill(clear),
+                    }
+                    depth.fill(1.0);
+                    let mut max_depth = 1.0;
+                    if !deferred {
+                        let mut tile = TileTarget {
+                            x0,
+                            y0,
+                            color,
+                            depth,
+                            rows,
+                            pass: match counts {
+                                Some(c) => TilePass::ForwardCounting(c),
+                                None => TilePass::Forward,
+                            },
+                        };
+                        let n = raster_tile(&input, &lists, &mut tile, &mut max_depth);
+                        return (n, n);
+                    }
+                    let samples = gbuffer;
+                    samples.fill(GSample::EMPTY);
+                    // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
+                    // shapes are drawn forward over the result.
+                    let mut opaque = TileTarget {
+                        x0,
+                        y0,
+                        color: &mut *color,
+                        depth: &mut *depth,
+                        rows: &mut *rows,
+                        pass: TilePass::GBuffer {
+                            samples: &mut samples[..],
+                            stored: 0,
+                            counts: counts.as_deref_mut(),
+                        },
+                    };
+                    let drawn_opaque = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                    let stored = match opaque.pass {
+                        TilePass::GBuffer { stored, .. } => stored,
+                        _ => 0,
+                    };
+                    let resolved = shade_tile(&input, samples, color);
+                    if let Some(c) = counts.as_deref_mut() {
+                        // Pass 2 shaded each pixel that still holds a surface once.
+                        for (c, g) in c.iter_mut().zip(samples.iter()) {
+                            *c += u32::from(g.holds_surface());
+                        }
+                    }
+                    let mut blended = TileTarget {
                         x0,
                         y0,
                         color,
                         depth,
                         rows,
-                        pass: TilePass::Forward,
+                        pass: TilePass::Blended(counts),
                     };
-                    let n = raster_tile(&input, &lists, &mut tile, &mut max_depth);
-                    return (n, n);
-                }
-                let samples = gbuffer;
-                samples.fill(GSample::EMPTY);
-                // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
-                // shapes are drawn forward over the result.
-                let mut opaque = TileTarget {
-                    x0,
-                    y0,
-                    color: &mut *color,
-                    depth: &mut *depth,
-                    rows: &mut *rows,
-                    pass: TilePass::GBuffer {
-                        samples: &mut samples[..],
-                        stored: 0,
-                    },
-                };
-                let drawn_opaque = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
-                let stored = match opaque.pass {
-                    TilePass::GBuffer { stored, .. } => stored,
-                    _ => 0,
-                };
-                let resolved = shade_tile(&input, samples, color);
-                let mut blended = TileTarget {
-                    x0,
-                    y0,
-                    color,
-                    depth,
-                    rows,
-                    pass: TilePass::Blended,
-                };
-                let drawn_blended = raster_tile(&input, &lists, &mut blended, &mut max_depth);
-                (
-                    drawn_opaque + drawn_blended,
-                    drawn_opaque - stored + resolved + drawn_blended,
-                )
-            })
+                    let drawn_blended = raster_tile(&input, &lists, &mut blended, &mut max_depth);
+                    (
+                        drawn_opaque + drawn_blended,
+                        drawn_opaque - stored + resolved + drawn_blended,
+                    )
+                },
+            )
             .reduce(|| (0, 0), |a, b| (a.0 + b.0, a.1 + b.1));
         (stats.fragments, stats.fragments_shaded) = counts;
         fb.write_image(&mut self.image);

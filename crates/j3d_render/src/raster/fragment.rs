@@ -69,6 +69,9 @@ pub struct TileTarget<'a> {
 pub enum TilePass<'a> {
     /// Every shape, each fragment shaded at once (forward shading).
     Forward,
+    /// Forward shading that also counts, per pixel, the fragments it shades (the tile's
+    /// counts, `TILE × TILE`, row-major: [`crate::RenderOptions::count_shading`]).
+    ForwardCounting(&'a mut [u32]),
     /// Deferred shading's first pass: the opaque shapes only; a per-pixel lit fragment
     /// leaves its surface in the tile's G-buffer instead of a colour.
     GBuffer {
@@ -76,9 +79,12 @@ pub enum TilePass<'a> {
         samples: &'a mut [GSample],
         /// How many fragments were stored (not shaded) in this pass.
         stored: u64,
+        /// Per pixel, the fragments shaded at once, when counted.
+        counts: Option<&'a mut [u32]>,
     },
-    /// Deferred shading's last pass: the BLENDED shapes only, shaded at once.
-    Blended,
+    /// Deferred shading's last pass: the BLENDED shapes only, shaded at once (counted per
+    /// pixel when there are counts).
+    Blended(Option<&'a mut [u32]>),
 }
 
 impl TilePass<'_> {
@@ -86,9 +92,30 @@ impl TilePass<'_> {
     #[inline]
     pub fn draws(&self, state: &DrawState) -> bool {
         match self {
-            TilePass::Forward => true,
+            TilePass::Forward | TilePass::ForwardCounting(_) => true,
             TilePass::GBuffer { .. } => !state.blend,
-            TilePass::Blended => state.blend,
+            TilePass::Blended(_) => state.blend,
+        }
+    }
+
+    /// Whether this pass must go pixel by pixel (not the SIMD colour loop): it keeps
+    /// surfaces, or it counts the fragments of each pixel.
+    #[inline]
+    pub fn per_pixel(&self) -> bool {
+        !matches!(self, TilePass::Forward | TilePass::Blended(None))
+    }
+
+    /// Counts one fragment shaded at once at pixel `k`, when this pass counts.
+    #[inline]
+    pub fn count(&mut self, k: usize) {
+        match self {
+            TilePass::ForwardCounting(counts)
+            | TilePass::GBuffer {
+                counts: Some(counts),
+                ..
+            }
+            | TilePass::Blended(Some(counts)) => counts[k] += 1,
+            _ => {}
         }
     }
 
@@ -118,6 +145,13 @@ pub struct GSample {
 impl GSample {
     /// The shape index of a pixel with nothing to shade.
     pub const NONE: u32 = u32::MAX;
+
+    /// Whether the pixel holds a surface still to be shaded (deferred shading's pass 2
+    /// shades it).
+    #[inline]
+    pub fn holds_surface(&self) -> bool {
+        self.shape != GSample::NONE
+    }
     /// An empty sample.
     pub const EMPTY: GSample = GSample {
         shape: GSample::NONE,

@@ -162,6 +162,7 @@ pub fn draw_line(
             passed += 1;
             tile.color[k] = finish_fragment(state, color, fog, tile.color[k]);
             tile.pass.shaded_at(k);
+            tile.pass.count(k);
             if state.depth_write {
                 tile.depth[k] = z;
             }
@@ -202,6 +203,7 @@ pub fn draw_point(
             passed += 1;
             tile.color[k] = finish_fragment(state, color, v.fog, tile.color[k]);
             tile.pass.shaded_at(k);
+            tile.pass.count(k);
             if state.depth_write {
                 tile.depth[k] = s.z;
             }

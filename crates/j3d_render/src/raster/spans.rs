@@ -159,8 +159,9 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
         state.screen_door,
         state.fog,
         simd_blend,
-        // Deferred shading's first pass goes pixel by pixel (it keeps surfaces, not colours).
-        span_loop == SpanLoop::Scalar || matches!(tile.pass, TilePass::GBuffer { .. }),
+        // Deferred shading's first pass and a counting pass go pixel by pixel (they keep
+        // surfaces, or count fragments, not just colours).
+        span_loop == SpanLoop::Scalar || tile.pass.per_pixel(),
     ) {
         let params = if PERSP {
             TriangleParams::Perspective {
@@ -217,7 +218,10 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
             if state.depth_write {
                 depth[k] = z;
             }
-            if let TilePass::GBuffer { samples, stored } = &mut tile.pass {
+            if let TilePass::GBuffer {
+                samples, stored, ..
+            } = &mut tile.pass
+            {
                 let g = &mut samples[r.base + k];
                 if let Some((shape, surface)) = sh.deferred(p1, p2) {
                     *g = GSample {
@@ -230,6 +234,7 @@ fn draw_rows<S: Shader, const BLEND: bool, const PERSP: bool>(
                 }
                 g.shape = GSample::NONE;
             }
+            tile.pass.count(r.base + k);
             // The colour scaled to 0..255, with the same arithmetic as the SIMD loop.
             let c = if let (false, Some(_)) = (PERSP, planes) {
                 r.color + dcolor * kf

@@ -39,7 +39,10 @@ pub use lighting::{
     EyeLight, EyeLightKind, Illumination, LightTerm, LightingOptions, SpecularModel, SpotCone,
     SurfaceMaterial, SurfacePoint, illuminate, illuminate_shadowed,
 };
-pub use shadow::{ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, shadow_factor};
+pub use shadow::{
+    ReceiverShadows, ShadowFace, ShadowMap, ShadowProjection, ShadowTest, shadow_factor,
+    shadow_test,
+};
 pub use texels::Texels;
 pub use texture_image::{LevelChoice, MipLevel, TextureImage};
 pub use texture_stage::Texturing;

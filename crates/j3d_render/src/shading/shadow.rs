@@ -181,20 +181,38 @@ impl ShadowMap {
     }
 }
 
-/// The shadow factor `S_j ∈ [0, 1]` of `map`'s light at eye-space point `p` with unit
-/// normal `n`, `l` the unit vector from the point towards the light: 1 lit, 0 in shadow,
-/// in between the fraction of the filter's taps that see the light. Outside the map (a
-/// point no caster can be in front of, or behind a spot light) it is 1.
-pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
+/// Where a point falls in a shadow map, and the depth it is compared with: what
+/// [`shadow_factor`] finds before its filter runs.
+#[derive(Clone, Copy, Debug)]
+struct Located<'a> {
+    /// The face the point is looked up in.
+    face: &'a ShadowFace,
+    /// The point's texel (fractional: 0 is the first texel's centre), x to the right.
+    x: f32,
+    /// See `x`, y down.
+    y: f32,
+    /// The point's distance from the light along the face's axis.
+    distance: f32,
+    /// The depth bias there, in the same units.
+    bias: f32,
+    /// The window depth a tap must hold at least for the point to be lit by it.
+    z_lit: f32,
+}
+
+/// Where eye-space point `p` (unit normal `n`, `l` towards the light) falls in `map`;
+/// `None` where nothing can shadow it (outside the map, behind a spot light, nearer than
+/// the near plane).
+#[inline]
+fn locate(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> Option<Located<'_>> {
     let face = map.face_of(p);
     // p_L = T_L · T_V⁻¹ · p_V, then the perspective divide.
     let q = face.eye_to_light * p.extend(1.0);
     if q.w <= 0.0 {
-        return 1.0;
+        return None;
     }
     let ndc = q.xyz() / q.w;
     if !(ndc.x.abs() <= 1.0 && ndc.y.abs() <= 1.0 && ndc.z <= 1.0) {
-        return 1.0;
+        return None;
     }
     // The same viewport the rasterizer used for the map (y down, texel centres at +½).
     let size = map.size as f32;
@@ -209,11 +227,27 @@ pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
     // distance, so the division is made once and not per tap. Nearer than the near plane
     // nothing can be in front.
     if d - bias <= map.near {
-        return 1.0;
+        return None;
     }
-    let z_lit = map.window_depth(d - bias);
+    Some(Located {
+        face,
+        x,
+        y,
+        distance: d,
+        bias,
+        z_lit: map.window_depth(d - bias),
+    })
+}
+
+/// The fraction of the filter's taps around `at` that see the light.
+#[inline]
+fn filtered(map: &ShadowMap, at: &Located) -> f32 {
     let lit_at = |dx: f32, dy: f32| {
-        map.stored(face, (x + dx).round() as i32, (y + dy).round() as i32) >= z_lit
+        map.stored(
+            at.face,
+            (at.x + dx).round() as i32,
+            (at.y + dy).round() as i32,
+        ) >= at.z_lit
     };
     match map.filter {
         ShadowFilter::Hard => f32::from(u8::from(lit_at(0.0, 0.0))),
@@ -232,6 +266,55 @@ pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
             lit as f32 / POISSON.len() as f32
         }
     }
+}
+
+/// The shadow factor `S_j ∈ [0, 1]` of `map`'s light at eye-space point `p` with unit
+/// normal `n`, `l` the unit vector from the point towards the light: 1 lit, 0 in shadow,
+/// in between the fraction of the filter's taps that see the light. Outside the map (a
+/// point no caster can be in front of, or behind a spot light) it is 1.
+pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
+    locate(map, p, n, l).map_or(1.0, |at| filtered(map, &at))
+}
+
+/// The depth test of [`shadow_factor`] spelled out, for the pixel probe: what the map
+/// stores where the point falls and the point's own depth, both as distances from the light
+/// along the face's axis.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ShadowTest {
+    /// The face looked up (0 for a directional or spot light; +x, −x, +y, −y, +z, −z of a
+    /// point light's cube).
+    pub face: usize,
+    /// The texel at the centre of the filter (column, row from the top).
+    pub texel: [i32; 2],
+    /// The distance the map stores there: the nearest caster's (`None`: nothing was drawn
+    /// there, the map's far plane).
+    pub stored: Option<f32>,
+    /// The point's own distance from the light.
+    pub fragment: f32,
+    /// The bias subtracted from `fragment` before the comparison.
+    pub bias: f32,
+    /// `S_j`, as [`shadow_factor`] gives it.
+    pub factor: f32,
+}
+
+/// [`shadow_factor`]'s comparison at eye-space point `p` (see [`ShadowTest`]); `None`
+/// where the map does not cover the point (then `S_j` is 1).
+pub fn shadow_test(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> Option<ShadowTest> {
+    let at = locate(map, p, n, l)?;
+    let texel = [at.x.round() as i32, at.y.round() as i32];
+    let z = map.stored(at.face, texel[0], texel[1]);
+    Some(ShadowTest {
+        face: map
+            .faces
+            .iter()
+            .position(|f| std::ptr::eq(f, at.face))
+            .unwrap_or(0),
+        texel,
+        stored: (z < 1.0).then(|| map.distance(z)),
+        fragment: at.distance,
+        bias: at.bias,
+        factor: filtered(map, &at),
+    })
 }
 
 /// The shadow maps that fall on one receiving shape, found by the shape's own light index
@@ -261,10 +344,20 @@ impl<'a> ReceiverShadows<'a> {
     /// `S_j` of the shape's light `i` at eye-space point `p` (see [`shadow_factor`]).
     #[inline]
     pub fn factor(&self, i: usize, p: Vec3, n: Vec3, l: Vec3) -> f32 {
-        match self.light_ids.get(i).and_then(|&j| self.maps.get(j)) {
-            Some(Some(map)) => shadow_factor(map, p, n, l),
-            _ => 1.0,
-        }
+        self.map(i).map_or(1.0, |map| shadow_factor(map, p, n, l))
+    }
+
+    /// The depth test behind [`ReceiverShadows::factor`] (see [`shadow_test`]).
+    pub fn test(&self, i: usize, p: Vec3, n: Vec3, l: Vec3) -> Option<ShadowTest> {
+        shadow_test(self.map(i)?, p, n, l)
+    }
+
+    /// The map of the shape's light `i`, if it has one.
+    #[inline]
+    fn map(&self, i: usize) -> Option<&'a ShadowMap> {
+        self.light_ids
+            .get(i)
+            .and_then(|&j| self.maps.get(j)?.as_ref())
     }
 }
 

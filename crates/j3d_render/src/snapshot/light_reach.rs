@@ -20,6 +20,8 @@ pub struct LightSnapshot {
     pub local_to_vworld: Transform3D,
     /// Its influencing region in virtual-world coordinates (`None` reaches nothing).
     pub vworld_region: Option<Bounds>,
+    /// The light node's object id (`Node::object_id`), to find it in the graph.
+    pub node_id: usize,
 }
 
 /// Whether a light reaches a shape, and if not, why.

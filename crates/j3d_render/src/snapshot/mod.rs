@@ -212,6 +212,7 @@ impl Collected {
                     })
                 }
                 NodeRef::Light(l) => {
+                    let node_id = v.node().object_id();
                     let values = l.values();
                     let region = vworld_region(
                         values.influencing_bounds.as_ref(),
@@ -222,6 +223,7 @@ impl Collected {
                         values,
                         local_to_vworld: *m,
                         vworld_region: region,
+                        node_id,
                     });
                 }
                 NodeRef::Background(b) => out.backgrounds.push((b, *m)),

@@ -82,6 +82,17 @@ enum Command {
         /// raytraced.
         #[arg(long)]
         split: Option<j3d_viewer::app::Shading>,
+        /// What the canvas shows: picture, normals, depth, albedo or shade-count (the
+        /// G-buffer's channels need --deferred).
+        #[arg(long, default_value = "picture")]
+        view: j3d_viewer::gbuffer_view::FrameView,
+        /// Deferred shading: for the right half when split (compared with forward on the
+        /// left), otherwise for the whole canvas.
+        #[arg(long)]
+        deferred: bool,
+        /// Show the shadow map of the scene's first light that casts shadows, and its frustum.
+        #[arg(long)]
+        shadow_map: bool,
     },
     /// Render a lecture example to a PNG or JPEG file.
     Render {
@@ -282,6 +293,9 @@ fn run(cli: Cli) -> Result<(), String> {
         measure_fps: None,
         window: None,
         split: None,
+        view: Default::default(),
+        deferred: false,
+        shadow_map: false,
     });
     match command {
         Command::View {
@@ -292,6 +306,9 @@ fn run(cli: Cli) -> Result<(), String> {
             measure_fps,
             window,
             split,
+            view,
+            deferred,
+            shadow_map,
         } => j3d_viewer::run(j3d_viewer::ViewerOptions {
             lecture: scene,
             screenshot,
@@ -300,6 +317,11 @@ fn run(cli: Cli) -> Result<(), String> {
             measure_fps,
             window: window.map(|(w, h)| [w as f32, h as f32]),
             split,
+            start: j3d_viewer::settings::StartViews {
+                view,
+                deferred,
+                shadow_map,
+            },
         }),
         Command::List => {
             for l in j3d::lectures::LECTURES {

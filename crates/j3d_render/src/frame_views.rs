@@ -85,6 +85,11 @@ impl GBufferView<'_> {
         (self.framebuffer.width, self.framebuffer.height)
     }
 
+    /// Whether the frame was drawn deferred, so that there is a G-buffer to read.
+    pub fn holds_gbuffer(&self) -> bool {
+        !self.samples.is_empty()
+    }
+
     /// The window depth at pixel (x, y) from the top left: 1 where nothing was drawn.
     pub fn depth(&self, x: u32, y: u32) -> f32 {
         let fb = self.framebuffer;

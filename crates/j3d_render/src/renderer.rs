@@ -221,6 +221,11 @@ impl Renderer {
         self.shadow_pass.maps()
     }
 
+    /// The last frame's picture.
+    pub fn image(&self) -> &RgbaImage {
+        &self.image
+    }
+
     /// How many fragments each pixel of the last frame shaded, when it was drawn with
     /// [`RenderOptions::count_shading`] (`None` otherwise).
     pub fn shade_counts(&self) -> Option<ShadeCounts<'_>> {

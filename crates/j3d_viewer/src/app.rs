@@ -112,6 +112,8 @@ pub struct ViewerOptions {
     pub window: Option<[f32; 2]>,
     /// Split the canvas from the start, the right half with this shading.
     pub split: Option<Shading>,
+    /// The G-buffer view, deferred shading and shadow map the canvas starts with.
+    pub start: crate::settings::StartViews,
 }
 
 /// The viewer application.
@@ -146,6 +148,10 @@ pub struct ViewerApp {
     /// The scene file the viewer was opened on, listed first so that it stays one click
     /// away when a lecture example is shown.
     opened_file: Option<Source>,
+    /// The picked light's shadow map over the picture.
+    shadow: Option<crate::shadow_view::ShadowOverlay>,
+    /// Pick the first light that casts shadows once the scene arrives (`--shadow-map`).
+    pick_first_shadow: bool,
 }
 
 impl ViewerApp {
@@ -168,7 +174,8 @@ impl ViewerApp {
                 .map_or_else(String::new, |l| l.title.to_string()),
             watch: FileWatch::default(),
             source,
-            settings: CanvasSettings::new(options.split),
+            settings: CanvasSettings::new(options.split).starting_with(&options.start),
+            pick_first_shadow: options.start.shadow_map,
             canvas: Canvas::new(ctx),
             scene: None,
             tools: Tools::new(options.tool, options.probe),
@@ -181,6 +188,7 @@ impl ViewerApp {
             shortcuts_open: false,
             toolbar_rect: None,
             opened_file,
+            shadow: None,
         })
     }
 
@@ -202,6 +210,11 @@ impl ViewerApp {
     /// Where the toolbar was last drawn, in points.
     pub fn toolbar_rect(&self) -> Option<egui::Rect> {
         self.toolbar_rect
+    }
+
+    /// Whether a light's shadow map is shown over the picture.
+    pub fn shadow_inset_shown(&self) -> bool {
+        self.shadow.is_some()
     }
 
     /// Whether the shortcut sheet is open.
@@ -321,6 +334,9 @@ impl ViewerApp {
                     if kept_view {
                         self.canvas.scene_changed();
                     }
+                    if std::mem::take(&mut self.pick_first_shadow) {
+                        crate::shadow_view::pick_first_caster(ctx, &scene.universe);
+                    }
                     self.scene = Some(scene);
                     // A new scene's warnings are said even when they match the last one's.
                     self.frame_warnings.clear();
@@ -338,6 +354,10 @@ impl ViewerApp {
         }
         let size = [r.image.width(), r.image.height()];
         self.tools.receive(ctx, r.probe, size);
+        self.shadow = r
+            .shadow
+            .as_ref()
+            .map(|s| crate::shadow_view::ShadowOverlay::new(ctx, s, size));
         self.automation.count(r.render_ms);
         let shown = Shown {
             job: r.job,
@@ -567,6 +587,13 @@ impl ViewerApp {
             split_ray_trace: self.settings.split.and_then(|s| s.ray_trace_options()),
             revision: self.canvas.revision(),
             probe: self.tools.probe_at(),
+            views: [
+                self.settings.left.view,
+                self.settings
+                    .split
+                    .map_or(self.settings.left.view, |s| s.view),
+            ],
+            shadow_light: crate::shadow_view::picked_light(ui.ctx()),
         };
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {
@@ -588,6 +615,9 @@ impl ViewerApp {
                 self.tools.overlay(),
                 hint.as_deref(),
             );
+            if let Some(s) = &self.shadow {
+                s.paint(ui, response.rect);
+            }
         }
     }
 

@@ -22,7 +22,8 @@ pub struct Edits {
 }
 
 impl Edits {
-    fn apply(&mut self, result: j3d_core::Result<()>) {
+    /// Takes in what a setter answered.
+    pub(crate) fn apply(&mut self, result: j3d_core::Result<()>) {
         match result {
             Ok(()) => self.changed = true,
             Err(e) => self.error = Some(e.to_string()),
@@ -538,6 +539,7 @@ fn light(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
             }
         }
     }
+    crate::shadow_view::light_controls(ui, l, edits);
 }
 
 /// Every node of `universe`'s graphs, parents before children, through Links too (each

@@ -9,6 +9,7 @@
 pub mod app;
 pub mod automation;
 pub mod canvas;
+pub mod gbuffer_view;
 pub mod inspector;
 pub mod navigation;
 pub mod playback;
@@ -16,6 +17,7 @@ pub mod plots;
 pub mod probe_view;
 pub mod scene;
 pub mod settings;
+pub mod shadow_view;
 pub mod source;
 pub mod tools;
 pub mod watch;

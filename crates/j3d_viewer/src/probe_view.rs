@@ -256,6 +256,7 @@ pub fn panel(ui: &mut egui::Ui, r: &ProbeResult, shape_path: Option<&[String]>) 
             ));
         }
     }
+    crate::shadow_view::probe_depths(ui, p);
     ui.separator();
     crate::worked::show(ui, p, r.specular);
     if let Some(t) = &p.texture {

@@ -3,6 +3,7 @@
 //! shadow maps, the ray tracer's depth and samples), for the whole canvas or for each half
 //! of a split canvas.
 
+use crate::gbuffer_view::FrameView;
 use eframe::egui;
 use j3d_core::ShadeModel;
 use j3d_raytrace::RayTraceOptions;
@@ -79,6 +80,10 @@ pub struct Settings {
     pub clamp_attenuation: bool,
     /// Shadow maps in the rasterizer ([`RenderOptions::shadows`]).
     pub shadows: bool,
+    /// Deferred shading ([`RenderOptions::deferred`]).
+    pub deferred: bool,
+    /// What the canvas shows: the picture, a G-buffer channel or the shade counts.
+    pub view: FrameView,
     /// The ray tracer's depth, [`DEPTHS`] ([`RayTraceOptions::depth`]).
     pub depth: u32,
     /// The ray tracer's `n × n` samples per pixel, [`SAMPLES`] ([`RayTraceOptions::samples`]).
@@ -97,6 +102,8 @@ impl Default for Settings {
             specular: SpecularModel::HalfVector,
             clamp_attenuation: false,
             shadows: false,
+            deferred: false,
+            view: FrameView::Picture,
             depth: RayTraceOptions::default().depth,
             samples: RayTraceOptions::default().samples,
         }
@@ -114,6 +121,8 @@ impl Settings {
             specular: self.specular,
             clamp_attenuation: self.clamp_attenuation,
             shadows: self.shadows,
+            deferred: self.deferred,
+            count_shading: self.view == FrameView::ShadeCount,
             ..RenderOptions::default()
         }
     }
@@ -133,10 +142,16 @@ impl Settings {
     pub fn label(&self) -> String {
         let renderer = if self.shading == Shading::RayTraced {
             format!(" · depth {}, {n}×{n} samples", self.depth, n = self.samples)
-        } else if self.shadows {
-            " · shadows".to_string()
         } else {
-            String::new()
+            format!(
+                "{}{}{}",
+                if self.shadows { " · shadows" } else { "" },
+                if self.deferred { " · deferred" } else { "" },
+                match self.view {
+                    FrameView::Picture => String::new(),
+                    v => format!(" · {}", v.label()),
+                }
+            )
         };
         format!(
             "{} · {}{}{renderer}",
@@ -204,6 +219,13 @@ impl Settings {
              ShadowAttributes; not in Java 3D; the ray tracer always casts shadow rays)",
         );
         let ray_traced = self.shading == Shading::RayTraced;
+        ui.add_enabled_ui(!ray_traced, |ui| {
+            ui.checkbox(&mut self.deferred, "deferred").on_hover_text(
+                "deferred shading: a G-buffer pass, then the illumination equation once per                  visible pixel, per-pixel Phong (not in Java 3D; docs/deferred.md)",
+            );
+            self.view.menu(ui, self.deferred);
+        });
+        ui.separator();
         ui.add_enabled_ui(ray_traced, |ui| {
             ui.horizontal(|ui| {
                 let label = ui.label("depth");
@@ -237,6 +259,19 @@ fn specular_label(m: SpecularModel) -> &'static str {
     }
 }
 
+/// How the canvas starts beyond the split (the command line's `--view`, `--deferred` and
+/// `--shadow-map`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StartViews {
+    /// What the canvas (both halves) shows.
+    pub view: FrameView,
+    /// Deferred shading: for the right half when the canvas is split (so that it compares
+    /// with forward shading on the left), otherwise for the whole canvas.
+    pub deferred: bool,
+    /// Show the shadow map of the scene's first light that casts shadows.
+    pub shadow_map: bool,
+}
+
 /// The switches of the canvas: one set, and a second for the right half when it is split.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CanvasSettings {
@@ -257,6 +292,19 @@ impl CanvasSettings {
                 ..Settings::default()
             }),
         }
+    }
+
+    /// These settings with the views the canvas starts with.
+    pub fn starting_with(mut self, start: &StartViews) -> CanvasSettings {
+        self.left.view = start.view;
+        match &mut self.split {
+            Some(right) => {
+                right.view = start.view;
+                right.deferred = start.deferred;
+            }
+            None => self.left.deferred = start.deferred,
+        }
+        self
     }
 
     /// The switches, the split check box and the right half's switches (a menu, disabled

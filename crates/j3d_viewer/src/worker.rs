@@ -5,7 +5,9 @@
 //! the API). While it is busy, newer jobs replace older waiting ones, so the picture follows
 //! the slider instead of lagging behind it.
 
+use crate::gbuffer_view::FrameView;
 use crate::probe_view::{ProbeResult, arrows};
+use crate::shadow_view::ShadowInset;
 use crate::source::Source;
 use j3d_raytrace::{Progress, RayTraceOptions, RayTracer};
 use j3d_render::{RenderOptions, Renderer};
@@ -40,6 +42,10 @@ pub struct Job {
     pub revision: u64,
     /// The pixel to explain, if any.
     pub probe: Option<[u32; 2]>,
+    /// What the canvas (or its left half) and the right half show instead of the picture.
+    pub views: [FrameView; 2],
+    /// The light (object id) whose shadow map to send with the picture.
+    pub shadow_light: Option<usize>,
 }
 
 impl PartialEq for Job {
@@ -53,6 +59,8 @@ impl PartialEq for Job {
             && self.split_ray_trace == other.split_ray_trace
             && self.revision == other.revision
             && self.probe == other.probe
+            && self.views == other.views
+            && self.shadow_light == other.shadow_light
     }
 }
 
@@ -71,6 +79,8 @@ pub struct Rendered {
     pub universe: Option<SimpleUniverse>,
     /// The explanation of the probed pixel.
     pub probe: Option<ProbeResult>,
+    /// The shadow map of [`Job::shadow_light`] (from the rasterized half that shows it).
+    pub shadow: Option<ShadowInset>,
     /// What went wrong without stopping the frame: behaviours that could not write their
     /// target, a graph cut short at the depth limit or a Link cycle.
     pub warnings: Vec<String>,
@@ -177,12 +187,18 @@ fn render(
     // One half per setting: (options, first column, width). Each half is the middle of a
     // picture of the whole canvas, so that it keeps the scale of the single view.
     let halves = match job.split {
-        None => vec![(job.options, job.ray_trace, 0, job.width)],
+        None => vec![(job.options, job.ray_trace, job.views[0], 0, job.width)],
         Some(right) => {
             let left = (job.width / 2).max(1);
             vec![
-                (job.options, job.ray_trace, 0, left),
-                (right, job.split_ray_trace, left, (job.width - left).max(1)),
+                (job.options, job.ray_trace, job.views[0], 0, left),
+                (
+                    right,
+                    job.split_ray_trace,
+                    job.views[1],
+                    left,
+                    (job.width - left).max(1),
+                ),
             ]
         }
     };
@@ -196,6 +212,7 @@ fn render(
     let mut warnings: Vec<String> = behavior_errors.iter().map(|e| e.to_string()).collect();
     let mut image = image::RgbaImage::new(job.width, job.height);
     let mut probe = None;
+    let mut shadow = None;
     let snap = renderer.snapshot(
         universe.get_locale(),
         universe.get_viewer().get_view(),
@@ -203,9 +220,9 @@ fn render(
         job.height,
     );
     warnings.extend(snap.warnings.iter().cloned());
-    for (options, ray_trace, x0, width) in halves {
+    for (options, ray_trace, view, x0, width) in halves {
         renderer.options = options;
-        let traced;
+        let (traced, viewed);
         let whole = match ray_trace {
             Some(o) => {
                 let tracer = RayTracer::new(o).map_err(|e| e.to_string())?;
@@ -216,12 +233,28 @@ fn render(
                 traced = frame.image;
                 &traced
             }
-            None => renderer.render_snapshot(&snap).image,
+            None => {
+                renderer.render_snapshot(&snap);
+                match crate::gbuffer_view::image(renderer, &snap, view) {
+                    Some(v) => {
+                        viewed = v;
+                        &viewed
+                    }
+                    None => renderer.image(),
+                }
+            }
         };
         // The columns of the whole picture this half shows.
         let from = (job.width - width) / 2;
         let half = image::imageops::crop_imm(whole, from, 0, width, job.height);
         image::imageops::replace(&mut image, &*half, x0 as i64, 0);
+        if shadow.is_none()
+            && ray_trace.is_none()
+            && let Some(light) = job.shadow_light
+        {
+            shadow = crate::shadow_view::inset(renderer.shadow_maps(), &snap, light)
+                .map(|s| s.shifted(x0 as f32 - from as f32));
+        }
         // The probe explains the rasterizer's pixels (a ray tree probe is not there yet).
         if let Some([x, y]) = job.probe
             && ray_trace.is_none()
@@ -248,6 +281,7 @@ fn render(
         title: built.as_ref().map(|b| b.1.clone()),
         universe: built.map(|b| b.0),
         probe,
+        shadow,
         warnings,
     })
 }

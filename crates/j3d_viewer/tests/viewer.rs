@@ -28,6 +28,7 @@ fn viewer_sized(lecture: &str, size: [f32; 2]) -> Harness<'static, ViewerApp> {
                 measure_fps: None,
                 window: None,
                 split: None,
+                start: Default::default(),
             },
         )
         .unwrap()
@@ -140,6 +141,7 @@ fn an_unknown_example_is_an_error_not_a_panic() {
             measure_fps: None,
             window: None,
             split: None,
+            start: Default::default(),
         },
     )
     .err()
@@ -1106,4 +1108,119 @@ fn the_right_halfs_renderer_menu_switches_its_shadows_alone() {
     assert!(
         image::imageops::crop_imm(shown, left_w, 0, right_w, job.height).to_image() == expected
     );
+}
+
+/// ShadowExample's sun in the inspector: "casts shadows" calls setShadow (off, then on with
+/// fresh attributes), "show its shadow map" sends the light's map with the picture, and each
+/// picture is the renderer's own of the edited scene.
+#[test]
+fn the_inspectors_shadow_switch_calls_set_shadow_and_shows_the_lights_map() {
+    let mut h = viewer_sized("shadow_example", [1300.0, 800.0]);
+    pause(&mut h);
+    settle(&mut h);
+    h.get_by_label("Scene graph").click();
+    h.step();
+    h.step();
+    let universe = h.state().scene().unwrap().universe.clone();
+    let sun = j3d_viewer::inspector::lights(&universe)
+        .into_iter()
+        .find(|l| l.values().shadow.is_some())
+        .expect("ShadowExample's sun casts");
+    let shadowed = h.state().picture().unwrap().clone();
+    // Open the sun's header.
+    h.get_by_label_contains("DirectionalLight")
+        .click_accesskit();
+    h.step();
+    h.step();
+    h.get_by_label("casts shadows").click_accesskit();
+    h.step();
+    settle(&mut h);
+    assert!(sun.get_shadow().unwrap().is_none());
+    let job = h.state().shown().unwrap().job.clone();
+    let expected = draw(&universe, job.options, job.width, &job);
+    assert!(h.state().picture().unwrap() == &expected);
+    assert!(
+        h.state().picture().unwrap() != &shadowed,
+        "the shadows are gone"
+    );
+    h.get_by_label("casts shadows").click_accesskit();
+    h.step();
+    settle(&mut h);
+    assert!(sun.get_shadow().unwrap().is_some());
+    assert!(
+        h.state().picture().unwrap() == &shadowed,
+        "the same shadows again"
+    );
+    h.get_by_label("show its shadow map").click_accesskit();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    assert_eq!(job.shadow_light, Some(sun.object_id()));
+    assert!(h.state().shadow_inset_shown());
+    // The bias's constant part, through its setter.
+    // (The DragValue and its prefix's text both say "constant": the text ignores the value.)
+    for n in h.get_all_by_label_contains("constant") {
+        n.set_value_accesskit(0.0);
+    }
+    h.step();
+    settle(&mut h);
+    let bias = sun.get_shadow().unwrap().unwrap().get_bias().unwrap();
+    assert_eq!(bias.0, 0.0);
+    let expected = draw(&universe, job.options, job.width, &job);
+    assert!(h.state().picture().unwrap() == &expected);
+}
+
+/// The renderer menu's deferred switch and its shade-count view: the canvas shows the
+/// renderer's per-pixel counts of the deferred frame as the heat map (one shading per
+/// visible pixel, blue), and the deferred picture before that.
+#[test]
+fn the_renderer_menus_deferred_switch_and_shade_count_view_show_the_renderers_counts() {
+    use j3d_viewer::gbuffer_view::{FrameView, heat, image as view_image};
+    let mut h = viewer_sized("shadow_example", [800.0, 500.0]);
+    pause(&mut h);
+    settle(&mut h);
+    h.get_by_label("renderer").click();
+    h.step();
+    h.step();
+    h.get_by_label("deferred").click();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    assert!(job.options.deferred);
+    let u = (job.source.lecture().unwrap().build)().unwrap();
+    assert!(h.state().picture().unwrap() == &draw(&u, job.options, job.width, &job));
+    h.get_by_label("renderer").click();
+    h.step();
+    h.step();
+    h.get_by_label("shade count").click();
+    h.step();
+    settle(&mut h);
+    let job = h.state().shown().unwrap().job.clone();
+    assert_eq!(job.views[0], FrameView::ShadeCount);
+    assert!(job.options.count_shading && job.options.deferred);
+    let mut r = Renderer::new(job.options);
+    j3d_core::run_behaviors(u.get_locale(), u.get_viewer().get_view(), job.time_ms);
+    let snap = r.snapshot(
+        u.get_locale(),
+        u.get_viewer().get_view(),
+        job.width,
+        job.height,
+    );
+    r.render_snapshot(&snap);
+    let expected = view_image(&r, &snap, FrameView::ShadeCount).unwrap();
+    let shown = h.state().picture().unwrap();
+    assert!(shown == &expected);
+    // Deferred: every pixel the scene covers was shaded once (ShadowExample has no
+    // blended shapes), the background none.
+    let one = image::Rgba([heat(1)[0], heat(1)[1], heat(1)[2], 255]);
+    let zero = image::Rgba([0, 0, 0, 255]);
+    assert!(shown.pixels().all(|p| *p == one || *p == zero));
+    assert!(shown.pixels().filter(|p| **p == one).count() > 1000);
+}
+
+/// Pauses an animated example (it starts playing), so that its picture settles.
+fn pause(h: &mut Harness<'static, ViewerApp>) {
+    h.step();
+    h.get_by_label("Pause").click();
+    h.step();
 }

@@ -171,6 +171,19 @@ impl ShadowMap {
         face.depth[i]
     }
 
+    /// The window depth face `face` stores at texel (x, y), row 0 at the top (clamped to
+    /// the map's edge; 1 where nothing was drawn, or for a face the map does not have): to
+    /// show the map.
+    pub fn stored_depth(&self, face: usize, x: u32, y: u32) -> f32 {
+        self.faces.get(face).map_or(1.0, |f| {
+            self.stored(
+                f,
+                x.min(i32::MAX as u32) as i32,
+                y.min(i32::MAX as u32) as i32,
+            )
+        })
+    }
+
     /// How far, in texels, the filter's taps reach from the point's texel.
     fn filter_reach(&self) -> f32 {
         match self.filter {
@@ -281,9 +294,9 @@ pub fn shadow_factor(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> f32 {
 /// along the face's axis.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ShadowTest {
-    /// The face looked up (0 for a directional or spot light; +x, −x, +y, −y, +z, −z of a
-    /// point light's cube).
-    pub face: usize,
+    /// The cube face looked up (0 to 5: +x, −x, +y, −y, +z, −z) for a cube map; `None`
+    /// for a map of one face (a directional or spot light).
+    pub face: Option<usize>,
     /// The texel at the centre of the filter (column, row from the top).
     pub texel: [i32; 2],
     /// The distance the map stores there: the nearest caster's (`None`: nothing was drawn
@@ -304,11 +317,9 @@ pub fn shadow_test(map: &ShadowMap, p: Vec3, n: Vec3, l: Vec3) -> Option<ShadowT
     let texel = [at.x.round() as i32, at.y.round() as i32];
     let z = map.stored(at.face, texel[0], texel[1]);
     Some(ShadowTest {
-        face: map
-            .faces
-            .iter()
-            .position(|f| std::ptr::eq(f, at.face))
-            .unwrap_or(0),
+        face: (map.faces.len() > 1)
+            .then(|| map.faces.iter().position(|f| std::ptr::eq(f, at.face)))
+            .flatten(),
         texel,
         stored: (z < 1.0).then(|| map.distance(z)),
         fragment: at.distance,

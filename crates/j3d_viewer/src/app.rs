@@ -19,6 +19,7 @@
 
 use crate::automation::Automation;
 use crate::canvas::{Canvas, Shown};
+use crate::gbuffer_view::FrameView;
 use crate::navigation::{self, Navigation};
 use crate::playback::Playback;
 use crate::probe_view::ProbeResult;
@@ -617,6 +618,14 @@ impl ViewerApp {
             );
             if let Some(s) = &self.shadow {
                 s.paint(ui, response.rect);
+            }
+            let views = [Some(self.settings.left), self.settings.split];
+            if views
+                .iter()
+                .flatten()
+                .any(|s| s.view == FrameView::ShadeCount)
+            {
+                crate::gbuffer_view::paint_legend(ui, response.rect);
             }
         }
     }

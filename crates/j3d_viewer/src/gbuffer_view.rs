@@ -128,6 +128,43 @@ pub fn heat(count: u32) -> [u8; 3] {
     std::array::from_fn(|c| (STOPS[i][c] + (STOPS[i + 1][c] - STOPS[i][c]) * f).round() as u8)
 }
 
+/// The heat map's key, painted in the bottom right corner of the picture in `rect`: the
+/// colour of 1, 2, 4, … [`HEAT_MAX`] shadings.
+pub fn paint_legend(ui: &egui::Ui, rect: egui::Rect) {
+    let painter = ui.painter_at(rect);
+    let font = egui::FontId::proportional(11.0);
+    let counts: Vec<u32> = (0..=HEAT_MAX.ilog2()).map(|k| 1 << k).collect();
+    let cell = egui::vec2(26.0, 14.0);
+    let width = cell.x * counts.len() as f32;
+    let origin = egui::pos2(rect.max.x - width - 10.0, rect.max.y - 2.0 * cell.y - 12.0);
+    painter.rect_filled(
+        egui::Rect::from_min_size(origin, egui::vec2(width, 2.0 * cell.y)).expand(4.0),
+        3.0,
+        egui::Color32::from_black_alpha(190),
+    );
+    for (i, &n) in counts.iter().enumerate() {
+        let at = origin + egui::vec2(i as f32 * cell.x, 0.0);
+        let [r, g, b] = heat(n);
+        painter.rect_filled(
+            egui::Rect::from_min_size(at, cell),
+            0.0,
+            egui::Color32::from_rgb(r, g, b),
+        );
+        let text = if n == HEAT_MAX {
+            format!("{n}+")
+        } else {
+            n.to_string()
+        };
+        painter.text(
+            at + egui::vec2(cell.x / 2.0, cell.y),
+            egui::Align2::CENTER_TOP,
+            text,
+            font.clone(),
+            egui::Color32::WHITE,
+        );
+    }
+}
+
 /// The picture of `view` for the frame `renderer` just drew from `snap`; `None` for
 /// [`FrameView::Picture`] (the picture itself) or when the frame did not keep what the view
 /// needs (no counts, no G-buffer: the picture is shown).

@@ -221,7 +221,8 @@ impl Settings {
         let ray_traced = self.shading == Shading::RayTraced;
         ui.add_enabled_ui(!ray_traced, |ui| {
             ui.checkbox(&mut self.deferred, "deferred").on_hover_text(
-                "deferred shading: a G-buffer pass, then the illumination equation once per                  visible pixel, per-pixel Phong (not in Java 3D; docs/deferred.md)",
+                "deferred shading: a G-buffer pass, then the illumination equation once per \
+                 visible pixel, per-pixel Phong (not in Java 3D; docs/deferred.md)",
             );
             self.view.menu(ui, self.deferred);
         });

@@ -231,7 +231,8 @@ pub fn probe_depths(ui: &mut egui::Ui, p: &PixelProbe) {
             "partly lit (filter taps disagree)"
         };
         ui.label(format!(
-            "{} {}: {face}texel ({}, {}): stored {stored} vs fragment {:.4} − bias {:.4}              → S_j = {:.3}, {verdict}",
+            "{} {}: {face}texel ({}, {}): stored {stored} vs fragment {:.4} − bias {:.4}, so \
+             S_j = {:.3}, {verdict}",
             l.kind, l.light, t.texel[0], t.texel[1], t.fragment, t.bias, t.factor
         ));
     }

@@ -28,7 +28,9 @@ pub struct WorkedLight {
     pub attenuation: f32,
     /// The spot factor.
     pub spot: f32,
-    /// Kd · I_L · max(n·l, 0) · att · spot.
+    /// The shadow factor S_j, where the light's shadow map covers the point.
+    pub shadow: Option<f32>,
+    /// Kd · I_L · max(n·l, 0) · att · spot (· S_j).
     pub diffuse: Vec3,
     /// Ks · I_L · max(n·h, 0)^n · att · spot (0 where n·l <= 0).
     pub specular: Vec3,
@@ -68,8 +70,9 @@ impl Worked {
                     SpecularModel::HalfVector => e.normal.dot(t.specular_vector),
                     SpecularModel::Reflection => t.specular_vector.dot(e.view),
                 };
-                let scale = t.attenuation * t.spot;
-                let lit = t.n_dot_l > 0.0 && scale > 0.0;
+                let shadow = s.shadow_test.map(|_| s.shadow);
+                let scale = t.attenuation * t.spot * shadow.unwrap_or(1.0);
+                let lit = t.n_dot_l > 0.0 && t.attenuation * t.spot > 0.0;
                 let (diffuse, specular) = if !t.attenuation.is_finite() {
                     // OpenGL multiplies by +∞: the point shows white (see the renderer).
                     (Vec3::ONE, Vec3::ZERO)
@@ -95,6 +98,7 @@ impl Worked {
                     exponent: m.shininess,
                     attenuation: t.attenuation,
                     spot: t.spot,
+                    shadow,
                     diffuse,
                     specular,
                 })
@@ -175,8 +179,12 @@ fn show_one(ui: &mut egui::Ui, at: &str, w: &Worked) {
             "{} {} (l{}, {vector}{}):",
             l.kind, l.light, l.light, l.light
         ));
+        // S_j appears where the light's shadow map covers the point.
+        let (s_name, s_value) = l.shadow.map_or((String::new(), String::new()), |s| {
+            (" · S_j".into(), format!(" · {s:.3}"))
+        });
         ui.monospace(format!(
-            "  Kd · I_L · (n·l) · att · spot = {} · {} · {:.3} · {:.3} · {:.3} = {}",
+            "  Kd · I_L · (n·l) · att · spot{s_name} = {} · {} · {:.3} · {:.3} · {:.3}{s_value} = {}",
             rgb(w.kd),
             rgb(l.color),
             l.n_dot_l.max(0.0),
@@ -185,7 +193,7 @@ fn show_one(ui: &mut egui::Ui, at: &str, w: &Worked) {
             rgb(l.diffuse)
         ));
         ui.monospace(format!(
-            "  Ks · I_L · ({dot})^n · att · spot = {} · {} · {:.3}^{} · {:.3} · {:.3} = {}",
+            "  Ks · I_L · ({dot})^n · att · spot{s_name} = {} · {} · {:.3}^{} · {:.3} · {:.3}{s_value} = {}",
             rgb(w.ks),
             rgb(l.color),
             l.cos.max(0.0),

@@ -173,3 +173,49 @@ fn the_views_show_the_renderers_buffers() {
     assert_eq!(albedo.get_pixel(160, 230).0, [255; 4]);
     assert_eq!(albedo.get_pixel(0, 0).0, [0, 0, 0, 255]);
 }
+
+/// In a shadow the worked equation multiplies each light's terms by S_j, as the renderer
+/// does: its 8-bit value is the drawn pixel, shadowed or lit.
+#[test]
+fn the_worked_equation_multiplies_by_the_shadow_factor() {
+    use j3d_render::SpecularModel;
+    use j3d_viewer::worked::{lit_color, rgb8};
+    let sun: Light = DirectionalLight::with_direction(Color3f::ONE, Vector3f::new(0.0, -1.0, 0.0))
+        .unwrap()
+        .into();
+    let u = scene(&sun);
+    let (r, snap) = drawn(
+        &u,
+        RenderOptions {
+            shade_override: Some(ShadeModel::Phong),
+            ..RenderOptions::default()
+        },
+    );
+    let (mut dark, mut lit) = (0, 0);
+    for y in (0..240).step_by(4) {
+        for x in (0..320).step_by(4) {
+            let Some(p) = r.probe(&snap, x, y) else {
+                continue;
+            };
+            let Some(share) = p.at_pixel.as_ref().and_then(|e| e.lights.first()) else {
+                continue;
+            };
+            if share.shadow_test.is_none() {
+                continue;
+            }
+            match share.shadow {
+                0.0 => dark += 1,
+                1.0 => lit += 1,
+                _ => continue,
+            }
+            let drawn = r.image().get_pixel(x, y).0;
+            let worked = rgb8(lit_color(&p, SpecularModel::HalfVector).unwrap());
+            assert_eq!(
+                worked,
+                [drawn[0], drawn[1], drawn[2]],
+                "({x}, {y}): {share:?}"
+            );
+        }
+    }
+    assert!(dark > 20 && lit > 200, "{dark} shadowed, {lit} lit");
+}

@@ -178,14 +178,13 @@ pub fn light_controls(ui: &mut egui::Ui, l: &Light, edits: &mut Edits) {
             .on_hover_text(
                 "setFilter: one tap, k×k percentage-closer taps, or 16 Poisson-disk taps",
             );
-        if let ShadowFilter::Poisson(mut r) = filter {
-            if ui
+        if let ShadowFilter::Poisson(mut r) = filter
+            && ui
                 .add(egui::Slider::new(&mut r, 0.5..=16.0).text("radius (texels)"))
                 .on_hover_text("how far the Poisson disk's taps reach")
                 .changed()
-            {
-                filter = ShadowFilter::Poisson(r);
-            }
+        {
+            filter = ShadowFilter::Poisson(r);
         }
         if filter != s.filter {
             edits.apply(a.set_filter(filter));

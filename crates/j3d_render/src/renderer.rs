@@ -72,6 +72,10 @@ pub struct RenderOptions {
     /// heat map). The picture is the same; the frame goes pixel by pixel, not through the
     /// SIMD loop, so it is slower. Off, nothing is counted and nothing is spent.
     pub count_shading: bool,
+    /// Keep a shadow map's depths from one frame to the next when its light views, size and
+    /// casters (meshes, transforms, culling) are unchanged, as engines cache the maps of
+    /// static lights; any change draws it anew. The pictures are the same either way.
+    pub reuse_shadow_maps: bool,
 }
 
 /// Counts from the last frame.
@@ -83,8 +87,11 @@ pub struct FrameStats {
     pub triangles_drawn: u64,
     /// Fragments that passed the depth test.
     pub fragments: u64,
-    /// Shadow-map faces drawn (one per directional or spot light, six per point light).
+    /// Shadow-map faces in use (one per directional or spot light, six per point light).
     pub shadow_faces: u32,
+    /// Of [`FrameStats::shadow_faces`], those that kept the last frame's depths
+    /// ([`RenderOptions::reuse_shadow_maps`]) instead of being drawn.
+    pub shadow_faces_reused: u32,
     /// Fragments whose colour was computed (shaded): with forward shading every fragment
     /// that passed the depth test; with deferred shading the G-buffer's visible pixels plus
     /// the fragments shaded at once (unlit, flat or Gouraud, lines, points, BLENDED shapes).
@@ -266,9 +273,12 @@ impl Renderer {
             self.options.shade_override
         };
         // Pass 1 of the two-pass z-buffer algorithm: each shadowing light's depth map.
-        let shadow_faces =
-            self.shadow_pass
-                .draw(snap, self.options.shadows, self.options.span_loop);
+        let shadow_faces = self.shadow_pass.draw(
+            snap,
+            self.options.shadows,
+            self.options.span_loop,
+            self.options.reuse_shadow_maps,
+        );
         let shadows = self.shadow_pass.maps();
         if self.buffers.len() < snap.shapes.len() {
             self.buffers
@@ -306,7 +316,8 @@ impl Renderer {
         let tiles_x = fb.tiles_x;
         let buffers = &self.buffers[..snap.shapes.len()];
         let mut stats = FrameStats {
-            shadow_faces,
+            shadow_faces: shadow_faces.total,
+            shadow_faces_reused: shadow_faces.reused,
             ..FrameStats::default()
         };
         for (shape, buf) in snap.shapes.iter().zip(buffers) {
@@ -403,9 +414,22 @@ impl Renderer {
                         return (n, n);
                     }
                     let samples = gbuffer;
-                    samples.fill(GSample::EMPTY);
-                    // Deferred: pass 1 fills the G-buffer, pass 2 shades it, then the BLENDED
-                    // shapes are drawn forward over the result.
+                    // Only the shape says whether a sample holds a surface of this frame.
+                    samples.iter_mut().for_each(|g| g.shape = GSample::NONE);
+                    // Deferred: the z pre-pass (where it applies) settles every pixel's depth,
+                    // pass 1 fills the G-buffer with the visible surfaces, pass 2 shades it,
+                    // then the BLENDED shapes are drawn forward over the result.
+                    let prepass = TilePass::prepass_applies(&input, &lists).then(|| {
+                        let mut tile = TileTarget {
+                            x0,
+                            y0,
+                            color: &mut *color,
+                            depth: &mut *depth,
+                            rows: &mut *rows,
+                            pass: TilePass::DepthPrepass,
+                        };
+                        raster_tile(&input, &lists, &mut tile, &mut max_depth)
+                    });
                     let mut opaque = TileTarget {
                         x0,
                         y0,
@@ -418,7 +442,10 @@ impl Renderer {
                             counts: counts.as_deref_mut(),
                         },
                     };
-                    let drawn_opaque = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                    let drawn_gbuffer = raster_tile(&input, &lists, &mut opaque, &mut max_depth);
+                    // The pre-pass counted the fragments passing the depth test as forward does;
+                    // after it, the G-buffer pass meets only the nearest ones.
+                    let drawn_opaque = prepass.unwrap_or(drawn_gbuffer);
                     let stored = match opaque.pass {
                         TilePass::GBuffer { stored, .. } => stored,
                         _ => 0,
@@ -441,7 +468,7 @@ impl Renderer {
                     let drawn_blended = raster_tile(&input, &lists, &mut blended, &mut max_depth);
                     (
                         drawn_opaque + drawn_blended,
-                        drawn_opaque - stored + resolved + drawn_blended,
+                        drawn_gbuffer - stored + resolved + drawn_blended,
                     )
                 },
             )

@@ -721,6 +721,7 @@ fn point_light_as_direct_light_with_a_shadow() {
         },
         local_to_vworld: Default::default(),
         vworld_region: None,
+        node_id: 0,
     });
     let mesh = Arc::new(
         PatchMesh::new(

@@ -19,6 +19,7 @@
 
 use crate::automation::Automation;
 use crate::canvas::{Canvas, Shown};
+use crate::gbuffer_view::FrameView;
 use crate::navigation::{self, Navigation};
 use crate::playback::Playback;
 use crate::probe_view::ProbeResult;
@@ -112,6 +113,8 @@ pub struct ViewerOptions {
     pub window: Option<[f32; 2]>,
     /// Split the canvas from the start, the right half with this shading.
     pub split: Option<Shading>,
+    /// The G-buffer view, deferred shading and shadow map the canvas starts with.
+    pub start: crate::settings::StartViews,
 }
 
 /// The viewer application.
@@ -148,6 +151,10 @@ pub struct ViewerApp {
     opened_file: Option<Source>,
     /// The radiosity solver and its tab.
     radiosity: crate::radiosity_panel::RadiosityPanel,
+    /// The picked light's shadow map over the picture.
+    shadow: Option<crate::shadow_view::ShadowOverlay>,
+    /// Pick the first light that casts shadows once the scene arrives (`--shadow-map`).
+    pick_first_shadow: bool,
 }
 
 impl ViewerApp {
@@ -159,7 +166,7 @@ impl ViewerApp {
         };
         let automation = Automation::new(options.screenshot, options.measure_fps);
         let opened_file = matches!(source, Source::File { .. }).then(|| source.clone());
-        let mut settings = CanvasSettings::new(options.split);
+        let mut settings = CanvasSettings::new(options.split).starting_with(&options.start);
         let radiosity = crate::radiosity_panel::RadiosityPanel::new(ctx);
         // The Radiosity tab first: the radiosity picture, solving from the start.
         if options.tool == Tool::Radiosity {
@@ -180,6 +187,7 @@ impl ViewerApp {
             watch: FileWatch::default(),
             source,
             settings,
+            pick_first_shadow: options.start.shadow_map,
             canvas: Canvas::new(ctx),
             scene: None,
             tools: Tools::new(options.tool, options.probe),
@@ -193,6 +201,7 @@ impl ViewerApp {
             toolbar_rect: None,
             opened_file,
             radiosity,
+            shadow: None,
         })
     }
 
@@ -214,6 +223,11 @@ impl ViewerApp {
     /// Where the toolbar was last drawn, in points.
     pub fn toolbar_rect(&self) -> Option<egui::Rect> {
         self.toolbar_rect
+    }
+
+    /// Whether a light's shadow map is shown over the picture.
+    pub fn shadow_inset_shown(&self) -> bool {
+        self.shadow.is_some()
     }
 
     /// Whether the shortcut sheet is open.
@@ -368,6 +382,9 @@ impl ViewerApp {
                     if kept_view {
                         self.canvas.scene_changed();
                     }
+                    if std::mem::take(&mut self.pick_first_shadow) {
+                        crate::shadow_view::pick_first_caster(ctx, &scene.universe);
+                    }
                     self.scene = Some(scene);
                     // A new scene's warnings are said even when they match the last one's.
                     self.frame_warnings.clear();
@@ -385,6 +402,10 @@ impl ViewerApp {
         }
         let size = [r.image.width(), r.image.height()];
         self.tools.receive(ctx, r.probe, r.ray_tree, size);
+        self.shadow = r
+            .shadow
+            .as_ref()
+            .map(|s| crate::shadow_view::ShadowOverlay::new(ctx, s, size));
         self.automation.count(r.render_ms);
         let shown = Shown {
             job: r.job,
@@ -617,6 +638,13 @@ impl ViewerApp {
             radiosity: self
                 .radiosity
                 .view(self.radiosity_halves(), self.side_file()),
+            views: [
+                self.settings.left.view,
+                self.settings
+                    .split
+                    .map_or(self.settings.left.view, |s| s.view),
+            ],
+            shadow_light: crate::shadow_view::picked_light(ui.ctx()),
         };
         self.canvas.request(job);
         if let Some(response) = self.canvas.image(ui) {
@@ -653,6 +681,17 @@ impl ViewerApp {
             {
                 let per_pixel = shown.points_per_pixel(ui.ctx().pixels_per_point());
                 crate::ray_tree_view::decorate(ui, response.rect, per_pixel, tree);
+            }
+            if let Some(s) = &self.shadow {
+                s.paint(ui, response.rect);
+            }
+            let views = [Some(self.settings.left), self.settings.split];
+            if views
+                .iter()
+                .flatten()
+                .any(|s| s.view == FrameView::ShadeCount)
+            {
+                crate::gbuffer_view::paint_legend(ui, response.rect);
             }
         }
     }

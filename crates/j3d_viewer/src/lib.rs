@@ -9,6 +9,7 @@
 pub mod app;
 pub mod automation;
 pub mod canvas;
+pub mod gbuffer_view;
 pub mod inspector;
 pub mod navigation;
 pub mod playback;
@@ -21,6 +22,7 @@ pub mod radiosity_view;
 pub mod ray_tree_view;
 pub mod scene;
 pub mod settings;
+pub mod shadow_view;
 pub mod source;
 pub mod tools;
 pub mod watch;

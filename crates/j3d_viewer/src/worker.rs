@@ -6,9 +6,11 @@
 //! the slider instead of lagging behind it. A ray-traced picture comes tile by tile
 //! ([`crate::progressive`]), and a newer job cancels the trace in flight.
 
+use crate::gbuffer_view::FrameView;
 use crate::probe_view::{ProbeResult, arrows};
 use crate::progressive::{TileUpdate, Tracing};
 use crate::ray_tree_view::RayTreeResult;
+use crate::shadow_view::ShadowInset;
 use crate::source::Source;
 use j3d_raytrace::{BvhCache, Progress, RayTraceError, RayTraceOptions, RayTracer, TraceScene};
 use j3d_render::{RenderOptions, Renderer};
@@ -46,6 +48,10 @@ pub struct Job {
     pub probe: Option<[u32; 2]>,
     /// Draw the radiosity solution in the halves it names.
     pub radiosity: Option<crate::radiosity_view::RadiosityView>,
+    /// What the canvas (or its left half) and the right half show instead of the picture.
+    pub views: [FrameView; 2],
+    /// The light (object id) whose shadow map to send with the picture.
+    pub shadow_light: Option<usize>,
 }
 
 impl PartialEq for Job {
@@ -60,6 +66,8 @@ impl PartialEq for Job {
             && self.revision == other.revision
             && self.probe == other.probe
             && self.radiosity == other.radiosity
+            && self.views == other.views
+            && self.shadow_light == other.shadow_light
     }
 }
 
@@ -80,6 +88,8 @@ pub struct Rendered {
     pub probe: Option<ProbeResult>,
     /// The ray tree of the probed pixel, when it lies in a ray-traced picture.
     pub ray_tree: Option<RayTreeResult>,
+    /// The shadow map of [`Job::shadow_light`] (from the rasterized half that shows it).
+    pub shadow: Option<ShadowInset>,
     /// What went wrong without stopping the frame: behaviours that could not write their
     /// target, a graph cut short at the depth limit or a Link cycle.
     pub warnings: Vec<String>,
@@ -286,14 +296,15 @@ fn render(
     // One half per setting: (options, first column, width). Each half is the middle of a
     // picture of the whole canvas, so that it keeps the scale of the single view.
     let halves = match job.split {
-        None => vec![(job.options, job.ray_trace, 0, job.width, 0)],
+        None => vec![(job.options, job.ray_trace, job.views[0], 0, job.width, 0)],
         Some(right) => {
             let left = (job.width / 2).max(1);
             vec![
-                (job.options, job.ray_trace, 0, left, 0),
+                (job.options, job.ray_trace, job.views[0], 0, left, 0),
                 (
                     right,
                     job.split_ray_trace,
+                    job.views[1],
                     left,
                     (job.width - left).max(1),
                     1,
@@ -311,6 +322,7 @@ fn render(
     let mut warnings: Vec<String> = behavior_errors.iter().map(|e| e.to_string()).collect();
     let mut image = image::RgbaImage::new(job.width, job.height);
     let mut probe = None;
+    let mut shadow = None;
     let snap = renderer.snapshot(
         universe.get_locale(),
         universe.get_viewer().get_view(),
@@ -321,12 +333,12 @@ fn render(
     let mut ray_tree = None;
     // Built once for both halves, and only if one ray traces.
     let mut trace_scene = None;
-    for (options, ray_trace, x0, width, half) in halves {
+    for (options, ray_trace, view, x0, width, half) in halves {
         renderer.options = options;
         // The columns of the whole picture this half shows.
         let from = (job.width - width) / 2;
         let dx = x0 as i32 - from as i32;
-        let traced;
+        let (traced, viewed);
         let radiosity = job
             .radiosity
             .as_ref()
@@ -393,10 +405,26 @@ fn render(
                 traced = frame.image;
                 &traced
             }
-            (None, None) => renderer.render_snapshot(&snap).image,
+            (None, None) => {
+                renderer.render_snapshot(&snap);
+                match crate::gbuffer_view::image(renderer, &snap, view) {
+                    Some(v) => {
+                        viewed = v;
+                        &viewed
+                    }
+                    None => renderer.image(),
+                }
+            }
         };
         let part = image::imageops::crop_imm(whole, from, 0, width, job.height);
         image::imageops::replace(&mut image, &*part, x0 as i64, 0);
+        if shadow.is_none()
+            && ray_trace.is_none()
+            && let Some(light) = job.shadow_light
+        {
+            shadow = crate::shadow_view::inset(renderer.shadow_maps(), &snap, light)
+                .map(|s| s.shifted(x0 as f32 - from as f32));
+        }
         // The rasterizer's pixels are explained by its own probe.
         if let Some([x, y]) = job.probe
             && ray_trace.is_none()
@@ -425,6 +453,7 @@ fn render(
         universe: built.map(|b| b.0),
         probe,
         ray_tree,
+        shadow,
         warnings,
     })
 }
@@ -453,6 +482,8 @@ mod tests {
             revision: 0,
             probe,
             radiosity: None,
+            views: [FrameView::Picture; 2],
+            shadow_light: None,
         }
     }
 

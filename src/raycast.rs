@@ -8,7 +8,8 @@
 //! * R3: one shadow ray per R1 hit, from the hit towards (−1.6, 1.0, 1.2), any hit.
 //!
 //! The geometry is built here as the script builds it (world space, its triangle order), so
-//! that a triangle's id is the same number in both.
+//! that a triangle's id is the same number in both. [`geometry`], [`primary`] and
+//! [`shadow`] are public so that benches-extra/obvhs_compare casts exactly these rays too.
 
 use glam::{DMat3, DVec3, Vec3};
 use j3d_raytrace::triangle::TriangleEdges;
@@ -16,8 +17,10 @@ use j3d_raytrace::{Bvh, Ray};
 use rayon::prelude::*;
 use std::time::Instant;
 
-const W: usize = 1280;
-const H: usize = 720;
+/// Image width in pixels (one primary ray each).
+pub const W: usize = 1280;
+/// Image height in pixels.
+pub const H: usize = 720;
 const EYE: Vec3 = Vec3::new(0.0, 0.0, 2.414);
 const LIGHT: Vec3 = Vec3::new(-1.6, 1.0, 1.2);
 
@@ -75,7 +78,7 @@ fn rotated_box(h: f64, m: DMat3) -> Vec<TriangleEdges> {
 }
 
 /// The triangles of W1 or W2, in the script's order.
-fn geometry(w2: bool) -> Vec<TriangleEdges> {
+pub fn geometry(w2: bool) -> Vec<TriangleEdges> {
     let mut tris = Vec::new();
     let mut place = |v: &[Vec3], idx: &[[usize; 3]], at: Vec3| {
         tris.extend(
@@ -123,7 +126,7 @@ fn geometry(w2: bool) -> Vec<TriangleEdges> {
 
 /// The primary ray through pixel (x, y): vertical field of view 45°, direction normalised
 /// in f64 and stored in f32, as the script makes it.
-fn primary(x: usize, y: usize) -> Ray {
+pub fn primary(x: usize, y: usize) -> Ray {
     let t = 22.5f64.to_radians().tan();
     let r = t * W as f64 / H as f64;
     let px = ((x as f64 + 0.5) / W as f64 * 2.0 - 1.0) * r;
@@ -133,7 +136,7 @@ fn primary(x: usize, y: usize) -> Ray {
 }
 
 /// The shadow ray of R3 from the hit of `ray` at `t` on `tri`.
-fn shadow(ray: &Ray, t: f32, tri: &TriangleEdges) -> Ray {
+pub fn shadow(ray: &Ray, t: f32, tri: &TriangleEdges) -> Ray {
     let p = ray.at(t);
     let mut ng = tri.e1.cross(tri.e2).normalize();
     if ng.dot(ray.dir) > 0.0 {

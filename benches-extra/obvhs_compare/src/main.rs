@@ -97,6 +97,9 @@ impl Obvhs {
     }
 }
 
+/// What one ray gives: the triangle hit (closest hit), or `Some(0)` when occluded (any hit).
+type CastFn<'a> = dyn Fn(&Ray) -> Option<u32> + Sync + 'a;
+
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -111,11 +114,7 @@ struct Times {
 
 /// Casts `rays` (closest hit, or any hit when `occlusion`) with `f`, on the current pool;
 /// returns (hits, sum of triangle ids) and the seconds it took.
-fn cast(
-    rays: &[Ray],
-    parallel: bool,
-    f: &(dyn Fn(&Ray) -> Option<u32> + Sync),
-) -> ((u64, u64), f64) {
+fn cast(rays: &[Ray], parallel: bool, f: &CastFn) -> ((u64, u64), f64) {
     let t = Instant::now();
     let r = if parallel {
         rays.par_iter()
@@ -186,21 +185,20 @@ fn main() {
                     (None, Some(pool2.install(|| build_obvhs(&tris, params))))
                 };
                 let build_ms = t0.elapsed().as_secs_f64() * 1e3;
-                let f_closest: Box<dyn Fn(&Ray) -> Option<u32> + Sync> = match (&ours, &obv) {
+                let f_closest: Box<CastFn<'_>> = match (&ours, &obv) {
                     (Some(b), _) => Box::new(|r| b.closest(r, |_, _| true).map(|h| h.triangle)),
                     (_, Some(o)) if engine == 1 => Box::new(|r| o.closest(r).map(|h| h.1)),
                     (_, Some(o)) => Box::new(|r| o.closest_own(r).map(|h| h.1)),
                     _ => unreachable!(),
                 };
-                let f_occl: Box<dyn Fn(&Ray) -> Option<u32> + Sync> = match (&ours, &obv) {
+                let f_occl: Box<CastFn<'_>> = match (&ours, &obv) {
                     (Some(b), _) => Box::new(|r| b.occluded(r).then_some(0)),
                     (_, Some(o)) if engine == 1 => Box::new(|r| o.occluded(r).then_some(0)),
                     (_, Some(o)) => Box::new(|r| o.occluded_own(r).then_some(0)),
                     _ => unreachable!(),
                 };
                 for (k, &(name, rays, occl)) in workloads.iter().enumerate() {
-                    let f: &(dyn Fn(&Ray) -> Option<u32> + Sync) =
-                        if occl { &*f_occl } else { &*f_closest };
+                    let f: &CastFn = if occl { &*f_occl } else { &*f_closest };
                     let times = match engine {
                         0 => &mut ours_t[k],
                         1 => &mut obv_t[k],

@@ -456,6 +456,30 @@ fn partition<T>(v: &mut [T], left: impl Fn(&T) -> bool) -> usize {
 mod tests {
     use super::*;
 
+    /// 500 rays down onto the square [x0, x0 + 4] × [0, 4]: the tree's closest hit and
+    /// occlusion equal those of testing every triangle.
+    fn assert_agrees_with_brute_force(bvh: &Bvh, tris: &[TriangleEdges], x0: f32) {
+        assert_eq!(bvh.triangle_count(), tris.len());
+        for k in 0..500 {
+            let x = (k as f32 * 0.618_034).fract() * 4.0 + x0;
+            let y = (k as f32 * 0.414_213_5).fract() * 4.0;
+            let ray = Ray::new(
+                Vec3::new(x, y, 1.0),
+                Vec3::new(0.01, -0.02, -1.0),
+                0.0,
+                10.0,
+            );
+            let brute = tris
+                .iter()
+                .enumerate()
+                .filter_map(|(i, t)| t.intersect(&ray, ray.t_max).map(|h| (h.0, i as u32)))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            let got = bvh.closest(&ray, |_, _| true).map(|h| (h.t, h.triangle));
+            assert_eq!(got, brute, "ray {k}");
+            assert_eq!(bvh.occluded(&ray), brute.is_some());
+        }
+    }
+
     /// A grid of small triangles in the plane z = 0, with a brute-force check of every ray.
     #[test]
     fn closest_hit_equals_brute_force() {
@@ -475,25 +499,7 @@ mod tests {
             }
         }
         let bvh = Bvh::build(&tris);
-        assert_eq!(bvh.triangle_count(), tris.len());
-        for k in 0..500 {
-            let x = (k as f32 * 0.618_034).fract() * 4.0;
-            let y = (k as f32 * 0.414_213_5).fract() * 4.0;
-            let ray = Ray::new(
-                Vec3::new(x, y, 1.0),
-                Vec3::new(0.01, -0.02, -1.0),
-                0.0,
-                10.0,
-            );
-            let brute = tris
-                .iter()
-                .enumerate()
-                .filter_map(|(i, t)| t.intersect(&ray, ray.t_max).map(|h| (h.0, i as u32)))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            let got = bvh.closest(&ray, |_, _| true).map(|h| (h.t, h.triangle));
-            assert_eq!(got, brute, "ray {k}");
-            assert_eq!(bvh.occluded(&ray), brute.is_some());
-        }
+        assert_agrees_with_brute_force(&bvh, &tris, 0.0);
     }
 
     /// A tree built over the grid and refitted after the grid turned and moved finds what
@@ -520,25 +526,7 @@ mod tests {
             })
             .collect();
         let bvh = Bvh::build(&tris).refit(&moved);
-        assert_eq!(bvh.triangle_count(), moved.len());
-        for k in 0..500 {
-            let x = (k as f32 * 0.618_034).fract() * 4.0 - 1.0;
-            let y = (k as f32 * 0.414_213_5).fract() * 4.0;
-            let ray = Ray::new(
-                Vec3::new(x, y, 1.0),
-                Vec3::new(0.01, -0.02, -1.0),
-                0.0,
-                10.0,
-            );
-            let brute = moved
-                .iter()
-                .enumerate()
-                .filter_map(|(i, t)| t.intersect(&ray, ray.t_max).map(|h| (h.0, i as u32)))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            let got = bvh.closest(&ray, |_, _| true).map(|h| (h.t, h.triangle));
-            assert_eq!(got, brute, "ray {k}");
-            assert_eq!(bvh.occluded(&ray), brute.is_some());
-        }
+        assert_agrees_with_brute_force(&bvh, &moved, -1.0);
     }
 
     #[test]
